@@ -1,0 +1,84 @@
+# MRCR engine: multi-robot clutter removal planning (Tang, Han, Yu).
+# Layout (one library per layer; a layer may only use the layers listed before it):
+#   mrcr_model     engine/model, engine/plan, instances/io     data types and file formats
+#   mrcr_validate  tools/validate                              independent plan checker (own geometry)
+#   mrcr_engine    engine/*, heuristics, parallel, instances   oracle, timing model, planners
+#   mrcr_runner    experiments                                 sweeps, results, Slurm
+#   mrcr           tools/cli                                   the command line
+cmake_minimum_required(VERSION 3.25)
+project(mrcr VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MRCR_SANITIZE "Sanitizers to build with: '', 'address' (ASan+UBSan) or 'thread' (TSan)" "")
+set(MRCR_SANITIZE "" CACHE STRING "'' | address | thread")
+if(MRCR_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(MRCR_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+
+function(mrcr_glob out)
+  file(GLOB_RECURSE _files CONFIGURE_DEPENDS ${ARGN})
+  set(${out} ${_files} PARENT_SCOPE)
+endfunction()
+
+mrcr_glob(MODEL_SRC engine/model/*.cpp engine/plan/*.cpp instances/io/*.cpp)
+add_library(mrcr_model STATIC ${MODEL_SRC})
+target_include_directories(mrcr_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrcr_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
+add_library(mrcr_validate STATIC ${VALIDATE_SRC})
+target_link_libraries(mrcr_validate PUBLIC mrcr_model)
+
+mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.cpp
+          engine/planner/*.cpp engine/planners/*.cpp heuristics/*.cpp parallel/*.cpp
+          instances/generator/*.cpp instances/render/*.cpp)
+add_library(mrcr_engine STATIC ${ENGINE_SRC})
+target_link_libraries(mrcr_engine PUBLIC mrcr_model TBB::tbb Boost::boost Threads::Threads)
+
+mrcr_glob(RUNNER_SRC experiments/*.cpp)
+add_library(mrcr_runner STATIC ${RUNNER_SRC})
+target_link_libraries(mrcr_runner PUBLIC mrcr_engine mrcr_validate)
+
+mrcr_glob(CLI_SRC tools/cli/*.cpp)
+add_executable(mrcr ${CLI_SRC})
+target_link_libraries(mrcr PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
+
+# Benchmarks print figures; they are never part of the test suite.
+mrcr_glob(BENCH_SRC tools/bench/*.cpp)
+foreach(src ${BENCH_SRC})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE mrcr_runner mrcr_engine mrcr_validate)
+endforeach()
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+  mrcr_glob(TEST_SRC tests/*.cpp)
+  add_executable(mrcr_tests ${TEST_SRC})
+  target_link_libraries(mrcr_tests PRIVATE mrcr_runner mrcr_engine mrcr_validate Catch2::Catch2)
+  target_compile_definitions(mrcr_tests PRIVATE
+    MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRCR_CLI="$<TARGET_FILE:mrcr>")
+  add_dependencies(mrcr_tests mrcr)
+  catch_discover_tests(mrcr_tests TEST_PREFIX "mrcr:" PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,47 @@
+// MotionOracle: exact, uncached motion costs (paper Sec. II-B grasp planner + Sec. V visibility
+// graph; MODEL.md "Motion" and "Reachable").
+//  - every object is inflated by the robot radius into a conservative convex polygon that contains
+//    the true rounded rectangle, so any path it returns keeps clearance >= r;
+//  - grasp points lie where dist(centre, rectangle) is in [r, r + g];
+//  - the shortest path from home to a grasp point runs on the visibility graph of the present
+//    inflated polygons inside the free box [r, W-r] x [r, H-r].
+// compute() is const and thread-safe. Callers use MotionCostCache, not this, in search loops.
+#pragma once
+#include <memory>
+
+#include "engine/motion/MotionResult.hpp"
+
+namespace mrcr {
+
+struct OracleOptions {
+  int arc_segments = 6;            // polygon edges per 90 degrees of a rounded corner
+  double clearance_margin = 1e-5;  // extra inflation (m) so rounding never lets clearance dip below r
+  int grasp_samples_per_side = 5;  // fixed grasp candidates per rectangle side (plus corners)
+};
+
+class MotionOracle {
+ public:
+  explicit MotionOracle(const Instance& instance, OracleOptions options = {});
+  ~MotionOracle();
+  MotionOracle(const MotionOracle&) = delete;
+  MotionOracle& operator=(const MotionOracle&) = delete;
+
+  const Instance& instance() const;
+  const OracleOptions& options() const;
+
+  // d(o, S): reachability, length, grasp point and path for object `o` when the objects in
+  // `present` stand. `o` itself is always an obstacle to its own approach (its bit is ignored).
+  MotionResult compute(int o, const ObjectSet& present) const;
+
+  // d(o, {o}): the shortest approach with no other object present; a lower bound on d(o, S).
+  double minimalLength(int o) const;
+
+  // The inflated polygon of object o (counter-clockwise vertices).
+  const std::vector<Vec2>& inflatedPolygon(int o) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mrcr

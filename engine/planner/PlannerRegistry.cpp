@@ -1,0 +1,28 @@
+// The planner registry: one line per planner. Each factory lives in its planner's own file.
+#include <sstream>
+
+#include "engine/model/InputError.hpp"
+#include "engine/planner/Planner.hpp"
+
+namespace mrcr {
+
+// Factories (one per file in engine/planners/ or parallel/).
+std::unique_ptr<Planner> makeGreedyPlanner();
+
+const std::vector<PlannerInfo>& plannerRegistry() {
+  static const std::vector<PlannerInfo> registry = {
+      {"greedy", "paper Sec. IV-C: each idle robot takes the closest available object", makeGreedyPlanner},
+  };
+  return registry;
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name) {
+  std::ostringstream known;
+  for (const auto& p : plannerRegistry()) {
+    if (p.name == name) return p.make();
+    known << (known.tellp() > 0 ? ", " : "") << p.name;
+  }
+  throw InputError("--planner: unknown planner '" + name + "' (known: " + known.str() + ")");
+}
+
+}  // namespace mrcr

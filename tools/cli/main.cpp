@@ -1,0 +1,50 @@
+// mrcr: the command line of the MRCR engine. Every subcommand lives in its own file here.
+// Exit codes: 0 success, 1 a check failed (e.g. an invalid plan), 2 bad input.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "engine/model/InputError.hpp"
+#include "tools/cli/Command.hpp"
+
+namespace mrcr::cli {
+std::vector<CommandInfo>& commands() {
+  static std::vector<CommandInfo> all;
+  return all;
+}
+}  // namespace mrcr::cli
+
+int main(int argc, char** argv) {
+  using namespace mrcr::cli;
+  CLI::App app{"mrcr: multi-robot clutter removal planning engine"};
+  app.require_subcommand(1);
+  auto& cmds = commands();
+  std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.name < b.name; });
+  std::vector<std::function<int()>> actions(cmds.size());
+  std::vector<CLI::App*> subs;
+  for (std::size_t i = 0; i < cmds.size(); ++i) {
+    CLI::App* sub = app.add_subcommand(cmds[i].name, cmds[i].description);
+    actions[i] = cmds[i].setup(*sub);
+    subs.push_back(sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (std::size_t i = 0; i < subs.size(); ++i)
+      if (subs[i]->parsed()) return actions[i]();
+  } catch (const mrcr::InputError& e) {
+    std::cerr << "mrcr: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mrcr: error: out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "mrcr: internal error: " << e.what() << "\n";
+    return 4;
+  }
+  return 0;
+}
