@@ -16,7 +16,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(MRCR_SANITIZE "Sanitizers to build with: '', 'address' (ASan+UBSan) or 'thread' (TSan)" "")
+
 set(MRCR_SANITIZE "" CACHE STRING "'' | address | thread")
 if(MRCR_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -39,24 +39,33 @@ function(mrcr_glob out)
   set(${out} ${_files} PARENT_SCOPE)
 endfunction()
 
+# A layer library; a layer that has no sources yet is an interface library of its dependencies.
+function(mrcr_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  if(L_SOURCES)
+    add_library(${name} STATIC ${L_SOURCES})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${L_DEPS})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE ${L_DEPS})
+  endif()
+endfunction()
+
 mrcr_glob(MODEL_SRC engine/model/*.cpp engine/plan/*.cpp instances/io/*.cpp)
-add_library(mrcr_model STATIC ${MODEL_SRC})
-target_include_directories(mrcr_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrcr_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
-add_library(mrcr_validate STATIC ${VALIDATE_SRC})
-target_link_libraries(mrcr_validate PUBLIC mrcr_model)
+mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
 
 mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.cpp
           engine/planner/*.cpp engine/planners/*.cpp heuristics/*.cpp parallel/*.cpp
           instances/generator/*.cpp instances/render/*.cpp)
-add_library(mrcr_engine STATIC ${ENGINE_SRC})
-target_link_libraries(mrcr_engine PUBLIC mrcr_model TBB::tbb Boost::boost Threads::Threads)
+mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boost Threads::Threads)
 
 mrcr_glob(RUNNER_SRC experiments/*.cpp)
-add_library(mrcr_runner STATIC ${RUNNER_SRC})
-target_link_libraries(mrcr_runner PUBLIC mrcr_engine mrcr_validate)
+mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC} DEPS mrcr_engine mrcr_validate)
 
 mrcr_glob(CLI_SRC tools/cli/*.cpp)
 add_executable(mrcr ${CLI_SRC})
