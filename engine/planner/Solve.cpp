@@ -1,0 +1,124 @@
+#include "engine/planner/Solve.hpp"
+
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/model/InputError.hpp"
+#include "engine/planner/Feasibility.hpp"
+#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/LowerBounds.hpp"
+
+namespace mrcr {
+namespace {
+
+std::string fmt(double x, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+void checkRequest(const Instance& in, const SolveSettings& st) {
+  const auto& r = st.request;
+  if (r.robots < 1 || r.robots > 64) throw InputError("--robots: must be between 1 and 64, got " + std::to_string(r.robots));
+  if (r.limits.threads < 1) throw InputError("--threads: must be at least 1");
+  if (!(r.limits.time_s > 0)) throw InputError("--time-limit: must be positive");
+  if (r.limits.memory_mb < 0) throw InputError("--memory-limit: must not be negative");
+  if (in.exits.size() != 1) throw InputError(in.name + ": exits: the planners support exactly one exit for now");
+}
+
+}  // namespace
+
+SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
+  checkRequest(instance, st);
+  auto planner = makePlanner(st.planner);
+  const SolveRequest& req = st.request;
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, req.limits.threads);
+  const Termination total(req.limits);
+
+  MotionOracle oracle(instance);
+  MotionCostCache cache(oracle);
+  SolveOutcome out;
+  Plan& plan = out.plan;
+  plan.instance = instance.name;
+  plan.robots = req.robots;
+  plan.planner = st.planner;
+  plan.stats["threads"] = req.limits.threads;
+  plan.stats["lookahead"] = req.lookahead;
+  plan.stats["seed"] = req.seed;
+
+  if (const auto stuck = neverReachable(cache); !stuck.empty()) {
+    plan.status = PlanStatus::Infeasible;
+    std::ostringstream msg;
+    msg << instance.name << ": infeasible: objects that can never be reached:";
+    nlohmann::json ids = nlohmann::json::array();
+    for (int o : stuck) {
+      ids.push_back(instance.objects[o].id);
+      msg << " " << instance.objects[o].id;
+    }
+    plan.stats["unreachable"] = ids;
+    plan.stats["wall_s"] = total.elapsed();
+    out.message = msg.str();
+    out.summary = st.planner + ": infeasible (" + std::to_string(stuck.size()) + " objects never reachable)";
+    return out;
+  }
+
+  const TripTimeBounds bounds(cache);
+  double t1 = st.t1_given;
+  if (t1 <= 0 && st.t1_time_share > 0) {
+    Limits l = req.limits;
+    l.time_s = std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s);
+    const Termination t1term(l);
+    const T1Outcome r = solveSingleRobot(cache, t1term);
+    plan.stats["t1_wall_s"] = t1term.elapsed();
+    if (r.solution) {
+      t1 = r.solution->t1;
+      plan.stats["t1_states"] = r.solution->states;
+    } else {
+      plan.stats["t1_status"] = r.status == T1Status::Timeout ? "timeout" : "out_of_memory";
+    }
+  }
+
+  Limits pl = req.limits;
+  pl.time_s = std::max(1e-3, req.limits.time_s - total.elapsed());
+  const Termination term(pl);
+  const Problem problem{instance, cache};
+  SolveResult r;
+  try {
+    r = planner->solve(problem, req, term);
+  } catch (const std::bad_alloc&) {
+    r = SolveResult{};
+    r.status = PlanStatus::OutOfMemory;
+    r.message = "memory exhausted";
+  }
+  const double wall = term.elapsed();
+  plan.status = r.status;
+  plan.trips = std::move(r.trips);
+  plan.makespan = plan.trips.empty() ? 0 : r.makespan;
+  plan.lower_bound = std::max(instanceLowerBound(bounds, req.robots, instance.size(), t1), r.lower_bound);
+  if (t1 > 0) plan.single_robot_optimum = t1;
+  for (auto& [key, value] : r.stats.items()) plan.stats[key] = value;
+  plan.stats["wall_s"] = wall;
+  plan.stats["total_wall_s"] = total.elapsed();
+  const auto cs = cache.stats();
+  plan.stats["motion_cache"] = {{"hits", cs.hits}, {"misses", cs.misses},
+                                {"miss_s", cs.miss_seconds}, {"entries", cs.entries}};
+  if (t1 > 0 && !plan.trips.empty()) plan.stats["ratio"] = plan.makespan / t1;
+  out.message = r.message;
+
+  std::ostringstream s;
+  s << st.planner << ": " << toString(plan.status);
+  if (!plan.trips.empty()) {
+    s << ", makespan " << fmt(plan.makespan);
+    if (t1 > 0) s << ", ratio " << fmt(plan.makespan / t1, 3) << " to T1 " << fmt(t1);
+  } else if (t1 > 0) {
+    s << ", T1 " << fmt(t1);
+  }
+  s << ", lower bound " << fmt(plan.lower_bound) << ", wall " << fmt(wall, 3) << " s";
+  out.summary = s.str();
+  return out;
+}
+
+}  // namespace mrcr

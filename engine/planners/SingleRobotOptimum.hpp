@@ -1,0 +1,37 @@
+// The exact single-robot optimum T1 (MODEL.md "Reachable": the least sum over a removal order of
+// 2 d(o,S)/v + pick + drop), by DP over subsets as in the single-robot study the paper builds on
+// (Tang & Yu, "Taming combinatorial challenges in clutter removal"). Three rules keep it exact and
+// make it fast:
+//  1. only objects reachable among the remaining ones branch;
+//  2. an object whose cost cannot change any more (d(o,R) already equals d(o,{o})) is removed at
+//     once without branching: removing it first never makes another object dearer;
+//  3. independent piles are solved apart and their costs add up: o depends only on the objects
+//     in the `care` mask of its motion answer (see MotionCostCache), so the remaining set splits
+//     into the connected components of that dependency.
+// States are remaining sets (bitsets) memoised in a hash map: with rule 2 and 3 the states
+// visited are a tiny fraction of 2^n, so a dense 2^n table would waste memory.
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "engine/planner/Termination.hpp"
+#include "parallel/MotionCostCache.hpp"
+
+namespace mrcr {
+
+struct SingleRobotSolution {
+  double t1 = 0;              // the optimum (seconds)
+  std::vector<int> order;     // an optimal removal order (object indices)
+  std::uint64_t states = 0;   // memoised DP states
+};
+
+enum class T1Status { Solved, Timeout, OutOfMemory, Infeasible };
+
+struct T1Outcome {
+  T1Status status = T1Status::Solved;
+  std::optional<SingleRobotSolution> solution;
+};
+
+T1Outcome solveSingleRobot(MotionCostCache& motion, const Termination& termination);
+
+}  // namespace mrcr

@@ -1,0 +1,61 @@
+// DecisionState: the paper's search state {R, O_1..O_k, O_NA, S} (Sec. IV, "Problem State
+// Discretization") reduced to what the rest of the plan can depend on:
+//  - when each robot is next idle at home (its release time; R = robots whose release is now),
+//  - which objects are still unassigned (O_NA),
+//  - the lift times of assigned objects that may still be standing (the part of O_1..O_k that
+//    lookahead needs: a path may cross an object's place only after its lift),
+//  - the exit's booked drop intervals that may still delay a future drop,
+//  - the makespan so far.
+// Entries that no future trip can see (lifts and drops before every robot's release) are pruned,
+// so two states that differ only in the past compare equal (A* duplicate detection).
+#pragma once
+#include <algorithm>
+#include <vector>
+
+#include "engine/model/ObjectSet.hpp"
+
+namespace mrcr {
+
+struct PendingLift {
+  int object;
+  double lift;
+  bool operator==(const PendingLift&) const = default;
+};
+
+struct DropBooking {
+  double start, end;
+  bool operator==(const DropBooking&) const = default;
+};
+
+struct DecisionState {
+  std::vector<double> release;        // per robot
+  ObjectSet unassigned;               // O_NA
+  std::vector<PendingLift> pending;   // assigned, maybe still standing
+  std::vector<DropBooking> drops;     // exit 0 bookings that may still matter
+  double makespan = 0;
+
+  static DecisionState initial(int robots, int objects) {
+    DecisionState s;
+    s.release.assign(robots, 0.0);
+    s.unassigned = ObjectSet::firstN(objects);
+    return s;
+  }
+  int robots() const { return static_cast<int>(release.size()); }
+  bool done() const { return unassigned.empty(); }
+  // The robot that decides next: earliest release, lowest index on ties.
+  int nextRobot() const {
+    return static_cast<int>(std::min_element(release.begin(), release.end()) - release.begin());
+  }
+  double earliestRelease() const { return *std::min_element(release.begin(), release.end()); }
+  // Objects standing at time t: the unassigned ones (lifted only by later decisions) and the
+  // assigned ones whose lift is after t.
+  ObjectSet presentAt(double t) const {
+    ObjectSet s = unassigned;
+    for (const auto& p : pending)
+      if (p.lift > t) s.set(p.object);
+    return s;
+  }
+  bool operator==(const DecisionState&) const = default;
+};
+
+}  // namespace mrcr

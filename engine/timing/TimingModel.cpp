@@ -1,0 +1,231 @@
+#include "engine/timing/TimingModel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/geometry/RoundedRect.hpp"
+
+namespace mrcr {
+namespace {
+
+// Drops are separated by this many seconds so that two robots never drop at the same instant
+// under any reading of interval ends (a closed-interval checker included).
+constexpr double kDropGap = 1e-6;
+// A lookahead wait stops this far (m) before the footprint of the object it waits for, and a
+// wait closer than this to a path vertex happens at the vertex: waypoints are never so close
+// that a checker's recomputed speed suffers from rounding.
+constexpr double kWaitSetback = 1e-4;
+
+// The time after `t` at which a robot at speed v has covered `len`: t + len/v, rounded up so
+// that (t' - t) * v >= len holds in floating point.
+double advance(double t, double len, double v) {
+  double t2 = t + len / v * (1.0 + 1e-9);
+  while ((t2 - t) * v < len) t2 = std::nextafter(t2, INFINITY);
+  return t2;
+}
+
+// Walks `path` at top speed from `depart`, stopping for `waits` (sorted by arc); calls
+// emit(point, time) for every waypoint (a wait emits its point twice). Returns the arrival time.
+template <class Emit>
+double walkOut(const std::vector<Vec2>& path, double depart, double v,
+               const std::vector<PathWait>& waits, Emit&& emit) {
+  double t = depart, arc = 0;
+  std::size_t w = 0;
+  emit(path[0], t);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], b = path[i];
+    const double len = (b - a).norm();
+    Vec2 cur = a;
+    for (; w < waits.size() && waits[w].arc < arc + len; ++w) {
+      const double s = waits[w].arc - arc;
+      if (s > 0) {
+        const Vec2 p = a + (b - a) * (s / len);
+        t = advance(t, (p - cur).norm(), v);
+        cur = p;
+        emit(cur, t);
+      }
+      if (waits[w].until > t) {
+        t = waits[w].until;
+        emit(cur, t);
+      }
+    }
+    t = advance(t, (b - cur).norm(), v);
+    emit(b, t);
+    arc += len;
+  }
+  return t;
+}
+
+// The return leg: the outbound waypoints' distinct points in reverse order, at top speed.
+template <class Emit>
+double walkBack(const std::vector<Vec2>& points, double lift, double v, Emit&& emit) {
+  double t = lift;
+  emit(points.back(), t);
+  for (std::size_t i = points.size() - 1; i-- > 0;) {
+    t = advance(t, (points[i + 1] - points[i]).norm(), v);
+    emit(points[i], t);
+  }
+  return t;
+}
+
+}  // namespace
+
+TimingModel::TimingModel(MotionCostCache& motion, bool lookahead)
+    : instance_(motion.instance()), motion_(motion), lookahead_(lookahead) {}
+
+double TimingModel::earliestDropStart(const DecisionState& state, double t) const {
+  const int capacity = instance_.exits.at(0).capacity;
+  const double d = instance_.robot.drop_time;
+  std::vector<double> candidates{t};
+  for (const auto& b : state.drops)
+    if (b.end + kDropGap > t) candidates.push_back(b.end + kDropGap);
+  std::sort(candidates.begin(), candidates.end());
+  for (double s : candidates) {
+    // Occupancy of a drop is [start, end + gap); count the most bookings active at once inside
+    // the new drop's occupancy (the maximum is reached at its start or at a booking's start).
+    auto activeAt = [&](double x) {
+      int n = 0;
+      for (const auto& b : state.drops) n += (b.start <= x && x < b.end + kDropGap);
+      return n;
+    };
+    int most = activeAt(s);
+    for (const auto& b : state.drops)
+      if (b.start > s && b.start < s + d + kDropGap) most = std::max(most, activeAt(b.start));
+    if (most < capacity) return s;
+  }
+  return candidates.back();  // unreachable: after the last booking the exit is free
+}
+
+std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object,
+                                            double depart, const ObjectSet& obstacles,
+                                            const std::vector<PendingLift>& crossed) const {
+  const MotionResult& m = motion_.query(object, obstacles);
+  if (!m.reachable) return std::nullopt;
+  const double v = instance_.robot.max_speed;
+  TripPlan tp;
+  tp.robot = robot;
+  tp.object = object;
+  tp.depart = depart;
+  tp.motion = &m;
+  if (!crossed.empty()) {
+    // Arc lengths of the path's vertices, to place each wait just before the footprint it waits for.
+    std::vector<double> vertexArc(m.path.size(), 0.0);
+    for (std::size_t i = 1; i < m.path.size(); ++i)
+      vertexArc[i] = vertexArc[i - 1] + (m.path[i] - m.path[i - 1]).norm();
+    const double footprint = instance_.robot.radius * (1 + 1e-6) + 1e-9;
+    for (const auto& c : crossed) {
+      const auto entry = firstEntryArcLength(m.path, instance_.objects[c.object], footprint);
+      if (!entry) continue;  // the path never comes near it: no wait
+      double arc = std::max(0.0, *entry - kWaitSetback);
+      const auto it = std::upper_bound(vertexArc.begin(), vertexArc.end(), arc);
+      const double before = *std::prev(it);
+      if (arc - before < kWaitSetback) arc = before;
+      tp.waits.push_back({arc, c.lift});
+    }
+    std::sort(tp.waits.begin(), tp.waits.end(), [](auto& a, auto& b) { return a.arc < b.arc; });
+  }
+  // The return retraces exactly the points materialize() will write (wait points included), so
+  // the arrival home computed here is the one in the file, to the last bit.
+  thread_local std::vector<Vec2> points;
+  points.clear();
+  tp.arrive = walkOut(m.path, depart, v, tp.waits, [](const Vec2& p, double) {
+    if (points.empty() || points.back() != p) points.push_back(p);
+  });
+  tp.lift = tp.arrive + instance_.robot.pick_time;
+  tp.home = walkBack(points, tp.lift, v, [](const Vec2&, double) {});
+  tp.drop_start = earliestDropStart(state, tp.home);
+  tp.drop_end = tp.drop_start + instance_.robot.drop_time;
+  return tp;
+}
+
+std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot, int object) const {
+  const double t0 = state.release[robot];
+  std::vector<PendingLift> standing;  // assigned objects not yet lifted at departure
+  for (const auto& p : state.pending)
+    if (p.lift > t0) standing.push_back(p);
+  std::sort(standing.begin(), standing.end(), [](auto& a, auto& b) { return a.lift < b.lift; });
+
+  if (!lookahead_) {
+    // Depart at the first instant the object is reachable among the objects standing then.
+    std::vector<double> times{t0};
+    for (const auto& p : standing) times.push_back(p.lift);
+    for (double t : times) {
+      if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {})) return tp;
+    }
+    return std::nullopt;
+  }
+  // Lookahead: cross the places of the first i pending lifts (waiting for them), avoid the rest.
+  std::optional<TripPlan> best;
+  for (std::size_t i = 0; i <= standing.size(); ++i) {
+    ObjectSet obstacles = state.unassigned;
+    for (std::size_t j = i; j < standing.size(); ++j) obstacles.set(standing[j].object);
+    const std::vector<PendingLift> crossed(standing.begin(), standing.begin() + i);
+    auto tp = planAt(state, robot, object, t0, obstacles, crossed);
+    if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);
+  }
+  return best;
+}
+
+namespace {
+void prune(DecisionState& s) {
+  const double t = s.earliestRelease();
+  std::erase_if(s.pending, [t](const PendingLift& p) { return p.lift <= t; });
+  std::erase_if(s.drops, [t](const DropBooking& b) { return b.end + kDropGap <= t; });
+  std::sort(s.pending.begin(), s.pending.end(), [](auto& a, auto& b) { return a.object < b.object; });
+  std::sort(s.drops.begin(), s.drops.end(), [](auto& a, auto& b) { return a.start < b.start; });
+}
+}  // namespace
+
+void TimingModel::apply(DecisionState& state, const TripPlan& trip) const {
+  state.release[trip.robot] = trip.drop_end;
+  state.unassigned.reset(trip.object);
+  state.pending.push_back({trip.object, trip.lift});
+  state.drops.push_back({trip.drop_start, trip.drop_end});
+  state.makespan = std::max(state.makespan, trip.drop_end);
+  prune(state);
+}
+
+bool TimingModel::idleUntilNextLift(DecisionState& state, int robot) const {
+  const double t0 = state.release[robot];
+  double next = INFINITY;
+  for (const auto& p : state.pending)
+    if (p.lift > t0) next = std::min(next, p.lift);
+  if (!std::isfinite(next)) return false;
+  state.release[robot] = next;
+  prune(state);
+  return true;
+}
+
+Trip TimingModel::materialize(const TripPlan& tp) const {
+  const double v = instance_.robot.max_speed;
+  Trip trip;
+  trip.robot = tp.robot;
+  trip.object = instance_.objects[tp.object].id;
+  trip.exit = 0;
+  trip.grasp = tp.motion->grasp;
+  std::vector<Vec2> points;  // distinct points of the outbound leg, for the retraced return
+  walkOut(tp.motion->path, tp.depart, v, tp.waits, [&](const Vec2& p, double t) {
+    trip.path.push_back({p, t});
+    if (points.empty() || points.back() != p) points.push_back(p);
+  });
+  trip.lift = tp.lift;
+  walkBack(points, tp.lift, v, [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); });
+  trip.drop_start = tp.drop_start;
+  trip.drop_end = tp.drop_end;
+  return trip;
+}
+
+std::optional<Schedule> replay(const TimingModel& model, int robots, const std::vector<Assignment>& order) {
+  DecisionState state = DecisionState::initial(robots, model.instance().size());
+  Schedule schedule;
+  for (const auto& a : order) {
+    const auto tp = model.plan(state, a.robot, a.object);
+    if (!tp) return std::nullopt;
+    schedule.trips.push_back(model.materialize(*tp));
+    model.apply(state, *tp);
+  }
+  schedule.makespan = state.makespan;
+  return schedule;
+}
+
+}  // namespace mrcr

@@ -1,0 +1,57 @@
+#include "heuristics/LowerBounds.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+
+namespace mrcr {
+
+TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
+  const Instance& in = motion.instance();
+  const auto& oracle = motion.oracle();
+  drop_ = in.robot.drop_time;
+  capacity_ = in.exits.at(0).capacity;
+  for (int o = 0; o < in.size(); ++o) {
+    const double travel = 2 * oracle.minimalLength(o) / in.robot.max_speed;
+    minTravel_.push_back(travel);
+    minTrip_.push_back(travel + in.robot.pick_time + in.robot.drop_time);
+  }
+}
+
+double TripTimeBounds::remaining(const DecisionState& s) const {
+  double lb = s.makespan;
+  if (s.unassigned.empty()) return lb;
+  thread_local std::vector<double> p;
+  p.clear();
+  s.unassigned.forEach([&](int o) { p.push_back(minTrip_[o]); });
+  std::sort(p.begin(), p.end(), std::greater<>());
+  const int k = s.robots();
+  const int m = static_cast<int>(p.size());
+  const double rmin = s.earliestRelease();
+  const double rsum = std::accumulate(s.release.begin(), s.release.end(), 0.0);
+  const double psum = std::accumulate(p.begin(), p.end(), 0.0);
+  lb = std::max(lb, rmin + p[0]);
+  lb = std::max(lb, (rsum + psum) / k);
+  if (m > k) lb = std::max(lb, rmin + p[k - 1] + p[k]);
+  // Exit: the drops of the last j objects (by earliest possible drop start) all start after
+  // the j-th latest such start and need ceil(j / c) rounds of `drop` seconds.
+  for (int j = 1; j <= m; ++j) {
+    const double e = rmin + p[j - 1] - drop_;  // p sorted descending: e_(m-j+1) ascending view
+    const int rounds = (j + capacity_ - 1) / capacity_;
+    lb = std::max(lb, e + rounds * drop_);
+  }
+  return lb;
+}
+
+double TripTimeBounds::paperHeuristic(const DecisionState& s) const {
+  double travel = 0;
+  s.unassigned.forEach([&](int o) { travel += minTravel_[o]; });
+  return std::max(s.makespan, s.earliestRelease() + travel / s.robots());
+}
+
+double instanceLowerBound(const TripTimeBounds& bounds, int robots, int objects, double t1) {
+  const double lb = bounds.remaining(DecisionState::initial(robots, objects));
+  return t1 > 0 ? std::max(lb, t1 / robots) : lb;
+}
+
+}  // namespace mrcr

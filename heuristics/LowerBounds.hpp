@@ -1,0 +1,40 @@
+// Lower bounds on the makespan (issue #3 item 7; paper Prop. III.1 for T1/k). They need no
+// search: each remaining object costs at least its minimal trip time p_o = 2 d(o,{o})/v + pick +
+// drop (no obstacle can shorten a path, no wait is negative), so the classic parallel-machine
+// bounds with robot release times apply, and the exit adds a single-resource bound on the drops.
+// All bounds here are admissible for A*.
+#pragma once
+#include <vector>
+
+#include "engine/timing/DecisionState.hpp"
+#include "parallel/MotionCostCache.hpp"
+
+namespace mrcr {
+
+class TripTimeBounds {
+ public:
+  explicit TripTimeBounds(const MotionCostCache& motion);
+  // p_o, the least time any trip for object o takes from departure to drop end.
+  double minimalTrip(int o) const { return minTrip_[o]; }
+  const std::vector<double>& minimalTrips() const { return minTrip_; }
+
+  // A bound on the makespan of every completion of `state` (its committed trips included):
+  //   max( makespan so far, r_min + p_max, (sum r_i + sum p) / k, r_min + p_k + p_(k+1),
+  //        exit: max_j e_(j) + ceil((m - j + 1) / c) * drop ), e_o = r_min + p_o - drop.
+  double remaining(const DecisionState& state) const;
+
+  // The paper's H(s) (Sec. IV-A): the remaining minimal travel over k v, plus the makespan so
+  // far's part that is certain. Weaker than remaining(); kept for comparison in A*.
+  double paperHeuristic(const DecisionState& state) const;
+
+ private:
+  std::vector<double> minTrip_;
+  std::vector<double> minTravel_;  // 2 d(o,{o}) / v
+  double drop_ = 0;
+  int capacity_ = 1;
+};
+
+// The best bound on an instance's k-robot makespan known without search; t1 <= 0 means unknown.
+double instanceLowerBound(const TripTimeBounds& bounds, int robots, int objects, double t1);
+
+}  // namespace mrcr

@@ -1,0 +1,85 @@
+// mrcr solve: plan one instance with one planner and write a mrcr-plan/1 file (issue #3 item 8).
+#include <iostream>
+#include <memory>
+
+#include "engine/model/InputError.hpp"
+#include "engine/plan/PlanJson.hpp"
+#include "engine/planner/Solve.hpp"
+#include "instances/io/InstanceIO.hpp"
+#include "tools/cli/Command.hpp"
+
+namespace {
+
+struct SolveArgs {
+  std::string instance, output, planner = "greedy", lookahead = "on", t1 = "auto";
+  int robots = 2, threads = 1;
+  double time_limit = 300, memory_mb = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> options;
+};
+
+nlohmann::json parseOptions(const std::vector<std::string>& kvs) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& kv : kvs) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw mrcr::InputError("--option: expected KEY=VALUE, got '" + kv + "'");
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    // Numbers and booleans keep their type; anything else is a string.
+    const auto parsed = nlohmann::json::parse(value, nullptr, false);
+    j[key] = parsed.is_discarded() || parsed.is_object() || parsed.is_array() ? nlohmann::json(value) : parsed;
+  }
+  return j;
+}
+
+mrcr::cli::RegisterCommand reg{
+    "solve", "Plan an instance with a planner and write the plan (mrcr-plan/1)",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<SolveArgs>();
+      sub.add_option("instance", a->instance, "Instance file (mrcr-instance/1)")->required();
+      sub.add_option("-o,--output", a->output, "Plan file to write")->required();
+      sub.add_option("-k,--robots", a->robots, "Number of robots k")->capture_default_str();
+      sub.add_option("-p,--planner", a->planner, "Planner (see `mrcr planners`)")->capture_default_str();
+      sub.add_option("--lookahead", a->lookahead, "Lookahead (paper Sec. IV): on|off")
+          ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+      sub.add_option("--time-limit", a->time_limit, "Wall-time limit in seconds (T1 included)")->capture_default_str();
+      sub.add_option("--memory-limit", a->memory_mb, "Memory budget in MB for planner tables (0: none)")->capture_default_str();
+      sub.add_option("--threads", a->threads, "Worker threads")->capture_default_str();
+      sub.add_option("--seed", a->seed, "Seed of randomised planners")->capture_default_str();
+      sub.add_option("--option", a->options, "Planner option KEY=VALUE (repeatable)");
+      sub.add_option("--t1", a->t1, "Single-robot optimum: auto (compute if affordable), off, or a known value in s")
+          ->capture_default_str();
+      return [a]() {
+        const mrcr::Instance instance = mrcr::loadInstance(a->instance);
+        mrcr::SolveSettings st;
+        st.planner = a->planner;
+        st.request.robots = a->robots;
+        st.request.lookahead = a->lookahead == "on";
+        st.request.seed = a->seed;
+        st.request.limits = {a->time_limit, a->memory_mb, a->threads};
+        st.request.options = parseOptions(a->options);
+        if (a->t1 == "off") {
+          st.t1_time_share = 0;
+        } else if (a->t1 != "auto") {
+          try {
+            st.t1_given = std::stod(a->t1);
+          } catch (const std::exception&) {
+            throw mrcr::InputError("--t1: expected auto, off or seconds, got '" + a->t1 + "'");
+          }
+        }
+        const mrcr::SolveOutcome out = mrcr::solveInstance(instance, st);
+        mrcr::savePlan(out.plan, a->output);
+        if (!out.message.empty()) std::cerr << "mrcr solve: " << out.message << "\n";
+        std::cout << out.summary << "\n";
+        return 0;
+      };
+    }};
+
+mrcr::cli::RegisterCommand planners{
+    "planners", "List the registered planners", [](CLI::App&) {
+      return []() {
+        for (const auto& p : mrcr::plannerRegistry()) std::cout << p.name << "\t" << p.description << "\n";
+        return 0;
+      };
+    }};
+
+}  // namespace
