@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Quick start, command 1: installs what is missing, builds Release and runs the main job on the
+# bundled default instance: reachability, a 2-robot plan, its validation and an SVG picture.
+# Output goes to out/ (override with OUT=dir).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$(nproc)" --target mrcr
+out=${OUT:-out}
+mkdir -p "$out"
+inst=instances/default.json
+mrcr=build/release/mrcr
+echo "== $inst: reachability at the start"
+"$mrcr" inspect "$inst"
+echo "== planning with k = 2 robots (dp)"
+"$mrcr" solve "$inst" --robots 2 --planner dp --time-limit 60 -o "$out/default.plan.json"
+"$mrcr" validate "$inst" "$out/default.plan.json"
+"$mrcr" render "$inst" "$out/default.plan.json" -o "$out/default.svg"
+echo "== wrote $out/default.plan.json and $out/default.svg"
