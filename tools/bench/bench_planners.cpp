@@ -1,0 +1,105 @@
+// bench_planners: issue #4 item 7. Runs planners on the bundled paper instances and prints one
+// markdown table row per (planner, kind, n, threads): solved count, mean wall time, mean makespan,
+// mean optimality ratio (makespan / T1, paper Fig. 8) and the planner's own throughput figure
+// (DP states/s, A* expansions/s) when it reports one. Thread counts are measured in the same run
+// so that their ratio is meaningful on a shared, noisy machine.
+//   bench_planners --planners dp,astar --n 10,12,14 --kinds cluttered,scattered --seeds 1-5 --threads 1,2
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "engine/planner/Solve.hpp"
+#include "instances/io/InstanceIO.hpp"
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::vector<int> ints(const std::string& s) {
+  std::vector<int> out;
+  for (const auto& item : split(s)) {
+    const auto dash = item.find('-');
+    if (dash == std::string::npos) { out.push_back(std::stoi(item)); continue; }
+    for (int i = std::stoi(item.substr(0, dash)); i <= std::stoi(item.substr(dash + 1)); ++i) out.push_back(i);
+  }
+  return out;
+}
+
+// The first throughput figure a planner reports, with its unit.
+std::string throughput(const nlohmann::json& stats) {
+  for (const char* key : {"states_per_s", "expansions_per_s", "iterations_per_s"})
+    if (stats.contains(key)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g %s", stats[key].get<double>(), key);
+      return buf;
+    }
+  return "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmark planners on instances/paper"};
+  std::string planners = "greedy,dp,astar,mcts", ns = "5,10,15", kinds = "cluttered,scattered",
+              seeds = "1-5", threads = "1,2", dir = std::string(MRCR_BENCH_SOURCE_DIR) + "/instances/paper",
+              exit = "narrow";
+  int robots = 2;
+  double limit = 120;
+  app.add_option("--planners", planners, "Comma-separated planner names")->capture_default_str();
+  app.add_option("--n", ns, "Object counts (list or ranges a-b)")->capture_default_str();
+  app.add_option("--kinds", kinds, "cluttered,scattered")->capture_default_str();
+  app.add_option("--seeds", seeds, "Instance seeds")->capture_default_str();
+  app.add_option("--threads", threads, "Thread counts to compare")->capture_default_str();
+  app.add_option("--robots", robots, "k")->capture_default_str();
+  app.add_option("--exit", exit, "narrow|wide")->capture_default_str();
+  app.add_option("--time-limit", limit, "Per-run limit (s)")->capture_default_str();
+  app.add_option("--dir", dir, "Instance folder")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::printf("| planner | kind | n | k | threads | solved | wall s (mean) | wall s (max) | makespan (mean) | ratio to T1 (mean) | throughput |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& planner : split(planners))
+    for (const auto& kind : split(kinds))
+      for (int n : ints(ns))
+        for (int t : ints(threads)) {
+          int solved = 0, runs = 0;
+          double wall = 0, wallMax = 0, makespan = 0, ratio = 0;
+          int ratios = 0;
+          std::string tp;
+          for (int seed : ints(seeds)) {
+            const std::string path = dir + "/" + kind + "-n" + std::to_string(n) + "-s" + std::to_string(seed) +
+                                     (exit == "wide" ? "-wide" : "") + ".json";
+            const mrcr::Instance in = mrcr::loadInstance(path);
+            mrcr::SolveSettings st;
+            st.planner = planner;
+            st.request.robots = robots;
+            st.request.limits = {limit, 0, t};
+            st.request.seed = static_cast<std::uint64_t>(seed);
+            const auto out = mrcr::solveInstance(in, st);
+            const auto& p = out.plan;
+            ++runs;
+            const double w = p.stats.value("wall_s", 0.0);
+            wall += w;
+            wallMax = std::max(wallMax, w);
+            if (p.status == mrcr::PlanStatus::Solved) {
+              ++solved;
+              makespan += p.makespan;
+              if (p.single_robot_optimum) { ratio += p.makespan / *p.single_robot_optimum; ++ratios; }
+            }
+            if (tp.empty()) tp = throughput(p.stats);
+          }
+          std::printf("| %s | %s | %d | %d | %d | %d/%d | %.3f | %.3f | %.2f | %s | %s |\n", planner.c_str(),
+                      kind.c_str(), n, robots, t, solved, runs, wall / runs, wallMax,
+                      solved ? makespan / solved : 0.0,
+                      ratios ? std::to_string(ratio / ratios).substr(0, 5).c_str() : "-", tp.c_str());
+          std::fflush(stdout);
+        }
+  return 0;
+}
