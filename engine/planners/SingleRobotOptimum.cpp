@@ -73,7 +73,7 @@ class SingleRobotDp {
 
   // Optimal cost of removing exactly the objects of r when only they stand.
   double solve(ObjectSet r) {
-    if (++polls_ % 1024 == 0) {
+    if (polls_++ % 1024 == 0) {  // the first call polls too: a spent budget stops at once
       if (term_.expired()) throw Stop{T1Status::Timeout};
       if (!term_.memoryAllows(memo_.size() * kBytesPerState)) throw Stop{T1Status::OutOfMemory};
     }
