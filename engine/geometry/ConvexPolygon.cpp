@@ -1,0 +1,56 @@
+// ConvexPolygon: half-plane tests for the visibility graph (paper Sec. V).
+#include "engine/geometry/ConvexPolygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mrcr {
+
+ConvexPolygon::ConvexPolygon(std::vector<Vec2> ccw) : vertices_(std::move(ccw)) {
+  const int n = size();
+  for (const Vec2& v : vertices_) center_ += v;
+  center_ /= n;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 e = vertices_[(i + 1) % n] - vertices_[i];
+    const Vec2 normal = Vec2(e.y(), -e.x()).normalized();
+    normals_.push_back(normal);
+    offsets_.push_back(normal.dot(vertices_[i]));
+    radius_ = std::max(radius_, (vertices_[i] - center_).norm());
+  }
+}
+
+bool ConvexPolygon::containsStrictly(const Vec2& p, double tol) const {
+  if ((p - center_).squaredNorm() >= radius_ * radius_) return false;
+  for (std::size_t i = 0; i < normals_.size(); ++i)
+    if (normals_[i].dot(p) >= offsets_[i] - tol) return false;
+  return true;
+}
+
+bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double tol) const {
+  if (distanceToSegment(center_, a, b) >= radius_) return false;
+  // Points a + t (b - a) inside every shrunk half-plane form an open interval (t_lo, t_hi).
+  const Vec2 d = b - a;
+  double t_lo = 0, t_hi = 1;
+  for (std::size_t i = 0; i < normals_.size(); ++i) {
+    const double slack = offsets_[i] - tol - normals_[i].dot(a);  // need t * rate < slack
+    const double rate = normals_[i].dot(d);
+    if (rate > 0) {
+      t_hi = std::min(t_hi, slack / rate);
+    } else if (rate < 0) {
+      t_lo = std::max(t_lo, slack / rate);
+    } else if (slack <= 0) {
+      return false;  // parallel to this edge and outside (or on) it
+    }
+    if (t_lo >= t_hi) return false;
+  }
+  return true;
+}
+
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+}  // namespace mrcr

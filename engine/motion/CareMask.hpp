@@ -1,0 +1,53 @@
+// CareMask: the objects an answer d(o, S) depends on (MotionResult::care), which lets one cached
+// answer serve every present set that agrees with S on them (issue #2 design item 4).
+//
+// Reachable answers (length L). Every path of length <= L from home to a grasp point x stays in
+// the ellipse E = {y : |y - home| + |y - c_o| <= L + R_o}, c_o the centre of o and
+// R_o = half-diagonal of o + r + g >= |x - c_o|. Let care = every object j != o (present or not)
+// whose inflated polygon may meet E. If S' agrees with S on care, then (1) S's path lies in E and
+// meets only polygons of care, so it is free in S' as well, and (2) a shorter path in S' would lie
+// in E, hence be free in S too, contradicting optimality in S. The search itself only ever decides
+// from vertices, edges and grasp points inside E (anything outside leads to longer candidates), so
+// the oracle's discrete answer is equal too, bit for bit. Two roundings only enlarge care, which
+// stays exact: a polygon is tested through its bounding circle, and L is rounded UP to a geometric
+// ladder (1.02^k, plus a relative 1e-6 so no floating-point tie sits on the boundary) so that
+// answers of similar length share one mask and hence one cache level.
+//
+// Unreachable answers. Let R be the free component of home in S. The certificate B is every
+// present object whose polygon touches the closure of R. For any S' containing B the walls of R
+// remain, so home's component in S' lies inside R, every grasp candidate of S' would be one of S,
+// and S has none. The condition "S' contains B" is written as the same test as above,
+// (S' & care) == (S & care), with care = B (B is a subset of S).
+// Computing B: every polygon owning a settled vertex touches R. Any other polygon touches R only
+// along a free piece of its boundary whose ends are "corners" (crossings with another polygon or
+// the box edge); it is in B iff such a corner is seen from a settled vertex (the last bend of a
+// shortest path to it). These tests use a tolerance 100x wider than the search's, so doubtful
+// cases go into B, which is always safe.
+#pragma once
+#include <vector>
+
+#include "engine/motion/VisibilityGraph.hpp"
+
+namespace mrcr {
+
+class ReachableCare {
+ public:
+  // `grasp_reach`: r + g, the farthest a grasp point can be from its rectangle.
+  ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach);
+  // The care mask of a reachable answer of length `length` for object o.
+  ObjectSet careFor(int o, double length) const;
+
+ private:
+  struct PerObject {
+    double focus_slack = 0;       // R_o
+    std::vector<double> keys;     // sorted: |c_j - home| + |c_j - c_o| - 2 rho_j
+    std::vector<ObjectSet> prefix;  // prefix[k] = the objects of the first k keys
+  };
+  std::vector<PerObject> per_object_;
+};
+
+// B of an unreachable answer; `settled` are all vertices reachable from home in `present`.
+ObjectSet unreachableCertificate(const VisibilityGraph& graph, const ObjectSet& present,
+                                 const std::vector<int>& settled, int o);
+
+}  // namespace mrcr

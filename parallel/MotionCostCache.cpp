@@ -1,0 +1,96 @@
+// MotionCostCache: lazy shared cache of d(o, S) keyed by care masks (issue #2 design item 5).
+// Per object, a list of "levels": one per distinct care mask seen so far, each a concurrent map
+// (S & care) -> answer. An answer is valid for every S' with (S' & care) == (S & care) (see
+// engine/motion/CareMask.hpp), so a lookup tries each level of o with its own key. Levels form a
+// lock-free singly linked list (newest first) so readers never wait for a writer; new levels
+// are added under a per-object mutex so one care mask never gets two levels. Two threads may
+// compute the same miss at once; both answers are equal, the first inserted one is kept.
+#include "parallel/MotionCostCache.hpp"
+
+#include <tbb/concurrent_unordered_map.h>
+
+#include <chrono>
+#include <mutex>
+#include <vector>
+
+namespace mrcr {
+
+namespace {
+
+struct Level {
+  explicit Level(const ObjectSet& c, const Level* n) : care(c), next(n) {}
+  const ObjectSet care;
+  const Level* const next;
+  // Nodes never move, so references to stored answers stay valid.
+  mutable tbb::concurrent_unordered_map<ObjectSet, MotionResult, ObjectSetHash> answers;
+};
+
+struct ObjectLevels {
+  std::atomic<const Level*> head{nullptr};
+  std::mutex adding;
+};
+
+}  // namespace
+
+struct MotionCostCache::Impl {
+  explicit Impl(int n) : per_object(n) {}
+  ~Impl() {
+    for (ObjectLevels& levels : per_object)
+      for (const Level* l = levels.head.load(); l;) {
+        const Level* next = l->next;
+        delete l;
+        l = next;
+      }
+  }
+
+  const Level& levelFor(ObjectLevels& levels, const ObjectSet& care) {
+    std::lock_guard lock(levels.adding);
+    const Level* head = levels.head.load(std::memory_order_acquire);
+    for (const Level* l = head; l; l = l->next)
+      if (l->care == care) return *l;
+    const Level* added = new Level(care, head);
+    levels.head.store(added, std::memory_order_release);
+    return *added;
+  }
+
+  std::vector<ObjectLevels> per_object;
+  std::atomic<std::uint64_t> hits{0}, misses{0}, miss_nanoseconds{0}, entries{0};
+};
+
+MotionCostCache::MotionCostCache(const MotionOracle& oracle)
+    : oracle_(oracle), impl_(std::make_unique<Impl>(oracle.instance().size())) {}
+
+MotionCostCache::~MotionCostCache() = default;
+
+const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
+  ObjectLevels& levels = impl_->per_object[o];
+  for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
+    const auto found = l->answers.find(present & l->care);
+    if (found != l->answers.end()) {
+      impl_->hits.fetch_add(1, std::memory_order_relaxed);
+      return found->second;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  MotionResult computed = oracle_.compute(o, present);
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  impl_->misses.fetch_add(1, std::memory_order_relaxed);
+  impl_->miss_nanoseconds.fetch_add(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(), std::memory_order_relaxed);
+  const Level& level = impl_->levelFor(levels, computed.care);
+  const ObjectSet key = present & computed.care;
+  const auto [it, inserted] = level.answers.emplace(key, std::move(computed));
+  if (inserted) impl_->entries.fetch_add(1, std::memory_order_relaxed);
+  return it->second;
+}
+
+MotionCostCache::Stats MotionCostCache::stats() const {
+  Stats s;
+  s.hits = impl_->hits.load();
+  s.misses = impl_->misses.load();
+  s.miss_seconds = static_cast<double>(impl_->miss_nanoseconds.load()) * 1e-9;
+  s.entries = impl_->entries.load();
+  return s;
+}
+
+}  // namespace mrcr

@@ -1,0 +1,80 @@
+// MotionCostCache: cached answers equal fresh oracle answers under concurrent use, and repeated
+// or care-equivalent queries hit (parallel/MotionCostCache; issue #2 item 6).
+#include <catch2/catch.hpp>
+#include <random>
+#include <tbb/parallel_for.h>
+#include <vector>
+
+#include "parallel/MotionCostCache.hpp"
+#include "tests/TestInstances.hpp"
+
+using namespace mrcr;
+
+namespace {
+
+struct Query {
+  int o;
+  ObjectSet present;
+};
+
+std::vector<Query> randomQueries(const Instance& inst, int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> pick(0, inst.size() - 1);
+  std::uniform_real_distribution<double> keep(0.3, 0.95);
+  std::vector<Query> queries;
+  for (int q = 0; q < count; ++q) {
+    const double p = keep(rng);
+    std::bernoulli_distribution coin(p);
+    ObjectSet s;
+    for (int i = 0; i < inst.size(); ++i)
+      if (coin(rng)) s.set(i);
+    const int o = pick(rng);
+    queries.push_back({o, s.with(o)});
+  }
+  return queries;
+}
+
+}  // namespace
+
+TEST_CASE("concurrent cached answers equal fresh computations", "[cache]") {
+  const Instance inst = test::randomCluttered(24, 21);
+  const MotionOracle oracle(inst);
+  MotionCostCache cache(oracle);
+  // Repeat the query list so that threads race on the same misses and then hit.
+  std::vector<Query> queries = randomQueries(inst, 300, 4);
+  const std::vector<Query> again = queries;
+  queries.insert(queries.end(), again.begin(), again.end());
+  std::vector<const MotionResult*> answers(queries.size());
+  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+    answers[i] = &cache.query(queries[i].o, queries[i].present);
+  });
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const MotionResult fresh = oracle.compute(queries[i].o, queries[i].present);
+    REQUIRE(answers[i]->reachable == fresh.reachable);
+    if (fresh.reachable) REQUIRE(answers[i]->length == fresh.length);
+  }
+  const auto stats = cache.stats();
+  CHECK(stats.hits + stats.misses == queries.size());
+  CHECK(stats.hits >= queries.size() / 2);
+  CHECK(stats.entries <= stats.misses);
+  CHECK(stats.entries > 0);
+}
+
+TEST_CASE("a cached answer serves sets that differ outside its care mask", "[cache]") {
+  Instance inst = test::emptyInstance();
+  test::addObject(inst, {5, 3}, 0.6, 0.3);   // 0: near home
+  test::addObject(inst, {8.5, 9}, 0.6, 0.3); // 1: far behind the target
+  test::addObject(inst, {1, 9}, 0.6, 0.3);   // 2: far away
+  const MotionOracle oracle(inst);
+  MotionCostCache cache(oracle);
+  const MotionResult& first = cache.query(0, ObjectSet::firstN(3));
+  REQUIRE(first.reachable);
+  REQUIRE_FALSE(first.care.test(2));
+  const MotionResult& second = cache.query(0, ObjectSet::firstN(2));
+  CHECK(&second == &first);
+  const auto stats = cache.stats();
+  CHECK(stats.hits == 1);
+  CHECK(stats.misses == 1);
+  CHECK(stats.hitRate() == Approx(0.5));
+  CHECK(stats.miss_seconds > 0);
+}
