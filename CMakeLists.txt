@@ -54,7 +54,7 @@ function(mrcr_layer name)
 endfunction()
 
 mrcr_glob(MODEL_SRC engine/model/*.cpp engine/plan/*.cpp instances/io/*.cpp)
-mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
+mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::boost)
 
 mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
 mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)

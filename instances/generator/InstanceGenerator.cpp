@@ -1,0 +1,87 @@
+// InstanceGenerator: random feasible instances (InstanceGenerator.hpp; paper Sec. V).
+#include "instances/generator/InstanceGenerator.hpp"
+
+#include "engine/model/InputError.hpp"
+#include "engine/model/ObjectSet.hpp"
+#include "engine/motion/MotionOracle.hpp"
+#include "instances/generator/Blocking.hpp"
+#include "instances/generator/ObjectLayouts.hpp"
+#include "instances/io/InstanceChecks.hpp"
+
+namespace mrcr {
+
+namespace {
+
+// Layouts to sample before giving up. A layout fails when its sampler jams or some object can
+// never be reached; at the densities of the paper's experiments this happens rarely.
+constexpr int kMaxAttempts = 200;
+
+Instance emptyRoom(const GeneratorOptions& options) {
+  Instance room;
+  room.name = generatedInstanceName(options);
+  room.width = 10;
+  room.height = 10;
+  room.robot.radius = 0.3;
+  room.robot.max_speed = 1.0;
+  room.robot.pick_time = room.width / (2 * room.robot.max_speed);  // paper Sec. V
+  room.robot.drop_time = room.robot.pick_time;
+  room.robot.reach = 0.1;
+  Exit exit;
+  exit.side = Side::South;
+  exit.offset = 5.0;
+  exit.width = options.exit == ExitWidth::Wide ? 2.0 : 1.0;
+  exit.capacity = options.exit == ExitWidth::Wide ? 2 : 1;
+  room.exits.push_back(exit);
+  return room;
+}
+
+}  // namespace
+
+LayoutKind layoutKindFromString(const std::string& s) {
+  if (s == "scattered") return LayoutKind::Scattered;
+  if (s == "cluttered") return LayoutKind::Cluttered;
+  throw InputError("--kind: expected scattered or cluttered, got '" + s + "'");
+}
+
+ExitWidth exitWidthFromString(const std::string& s) {
+  if (s == "narrow") return ExitWidth::Narrow;
+  if (s == "wide") return ExitWidth::Wide;
+  throw InputError("--exit: expected narrow or wide, got '" + s + "'");
+}
+
+std::string generatedInstanceName(const GeneratorOptions& options) {
+  return std::string(options.kind == LayoutKind::Cluttered ? "cluttered" : "scattered") + "-n" +
+         std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
+         (options.exit == ExitWidth::Wide ? "-wide" : "");
+}
+
+GeneratedInstance generateInstance(const GeneratorOptions& options) {
+  if (options.objects < 1 || options.objects > kMaxObjects)
+    throw InputError("--objects: must be in [1, " + std::to_string(kMaxObjects) + "], got " +
+                     std::to_string(options.objects));
+  const Instance room = emptyRoom(options);
+  // The exit width does not enter the stream: narrow and wide instances of one seed have the
+  // same objects, so the two exits can be compared on equal rooms.
+  Xoshiro256 rng(options.seed);
+  for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
+    auto objects = options.kind == LayoutKind::Cluttered
+                       ? sampleClutteredLayout(room, options.objects, rng)
+                       : sampleScatteredLayout(room, options.objects, rng);
+    if (!objects) continue;
+    GeneratedInstance out;
+    out.instance = room;
+    out.instance.objects = std::move(*objects);
+    // The layout samplers promise these rules; checking costs nothing next to the oracle and
+    // guarantees that every generated file loads.
+    checkInstanceRules(out.instance, out.instance.name);
+    const MotionOracle oracle(out.instance);
+    if (!clearableByGreedyRemoval(oracle)) continue;
+    out.start = startReachability(oracle);
+    out.attempts = attempt;
+    return out;
+  }
+  throw InputError(generatedInstanceName(options) + ": no feasible layout in " +
+                   std::to_string(kMaxAttempts) + " attempts (too many objects for the room?)");
+}
+
+}  // namespace mrcr

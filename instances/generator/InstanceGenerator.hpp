@@ -1,0 +1,43 @@
+// InstanceGenerator: `mrcr generate` (issue #2 item 3). Random, feasible instances of the paper's
+// two test environments (Sec. V, Fig. 7) with the defaults of MODEL.md ("Defaults of the
+// generator": W = H = 10, r = 0.3, v = 1, one south exit at offset 5, narrow = width 1.0 and
+// capacity 1, wide = width 2.0 and capacity 2). The same options give the same instance, byte for
+// byte, on every machine: all randomness is Xoshiro256 with hand-written sampling.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/model/Instance.hpp"
+#include "engine/motion/MotionResult.hpp"
+
+namespace mrcr {
+
+enum class LayoutKind { Scattered, Cluttered };
+enum class ExitWidth { Narrow, Wide };
+
+struct GeneratorOptions {
+  LayoutKind kind = LayoutKind::Cluttered;
+  int objects = 10;
+  std::uint64_t seed = 1;
+  ExitWidth exit = ExitWidth::Narrow;
+};
+
+// Throw InputError for names other than scattered|cluttered and narrow|wide.
+LayoutKind layoutKindFromString(const std::string& s);
+ExitWidth exitWidthFromString(const std::string& s);
+
+// "cluttered-n12-s3", plus "-wide" for the wide exit.
+std::string generatedInstanceName(const GeneratorOptions& options);
+
+struct GeneratedInstance {
+  Instance instance;
+  std::vector<MotionResult> start;  // oracle answers with every object present
+  int attempts = 0;                 // layouts sampled until one was feasible
+};
+
+// Samples layouts until one passes clearableByGreedyRemoval. Throws InputError when `objects`
+// is out of range or no feasible layout turns up (too many objects for the room).
+GeneratedInstance generateInstance(const GeneratorOptions& options);
+
+}  // namespace mrcr

@@ -1,0 +1,48 @@
+// JsonFields: strict, field-by-field reading of one JSON object of an input file (MODEL.md
+// "Instance file": unknown fields are an error, not ignored). Every failure is an InputError of
+// the form "<file>: <path>: <problem>", e.g. "inst.json: robot.radius: must be positive".
+#pragma once
+#include <array>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace mrcr {
+
+class JsonFields {
+ public:
+  // `path` names this object inside the file ("" for the top level, "exits[0]", ...).
+  // Throws when `j` is not a JSON object.
+  JsonFields(const nlohmann::json& j, std::string source, std::string path);
+
+  bool has(const char* key) const { return j_.contains(key); }
+  // Required fields; wrong types are errors. Numbers must be finite.
+  double number(const char* key) const;
+  double positiveNumber(const char* key) const;
+  long long integer(const char* key) const;
+  std::string string(const char* key) const;
+  std::array<double, 2> numberPair(const char* key) const;  // [a, b]
+  const nlohmann::json& array(const char* key) const;
+  JsonFields object(const char* key) const;
+
+  // Every key of the object must be one of `allowed`.
+  void rejectUnknown(std::initializer_list<const char*> allowed) const;
+
+  // "<path>.<key>" (or "<key>" at the top level): how messages name a field.
+  std::string fieldName(const char* key) const;
+  const std::string& source() const { return source_; }
+  const std::string& path() const { return path_; }
+  [[noreturn]] void fail(const char* key, const std::string& problem) const;
+
+ private:
+  const nlohmann::json& require(const char* key) const;
+
+  const nlohmann::json& j_;
+  std::string source_;
+  std::string path_;
+};
+
+// A short name of a JSON value's type for messages ("string", "number", "array", ...).
+const char* jsonTypeName(const nlohmann::json& j);
+
+}  // namespace mrcr

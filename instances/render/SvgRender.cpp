@@ -1,0 +1,183 @@
+// SvgRender: hand-written SVG of an instance and optionally a plan (SvgRender.hpp).
+#include "instances/render/SvgRender.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+
+namespace mrcr {
+
+namespace {
+
+constexpr double kPixelsPerMetre = 60;
+constexpr double kMargin = 30;        // px around the workspace
+constexpr double kLegendHeight = 40;  // px below it
+constexpr const char* kReachableFill = "#8fd18f";
+constexpr const char* kBlockedFill = "#f08a7e";
+// Distinct colours for robots (Okabe-Ito palette, readable with colour blindness), reused
+// cyclically beyond eight robots.
+constexpr const char* kRobotColours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7",
+                                         "#56b4e9", "#d55e00", "#f0e442", "#000000"};
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", x);
+  return buf;
+}
+
+std::string escapeXml(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Workspace metres to SVG pixels; SVG's y axis points down.
+struct Canvas {
+  double height;
+  double x(double mx) const { return kMargin + mx * kPixelsPerMetre; }
+  double y(double my) const { return kMargin + (height - my) * kPixelsPerMetre; }
+  std::string point(const Vec2& p) const { return fmt(x(p.x())) + "," + fmt(y(p.y())); }
+};
+
+// Adds "x,y" to an SVG points list.
+void appendPoint(std::string& points, const std::string& xy) {
+  if (!points.empty()) points += ' ';
+  points += xy;
+}
+
+const char* robotColour(int robot) { return kRobotColours[static_cast<std::size_t>(robot) % std::size(kRobotColours)]; }
+
+// One wall as segments along [0, length], interrupted by the exit gaps on it.
+void drawWall(std::string& svg, const Canvas& c, const Instance& in, Side side) {
+  const bool horizontal = side == Side::South || side == Side::North;
+  const double length = horizontal ? in.width : in.height;
+  std::vector<std::pair<double, double>> gaps;
+  for (const Exit& e : in.exits)
+    if (e.side == side) gaps.emplace_back(e.offset - e.width / 2, e.offset + e.width / 2);
+  std::sort(gaps.begin(), gaps.end());
+  const auto at = [&](double s) -> Vec2 {
+    switch (side) {
+      case Side::South: return {s, 0.0};
+      case Side::North: return {s, in.height};
+      case Side::West: return {0.0, s};
+      case Side::East: return {in.width, s};
+    }
+    return {s, 0.0};
+  };
+  double from = 0;
+  gaps.emplace_back(length, length);
+  for (const auto& [lo, hi] : gaps) {
+    if (lo > from)
+      svg += "  <line x1=\"" + fmt(c.x(at(from).x())) + "\" y1=\"" + fmt(c.y(at(from).y())) + "\" x2=\"" +
+             fmt(c.x(at(lo).x())) + "\" y2=\"" + fmt(c.y(at(lo).y())) +
+             "\" stroke=\"#333\" stroke-width=\"4\" stroke-linecap=\"square\"/>\n";
+    from = std::max(from, hi);
+  }
+}
+
+void drawExitsAndHome(std::string& svg, const Canvas& c, const Instance& in) {
+  const double rPx = in.robot.radius * kPixelsPerMetre;
+  for (int e = 0; e < static_cast<int>(in.exits.size()); ++e) {
+    const Vec2 home = in.home(e), centre = in.exitCenter(e);
+    svg += "  <circle cx=\"" + fmt(c.x(home.x())) + "\" cy=\"" + fmt(c.y(home.y())) + "\" r=\"" + fmt(rPx) +
+           "\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"3,2\"/>\n";
+    svg += "  <text x=\"" + fmt(c.x(centre.x())) + "\" y=\"" + fmt(c.y(centre.y()) + 2 * rPx) +
+           "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#555\">home (exit " + std::to_string(e) +
+           ", capacity " + std::to_string(in.exits[e].capacity) + ")</text>\n";
+  }
+}
+
+// Removal rank (1-based, by lift time) of each object index; 0 when the plan does not lift it.
+std::vector<int> removalRanks(const Instance& in, const Plan& plan) {
+  std::vector<int> order(plan.trips.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return plan.trips[a].lift < plan.trips[b].lift; });
+  std::vector<int> rank(in.size(), 0);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int i = in.indexOfId(plan.trips[order[k]].object);
+    if (i >= 0) rank[i] = static_cast<int>(k) + 1;
+  }
+  return rank;
+}
+
+void drawPaths(std::string& svg, const Canvas& c, const Plan& plan) {
+  // Only the approach: the return retraces it (MODEL.md "A trip").
+  for (const Trip& t : plan.trips) {
+    std::string points;
+    for (const Waypoint& w : t.path) appendPoint(points, c.point(w.p));
+    svg += "  <polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + robotColour(t.robot) +
+           "\" stroke-width=\"2\" stroke-opacity=\"0.75\" stroke-linejoin=\"round\"/>\n";
+    svg += "  <circle cx=\"" + fmt(c.x(t.grasp.x())) + "\" cy=\"" + fmt(c.y(t.grasp.y())) +
+           "\" r=\"3\" fill=\"" + robotColour(t.robot) + "\"/>\n";
+  }
+}
+
+void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const std::vector<bool>& reachable,
+                 const std::vector<int>* ranks) {
+  for (int i = 0; i < in.size(); ++i) {
+    const Object& o = in.objects[i];
+    std::string points;
+    for (const Vec2& p : o.corners()) appendPoint(points, c.point(p));
+    const bool ok = i < static_cast<int>(reachable.size()) && reachable[i];
+    svg += "  <polygon points=\"" + points + "\" fill=\"" + (ok ? kReachableFill : kBlockedFill) +
+           "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) +
+           (ok ? ", reachable" : ", blocked") + " at the start</title></polygon>\n";
+    // With a plan the label is "#rank:id" (removal order first, as that is what a plan shows).
+    std::string label = std::to_string(o.id);
+    if (ranks && (*ranks)[i] > 0) label = std::string("#") + std::to_string((*ranks)[i]) + ":" + label;
+    svg += "  <text x=\"" + fmt(c.x(o.center.x())) + "\" y=\"" + fmt(c.y(o.center.y()) + 4) +
+           "\" font-size=\"11\" text-anchor=\"middle\" font-weight=\"bold\" fill=\"#111\">" + label + "</text>\n";
+  }
+}
+
+void drawLegend(std::string& svg, const Canvas& c, const Plan* plan) {
+  const double y = c.y(0) + kMargin + 10;
+  double x = kMargin;
+  const auto swatch = [&](const std::string& fill, const std::string& text) {
+    svg += "  <rect x=\"" + fmt(x) + "\" y=\"" + fmt(y - 10) + "\" width=\"12\" height=\"12\" fill=\"" + fill +
+           "\" stroke=\"#222\"/>\n";
+    svg += "  <text x=\"" + fmt(x + 16) + "\" y=\"" + fmt(y) + "\" font-size=\"11\">" + escapeXml(text) + "</text>\n";
+    x += 22 + 6.5 * static_cast<double>(text.size());
+  };
+  swatch(kReachableFill, "reachable at the start");
+  swatch(kBlockedFill, "blocked at the start");
+  if (!plan) return;
+  for (int r = 0; r < plan->robots; ++r) swatch(robotColour(r), "robot " + std::to_string(r));
+  swatch("#ffffff", "labels #removal order:id, makespan " + fmt(plan->makespan) + " s");
+}
+
+}  // namespace
+
+std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, const Plan* plan) {
+  const Canvas c{in.height};
+  const double widthPx = 2 * kMargin + in.width * kPixelsPerMetre;
+  const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + kLegendHeight;
+  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) +
+         "\" viewBox=\"0 0 " + fmt(widthPx) + " " + fmt(heightPx) + "\" font-family=\"sans-serif\">\n";
+  svg += "  <title>" + escapeXml(in.name) + "</title>\n";
+  svg += "  <rect x=\"0\" y=\"0\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) + "\" fill=\"#ffffff\"/>\n";
+  svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(kMargin - 10) + "\" font-size=\"13\">" + escapeXml(in.name) +
+         " (" + fmt(in.width) + " m x " + fmt(in.height) + " m, " + std::to_string(in.size()) + " objects)</text>\n";
+  for (Side side : {Side::South, Side::North, Side::West, Side::East}) drawWall(svg, c, in, side);
+  drawExitsAndHome(svg, c, in);
+  std::vector<int> ranks;
+  if (plan) {
+    drawPaths(svg, c, *plan);
+    ranks = removalRanks(in, *plan);
+  }
+  drawObjects(svg, c, in, reachable, plan ? &ranks : nullptr);
+  drawLegend(svg, c, plan);
+  return svg + "</svg>\n";
+}
+
+}  // namespace mrcr

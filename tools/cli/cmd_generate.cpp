@@ -1,0 +1,54 @@
+// `mrcr generate`: writes a random feasible instance (issue #2 item 3; InstanceGenerator.hpp)
+// and prints the share of objects unreachable at the start.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "instances/generator/Blocking.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
+#include "instances/io/InstanceIO.hpp"
+#include "tools/cli/Command.hpp"
+
+namespace {
+
+struct GenerateArgs {
+  std::string kind = "cluttered";
+  int objects = 10;
+  std::uint64_t seed = 1;
+  std::string exit = "narrow";
+  std::string output;
+};
+
+int runGenerate(const GenerateArgs& a) {
+  mrcr::GeneratorOptions options;
+  options.kind = mrcr::layoutKindFromString(a.kind);
+  options.objects = a.objects;
+  options.seed = a.seed;
+  options.exit = mrcr::exitWidthFromString(a.exit);
+  const mrcr::GeneratedInstance g = mrcr::generateInstance(options);
+  mrcr::saveInstance(g.instance, a.output);
+  const double share = mrcr::unreachableShare(g.start);
+  const int blocked = static_cast<int>(share * g.instance.size() + 0.5);
+  std::printf("%s: %s, %d objects, %d unreachable at the start (%.1f%%)\n", a.output.c_str(),
+              g.instance.name.c_str(), g.instance.size(), blocked, 100.0 * share);
+  return 0;
+}
+
+mrcr::cli::RegisterCommand reg{
+    "generate", "Write a random feasible instance (scattered or cluttered, as in the paper's Fig. 7)",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<GenerateArgs>();
+      sub.add_option("--kind", a->kind, "scattered | cluttered")
+          ->check(CLI::IsMember({"scattered", "cluttered"}))
+          ->capture_default_str();
+      sub.add_option("--objects,-n", a->objects, "number of objects")->capture_default_str();
+      sub.add_option("--seed,-s", a->seed, "random seed (same seed, same file on every machine)")
+          ->capture_default_str();
+      sub.add_option("--exit", a->exit, "narrow (width 1, capacity 1) | wide (width 2, capacity 2)")
+          ->check(CLI::IsMember({"narrow", "wide"}))
+          ->capture_default_str();
+      sub.add_option("-o,--output", a->output, "instance file to write")->required();
+      return [a] { return runGenerate(*a); };
+    }};
+
+}  // namespace
