@@ -1,0 +1,161 @@
+// mcts: the paper's Monte Carlo tree search (Sec. IV-D; issue #4 items 5 and 6). The tree
+// (MctsTree) runs over decision states with UCB selection on normalised rollout makespans,
+// expands all children of a leaf at once and estimates each by an interaction-free greedy
+// rollout. A decision ends, and the root's most visited child becomes the next trip, when
+//   the tree holds nodes min(levels, m) decisions below the root (m = objects unassigned; the
+//   root's own expansion makes level 1) and at least `iterations` iterations ran for this decision,
+// or earlier when the root has a single action, the tree is exhausted, the decision's time
+// share is spent, or the memory budget would be exceeded. Committed trips are the tree's edges,
+// which TimingModel timed exactly from the committed state: the plan is valid as written.
+//
+// Anytime (item 6): each decision may use 2 / (m + 1) of the remaining time, m being the objects
+// still unassigned (decision i weighs m_i, the branching it faces, out of the m(m+1)/2 all
+// remaining decisions weigh together). When the time limit is reached, the remaining decisions
+// are made by the greedy rule (engine/planners/Greedy.cpp), which costs milliseconds, so a
+// feasible instance always gets a complete plan and status `solved`; stats say how many
+// decisions the clock cut short (`time_limited_decisions`) or the greedy rule made
+// (`greedy_decisions`). Status `infeasible` only when the timing model meets a dead end.
+//
+// Reproducible: the tree is a function of the instance, the request and `seed` (ties are broken
+// by a seeded splitmix64; rollouts run in parallel but fill fixed slots), so the same seed gives
+// the same plan for any thread count, as long as the clock ends no decision
+// (time_limited_decisions == 0).
+//
+// Options (SolveRequest::options):
+//   iterations   integer >= 0, default 32: least iterations (select/expand/rollout rounds) per
+//                decision; 0 leaves only the paper's depth rule.
+//   exploration  number >= 0, default 1: the constant c of UCB = q + c sqrt(ln N / n), q in [0,1]
+//                (1 = the paper's formula on normalised makespans).
+//   levels       integer >= 1, default 3: the paper's "after we expanded three levels".
+#include <cmath>
+#include <optional>
+
+#include "engine/model/InputError.hpp"
+#include "engine/planner/Planner.hpp"
+#include "engine/planners/MctsTree.hpp"
+#include "engine/timing/TimingModel.hpp"
+
+namespace mrcr {
+namespace {
+
+struct MctsOptions {
+  int iterations = 32;
+  double exploration = 1.0;
+  int levels = 3;
+};
+
+MctsOptions parseOptions(const nlohmann::json& options) {
+  MctsOptions o;
+  auto integer = [](const std::string& key, const nlohmann::json& v, int least) {
+    if (!v.is_number_integer() || v.get<long long>() < least || v.get<long long>() > 1'000'000'000)
+      throw InputError("--option " + key + ": planner mcts expects an integer >= " + std::to_string(least));
+    return v.get<int>();
+  };
+  for (const auto& [key, value] : options.items()) {
+    if (key == "iterations") {
+      o.iterations = integer(key, value, 0);
+    } else if (key == "levels") {
+      o.levels = integer(key, value, 1);
+    } else if (key == "exploration") {
+      if (!value.is_number() || !(value.get<double>() >= 0) || !std::isfinite(value.get<double>()))
+        throw InputError("--option exploration: planner mcts expects a finite number >= 0");
+      o.exploration = value.get<double>();
+    } else {
+      throw InputError("--option " + key + ": unknown option of planner mcts (known: iterations, exploration, levels)");
+    }
+  }
+  return o;
+}
+
+// One decision by the greedy rule of Greedy.cpp: the robot released first takes the object it
+// reaches first (lookahead off: only objects reachable now; with none it idles until the next
+// lift). Returns false at a dead end.
+bool greedyDecision(const TimingModel& model, DecisionState& state, std::vector<Trip>& trips) {
+  for (;;) {
+    const int robot = state.nextRobot();
+    const double t0 = state.release[robot];
+    std::optional<TripPlan> best;
+    state.unassigned.forEach([&](int o) {
+      auto tp = model.plan(state, robot, o);
+      if (!tp || (!model.lookahead() && tp->depart > t0)) return;
+      if (!best || tp->arrive < best->arrive) best = std::move(tp);
+    });
+    if (best) {
+      trips.push_back(model.materialize(*best));
+      model.apply(state, *best);
+      return true;
+    }
+    if (model.lookahead() || !model.idleUntilNextLift(state, robot)) return false;
+  }
+}
+
+class MctsPlanner final : public Planner {
+ public:
+  SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
+    const MctsOptions opt = parseOptions(request.options);
+    const TimingModel model(problem.motion, request.lookahead);
+    const InteractionFreeRollout rollout(problem.motion);
+    MctsTree tree(model, rollout, DecisionState::initial(request.robots, problem.instance.size()),
+                  opt.exploration, request.seed);
+
+    SolveResult result;
+    std::uint64_t commits = 0, timeLimited = 0, peakNodes = 0;
+    bool memoryLimited = false;
+    while (!tree.rootState().done() && !term.expired()) {
+      const int m = tree.rootState().unassigned.count();
+      const double share = term.remaining() * 2.0 / (m + 1);
+      const double start = term.elapsed();
+      for (int it = 0; !tree.exhausted(); ++it) {
+        if (tree.rootExpanded() && tree.rootActions() <= 1) break;
+        if (it >= opt.iterations && tree.depth() >= std::min(opt.levels, m)) break;
+        if (term.expired() || (it > 0 && term.elapsed() - start >= share)) {
+          ++timeLimited;
+          break;
+        }
+        if (!term.memoryAllows(tree.bytesAfterExpansion())) {
+          memoryLimited = true;
+          break;
+        }
+        tree.iterate();
+        peakNodes = std::max<std::uint64_t>(peakNodes, tree.liveNodes());
+      }
+      if (!tree.rootExpanded()) break;  // no time or memory for even one look: go greedy
+      const auto trip = tree.commit();
+      if (!trip) return deadEnd(result);
+      result.trips.push_back(model.materialize(*trip));
+      ++commits;
+    }
+
+    DecisionState state = tree.rootState();
+    std::uint64_t greedy = 0;
+    for (; !state.done(); ++greedy)
+      if (!greedyDecision(model, state, result.trips)) return deadEnd(result);
+
+    result.makespan = state.makespan;
+    result.stats["iterations"] = tree.iterations();
+    result.stats["rollouts"] = tree.rollouts();
+    result.stats["nodes"] = tree.nodesCreated();
+    result.stats["peak_nodes"] = peakNodes;
+    result.stats["commits"] = commits;
+    result.stats["greedy_decisions"] = greedy;
+    result.stats["time_limited_decisions"] = timeLimited;
+    if (memoryLimited) result.stats["memory_limited"] = true;
+    result.stats["options"] = {{"iterations", opt.iterations}, {"exploration", opt.exploration},
+                               {"levels", opt.levels}};
+    return result;
+  }
+
+ private:
+  static SolveResult deadEnd(SolveResult& result) {
+    result.status = PlanStatus::Infeasible;
+    result.trips.clear();
+    result.message = "no unassigned object can be reached";
+    return result;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> makeMctsPlanner() { return std::make_unique<MctsPlanner>(); }
+
+}  // namespace mrcr
