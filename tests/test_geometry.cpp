@@ -81,7 +81,7 @@ TEST_CASE("first entry into a rounded rectangle along a polyline", "[geometry]")
   }
   SECTION("starting inside and single points") {
     CHECK(*firstEntryArcLength({{5, 4.2}, {5, 0}}, o, r) == 0.0);
-    CHECK(*firstEntryArcLength({{5, 1}, {5, 1}, {5, 2}, {5, 5}}, o, r) == Approx(3.0 - r).margin(1e-12));
+    CHECK(*firstEntryArcLength({{5, 1}, {5, 1}, {5, 2}, {5, 5}}, o, r) == Approx(3.0).margin(1e-12));  // enters at y = 4.5 - r
     CHECK(*firstEntryArcLength({{5, 4.2}}, o, r) == 0.0);
     CHECK_FALSE(firstEntryArcLength({{1, 1}}, o, r));
   }

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "engine/motion/MotionOracle.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
 #include "tests/TestInstances.hpp"
 
 using namespace mrcr;
@@ -144,7 +145,8 @@ TEST_CASE("paths are valid and close to a much finer oracle on cluttered instanc
       const MotionResult f = fine.compute(o, present);
       if (!f.reachable) continue;
       ++compared;
-      CHECK(m.length <= f.length * 1.005 + 1e-9);
+      // Six edges per quarter circle lengthen a wrap by up to sec(pi/24) - 1 (0.9%).
+      CHECK(m.length <= f.length * 1.01 + 1e-9);
       CHECK(m.length >= f.length * 0.995 - 1e-9);
     }
     CHECK(compared > 10);
@@ -152,7 +154,8 @@ TEST_CASE("paths are valid and close to a much finer oracle on cluttered instanc
 }
 
 TEST_CASE("answers agree on every present set that agrees on care", "[motion]") {
-  const Instance inst = test::randomCluttered(30, 11);
+  // The generator's cluttered layouts have real blocking, so both kinds of answer occur.
+  const Instance inst = generateInstance({LayoutKind::Cluttered, 30, 11, ExitWidth::Narrow}).instance;
   const MotionOracle oracle(inst);
   std::mt19937_64 rng(5);
   int reachable = 0, unreachable = 0;

@@ -88,13 +88,15 @@ std::optional<double> firstEntryArcLength(const std::vector<Vec2>& polyline, con
     const Vec2 start = rect.toLocal(polyline[i]);
     const Vec2 d = i + 1 < polyline.size() ? Vec2(rect.toLocal(polyline[i + 1]) - start) : Vec2(0, 0);
     double entry = std::numeric_limits<double>::infinity();
-    const auto consider = [&](bool nonempty, double t0, double t1) {
+    double t0 = 0, t1 = 0;
+    // Called after the interval is computed: t0 and t1 must not be read as arguments of the same
+    // call that writes them (argument evaluation order is unspecified).
+    const auto consider = [&](bool nonempty) {
       if (nonempty && t0 < 1 && t1 > 0) entry = std::min(entry, std::max(t0, 0.0));
     };
-    double t0 = 0, t1 = 0;
-    consider(openBoxInterval(start, d, a + radius, b, t0, t1), t0, t1);
-    consider(openBoxInterval(start, d, a, b + radius, t0, t1), t0, t1);
-    for (const Vec2& c : corners) consider(openDiscInterval(start, d, c, radius, t0, t1), t0, t1);
+    consider(openBoxInterval(start, d, a + radius, b, t0, t1));
+    consider(openBoxInterval(start, d, a, b + radius, t0, t1));
+    for (const Vec2& c : corners) consider(openDiscInterval(start, d, c, radius, t0, t1));
     const double length = d.norm();
     if (entry <= 1) return walked + entry * length;
     walked += length;
