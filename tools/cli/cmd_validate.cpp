@@ -1,0 +1,48 @@
+// `mrcr validate INSTANCE PLAN` (issue #3 item 3): checks a plan against every rule of MODEL.md
+// with the independent validator (tools/validate), which shares no geometry with the planners.
+// Prints `valid makespan X` or one line per violation; exit 0 when valid, 1 when not.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "engine/plan/PlanJson.hpp"
+#include "instances/io/InstanceIO.hpp"
+#include "tools/cli/Command.hpp"
+#include "tools/validate/Validator.hpp"
+
+namespace {
+
+struct ValidateArgs {
+  std::string instance, plan;
+  bool quiet = false;
+};
+
+int runValidate(const ValidateArgs& a) {
+  const mrcr::Instance instance = mrcr::loadInstance(a.instance);
+  const mrcr::Plan plan = mrcr::loadPlan(a.plan);
+  const mrcr::ValidationReport report = mrcr::validatePlan(instance, plan);
+  if (report.valid()) {
+    if (!a.quiet) {
+      if (report.trips_checked)
+        std::printf("valid makespan %.9g\n", report.makespan);
+      else
+        std::printf("valid %s plan (no trips to check)\n", mrcr::toString(plan.status));
+    }
+    return 0;
+  }
+  for (const mrcr::Violation& v : report.violations) std::cout << mrcr::describe(v) << '\n';
+  std::cout << "invalid: " << report.violations.size() << " violation(s)\n";
+  return 1;
+}
+
+mrcr::cli::RegisterCommand reg{
+    "validate", "Check a plan against every rule of the model (independent validator)",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<ValidateArgs>();
+      sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
+      sub.add_option("plan", a->plan, "plan file (mrcr-plan/1)")->required();
+      sub.add_flag("-q,--quiet", a->quiet, "print nothing when the plan is valid");
+      return [a] { return runValidate(*a); };
+    }};
+
+}  // namespace
