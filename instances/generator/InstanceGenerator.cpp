@@ -1,6 +1,8 @@
 // InstanceGenerator: random feasible instances (InstanceGenerator.hpp; paper Sec. V).
 #include "instances/generator/InstanceGenerator.hpp"
 
+#include <cstdio>
+
 #include "engine/model/InputError.hpp"
 #include "engine/model/ObjectSet.hpp"
 #include "engine/motion/MotionOracle.hpp"
@@ -19,8 +21,8 @@ constexpr int kMaxAttempts = 200;
 Instance emptyRoom(const GeneratorOptions& options) {
   Instance room;
   room.name = generatedInstanceName(options);
-  room.width = 10;
-  room.height = 10;
+  room.width = options.size;
+  room.height = options.size;
   room.robot.radius = 0.3;
   room.robot.max_speed = 1.0;
   room.robot.pick_time = room.width / (2 * room.robot.max_speed);  // paper Sec. V
@@ -28,11 +30,18 @@ Instance emptyRoom(const GeneratorOptions& options) {
   room.robot.reach = 0.1;
   Exit exit;
   exit.side = Side::South;
-  exit.offset = 5.0;
+  exit.offset = options.size / 2;
   exit.width = options.exit == ExitWidth::Wide ? 2.0 : 1.0;
   exit.capacity = options.exit == ExitWidth::Wide ? 2 : 1;
   room.exits.push_back(exit);
   return room;
+}
+
+// "30", "12.5": the shortest decimal that reads back as the same size.
+std::string formatSize(double size) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", size);
+  return buffer;
 }
 
 }  // namespace
@@ -52,10 +61,13 @@ ExitWidth exitWidthFromString(const std::string& s) {
 std::string generatedInstanceName(const GeneratorOptions& options) {
   return std::string(options.kind == LayoutKind::Cluttered ? "cluttered" : "scattered") + "-n" +
          std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
-         (options.exit == ExitWidth::Wide ? "-wide" : "");
+         (options.exit == ExitWidth::Wide ? "-wide" : "") +
+         (options.size != 10 ? "-w" + formatSize(options.size) : std::string());
 }
 
 GeneratedInstance generateInstance(const GeneratorOptions& options) {
+  if (!(options.size >= 4 && options.size <= 1000))
+    throw InputError("--size: must be in [4, 1000] m, got " + formatSize(options.size));
   if (options.objects < 1 || options.objects > kMaxObjects)
     throw InputError("--objects: must be in [1, " + std::to_string(kMaxObjects) + "], got " +
                      std::to_string(options.objects));

@@ -21,13 +21,17 @@ struct GeneratorOptions {
   int objects = 10;
   std::uint64_t seed = 1;
   ExitWidth exit = ExitWidth::Narrow;
+  // Side of the square room (m). MODEL.md's default is 10; scaling studies with many objects
+  // (greedy at n = 200) need more floor. The exit stays at the middle of the south wall and the
+  // pick and drop times stay W / (2 v), as in the paper's Sec. V.
+  double size = 10;
 };
 
 // Throw InputError for names other than scattered|cluttered and narrow|wide.
 LayoutKind layoutKindFromString(const std::string& s);
 ExitWidth exitWidthFromString(const std::string& s);
 
-// "cluttered-n12-s3", plus "-wide" for the wide exit.
+// "cluttered-n12-s3", plus "-wide" for the wide exit and "-w30" for a 30 m room.
 std::string generatedInstanceName(const GeneratorOptions& options);
 
 struct GeneratedInstance {

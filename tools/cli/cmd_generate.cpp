@@ -16,6 +16,7 @@ struct GenerateArgs {
   int objects = 10;
   std::uint64_t seed = 1;
   std::string exit = "narrow";
+  double size = 10;
   std::string output;
 };
 
@@ -25,6 +26,7 @@ int runGenerate(const GenerateArgs& a) {
   options.objects = a.objects;
   options.seed = a.seed;
   options.exit = mrcr::exitWidthFromString(a.exit);
+  options.size = a.size;
   const mrcr::GeneratedInstance g = mrcr::generateInstance(options);
   mrcr::saveInstance(g.instance, a.output);
   const double share = mrcr::unreachableShare(g.start);
@@ -46,6 +48,8 @@ mrcr::cli::RegisterCommand reg{
           ->capture_default_str();
       sub.add_option("--exit", a->exit, "narrow (width 1, capacity 1) | wide (width 2, capacity 2)")
           ->check(CLI::IsMember({"narrow", "wide"}))
+          ->capture_default_str();
+      sub.add_option("--size", a->size, "side of the square room in m (more room for large n)")
           ->capture_default_str();
       sub.add_option("-o,--output", a->output, "instance file to write")->required();
       return [a] { return runGenerate(*a); };
