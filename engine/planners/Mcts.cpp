@@ -16,6 +16,12 @@
 // decisions the clock cut short (`time_limited_decisions`) or the greedy rule made
 // (`greedy_decisions`). Status `infeasible` only when the timing model meets a dead end.
 //
+// Incumbent: the exact greedy plan (Greedy.cpp's rule from the initial state, milliseconds) is
+// kept as an incumbent and returned when the committed tree plan turns out longer, which happens
+// because rollouts ignore robot interactions (the exit queue above all) and so may mislead the
+// tree. Stats report both makespans and which one was returned (`returned`: "mcts" | "greedy"),
+// so a study of the tree alone can read `mcts_makespan`; option incumbent=false disables it.
+//
 // Reproducible: the tree is a function of the instance, the request and `seed` (ties are broken
 // by a seeded splitmix64; rollouts run in parallel but fill fixed slots), so the same seed gives
 // the same plan for any thread count, as long as the clock ends no decision
@@ -27,6 +33,7 @@
 //   exploration  number >= 0, default 1: the constant c of UCB = q + c sqrt(ln N / n), q in [0,1]
 //                (1 = the paper's formula on normalised makespans).
 //   levels       integer >= 1, default 3: the paper's "after we expanded three levels".
+//   incumbent    boolean, default true: return the greedy plan when it is shorter (see above).
 #include <cmath>
 #include <optional>
 
@@ -42,6 +49,7 @@ struct MctsOptions {
   int iterations = 32;
   double exploration = 1.0;
   int levels = 3;
+  bool incumbent = true;
 };
 
 MctsOptions parseOptions(const nlohmann::json& options) {
@@ -56,12 +64,15 @@ MctsOptions parseOptions(const nlohmann::json& options) {
       o.iterations = integer(key, value, 0);
     } else if (key == "levels") {
       o.levels = integer(key, value, 1);
+    } else if (key == "incumbent") {
+      if (!value.is_boolean()) throw InputError("--option incumbent: planner mcts expects true or false");
+      o.incumbent = value.get<bool>();
     } else if (key == "exploration") {
       if (!value.is_number() || !(value.get<double>() >= 0) || !std::isfinite(value.get<double>()))
         throw InputError("--option exploration: planner mcts expects a finite number >= 0");
       o.exploration = value.get<double>();
     } else {
-      throw InputError("--option " + key + ": unknown option of planner mcts (known: iterations, exploration, levels)");
+      throw InputError("--option " + key + ": unknown option of planner mcts (known: iterations, exploration, levels, incumbent)");
     }
   }
   return o;
@@ -132,6 +143,22 @@ class MctsPlanner final : public Planner {
       if (!greedyDecision(model, state, result.trips)) return deadEnd(result);
 
     result.makespan = state.makespan;
+    result.stats["mcts_makespan"] = state.makespan;
+    result.stats["returned"] = "mcts";
+    if (opt.incumbent) {
+      DecisionState g = DecisionState::initial(request.robots, problem.instance.size());
+      std::vector<Trip> greedyTrips;
+      bool complete = true;
+      while (complete && !g.done()) complete = greedyDecision(model, g, greedyTrips);
+      if (complete) {
+        result.stats["greedy_makespan"] = g.makespan;
+        if (g.makespan < result.makespan) {
+          result.trips = std::move(greedyTrips);
+          result.makespan = g.makespan;
+          result.stats["returned"] = "greedy";
+        }
+      }
+    }
     result.stats["iterations"] = tree.iterations();
     result.stats["rollouts"] = tree.rollouts();
     result.stats["nodes"] = tree.nodesCreated();
@@ -141,7 +168,7 @@ class MctsPlanner final : public Planner {
     result.stats["time_limited_decisions"] = timeLimited;
     if (memoryLimited) result.stats["memory_limited"] = true;
     result.stats["options"] = {{"iterations", opt.iterations}, {"exploration", opt.exploration},
-                               {"levels", opt.levels}};
+                               {"levels", opt.levels}, {"incumbent", opt.incumbent}};
     return result;
   }
 
