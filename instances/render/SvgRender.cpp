@@ -90,7 +90,8 @@ void drawExitsAndHome(std::string& svg, const Canvas& c, const Instance& in) {
     const Vec2 home = in.home(e), centre = in.exitCenter(e);
     svg += "  <circle cx=\"" + fmt(c.x(home.x())) + "\" cy=\"" + fmt(c.y(home.y())) + "\" r=\"" + fmt(rPx) +
            "\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"3,2\"/>\n";
-    svg += "  <text x=\"" + fmt(c.x(centre.x())) + "\" y=\"" + fmt(c.y(centre.y()) + 2 * rPx) +
+    // Inside the room, just above the home circle: below the wall it would collide with the legend.
+    svg += "  <text x=\"" + fmt(c.x(centre.x())) + "\" y=\"" + fmt(c.y(home.y()) - rPx - 4) +
            "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#555\">home (exit " + std::to_string(e) +
            ", capacity " + std::to_string(in.exits[e].capacity) + ")</text>\n";
   }
@@ -139,20 +140,27 @@ void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const st
   }
 }
 
-void drawLegend(std::string& svg, const Canvas& c, const Plan* plan) {
-  const double y = c.y(0) + kMargin + 10;
+void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widthPx) {
+  double y = c.y(0) + kMargin + 10;
   double x = kMargin;
   const auto swatch = [&](const std::string& fill, const std::string& text) {
+    const double advance = 22 + 6.5 * static_cast<double>(text.size());
+    if (x > kMargin && x + advance > widthPx - kMargin) {  // wrap instead of running off the page
+      x = kMargin;
+      y += 16;
+    }
     svg += "  <rect x=\"" + fmt(x) + "\" y=\"" + fmt(y - 10) + "\" width=\"12\" height=\"12\" fill=\"" + fill +
            "\" stroke=\"#222\"/>\n";
     svg += "  <text x=\"" + fmt(x + 16) + "\" y=\"" + fmt(y) + "\" font-size=\"11\">" + escapeXml(text) + "</text>\n";
-    x += 22 + 6.5 * static_cast<double>(text.size());
+    x += advance;
   };
   swatch(kReachableFill, "reachable at the start");
   swatch(kBlockedFill, "blocked at the start");
   if (!plan) return;
   for (int r = 0; r < plan->robots; ++r) swatch(robotColour(r), "robot " + std::to_string(r));
-  swatch("#ffffff", "labels #removal order:id, makespan " + fmt(plan->makespan) + " s");
+  svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 18) + "\" font-size=\"11\">labels #removal order:id; " +
+         escapeXml(plan->planner) + ", k = " + std::to_string(plan->robots) + ", makespan " + fmt(plan->makespan) +
+         " s</text>\n";
 }
 
 }  // namespace
@@ -160,7 +168,9 @@ void drawLegend(std::string& svg, const Canvas& c, const Plan* plan) {
 std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, const Plan* plan) {
   const Canvas c{in.height};
   const double widthPx = 2 * kMargin + in.width * kPixelsPerMetre;
-  const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + kLegendHeight;
+  // Room for the swatch rows (about six robots per row) and the plan's caption line.
+  const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0);
+  const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + legendPx;
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) +
          "\" viewBox=\"0 0 " + fmt(widthPx) + " " + fmt(heightPx) + "\" font-family=\"sans-serif\">\n";
@@ -176,7 +186,7 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
     ranks = removalRanks(in, *plan);
   }
   drawObjects(svg, c, in, reachable, plan ? &ranks : nullptr);
-  drawLegend(svg, c, plan);
+  drawLegend(svg, c, plan, widthPx);
   return svg + "</svg>\n";
 }
 
