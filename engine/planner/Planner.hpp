@@ -52,6 +52,10 @@ struct PlannerInfo {
   std::function<std::unique_ptr<Planner>()> make;
 };
 
+// For planners without options: throws InputError naming the first key given, so that a typo
+// in `--option` is never silently ignored. Planners with options check their own keys.
+void requireNoOptions(const nlohmann::json& options, const std::string& planner);
+
 // All registered planners, in registration order.
 const std::vector<PlannerInfo>& plannerRegistry();
 // The planner called `name`; throws InputError naming the known planners.

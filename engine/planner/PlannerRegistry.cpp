@@ -20,6 +20,11 @@ const std::vector<PlannerInfo>& plannerRegistry() {
   return registry;
 }
 
+void requireNoOptions(const nlohmann::json& options, const std::string& planner) {
+  if (options.is_object() && !options.empty())
+    throw InputError("--option " + options.begin().key() + ": planner " + planner + " takes no options");
+}
+
 std::unique_ptr<Planner> makePlanner(const std::string& name) {
   std::ostringstream known;
   for (const auto& p : plannerRegistry()) {

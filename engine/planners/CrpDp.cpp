@@ -11,6 +11,7 @@ namespace {
 class CrpDpPlanner final : public Planner {
  public:
   SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
+    requireNoOptions(request.options, "crp-dp");
     SolveResult result;
     const T1Outcome t1 = solveSingleRobot(problem.motion, term);
     if (!t1.solution) {

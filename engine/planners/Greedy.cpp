@@ -14,6 +14,7 @@ namespace {
 class GreedyPlanner final : public Planner {
  public:
   SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
+    requireNoOptions(request.options, "greedy");
     const TimingModel model(problem.motion, request.lookahead);
     const int n = problem.instance.size();
     // Objects by their shortest conceivable approach: once that alone is slower than the best
