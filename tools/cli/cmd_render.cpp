@@ -1,8 +1,11 @@
 // `mrcr render INSTANCE [PLAN] -o FILE.svg` (issue #2 item 7): an SVG picture of an instance, its
-// objects coloured by reachability at the start (motion oracle), optionally with a plan's paths.
+// objects coloured by reachability at the start (motion oracle), optionally with a plan's paths
+// (issue #3 item 9: each robot's trips in its colour, objects numbered in removal order).
 #include <memory>
 
+#include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
+#include "engine/plan/PlanJson.hpp"
 #include "instances/generator/Blocking.hpp"
 #include "instances/io/AtomicFile.hpp"
 #include "instances/io/InstanceIO.hpp"
@@ -12,7 +15,7 @@
 namespace {
 
 struct RenderArgs {
-  std::string instance, output;
+  std::string instance, plan, output;
 };
 
 int runRender(const RenderArgs& a) {
@@ -20,7 +23,15 @@ int runRender(const RenderArgs& a) {
   const mrcr::MotionOracle oracle(instance);
   std::vector<bool> reachable;
   for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
-  mrcr::writeFileAtomically(a.output, mrcr::renderSvg(instance, reachable, nullptr));
+  std::unique_ptr<mrcr::Plan> plan;
+  if (!a.plan.empty()) {
+    plan = std::make_unique<mrcr::Plan>(mrcr::loadPlan(a.plan));
+    for (std::size_t t = 0; t < plan->trips.size(); ++t)
+      if (instance.indexOfId(plan->trips[t].object) < 0)
+        throw mrcr::InputError(a.plan + ": trips[" + std::to_string(t) + "].object: no object with id " +
+                               std::to_string(plan->trips[t].object) + " in " + a.instance);
+  }
+  mrcr::writeFileAtomically(a.output, mrcr::renderSvg(instance, reachable, plan.get()));
   return 0;
 }
 
@@ -28,6 +39,7 @@ mrcr::cli::RegisterCommand reg{
     "render", "Draw an instance (and a plan) as SVG", [](CLI::App& sub) {
       auto a = std::make_shared<RenderArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
+      sub.add_option("plan", a->plan, "plan file (mrcr-plan/1) to draw on it");
       sub.add_option("-o,--output", a->output, "SVG file to write")->required();
       return [a] { return runRender(*a); };
     }};

@@ -1,0 +1,109 @@
+// `mrcr inspect INSTANCE [--json]` (issue #2 item 7): the state at time 0 as the motion oracle
+// sees it. For every object: reachable or not with every object present, d(o, S) for the
+// reachable ones, and for the unreachable ones the objects that block it.
+//
+// blocked_by(o) is Blocking.hpp's blockedBy(o, all objects): a set B of other objects, minimal by
+// inclusion, whose removal alone makes o reachable (o is reachable once B is gone, and putting
+// back any one member of B makes it unreachable again). Among the many such sets it prefers o's
+// near neighbours, the objects one would call "in the way". It is empty for reachable objects
+// and for an object that is unreachable even alone (walled in by the room itself; such an
+// instance is infeasible and `mrcr solve` says so).
+//
+// --json prints exactly one line:
+//   {"objects": [{"id": 0, "reachable": true, "distance": 4.21, "blocked_by": []}, ...]}
+// in file order, with the file's ids (also inside blocked_by); distance is null when unreachable.
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/motion/MotionOracle.hpp"
+#include "instances/generator/Blocking.hpp"
+#include "instances/io/InstanceIO.hpp"
+#include "tools/cli/Command.hpp"
+
+namespace {
+
+struct InspectArgs {
+  std::string instance;
+  bool json = false;
+};
+
+struct ObjectReport {
+  int id = 0;
+  bool reachable = false;
+  double distance = 0;
+  std::vector<int> blocked_by;  // file ids
+};
+
+std::vector<ObjectReport> inspect(const mrcr::Instance& instance) {
+  const mrcr::MotionOracle oracle(instance);
+  const std::vector<mrcr::MotionResult> start = mrcr::startReachability(oracle);
+  const mrcr::ObjectSet all = mrcr::ObjectSet::firstN(instance.size());
+  std::vector<ObjectReport> reports;
+  for (int o = 0; o < instance.size(); ++o) {
+    ObjectReport r;
+    r.id = instance.objects[o].id;
+    r.reachable = start[o].reachable;
+    r.distance = start[o].length;
+    if (!r.reachable)
+      for (int b : mrcr::blockedBy(oracle, o, all)) r.blocked_by.push_back(instance.objects[b].id);
+    reports.push_back(std::move(r));
+  }
+  return reports;
+}
+
+// The spacing of the issue's example ("key": value, ", " between items) rather than nlohmann's
+// compact dump; numbers still go through nlohmann so they print the shortest exact decimal.
+std::string toJsonLine(const std::vector<ObjectReport>& reports) {
+  std::string out = "{\"objects\": [";
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const ObjectReport& r = reports[i];
+    out += i ? ", " : "";
+    out += "{\"id\": " + std::to_string(r.id) + ", \"reachable\": " + (r.reachable ? "true" : "false") +
+           ", \"distance\": " + (r.reachable ? nlohmann::json(r.distance).dump() : "null") +
+           ", \"blocked_by\": [";
+    for (std::size_t k = 0; k < r.blocked_by.size(); ++k)
+      out += (k ? ", " : "") + std::to_string(r.blocked_by[k]);
+    out += "]}";
+  }
+  return out + "]}";
+}
+
+void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>& reports) {
+  int reachable = 0;
+  for (const ObjectReport& r : reports) reachable += r.reachable;
+  std::printf("%s: %d objects, %d reachable at the start, %d unreachable\n", instance.name.c_str(),
+              instance.size(), reachable, instance.size() - reachable);
+  for (const ObjectReport& r : reports) {
+    if (r.reachable) {
+      std::printf("  id %3d  reachable    d = %.3f m\n", r.id, r.distance);
+      continue;
+    }
+    std::string ids;
+    for (int b : r.blocked_by) ids += (ids.empty() ? "" : ", ") + std::to_string(b);
+    std::printf("  id %3d  unreachable  blocked by %s\n", r.id,
+                ids.empty() ? "the walls (never reachable)" : ("ids " + ids).c_str());
+  }
+}
+
+int runInspect(const InspectArgs& a) {
+  const mrcr::Instance instance = mrcr::loadInstance(a.instance);
+  const std::vector<ObjectReport> reports = inspect(instance);
+  if (a.json)
+    std::printf("%s\n", toJsonLine(reports).c_str());
+  else
+    printTable(instance, reports);
+  return 0;
+}
+
+mrcr::cli::RegisterCommand reg{
+    "inspect", "Reachability at the start, d(o, S) and which objects block which", [](CLI::App& sub) {
+      auto a = std::make_shared<InspectArgs>();
+      sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
+      sub.add_flag("--json", a->json,
+                   "print {\"objects\": [{\"id\", \"reachable\", \"distance\", \"blocked_by\"}, ...]}");
+      return [a] { return runInspect(*a); };
+    }};
+
+}  // namespace
