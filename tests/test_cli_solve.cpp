@@ -13,7 +13,7 @@
 using namespace mrcr;
 using test::runCli;
 
-TEST_CASE("solve writes a valid plan, prints one summary line; validate and render accept it", "[cli]") {
+TEST_CASE("solve writes a valid plan, prints one summary line, validate and render accept it", "[cli]") {
   test::TempDir dir;
   const std::string inst = dir / "inst.json", plan = dir / "plan.json", svg = dir / "plan.svg";
   saveInstance(generateInstance({LayoutKind::Cluttered, 8, 2, ExitWidth::Narrow}).instance, inst);

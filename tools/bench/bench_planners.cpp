@@ -2,7 +2,9 @@
 // markdown table row per (planner, kind, n, threads): solved count, mean wall time, mean makespan,
 // mean optimality ratio (makespan / T1, paper Fig. 8) and the planner's own throughput figure
 // (DP states/s, A* expansions/s) when it reports one. Thread counts are measured in the same run
-// so that their ratio is meaningful on a shared, noisy machine.
+// so that their ratio is meaningful on a shared, noisy machine; so are lookahead on and off
+// (paper Fig. 10). Every plan goes through the independent validator: the `valid` column counts
+// the plans it accepts, so a fast planner that writes broken plans shows up here.
 //   bench_planners --planners dp,astar --n 10,12,14 --kinds cluttered,scattered --seeds 1-5 --threads 1,2
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -12,6 +14,7 @@
 
 #include "engine/planner/Solve.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "tools/validate/Validator.hpp"
 
 namespace {
 
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Benchmark planners on instances/paper"};
   std::string planners = "greedy,dp,astar,mcts", ns = "5,10,15", kinds = "cluttered,scattered",
               seeds = "1-5", threads = "1,2", dir = std::string(MRCR_BENCH_SOURCE_DIR) + "/instances/paper",
-              exit = "narrow";
+              exit = "narrow", lookaheads = "on";
   int robots = 2;
   double limit = 120;
   app.add_option("--planners", planners, "Comma-separated planner names")->capture_default_str();
@@ -59,17 +62,19 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "Thread counts to compare")->capture_default_str();
   app.add_option("--robots", robots, "k")->capture_default_str();
   app.add_option("--exit", exit, "narrow|wide")->capture_default_str();
+  app.add_option("--lookahead", lookaheads, "on, off or on,off")->capture_default_str();
   app.add_option("--time-limit", limit, "Per-run limit (s)")->capture_default_str();
   app.add_option("--dir", dir, "Instance folder")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("| planner | kind | n | k | threads | solved | wall s (mean) | wall s (max) | makespan (mean) | ratio to T1 (mean) | throughput |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| planner | kind | n | k | lookahead | threads | solved | valid | wall s (mean) | wall s (max) | makespan (mean) | ratio to T1 (mean) | throughput |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& planner : split(planners))
     for (const auto& kind : split(kinds))
       for (int n : ints(ns))
+        for (const auto& lookahead : split(lookaheads))
         for (int t : ints(threads)) {
-          int solved = 0, runs = 0;
+          int solved = 0, runs = 0, valid = 0;
           double wall = 0, wallMax = 0, makespan = 0, ratio = 0;
           int ratios = 0;
           std::string tp;
@@ -80,11 +85,13 @@ int main(int argc, char** argv) {
             mrcr::SolveSettings st;
             st.planner = planner;
             st.request.robots = robots;
+            st.request.lookahead = lookahead != "off";
             st.request.limits = {limit, 0, t};
             st.request.seed = static_cast<std::uint64_t>(seed);
             const auto out = mrcr::solveInstance(in, st);
             const auto& p = out.plan;
             ++runs;
+            if (mrcr::validatePlan(in, p).valid()) ++valid;
             const double w = p.stats.value("wall_s", 0.0);
             wall += w;
             wallMax = std::max(wallMax, w);
@@ -95,8 +102,9 @@ int main(int argc, char** argv) {
             }
             if (tp.empty()) tp = throughput(p.stats);
           }
-          std::printf("| %s | %s | %d | %d | %d | %d/%d | %.3f | %.3f | %.2f | %s | %s |\n", planner.c_str(),
-                      kind.c_str(), n, robots, t, solved, runs, wall / runs, wallMax,
+          std::printf("| %s | %s | %d | %d | %s | %d | %d/%d | %d/%d | %.3f | %.3f | %.2f | %s | %s |\n",
+                      planner.c_str(), kind.c_str(), n, robots, lookahead.c_str(), t, solved, runs, valid, runs,
+                      wall / runs, wallMax,
                       solved ? makespan / solved : 0.0,
                       ratios ? std::to_string(ratio / ratios).substr(0, 5).c_str() : "-", tp.c_str());
           std::fflush(stdout);
