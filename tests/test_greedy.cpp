@@ -72,7 +72,7 @@ TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both look
     }
 }
 
-TEST_CASE("crp-dp deals the optimal single-robot order; with one robot it is T1", "[greedy]") {
+TEST_CASE("crp-dp deals the optimal single-robot order, with one robot it is T1", "[greedy]") {
   const Instance in = generateInstance({LayoutKind::Cluttered, 10, 3, ExitWidth::Narrow}).instance;
   const Plan one = solveWith(in, "crp-dp", 1, true);
   REQUIRE(one.single_robot_optimum);
