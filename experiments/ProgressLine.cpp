@@ -1,0 +1,41 @@
+// The sweep's progress line on a terminal (see ProgressLine.hpp).
+#include "experiments/ProgressLine.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace mrcr::runner {
+
+ProgressLine::ProgressLine(std::string name, std::size_t total, std::size_t already_done)
+    : name_(std::move(name)), total_(total), already_done_(already_done),
+      enabled_(::isatty(STDERR_FILENO) == 1) {}
+
+std::string ProgressLine::duration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(text, sizeof text, "%lds", s);
+  return text;
+}
+
+void ProgressLine::update(std::size_t done, std::size_t failures, std::size_t running) {
+  if (!enabled_) return;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  const std::size_t ran = done - already_done_;
+  std::string left = "?";
+  if (ran > 0) left = "~" + duration(elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done));
+  std::fprintf(stderr, "\r\033[K%s: %zu/%zu runs, %zu failed, %zu running, %s elapsed, %s left",
+               name_.c_str(), done, total_, failures, running, duration(elapsed).c_str(), left.c_str());
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void ProgressLine::finish() {
+  if (drawn_) std::fputc('\n', stderr);
+  drawn_ = false;
+}
+
+}  // namespace mrcr::runner

@@ -1,0 +1,56 @@
+// The run grid of a sweep (issue #5, items 1, 2 and 5): the config expanded into runs in a fixed
+// order, each with an id that hashes its parameters, the sweep's id, and deterministic shards.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/SweepConfig.hpp"
+
+namespace mrcr::runner {
+
+// One run: one `mrcr solve` of one instance with one planner setting.
+struct RunSpec {
+  std::string kind;
+  int objects = 0;
+  int seed = 0;
+  std::string exit;                 // "narrow" | "wide"
+  int robots = 1;
+  std::string planner;
+  bool lookahead = true;
+  std::optional<double> time_limit_s;
+  std::optional<int> memory_limit_mb;
+  int threads = 1;
+  int rep = 1;                      // repetition, also the planner's --seed
+  std::size_t index = 0;            // position in the grid
+  std::string id;                   // canonicalId(runParameters(*this))
+};
+
+// The parameters that define a run, as they appear in every result line. Their canonical text
+// is what the run id hashes, so nothing machine-specific (paths, hosts) belongs here.
+nlohmann::json runParameters(const RunSpec& run);
+
+// Expands families x exits x n x k x planners x lookahead x seeds x repetitions, in that nesting
+// order. Throws InputError when two grid points are the same run.
+std::vector<RunSpec> expandGrid(const SweepConfig& config);
+
+// Hash of the grid's run ids: two configs that expand to the same runs are the same sweep.
+std::string sweepId(const std::vector<RunSpec>& grid);
+
+// "cluttered-n10-s3" or "scattered-n25-s1-wide": the bundled instances' naming.
+std::string instanceStem(const RunSpec& run);
+
+// A deterministic slice of the grid: shard `index` of `count` (0 <= index < count) holds the
+// runs whose grid index is index modulo count. Round robin, because the grid is ordered by n and
+// contiguous slices would give one shard all the hard runs.
+struct Shard {
+  int index = 0;
+  int count = 1;
+  bool whole() const { return count == 1; }
+  std::string label() const;        // "shard-2-of-8"
+};
+Shard parseShard(const std::string& text);  // "I/N"; throws InputError
+std::vector<RunSpec> shardSlice(const std::vector<RunSpec>& grid, const Shard& shard);
+
+}  // namespace mrcr::runner

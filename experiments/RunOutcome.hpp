@@ -1,0 +1,55 @@
+// How one run's processes become its recorded status and result line (issue #5, items 1-2).
+// A run is `mrcr solve` and then, for a plan with trips to check, `mrcr validate`:
+//   runner stopped it at the wall-time limit            -> timeout
+//   runner stopped it at the memory limit, or exit 3    -> out_of_memory  (3: main's bad_alloc)
+//   any other signal, exit code or unreadable plan      -> crash
+//   plan status infeasible / out_of_memory              -> that status
+//   plan status solved / timeout                        -> that status if valid, else invalid
+#pragma once
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/RunGrid.hpp"
+#include "experiments/Supervisor.hpp"
+
+namespace mrcr::runner {
+
+enum class RunStatus { Solved, Timeout, OutOfMemory, Crash, Infeasible, Invalid };
+const char* toString(RunStatus status);
+// crash and invalid are the runs that say something is wrong with the solver.
+bool isFailure(RunStatus status);
+
+// The files of one run, in <output>/runs/<run id>/.
+struct RunFiles {
+  std::filesystem::path dir, plan, solve_log, validate_log;
+};
+RunFiles runFiles(const std::filesystem::path& runs_dir, const RunSpec& run);
+
+std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& run,
+                                      const std::filesystem::path& instance, const RunFiles& files);
+// The planner is told the limits and should stop by itself; the runner's SIGTERM comes one
+// grace after the time limit, for a planner that does not.
+ChildLimits solveLimits(const RunSpec& run, double grace_s);
+std::vector<std::string> validateCommand(const std::string& solver,
+                                         const std::filesystem::path& instance, const RunFiles& files);
+ChildLimits validateLimits(const RunSpec& run);
+
+// What is known about a run once its solve process has ended.
+struct RunVerdict {
+  RunStatus status = RunStatus::Crash;
+  bool needs_validation = false;       // status is provisional until the validator has spoken
+  std::optional<std::string> error;    // why it crashed / is invalid
+  nlohmann::json plan;                 // the plan's summary fields (no trips); null if none
+};
+RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files);
+void applyValidation(RunVerdict& verdict, const ChildResult& validate, const RunFiles& files);
+
+// The JSON Lines record of a finished run (docs/experiments.md "Results").
+nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run,
+                          const std::filesystem::path& instance, const RunVerdict& verdict,
+                          const ChildResult& solve);
+
+}  // namespace mrcr::runner

@@ -1,0 +1,150 @@
+// The local sweep loop (see Sweep.hpp): pending runs -> supervised solve -> validate -> record.
+#include "experiments/Sweep.hpp"
+
+#include <signal.h>
+
+#include <array>
+#include <csignal>
+#include <cstdlib>
+
+#include "experiments/Environment.hpp"
+#include "experiments/InstanceSource.hpp"
+#include "experiments/ProgressLine.hpp"
+#include "experiments/ResultStore.hpp"
+#include "experiments/RunOutcome.hpp"
+#include "experiments/Supervisor.hpp"
+#include "experiments/ChildProcess.hpp"
+
+namespace mrcr::runner {
+namespace fs = std::filesystem;
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void onStopSignal(int signal) { g_stop_signal = signal; }
+
+// Catches SIGINT, SIGTERM and SIGHUP for the sweep's lifetime, so that stopping a sweep (Ctrl-C,
+// scancel, a closed terminal) kills its runs instead of orphaning them; restores the previous
+// handlers afterwards. No SA_RESTART: the signal must interrupt the supervisor's poll().
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t i = 0; i < kSignals.size(); ++i) ::sigaction(kSignals[i], &action, &previous_[i]);
+  }
+  ~StopSignals() {
+    for (std::size_t i = 0; i < kSignals.size(); ++i) ::sigaction(kSignals[i], &previous_[i], nullptr);
+  }
+  int received() const { return g_stop_signal; }
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, 3> previous_{};
+};
+
+// A run between its start and its result line.
+struct ActiveRun {
+  RunSpec run;
+  fs::path instance;
+  RunFiles files;
+  bool validating = false;
+  ChildResult solve;
+  RunVerdict verdict;
+};
+
+}  // namespace
+
+SweepLayout sweepLayout(const fs::path& out_dir, const Shard& shard) {
+  const std::string stem = shard.whole() ? "results" : "results." + shard.label();
+  return {out_dir / (stem + ".jsonl"), out_dir / (stem + ".sweep.json"), out_dir / "instances",
+          out_dir / "runs"};
+}
+
+std::string sweepSolver() {
+  if (const char* solver = std::getenv("MRCR_SWEEP_SOLVER"); solver && *solver) return solver;
+  return currentExecutable();
+}
+
+SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
+  const std::vector<RunSpec> grid = expandGrid(config);
+  const std::vector<RunSpec> slice = shardSlice(grid, options.shard);
+  const SweepLayout layout = sweepLayout(options.out_dir, options.shard);
+
+  SweepSummary summary;
+  summary.sweep_id = sweepId(grid);
+  summary.results = layout.results;
+  summary.runs = slice.size();
+  ResultStore store(layout.results, summary.sweep_id);
+  summary.torn_bytes_cut = store.cutTornBytes();
+  recordSidecar(layout.sidecar, config,
+                {summary.sweep_id, options.shard.whole() ? "" : options.shard.label(), grid.size(),
+                 slice.size()});
+  std::vector<RunSpec> pending;
+  for (const RunSpec& run : slice)
+    if (!store.recorded(run.id)) pending.push_back(run);
+  summary.recorded_before = slice.size() - pending.size();
+
+  const InstanceSource source{config.instances_dir, layout.instances_dir, options.solver};
+  prepareInstances(pending, source);
+
+  StopSignals stop;
+  Supervisor supervisor;
+  std::map<Supervisor::Ticket, ActiveRun> active;
+  std::size_t next = 0, failures = 0;
+  bool stopping = false;
+  ProgressLine progress(config.name, slice.size(), summary.recorded_before);
+
+  auto record = [&](const ActiveRun& a) {
+    store.append(resultLine(summary.sweep_id, a.run, a.instance, a.verdict, a.solve));
+    ++summary.ran;
+    ++summary.statuses[toString(a.verdict.status)];
+    if (isFailure(a.verdict.status)) ++failures;
+  };
+
+  while (next < pending.size() || !active.empty()) {
+    if (stop.received() && !stopping) {
+      supervisor.stopAll();
+      stopping = true;
+    }
+    while (!stopping && active.size() < static_cast<std::size_t>(options.jobs) && next < pending.size()) {
+      ActiveRun a;
+      a.run = pending[next++];
+      a.instance = instancePath(a.run, source);
+      a.files = runFiles(layout.runs_dir, a.run);
+      fs::remove_all(a.files.dir);  // what an interrupted earlier attempt left
+      fs::create_directories(a.files.dir);
+      const auto ticket = supervisor.start(solveCommand(options.solver, a.run, a.instance, a.files),
+                                           a.files.solve_log, solveLimits(a.run, config.grace_s));
+      active.emplace(ticket, std::move(a));
+    }
+    if (active.empty()) break;
+    for (auto& [ticket, result] : supervisor.wait(std::chrono::milliseconds(1000))) {
+      auto node = active.extract(ticket);
+      ActiveRun& a = node.mapped();
+      if (result.stopped_by == StopReason::Shutdown) continue;  // not recorded: the resume reruns it
+      if (!a.validating) {
+        a.solve = result;
+        a.verdict = judgeSolve(result, a.files);
+        if (a.verdict.needs_validation) {
+          if (stopping) continue;
+          a.validating = true;
+          const auto validate = supervisor.start(validateCommand(options.solver, a.instance, a.files),
+                                                 a.files.validate_log, validateLimits(a.run));
+          active.emplace(validate, std::move(a));
+          continue;
+        }
+      } else {
+        applyValidation(a.verdict, result, a.files);
+      }
+      record(a);
+    }
+    progress.update(summary.recorded_before + summary.ran, failures, active.size());
+  }
+  progress.finish();
+  if (summary.recorded_before + summary.ran < slice.size()) summary.interrupted_by = stop.received();
+  return summary;
+}
+
+}  // namespace mrcr::runner

@@ -1,0 +1,53 @@
+// SweepConfig: what `mrcr sweep CONFIG` runs (issue #5, item 1). The file is JSON; its schema is
+// documented in docs/experiments.md and enforced in SweepConfig.cpp: unknown keys and wrong
+// values are errors naming the key path.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mrcr::runner {
+
+// Instances of one generator kind: every (exit, n, seed) combination. Such an instance is read
+// from the bundled directory when it is there, otherwise generated (InstanceSource.hpp).
+struct FamilySpec {
+  std::string kind;                 // "cluttered" | "scattered" (the paper's Fig. 7)
+  std::vector<int> objects;         // n values
+  std::vector<int> seeds;
+  std::vector<std::string> exits;   // "narrow" | "wide" (MODEL.md, defaults of the generator)
+};
+
+struct PlannerSpec {
+  std::string name;
+  std::vector<bool> lookahead;      // paper Sec. IV "With Lookahead"; each value is a grid axis
+};
+
+struct SweepConfig {
+  std::string source;               // the file as named on the command line, for messages
+  nlohmann::json document;          // the file as read, kept in the sidecar
+  std::string name;                 // defaults to the file's stem
+  std::vector<FamilySpec> families;
+  std::vector<int> robots;          // k values
+  std::vector<PlannerSpec> planners;
+  std::optional<double> time_limit_s;
+  std::optional<int> memory_limit_mb;
+  int threads = 1;                  // per run
+  int repetitions = 1;              // planner seeds 1..repetitions
+  double grace_s = 5;               // SIGTERM at limit + grace, SIGKILL one more grace later
+  std::optional<std::filesystem::path> instances_dir;  // resolved against the config's folder
+};
+
+// `isKnownPlanner` decides which planner names are accepted (nullptr: any name, used when the
+// solver is overridden by MRCR_SWEEP_SOLVER and defines its own names).
+using PlannerCheck = std::function<bool(const std::string&)>;
+
+SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& source,
+                             const std::filesystem::path& base_dir,
+                             const PlannerCheck& isKnownPlanner);
+// Reads `path`; malformed JSON is reported with its line and column.
+SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnownPlanner);
+
+}  // namespace mrcr::runner
