@@ -66,6 +66,9 @@ mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boo
 
 mrcr_glob(RUNNER_SRC experiments/*.cpp)
 mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC} DEPS mrcr_engine mrcr_validate)
+# A sweep's sidecar records the build type and asks git for the revision of this source tree.
+target_compile_definitions(mrcr_runner PRIVATE MRCR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                           MRCR_GIT_DIR="${PROJECT_SOURCE_DIR}")
 
 mrcr_glob(CLI_SRC tools/cli/*.cpp)
 add_executable(mrcr ${CLI_SRC})
