@@ -54,7 +54,7 @@ function(mrcr_layer name)
 endfunction()
 
 mrcr_glob(MODEL_SRC engine/model/*.cpp engine/plan/*.cpp instances/io/*.cpp)
-mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
+mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::boost)
 
 mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
 mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
@@ -79,7 +79,8 @@ mrcr_glob(BENCH_SRC tools/bench/*.cpp)
 foreach(src ${BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE mrcr_runner mrcr_engine mrcr_validate)
+  target_link_libraries(${name} PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
+  target_compile_definitions(${name} PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 include(CTest)
@@ -93,4 +94,8 @@ if(BUILD_TESTING)
     MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRCR_CLI="$<TARGET_FILE:mrcr>")
   add_dependencies(mrcr_tests mrcr)
   catch_discover_tests(mrcr_tests TEST_PREFIX "mrcr:" PROPERTIES TIMEOUT 600)
+  # The tests of parallel code (Catch2 tag [parallel]) once more under the label `parallel`, so
+  # the TSan build can run just them: `ctest --preset tsan -L parallel`.
+  catch_discover_tests(mrcr_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
+                       PROPERTIES TIMEOUT 900 LABELS parallel)
 endif()
