@@ -3,7 +3,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/pidfd.h>
+#include <sys/syscall.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +16,10 @@
 
 namespace mrcr::runner {
 namespace {
+
+// glibc 2.36's <sys/pidfd.h> declares pidfd_open without extern "C", so C++ cannot link it:
+// call the system call directly (Linux >= 5.3).
+int openPidfd(pid_t pid) { return static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)); }
 
 [[noreturn]] void throwErrno(const std::string& what) {
   throw std::system_error(errno, std::generic_category(), what);
@@ -67,7 +71,7 @@ SpawnedChild spawnInOwnGroup(const std::vector<std::string>& argv, const std::fi
     ::waitpid(pid, nullptr, 0);
     throw InputError("cannot execute " + argv[0] + ": " + std::strerror(exec_errno));
   }
-  const int pidfd = ::pidfd_open(pid, 0);
+  const int pidfd = openPidfd(pid);
   if (pidfd < 0) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, nullptr, 0);

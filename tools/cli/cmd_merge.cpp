@@ -2,6 +2,7 @@
 // Exit 0 merged, 1 incomplete with --require-complete, 2 files that cannot be merged.
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "experiments/MergeResults.hpp"
 #include "tools/cli/Command.hpp"

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "engine/planner/Planner.hpp"
+#include "experiments/ChildProcess.hpp"
 #include "experiments/Environment.hpp"
 #include "experiments/InstanceSource.hpp"
 #include "experiments/ProgressLine.hpp"
