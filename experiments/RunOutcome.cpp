@@ -94,7 +94,7 @@ ChildLimits solveLimits(const RunSpec& run, double grace_s) {
 
 std::vector<std::string> validateCommand(const std::string& solver, const fs::path& instance,
                                          const RunFiles& files) {
-  return {solver, "validate", instance.string(), files.plan.string()};
+  return {solver, "sweep-validate", instance.string(), files.plan.string()};
 }
 
 ChildLimits validateLimits(const RunSpec& run) {
@@ -139,7 +139,8 @@ RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files) {
 void applyValidation(RunVerdict& verdict, const ChildResult& validate, const RunFiles& files) {
   verdict.needs_validation = false;
   if (validate.exit_code == 0 && validate.stopped_by == StopReason::None) return;
-  if (validate.exit_code == 1) {
+  // 1: rules broken; 2: the plan file itself is malformed (the instance was read fine by solve).
+  if (validate.stopped_by == StopReason::None && (validate.exit_code == 1 || validate.exit_code == 2)) {
     verdict.status = RunStatus::Invalid;
     verdict.error = logExcerpt(files.validate_log);
     return;

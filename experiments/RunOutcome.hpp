@@ -1,5 +1,6 @@
 // How one run's processes become its recorded status and result line (issue #5, items 1-2).
-// A run is `mrcr solve` and then, for a plan with trips to check, `mrcr validate`:
+// A run is `mrcr solve` and then, for a plan with trips to check, `mrcr sweep-validate` (the
+// independent validator, tools/validate):
 //   runner stopped it at the wall-time limit            -> timeout
 //   runner stopped it at the memory limit, or exit 3    -> out_of_memory  (3: main's bad_alloc)
 //   any other signal, exit code or unreadable plan      -> crash
