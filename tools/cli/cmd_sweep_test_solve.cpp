@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -51,21 +52,30 @@ struct TestSolveArgs {
       char* chunk = static_cast<char*>(std::malloc(kChunk));
       if (chunk) std::memset(chunk, 1, kChunk);  // touched, so it counts as resident
       chunks.push_back(chunk);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
+// Planners named test-* that end up here plan with greedy.
 int realSolve(const TestSolveArgs& a, bool drop_last_trip) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
   mrcr::SolveSettings st;
-  st.planner = drop_last_trip ? "greedy" : a.planner;
+  st.planner = a.planner.rfind("test-", 0) == 0 ? "greedy" : a.planner;
   st.request.robots = a.robots;
   st.request.lookahead = a.lookahead == "on";
   st.request.seed = a.seed;
   st.request.limits = {a.time_limit, a.memory_mb, a.threads};
   mrcr::SolveOutcome out = mrcr::solveInstance(instance, st);
-  if (drop_last_trip && !out.plan.trips.empty()) out.plan.trips.pop_back();
+  if (drop_last_trip && !out.plan.trips.empty()) {
+    // Only "an object is never lifted" is wrong: makespan and bounds are made to fit the rest.
+    out.plan.trips.pop_back();
+    out.plan.makespan = 0;
+    for (const mrcr::Trip& t : out.plan.trips) out.plan.makespan = std::max(out.plan.makespan, t.drop_end);
+    out.plan.lower_bound = 0;
+    out.plan.single_robot_optimum.reset();
+  }
   out.plan.planner = a.planner;
   mrcr::savePlan(out.plan, a.output);
   std::cout << out.summary << "\n";

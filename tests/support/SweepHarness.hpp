@@ -1,0 +1,120 @@
+// SweepHarness: running the real `mrcr` binary from tests of the sweep runner (issue #5, item 7):
+// a scratch folder per test, config files written into it, `mrcr sweep/merge/report` run with
+// their exit code and output captured, and results files read back. MRCR_CLI is the binary
+// under test (CMakeLists.txt); `useTestSolver` routes `solve` to the hidden `sweep-test-solve`.
+#pragma once
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace mrcr::test {
+
+struct CommandOutput {
+  int exit_code = -1;
+  std::string out, err;
+  std::vector<std::string> errLines() const {
+    std::vector<std::string> lines;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+};
+
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string shellQuoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+class SweepHarness {
+ public:
+  explicit SweepHarness(const std::string& name)
+      : dir_(std::filesystem::temp_directory_path() /
+             ("mrcr-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~SweepHarness() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+
+  std::filesystem::path write(const std::string& file, const std::string& text) const {
+    const auto path = dir_ / file;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  std::filesystem::path writeJson(const std::string& file, const nlohmann::json& j) const {
+    return write(file, j.dump(2));
+  }
+
+  // Makes later runs drive `sweep-test-solve` instead of `solve` (docs/experiments.md).
+  void useTestSolver() {
+    const auto wrapper = write("test-solver.sh",
+                               "#!/bin/sh\n"
+                               "if [ \"$1\" = solve ]; then shift; exec " + shellQuoted(MRCR_CLI) +
+                                   " sweep-test-solve \"$@\"; fi\n"
+                               "exec " + shellQuoted(MRCR_CLI) + " \"$@\"\n");
+    std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+    env_["MRCR_SWEEP_SOLVER"] = wrapper.string();
+  }
+  const std::map<std::string, std::string>& env() const { return env_; }
+
+  // `mrcr ARGS...` run to completion in the scratch folder.
+  CommandOutput mrcr(const std::vector<std::string>& args) const {
+    std::string command = "cd " + shellQuoted(dir_.string()) + " && ";
+    for (const auto& [key, value] : env_) command += key + "=" + shellQuoted(value) + " ";
+    command += shellQuoted(MRCR_CLI);
+    for (const std::string& a : args) command += " " + shellQuoted(a);
+    const auto out = dir_ / ".stdout", err = dir_ / ".stderr";
+    command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
+    const int status = std::system(command.c_str());
+    CommandOutput result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = readText(out);
+    result.err = readText(err);
+    return result;
+  }
+
+ private:
+  std::filesystem::path dir_;
+  std::map<std::string, std::string> env_;
+};
+
+// The lines of a results file (each one parsed; a torn last line would throw here on purpose).
+inline std::vector<nlohmann::json> resultLines(const std::filesystem::path& path) {
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(readText(path));
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
+// run id -> the line, requiring that no run appears twice.
+inline std::map<std::string, nlohmann::json> byRun(const std::vector<nlohmann::json>& lines,
+                                                   std::size_t* duplicates = nullptr) {
+  std::map<std::string, nlohmann::json> runs;
+  std::size_t dup = 0;
+  for (const auto& line : lines)
+    if (!runs.emplace(line.at("run").get<std::string>(), line).second) ++dup;
+  if (duplicates) *duplicates = dup;
+  return runs;
+}
+
+}  // namespace mrcr::test

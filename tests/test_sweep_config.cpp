@@ -1,0 +1,136 @@
+// Sweep configs (issue #5, items 1 and 7): the grid a config expands to, stable run ids, shards
+// that partition the grid, and config mistakes reported as one line naming the key.
+#include <catch2/catch.hpp>
+#include <set>
+
+#include "engine/model/InputError.hpp"
+#include "experiments/RunGrid.hpp"
+#include "experiments/RunId.hpp"
+#include "experiments/SweepConfig.hpp"
+#include "tests/support/SweepHarness.hpp"
+
+using namespace mrcr::runner;
+using nlohmann::json;
+
+namespace {
+
+const PlannerCheck kPlanners = [](const std::string& name) {
+  return name == "greedy" || name == "mcts" || name == "crp-dp";
+};
+
+json validConfig() {
+  return json::parse(R"({
+    "name": "t",
+    "families": [{"kind": "cluttered", "objects": {"from": 5, "to": 7}, "seeds": [1, 2]},
+                 {"kind": "scattered", "objects": [5], "seeds": [3], "exit": ["narrow", "wide"]}],
+    "robots": [1, 2],
+    "planners": ["greedy", {"name": "mcts", "lookahead": ["on", "off"]}],
+    "time_limit_s": 2.5, "memory_limit_mb": 512, "repetitions": 2
+  })");
+}
+
+SweepConfig parse(const json& j) { return parseSweepConfig(j, "t.json", ".", kPlanners); }
+
+std::string errorOf(const json& j) {
+  try {
+    parse(j);
+  } catch (const mrcr::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("a config expands to the full grid with distinct, stable run ids", "[sweep]") {
+  const auto grid = expandGrid(parse(validConfig()));
+  // (3 n x 2 seeds + 2 exits x 1 n x 1 seed) x 2 k x (1 + 2 planner settings) x 2 repetitions
+  REQUIRE(grid.size() == (3 * 2 + 2) * 2 * 3 * 2);
+  std::set<std::string> ids;
+  for (const RunSpec& run : grid) ids.insert(run.id);
+  CHECK(ids.size() == grid.size());
+  CHECK(grid[0].kind == "cluttered");
+  CHECK(grid[0].objects == 5);
+  CHECK(grid[0].time_limit_s == 2.5);
+  // The id hashes the parameters only: the same run in a differently named sweep has the same id.
+  json renamed = validConfig();
+  renamed["name"] = "other";
+  CHECK(expandGrid(parse(renamed))[7].id == grid[7].id);
+  CHECK(sweepId(expandGrid(parse(renamed))) == sweepId(grid));
+  // ... and a change of any parameter changes the sweep.
+  json changed = validConfig();
+  changed["time_limit_s"] = 3;
+  CHECK(sweepId(expandGrid(parse(changed))) != sweepId(grid));
+  // FNV-1a of the canonical parameter text: fixed forever, or old results stop matching.
+  CHECK(canonicalId(json{{"a", 1}}) == canonicalId(json::parse(R"({"a":1})")));
+  CHECK(canonicalId(json::array()) == "09612b07b5ecb5a5");  // fnv1a64("[]")
+}
+
+TEST_CASE("shards partition the grid deterministically", "[sweep]") {
+  const auto grid = expandGrid(parse(validConfig()));
+  std::multiset<std::string> seen;
+  for (int i = 0; i < 5; ++i) {
+    const auto slice = shardSlice(grid, parseShard(std::to_string(i) + "/5"));
+    CHECK(slice.size() >= grid.size() / 5);
+    CHECK(slice.size() <= grid.size() / 5 + 1);
+    for (const RunSpec& run : slice) seen.insert(run.id);
+  }
+  CHECK(seen.size() == grid.size());
+  CHECK(std::set<std::string>(seen.begin(), seen.end()).size() == grid.size());
+  for (const char* bad : {"5/5", "-1/5", "1", "a/b", "1/0", "1/5x"})
+    CHECK_THROWS_AS(parseShard(bad), mrcr::InputError);
+}
+
+TEST_CASE("config mistakes name the file and the key", "[sweep]") {
+  json j = validConfig();
+  j["planners"][1]["lookahead"] = 3;
+  CHECK_THAT(errorOf(j), Catch::StartsWith("t.json: planners[1].lookahead: expected \"on\"|\"off\""));
+
+  j = validConfig();
+  j["families"][0]["seedz"] = j["families"][0]["seeds"];
+  CHECK_THAT(errorOf(j), Catch::StartsWith("t.json: families[0].seedz: unknown key"));
+
+  j = validConfig();
+  j.erase("robots");
+  CHECK(errorOf(j) == "t.json: robots: missing (required)");
+
+  j = validConfig();
+  j["robots"] = {1, 0};
+  CHECK(errorOf(j) == "t.json: robots[1]: expected an integer >= 1, got 0");
+
+  j = validConfig();
+  j["planners"][0] = "dijkstra";
+  CHECK(errorOf(j) == "t.json: planners[0]: unknown planner \"dijkstra\"");
+
+  j = validConfig();
+  j["families"][1]["kind"] = "messy";
+  CHECK_THAT(errorOf(j), Catch::StartsWith("t.json: families[1].kind: expected \"cluttered\"|\"scattered\""));
+
+  j = validConfig();
+  j["time_limit_s"] = -1;
+  CHECK(errorOf(j) == "t.json: time_limit_s: expected a number > 0, got -1");
+
+  j = validConfig();
+  j["planners"].push_back("greedy");
+  CHECK_NOTHROW(parse(j));  // each entry is fine on its own; expanding finds the duplicate
+  CHECK_THROWS_WITH(expandGrid(parse(j)), Catch::Contains("the same run twice"));
+}
+
+TEST_CASE("mrcr sweep with a bad config prints one line naming the key and exits 2", "[sweep]") {
+  mrcr::test::SweepHarness h("sweep-config");
+  json j = validConfig();
+  j["families"][0]["objects"] = {5, "ten"};
+  h.writeJson("bad.json", j);
+  const auto r = h.mrcr({"sweep", "bad.json", "-o", "out"});
+  CHECK(r.exit_code == 2);
+  REQUIRE(r.errLines().size() == 1);
+  CHECK(r.errLines()[0] == "mrcr: error: bad.json: families[0].objects[1]: expected an integer >= 1, got \"ten\"");
+  CHECK(r.out.empty());
+  CHECK_FALSE(std::filesystem::exists(h.dir() / "out"));  // nothing half-written
+
+  h.write("broken.json", "{\n  \"name\": \"x\",\n  \"robots\": [1,, 2]\n}\n");
+  const auto broken = h.mrcr({"sweep", "broken.json"});
+  CHECK(broken.exit_code == 2);
+  REQUIRE(broken.errLines().size() == 1);
+  CHECK_THAT(broken.errLines()[0], Catch::Contains("broken.json: line 3, column"));
+}

@@ -1,0 +1,89 @@
+// What a sweep leaves for people and clusters (issue #5, items 2, 5 and 6): the results file's
+// torn-line handling, the markdown report's cells, and the Slurm array grouping.
+#include <catch2/catch.hpp>
+
+#include "engine/model/InputError.hpp"
+#include "experiments/Report.hpp"
+#include "experiments/ResultStore.hpp"
+#include "experiments/SlurmScript.hpp"
+#include "experiments/SweepConfig.hpp"
+#include "tests/support/SweepHarness.hpp"
+
+using namespace mrcr::runner;
+using nlohmann::json;
+
+TEST_CASE("a results file: torn last line cut, damage elsewhere refused", "[sweep]") {
+  mrcr::test::SweepHarness h("sweep-store");
+  const auto path = h.dir() / "r.jsonl";
+  {
+    ResultStore store(path, "s1");
+    store.append({{"sweep", "s1"}, {"run", "a"}});
+    store.append({{"sweep", "s1"}, {"run", "b"}});
+    CHECK_THROWS(store.append({{"sweep", "s1"}, {"run", "a"}}));  // never twice
+    // A second writer of the same file is refused while the first holds it.
+    CHECK_THROWS_WITH(ResultStore(path, "s1"), Catch::Contains("another sweep is writing"));
+  }
+  std::ofstream(path, std::ios::app) << R"({"sweep":"s1","run":"c")";  // no newline: torn
+  {
+    ResultStore store(path, "s1");
+    CHECK(store.size() == 2);
+    CHECK(store.cutTornBytes() > 0);
+    CHECK_FALSE(store.recorded("c"));
+    store.append({{"sweep", "s1"}, {"run", "c"}});
+  }
+  CHECK(mrcr::test::resultLines(path).size() == 3);
+  CHECK_THROWS_WITH(ResultStore(path, "s2"), Catch::Contains("holds results of sweep s1"));
+
+  h.write("bad.jsonl", "{\"sweep\":\"s\",\"run\":\"a\"}\nnot json\n{\"sweep\":\"s\",\"run\":\"b\"}\n");
+  CHECK_THROWS_WITH(readResultFile(h.dir() / "bad.jsonl"), Catch::EndsWith("bad.jsonl:2: not a JSON line (the file is damaged: remove that line)"));
+}
+
+TEST_CASE("the report gives mean and spread per cell and the speed-up over one robot", "[sweep]") {
+  std::vector<json> lines;
+  auto line = [&](int k, int seed, const char* status, double makespan, double t1, double wall) {
+    json j = {{"kind", "cluttered"}, {"exit", "narrow"}, {"planner", "greedy"}, {"lookahead", true},
+              {"robots", k}, {"objects", 10}, {"seed", seed}, {"rep", 1}, {"status", status},
+              {"makespan", makespan}, {"ratio", makespan / t1}, {"stats", {{"wall_s", wall}}}};
+    if (std::string(status) != "solved") j["makespan"] = nullptr, j["ratio"] = nullptr;
+    lines.push_back(j);
+  };
+  line(1, 1, "solved", 100, 100, 1.0);
+  line(1, 2, "solved", 120, 120, 3.0);
+  line(2, 1, "solved", 60, 100, 0.5);
+  line(2, 2, "solved", 66, 120, 0.5);
+  line(2, 3, "timeout", 0, 1, 9.0);
+  const std::string report = markdownReport(lines);
+  INFO(report);
+  // k = 2: ratios 0.6 and 0.55 -> mean 0.575, sd 0.035; the timeout is counted, not averaged.
+  CHECK_THAT(report, Catch::Contains("| cluttered | narrow | greedy | on | 2 | 10 | 3 | 2 | 0.575 ± 0.035 | 0.5 ± 0 | 1 timeout |"));
+  CHECK_THAT(report, Catch::Contains("| cluttered | narrow | greedy | on | 1 | 10 | 2 | 2 | 1.000 ± 0.000 | 2 ± 1.4 | - |"));
+  // Speed-up: 100/60 = 1.667 and 120/66 = 1.818 -> 1.74 ± 0.11.
+  CHECK_THAT(report, Catch::Contains("| cluttered | narrow | greedy | on | 2 | 10 | 2 | 1.74 ± 0.11 |"));
+}
+
+TEST_CASE("the Slurm scripts group runs into at most max-array tasks", "[sweep]") {
+  mrcr::test::SweepHarness h("sweep-slurm");
+  const SweepConfig config = parseSweepConfig(json::parse(R"({
+    "name": "fig", "families": [{"kind": "scattered", "objects": [5], "seeds": [1]}],
+    "robots": [1], "planners": ["greedy"], "time_limit_s": 60, "memory_limit_mb": 1000
+  })"), "fig.json", ".", nullptr);
+  SlurmOptions options;
+  options.script_dir = h.dir() / "slurm";
+  options.config = "/abs/fig.json";
+  options.out_dir = "/abs/out";
+  options.mrcr = "/abs/mrcr";
+  options.max_array = 4;
+  const SlurmScripts s = emitSlurm(config, 10, options);
+  CHECK(s.tasks == 4);
+  CHECK(s.runs_per_task == 3);
+  const std::string array = mrcr::test::readText(s.array_script);
+  CHECK_THAT(array, Catch::Contains("#SBATCH --array=0-3\n"));
+  CHECK_THAT(array, Catch::Contains("--shard \"${SLURM_ARRAY_TASK_ID}/4\""));
+  CHECK_THAT(array, Catch::Contains("#SBATCH --mem=1512M\n"));
+  const std::string merge = mrcr::test::readText(s.merge_script);
+  CHECK_THAT(merge, Catch::Contains("merge --require-complete -o '/abs/out/results.jsonl'"));
+  CHECK_THAT(merge, Catch::Contains("'/abs/out/results.shard-3-of-4.jsonl'"));
+  CHECK_THAT(mrcr::test::readText(s.submit_script), Catch::Contains("--dependency=afterok:"));
+  // Fewer runs than max-array: one run per task.
+  CHECK(emitSlurm(config, 3, options).tasks == 3);
+}
