@@ -27,6 +27,7 @@ host=$(hostname -s)
 ctld_port=$((20000 + $$ % 20000))
 slurmd_port=$((ctld_port + 1))
 started_munged=0
+munged_pid=/run/munge/mrcr-slurm-test.$$.pid
 pids=()
 
 cleanup() {
@@ -35,8 +36,9 @@ cleanup() {
   for pid in "${pids[@]}"; do
     for _ in $(seq 50); do $SUDO kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
   done
-  if [ "$started_munged" = 1 ] && [ -f "$work/munged.pid" ]; then
-    $SUDO kill "$(cat "$work/munged.pid")" 2>/dev/null || true
+  if [ "$started_munged" = 1 ] && [ -f "$munged_pid" ]; then
+    $SUDO kill "$(cat "$munged_pid")" 2>/dev/null || true
+    $SUDO rm -f "$munged_pid"
   fi
   if [ "$rc" -ne 0 ]; then
     echo "slurm-test: FAILED (exit $rc); logs:" >&2
@@ -59,9 +61,9 @@ if ! munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
     $SUDO chown munge:munge /etc/munge/munge.key
     $SUDO chmod 400 /etc/munge/munge.key
   fi
-  $SUDO runuser -u munge -- munged --pid-file="$work/munged.pid.tmp" 2>"$work/munged.log" ||
+  # munged runs as munge, so its pid file goes where munge may write.
+  $SUDO runuser -u munge -- munged --pid-file="$munged_pid" 2>"$work/munged.log" ||
     { cat "$work/munged.log" >&2; exit 1; }
-  $SUDO cp "$work/munged.pid.tmp" "$work/munged.pid" 2>/dev/null || true
   started_munged=1
   for _ in $(seq 50); do munge -n 2>/dev/null | unmunge >/dev/null 2>&1 && break; sleep 0.1; done
   munge -n | unmunge >/dev/null
