@@ -22,7 +22,9 @@ struct Cell {
 };
 
 Cell cellOf(const nlohmann::json& line) {
-  return {line.value("kind", "?"),      line.value("exit", "?"),  line.value("planner", "?"),
+  // A planner setting's label (PlannerSpec::label) names its lines; plain runs have none.
+  const std::string planner = line.value("label", line.value("planner", "?"));
+  return {line.value("kind", "?"),      line.value("exit", "?"),  planner,
           line.value("lookahead", true), line.value("robots", 0), line.value("objects", 0)};
 }
 

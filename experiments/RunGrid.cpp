@@ -17,6 +17,9 @@ nlohmann::json runParameters(const RunSpec& run) {
                       {"rep", run.rep}};
   p["time_limit_s"] = run.time_limit_s ? nlohmann::json(*run.time_limit_s) : nlohmann::json();
   p["memory_limit_mb"] = run.memory_limit_mb ? nlohmann::json(*run.memory_limit_mb) : nlohmann::json();
+  // Only when used, so that adding these keys did not change the ids of plain runs.
+  if (!run.options.empty()) p["options"] = run.options;
+  if (run.label != run.planner) p["label"] = run.label;
   return p;
 }
 
@@ -38,6 +41,8 @@ std::vector<RunSpec> expandGrid(const SweepConfig& config) {
                   run.exit = exit;
                   run.robots = k;
                   run.planner = planner.name;
+                  run.label = planner.label;
+                  run.options = planner.options;
                   run.lookahead = lookahead;
                   run.time_limit_s = config.time_limit_s;
                   run.memory_limit_mb = config.memory_limit_mb;

@@ -18,6 +18,8 @@ struct RunSpec {
   std::string exit;                 // "narrow" | "wide"
   int robots = 1;
   std::string planner;
+  std::string label;                // PlannerSpec::label
+  nlohmann::json options = nlohmann::json::object();
   bool lookahead = true;
   std::optional<double> time_limit_s;
   std::optional<int> memory_limit_mb;

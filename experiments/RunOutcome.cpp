@@ -80,6 +80,8 @@ std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& 
     argv.insert(argv.end(), {"--time-limit", limit});
   }
   if (run.memory_limit_mb) argv.insert(argv.end(), {"--memory-limit", std::to_string(*run.memory_limit_mb)});
+  for (const auto& [key, value] : run.options.items())
+    argv.insert(argv.end(), {"--option", key + "=" + (value.is_string() ? value.get<std::string>() : value.dump())});
   argv.insert(argv.end(), {"-o", files.plan.string()});
   return argv;
 }

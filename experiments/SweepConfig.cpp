@@ -28,7 +28,18 @@ PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanne
     nameField = f;
     planner.lookahead = {true};
   } else {
-    f.requireObject({"name", "lookahead"});
+    f.requireObject({"name", "label", "lookahead", "options"});
+    if (auto label = f.optional("label")) planner.label = label->string();
+    if (auto options = f.optional("options")) {
+      if (!options->json().is_object())
+        options->fail("expected an object of planner options, got " + ConfigField::shown(options->json()));
+      for (const auto& [key, value] : options->json().items()) {
+        const ConfigField option = (*options)[key.c_str()];
+        if (!value.is_primitive() || value.is_null())
+          option.fail("expected a number, string or boolean, got " + ConfigField::shown(value));
+      }
+      planner.options = options->json();
+    }
     nameField = f["name"];
     planner.lookahead.clear();
     if (auto la = f.optional("lookahead")) {
@@ -38,6 +49,7 @@ PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanne
     }
   }
   planner.name = nameField->string();
+  if (planner.label.empty()) planner.label = planner.name;
   if (isKnownPlanner && !isKnownPlanner(planner.name))
     nameField->fail("unknown planner \"" + planner.name + "\"");
   return planner;
@@ -59,8 +71,13 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   if (auto d = root.optional("description")) d->string();
   for (const ConfigField& f : root["families"].elements()) config.families.push_back(parseFamily(f));
   config.robots = root["robots"].integerList(1);
-  for (const ConfigField& f : root["planners"].elements())
+  for (const ConfigField& f : root["planners"].elements()) {
     config.planners.push_back(parsePlanner(f, isKnownPlanner));
+    for (std::size_t i = 0; i + 1 < config.planners.size(); ++i)
+      if (config.planners[i].label == config.planners.back().label)
+        f.fail("planner label \"" + config.planners.back().label + "\" is also planners[" +
+               std::to_string(i) + "]: give each setting its own \"label\"");
+  }
   if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->number(0);
   if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->integer(1);
   if (auto t = root.optional("threads")) config.threads = t->integer(1);

@@ -1,5 +1,5 @@
 // SweepConfig: what `mrcr sweep CONFIG` runs (issue #5, item 1). The file is JSON; its schema is
-// documented in docs/experiments.md and enforced in SweepConfig.cpp: unknown keys and wrong
+// documented in docs/experiments.md ("Config") and enforced in SweepConfig.cpp: unknown keys and wrong
 // values are errors naming the key path.
 #pragma once
 #include <filesystem>
@@ -22,7 +22,9 @@ struct FamilySpec {
 
 struct PlannerSpec {
   std::string name;
+  std::string label;                // how results, reports and plots call it; defaults to name
   std::vector<bool> lookahead;      // paper Sec. IV "With Lookahead"; each value is a grid axis
+  nlohmann::json options = nlohmann::json::object();  // `mrcr solve --option KEY=VALUE` each
 };
 
 struct SweepConfig {

@@ -6,6 +6,7 @@
 #include "engine/model/InputError.hpp"
 #include "experiments/RunGrid.hpp"
 #include "experiments/RunId.hpp"
+#include "experiments/RunOutcome.hpp"
 #include "experiments/SweepConfig.hpp"
 #include "tests/support/SweepHarness.hpp"
 
@@ -112,7 +113,11 @@ TEST_CASE("config mistakes name the file and the key", "[sweep]") {
 
   j = validConfig();
   j["planners"].push_back("greedy");
-  CHECK_NOTHROW(parse(j));  // each entry is fine on its own; expanding finds the duplicate
+  CHECK_THAT(errorOf(j), Catch::StartsWith("t.json: planners[2]: planner label \"greedy\" is also planners[0]"));
+
+  j = validConfig();
+  j["families"].push_back(j["families"][0]);
+  CHECK_NOTHROW(parse(j));  // each family is fine on its own; expanding finds the duplicate
   CHECK_THROWS_WITH(expandGrid(parse(j)), Catch::Contains("the same run twice"));
 }
 
@@ -133,4 +138,40 @@ TEST_CASE("mrcr sweep with a bad config prints one line naming the key and exits
   CHECK(broken.exit_code == 2);
   REQUIRE(broken.errLines().size() == 1);
   CHECK_THAT(broken.errLines()[0], Catch::Contains("broken.json: line 3, column"));
+}
+
+TEST_CASE("planner options and labels make distinct settings of one planner", "[sweep]") {
+  json j = validConfig();
+  j["planners"] = json::parse(R"(["mcts", {"name": "mcts", "label": "mcts-64", "options": {"iterations": 64}}])");
+  const auto grid = expandGrid(parse(j));
+  std::set<std::string> labels;
+  for (const RunSpec& run : grid) labels.insert(run.label);
+  CHECK(labels == std::set<std::string>{"mcts", "mcts-64"});
+  const auto tuned = std::find_if(grid.begin(), grid.end(), [](const RunSpec& r) { return r.label == "mcts-64"; });
+  REQUIRE(tuned != grid.end());
+  CHECK(runParameters(*tuned)["options"] == json{{"iterations", 64}});
+  const auto argv = solveCommand("mrcr", *tuned, "i.json", runFiles("runs", *tuned));
+  CHECK(std::find(argv.begin(), argv.end(), "iterations=64") != argv.end());
+  // A plain run's parameters carry no options or label key (its id predates them).
+  CHECK_FALSE(runParameters(grid.front()).contains("options"));
+  CHECK_FALSE(runParameters(grid.front()).contains("label"));
+
+  j["planners"][1].erase("label");
+  CHECK_THAT(errorOf(j), Catch::StartsWith("t.json: planners[1]: planner label \"mcts\" is also planners[0]"));
+  j["planners"][1]["label"] = "x";
+  j["planners"][1]["options"]["iterations"] = json::array({1});
+  CHECK(errorOf(j) == "t.json: planners[1].options.iterations: expected a number, string or boolean, got [1]");
+}
+
+TEST_CASE("the paper's sweep configs parse and expand", "[sweep]") {
+  const std::map<std::string, std::size_t> runs = {{"fig8", 2 * 11 * 10 * 6}, {"fig9", 4 * 10 * 5 * 2},
+                                                   {"fig10", 11 * 10 * 4 * 2}};
+  for (const auto& [name, count] : runs) {
+    INFO(name);
+    // Any planner name: dp, dp-pareto and astar register in their own files.
+    const SweepConfig config =
+        loadSweepConfig(std::string(MRCR_SOURCE_DIR) + "/experiments/paper/" + name + ".json", nullptr);
+    CHECK(config.name == name);
+    CHECK(expandGrid(config).size() == count);
+  }
 }

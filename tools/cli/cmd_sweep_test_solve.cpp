@@ -37,6 +37,7 @@ struct TestSolveArgs {
   int robots = 2, threads = 1;
   double time_limit = 300, memory_mb = 0;
   std::uint64_t seed = 1;
+  std::vector<std::string> options;  // accepted and ignored: test planners have none
 };
 
 [[noreturn]] void sleepForever() {
@@ -123,6 +124,7 @@ mrcr::cli::RegisterCommand reg{
       sub.add_option("--memory-limit", a->memory_mb);
       sub.add_option("--threads", a->threads);
       sub.add_option("--seed", a->seed);
+      sub.add_option("--option", a->options);
       return [a] { return runTestSolve(*a); };
     }};
 
