@@ -87,3 +87,29 @@ TEST_CASE("the Slurm scripts group runs into at most max-array tasks", "[sweep]"
   // Fewer runs than max-array: one run per task.
   CHECK(emitSlurm(config, 3, options).tasks == 3);
 }
+
+TEST_CASE("tools/plot_results.py turns results into PNG and PDF figures", "[sweep][plot]") {
+  mrcr::test::SweepHarness h("sweep-plot");
+  std::string lines;
+  for (int k : {1, 2})
+    for (int n : {5, 6})
+      for (int seed : {1, 2}) {
+        const double makespan = 100.0 * n / k + seed;
+        lines += json{{"sweep", "s"}, {"run", std::to_string(k * 100 + n * 10 + seed)},
+                      {"kind", "cluttered"}, {"exit", "narrow"}, {"planner", "greedy"},
+                      {"lookahead", k == 2}, {"robots", k}, {"objects", n}, {"seed", seed}, {"rep", 1},
+                      {"status", "solved"}, {"makespan", makespan}, {"T1", nullptr},
+                      {"wall_s", 0.1}, {"stats", {{"wall_s", 0.01 * n}}}}.dump() + "\n";
+      }
+  h.write("r.jsonl", lines);
+  const std::string command = std::string(MRCR_SOURCE_DIR) + "/tools/plot_results.py " +
+                              (h.dir() / "r.jsonl").string() + " -o " + (h.dir() / "fig").string() +
+                              " > " + (h.dir() / "plot.log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  INFO(mrcr::test::readText(h.dir() / "plot.log"));
+  REQUIRE(status == 0);
+  CHECK(mrcr::test::readText(h.dir() / "fig.png").substr(1, 3) == "PNG");
+  CHECK(mrcr::test::readText(h.dir() / "fig.pdf").substr(0, 5) == "%PDF-");
+  // No T1 in these runs: the ratio falls back to makespan / the k = 1 makespan of each instance.
+  CHECK_THAT(mrcr::test::readText(h.dir() / "plot.log"), Catch::Contains("8 solved runs of 8"));
+}
