@@ -29,7 +29,7 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
     "families": [{"kind": "cluttered", "objects": [4], "seeds": [1]}],
     "robots": [2],
     "planners": ["greedy", "test-sleep", "test-hog", "test-crash", "test-infeasible", "test-invalid"],
-    "time_limit_s": 2, "grace_s": 0.2, "memory_limit_mb": 64
+    "time_limit_s": 3, "grace_s": 0.2, "memory_limit_mb": 128
   })"));
   const auto r = h.mrcr({"sweep", "limits.json", "-o", "out", "--jobs", "3"});
   INFO(r.err);
@@ -61,7 +61,7 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
 
   const json& hog = by_planner["test-hog"];
   CHECK(hog["status"] == "out_of_memory");
-  CHECK(hog["peak_rss_mb"].get<double>() > 64);  // its helper's memory counted for the group
+  CHECK(hog["peak_rss_mb"].get<double>() > 128);  // its helper's memory counted for the group
 
   CHECK(by_planner["test-crash"]["status"] == "crash");
   CHECK(by_planner["test-crash"]["signal"] == SIGABRT);

@@ -46,10 +46,10 @@ struct TestSolveArgs {
 }
 
 [[noreturn]] void hogForever() {
-  constexpr std::size_t kChunk = 8u << 20;
+  constexpr std::size_t kChunk = 16u << 20;
   std::vector<char*> chunks;
   for (;;) {
-    if (chunks.size() < 512) {  // 4 GiB at most, in case no limit is set
+    if (chunks.size() < 256) {  // 4 GiB at most, in case no limit is set
       char* chunk = static_cast<char*>(std::malloc(kChunk));
       if (chunk) std::memset(chunk, 1, kChunk);  // touched, so it counts as resident
       chunks.push_back(chunk);
