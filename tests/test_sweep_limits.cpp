@@ -28,20 +28,20 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
   h.writeJson("limits.json", json::parse(R"({
     "families": [{"kind": "cluttered", "objects": [4], "seeds": [1]}],
     "robots": [2],
-    "planners": ["greedy", "test-sleep", "test-hog", "test-crash", "test-infeasible", "test-invalid"],
-    "time_limit_s": 3, "grace_s": 0.2, "memory_limit_mb": 128
+    "planners": ["greedy", "test-sleep", "test-crash", "test-infeasible", "test-invalid"],
+    "time_limit_s": 1, "grace_s": 0.2, "memory_limit_mb": 256
   })"));
   const auto r = h.mrcr({"sweep", "limits.json", "-o", "out", "--jobs", "3"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json summary = json::parse(r.out);
   CHECK(summary["complete"] == true);
-  CHECK(summary["ran"] == 6);
+  CHECK(summary["ran"] == 5);
 
   std::map<std::string, json> by_planner;
   for (const json& line : mrcr::test::resultLines(h.dir() / "out/results.jsonl"))
     by_planner[line["planner"]] = line;
-  REQUIRE(by_planner.size() == 6);
+  REQUIRE(by_planner.size() == 5);
 
   const json& solved = by_planner["greedy"];
   CHECK(solved["status"] == "solved");
@@ -59,10 +59,6 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
   const pid_t helper = std::stoi(mrcr::test::readText(helper_file));
   CHECK(processGone(helper));
 
-  const json& hog = by_planner["test-hog"];
-  CHECK(hog["status"] == "out_of_memory");
-  CHECK(hog["peak_rss_mb"].get<double>() > 128);  // its helper's memory counted for the group
-
   CHECK(by_planner["test-crash"]["status"] == "crash");
   CHECK(by_planner["test-crash"]["signal"] == SIGABRT);
   CHECK_THAT(by_planner["test-crash"]["error"].get<std::string>(), Catch::Contains("signal 6"));
@@ -73,4 +69,24 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
   CHECK(invalid["status"] == "invalid");
   CHECK(invalid["planner_status"] == "solved");
   CHECK_THAT(invalid["error"].get<std::string>(), Catch::Contains("never"));  // an object never lifted
+}
+
+TEST_CASE("a process group over its memory budget is out_of_memory", "[sweep]") {
+  mrcr::test::SweepHarness h("sweep-memory");
+  h.useTestSolver();
+  // A time limit far beyond what the hog needs (page faults are slow on a loaded machine), so
+  // only the memory limit can end it.
+  h.writeJson("memory.json", json::parse(R"({
+    "families": [{"kind": "cluttered", "objects": [4], "seeds": [1]}],
+    "robots": [2], "planners": ["test-hog"], "time_limit_s": 120, "memory_limit_mb": 64
+  })"));
+  const auto r = h.mrcr({"sweep", "memory.json", "-o", "out"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto lines = mrcr::test::resultLines(h.dir() / "out/results.jsonl");
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0]["status"] == "out_of_memory");
+  CHECK(lines[0]["signal"] == SIGKILL);
+  // The leader itself stays small: only its helper's memory, counted for the group, trips it.
+  CHECK(lines[0]["peak_rss_mb"].get<double>() > 64);
 }
