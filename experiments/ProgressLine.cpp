@@ -22,8 +22,12 @@ std::string ProgressLine::duration(double seconds) {
 
 void ProgressLine::update(std::size_t done, std::size_t failures, std::size_t running) {
   if (!enabled_) return;
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  const auto now = std::chrono::steady_clock::now();
+  // The supervisor wakes every 50 ms; redraw on news, else about once a second for the clock.
+  if (drawn_ && done == last_done_ && now - last_drawn_ < std::chrono::seconds(1)) return;
+  last_done_ = done;
+  last_drawn_ = now;
+  const double elapsed = std::chrono::duration<double>(now - started_).count();
   const std::size_t ran = done - already_done_;
   std::string left = "?";
   if (ran > 0) left = "~" + duration(elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done));

@@ -22,6 +22,8 @@ class ProgressLine {
   std::size_t total_, already_done_;
   bool enabled_;
   bool drawn_ = false;
+  std::size_t last_done_ = 0;
+  std::chrono::steady_clock::time_point last_drawn_{};
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
