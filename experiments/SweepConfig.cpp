@@ -8,6 +8,7 @@
 #include "experiments/ConfigField.hpp"
 
 namespace mrcr::runner {
+namespace fs = std::filesystem;
 namespace {
 
 FamilySpec parseFamily(const ConfigField& f) {
@@ -84,7 +85,7 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   if (auto r = root.optional("repetitions")) config.repetitions = r->integer(1);
   if (auto g = root.optional("grace_s")) config.grace_s = g->number(0);
   if (auto dir = root.optional("instances_dir")) {
-    config.instances_dir = base_dir / dir->string();
+    config.instances_dir = fs::absolute(base_dir / dir->string()).lexically_normal();
     if (!std::filesystem::is_directory(*config.instances_dir))
       dir->fail("not a directory: " + config.instances_dir->string());
   }
