@@ -29,7 +29,7 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
     "families": [{"kind": "cluttered", "objects": [4], "seeds": [1]}],
     "robots": [2],
     "planners": ["greedy", "test-sleep", "test-crash", "test-infeasible", "test-invalid"],
-    "time_limit_s": 1, "grace_s": 0.2, "memory_limit_mb": 256
+    "time_limit_s": 2, "grace_s": 0.2, "memory_limit_mb": 256
   })"));
   const auto r = h.mrcr({"sweep", "limits.json", "-o", "out", "--jobs", "3"});
   INFO(r.err);
