@@ -1,0 +1,149 @@
+// The sub-plan summaries of the subset DP (SubsetDp.hpp, paper Sec. IV-B) and the front of them
+// kept per subset.
+//  - SubPlanModel: a sub-plan is a vector of floats: the k robot release times in increasing
+//    order, then (when the exit capacity c is below k) the ends of the last c drops in increasing
+//    order. extend() is the DP's estimate of one more trip (the paper's c_ij): depart at the
+//    slot's release, drive 2 d / v, pick, drop as soon as home and an exit slot is free.
+//    float: the estimate only ranks sub-plans, the chosen plan is rebuilt exactly in double.
+//  - SubPlanFront: the sub-plans kept for one subset while it is being computed. With capacity 1
+//    the best by makespan, then by the sum of release times (the paper's C(M)); with more, the
+//    non-dominated ones (componentwise <=, valid because extend() is monotone in every entry),
+//    cut to the best `capacity` by the same order when there are more.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace mrcr {
+
+using SubPlanTime = float;
+
+// Which trip made a sub-plan: the object, the robot slot (position in the sorted releases of
+// the sub-plan it extends) and that sub-plan's index in its subset's front.
+struct SubPlanBack {
+  std::uint8_t object, slot, pred;
+};
+
+class SubPlanModel {
+ public:
+  SubPlanModel(int robots, int exitCapacity, double speed, double pick, double drop)
+      : k_(robots), exitSlots_(exitCapacity < robots ? exitCapacity : 0), speed_(speed),
+        pick_(static_cast<SubPlanTime>(pick)), drop_(static_cast<SubPlanTime>(drop)) {}
+
+  int robots() const { return k_; }
+  int stride() const { return k_ + exitSlots_; }
+  // Seconds from departure to the arrival home with the object.
+  SubPlanTime tripTime(double length) const { return static_cast<SubPlanTime>(2 * length / speed_) + pick_; }
+  SubPlanTime makespan(const SubPlanTime* v) const { return v[k_ - 1]; }
+  SubPlanTime releaseSum(const SubPlanTime* v) const {
+    SubPlanTime s = 0;
+    for (int i = 0; i < k_; ++i) s += v[i];
+    return s;
+  }
+  // Slots worth trying from `v`: robots with equal release times are interchangeable.
+  bool distinctSlot(const SubPlanTime* v, int slot) const { return slot == 0 || v[slot] != v[slot - 1]; }
+
+  // out = from after the robot in `slot` makes a trip of `trip` seconds; returns the position
+  // the robot takes among the sorted releases of `out`.
+  int extend(const SubPlanTime* from, int slot, SubPlanTime trip, SubPlanTime* out) const {
+    const SubPlanTime home = from[slot] + trip;
+    const SubPlanTime start = exitSlots_ ? std::max(home, from[k_]) : home;
+    const SubPlanTime end = start + drop_;
+    const int pos = insertReplacing(from, k_, slot, end, out);
+    // The drop that ended first leaves the last-c window (every new drop ends after it).
+    if (exitSlots_) insertReplacing(from + k_, exitSlots_, 0, end, out + k_);
+    return pos;
+  }
+
+ private:
+  // out[0..len) = sorted(from[0..len) without from[drop], with x); returns x's position.
+  static int insertReplacing(const SubPlanTime* from, int len, int drop, SubPlanTime x, SubPlanTime* out) {
+    int w = 0, pos = -1;
+    for (int i = 0; i < len; ++i) {
+      if (i == drop) continue;
+      if (pos < 0 && x < from[i]) out[pos = w++] = x;
+      out[w++] = from[i];
+    }
+    if (pos < 0) out[pos = w] = x;
+    return pos;
+  }
+
+  int k_, exitSlots_;
+  double speed_;
+  SubPlanTime pick_, drop_;
+};
+
+class SubPlanFront {
+ public:
+  SubPlanFront(const SubPlanModel& model, int capacity)
+      : model_(model), stride_(model.stride()), capacity_(capacity),
+        values_(static_cast<std::size_t>(capacity) * stride_), backs_(capacity) {}
+
+  void clear() {
+    size_ = 0;
+    capped_ = false;
+  }
+  int size() const { return size_; }
+  bool capped() const { return capped_; }
+  const SubPlanTime* value(int i) const { return &values_[static_cast<std::size_t>(i) * stride_]; }
+  const SubPlanBack& back(int i) const { return backs_[i]; }
+
+  void offer(const SubPlanTime* v, SubPlanBack back) {
+    if (capacity_ == 1) {
+      if (size_ == 0 || better(v, value(0))) put(0, v, back);
+      size_ = 1;
+      return;
+    }
+    for (int i = 0; i < size_; ++i)
+      if (dominates(value(i), v)) return;
+    int kept = 0;  // drop the entries v dominates, keeping the others in place
+    for (int i = 0; i < size_; ++i)
+      if (!dominates(v, value(i))) {
+        if (kept != i) put(kept, value(i), backs_[i]);
+        ++kept;
+      }
+    size_ = kept;
+    if (size_ < capacity_) {
+      put(size_++, v, back);
+      return;
+    }
+    capped_ = true;
+    int worst = 0;
+    for (int i = 1; i < size_; ++i)
+      if (better(value(worst), value(i))) worst = i;
+    if (better(v, value(worst))) put(worst, v, back);
+  }
+
+  // Index of the best entry by makespan, then release sum; -1 when empty.
+  int best() const {
+    if (size_ == 0) return -1;
+    int b = 0;
+    for (int i = 1; i < size_; ++i)
+      if (better(value(i), value(b))) b = i;
+    return b;
+  }
+
+ private:
+  bool better(const SubPlanTime* a, const SubPlanTime* b) const {
+    const SubPlanTime ma = model_.makespan(a), mb = model_.makespan(b);
+    return ma < mb || (ma == mb && model_.releaseSum(a) < model_.releaseSum(b));
+  }
+  bool dominates(const SubPlanTime* a, const SubPlanTime* b) const {
+    for (int i = 0; i < stride_; ++i)
+      if (a[i] > b[i]) return false;
+    return true;
+  }
+  void put(int i, const SubPlanTime* v, SubPlanBack back) {
+    std::copy(v, v + stride_, &values_[static_cast<std::size_t>(i) * stride_]);
+    backs_[i] = back;
+  }
+
+  const SubPlanModel& model_;
+  int stride_, capacity_;
+  int size_ = 0;
+  bool capped_ = false;
+  std::vector<SubPlanTime> values_;
+  std::vector<SubPlanBack> backs_;
+};
+
+}  // namespace mrcr
