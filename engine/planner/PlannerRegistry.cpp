@@ -10,12 +10,16 @@ namespace mrcr {
 std::unique_ptr<Planner> makeGreedyPlanner();
 std::unique_ptr<Planner> makeCrpDpPlanner();
 std::unique_ptr<Planner> makeMctsPlanner();
+std::unique_ptr<Planner> makeSubsetDpPlanner();
+std::unique_ptr<Planner> makeSubsetDpParetoPlanner();
 
 const std::vector<PlannerInfo>& plannerRegistry() {
   static const std::vector<PlannerInfo> registry = {
       {"greedy", "paper Sec. IV-C: each idle robot takes the closest available object", makeGreedyPlanner},
       {"crp-dp", "exact single-robot optimum by subset DP; its order dealt to the first free robot", makeCrpDpPlanner},
       {"mcts", "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts", makeMctsPlanner},
+      {"dp", "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model", makeSubsetDpPlanner},
+      {"dp-pareto", "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)", makeSubsetDpParetoPlanner},
   };
   return registry;
 }

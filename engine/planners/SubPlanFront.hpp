@@ -1,14 +1,21 @@
-// The sub-plan summaries of the subset DP (SubsetDp.hpp, paper Sec. IV-B) and the front of them
-// kept per subset.
+// The sub-plan summaries of the subset DP (SubsetDp.hpp, paper Sec. IV-B, Alg. 1; issue #4
+// items 1 and 2) and the front of them kept per subset.
 //  - SubPlanModel: a sub-plan is a vector of floats: the k robot release times in increasing
-//    order, then (when the exit capacity c is below k) the ends of the last c drops in increasing
-//    order. extend() is the DP's estimate of one more trip (the paper's c_ij): depart at the
-//    slot's release, drive 2 d / v, pick, drop as soon as home and an exit slot is free.
-//    float: the estimate only ranks sub-plans, the chosen plan is rebuilt exactly in double.
-//  - SubPlanFront: the sub-plans kept for one subset while it is being computed. With capacity 1
-//    the best by makespan, then by the sum of release times (the paper's C(M)); with more, the
-//    non-dominated ones (componentwise <=, valid because extend() is monotone in every entry),
-//    cut to the best `capacity` by the same order when there are more.
+//    order, then (only when the exit admits 2 <= c < k robots at once) the ends of the last c
+//    drops in increasing order. extend() is the DP's estimate of one more trip (the paper's
+//    c_ij): depart at the slot's release, drive 2 d / v, pick, drop as soon as home and an exit
+//    slot is free. Drops are served in the order trips are added (a c-server FIFO): any real
+//    schedule, listed by drop time, is such an order, so nothing is lost by it. With c = 1 the
+//    exit is free at the latest drop end, which is the largest release, so no extra entry is
+//    stored; with c >= k the exit never makes anyone wait.
+//    float: the estimate only ranks sub-plans; the chosen plan is rebuilt exactly in double.
+//  - SubPlanFront: the sub-plans kept for one subset while it is being computed. Entry 0 is the
+//    paper's C(M): the best, by makespan and then by the sum of release times, of the extensions
+//    of the entries 0 of the subsets below (the `dp` planner keeps only it). With capacity > 1
+//    (`dp-pareto`) entries 1.. are the non-dominated extensions of every entry below (componentwise
+//    <=; valid because extend() is monotone in every entry), cut to the best capacity - 1 by the
+//    same order when there are more. Keeping entry 0 apart means dp-pareto's front always holds
+//    dp's own sub-plan, so dp-pareto can never end worse than dp.
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -23,12 +30,14 @@ using SubPlanTime = float;
 struct SubPlanBack {
   std::uint8_t object, slot, pred;
 };
+inline constexpr std::uint8_t kNoSubPlan = 0xFF;  // SubPlanBack::object of an empty dense slot
 
 class SubPlanModel {
  public:
   SubPlanModel(int robots, int exitCapacity, double speed, double pick, double drop)
-      : k_(robots), exitSlots_(exitCapacity < robots ? exitCapacity : 0), speed_(speed),
-        pick_(static_cast<SubPlanTime>(pick)), drop_(static_cast<SubPlanTime>(drop)) {}
+      : k_(robots), exitSlots_(exitCapacity > 1 && exitCapacity < robots ? exitCapacity : 0),
+        singleDrop_(exitCapacity <= 1), speed_(speed), pick_(static_cast<SubPlanTime>(pick)),
+        drop_(static_cast<SubPlanTime>(drop)) {}
 
   int robots() const { return k_; }
   int stride() const { return k_ + exitSlots_; }
@@ -47,12 +56,25 @@ class SubPlanModel {
   // the robot takes among the sorted releases of `out`.
   int extend(const SubPlanTime* from, int slot, SubPlanTime trip, SubPlanTime* out) const {
     const SubPlanTime home = from[slot] + trip;
-    const SubPlanTime start = exitSlots_ ? std::max(home, from[k_]) : home;
+    SubPlanTime start = home;
+    if (exitSlots_) start = std::max(home, from[k_]);
+    else if (singleDrop_) start = std::max(home, from[k_ - 1]);
     const SubPlanTime end = start + drop_;
     const int pos = insertReplacing(from, k_, slot, end, out);
     // The drop that ended first leaves the last-c window (every new drop ends after it).
     if (exitSlots_) insertReplacing(from + k_, exitSlots_, 0, end, out + k_);
     return pos;
+  }
+
+  // (makespan, release sum) lexicographically smaller: the paper's C(M) order.
+  bool better(const SubPlanTime* a, const SubPlanTime* b) const {
+    const SubPlanTime ma = makespan(a), mb = makespan(b);
+    return ma < mb || (ma == mb && releaseSum(a) < releaseSum(b));
+  }
+  bool dominates(const SubPlanTime* a, const SubPlanTime* b) const {
+    for (int i = 0, s = stride(); i < s; ++i)
+      if (a[i] > b[i]) return false;
+    return true;
   }
 
  private:
@@ -69,6 +91,7 @@ class SubPlanModel {
   }
 
   int k_, exitSlots_;
+  bool singleDrop_;
   double speed_;
   SubPlanTime pick_, drop_;
 };
@@ -83,22 +106,29 @@ class SubPlanFront {
     size_ = 0;
     capped_ = false;
   }
+  // 0 when the subset has no sub-plan (no valid order removes it first), else 1 + extras.
   int size() const { return size_; }
   bool capped() const { return capped_; }
   const SubPlanTime* value(int i) const { return &values_[static_cast<std::size_t>(i) * stride_]; }
   const SubPlanBack& back(int i) const { return backs_[i]; }
 
-  void offer(const SubPlanTime* v, SubPlanBack back) {
-    if (capacity_ == 1) {
-      if (size_ == 0 || better(v, value(0))) put(0, v, back);
+  // A candidate for entry 0 (an extension of a lower subset's entry 0).
+  void offerChain(const SubPlanTime* v, SubPlanBack back) {
+    if (size_ == 0) {
+      put(0, v, back);
       size_ = 1;
-      return;
+    } else if (model_.better(v, value(0))) {
+      put(0, v, back);
     }
-    for (int i = 0; i < size_; ++i)
-      if (dominates(value(i), v)) return;
-    int kept = 0;  // drop the entries v dominates, keeping the others in place
-    for (int i = 0; i < size_; ++i)
-      if (!dominates(v, value(i))) {
+  }
+
+  // A candidate for the extras (any extension); call after the first offerChain of the subset.
+  void offerExtra(const SubPlanTime* v, SubPlanBack back) {
+    for (int i = 1; i < size_; ++i)
+      if (model_.dominates(value(i), v)) return;
+    int kept = 1;  // drop the extras v dominates, keeping the others in place
+    for (int i = 1; i < size_; ++i)
+      if (!model_.dominates(v, value(i))) {
         if (kept != i) put(kept, value(i), backs_[i]);
         ++kept;
       }
@@ -108,10 +138,21 @@ class SubPlanFront {
       return;
     }
     capped_ = true;
-    int worst = 0;
+    int worst = 1;
+    for (int i = 2; i < size_; ++i)
+      if (model_.better(value(worst), value(i))) worst = i;
+    if (model_.better(v, value(worst))) put(worst, v, back);
+  }
+
+  // Drops the extras entry 0 dominates (it is kept anyway; equal ones too).
+  void finish() {
+    int kept = 1;
     for (int i = 1; i < size_; ++i)
-      if (better(value(worst), value(i))) worst = i;
-    if (better(v, value(worst))) put(worst, v, back);
+      if (!model_.dominates(value(0), value(i))) {
+        if (kept != i) put(kept, value(i), backs_[i]);
+        ++kept;
+      }
+    if (size_ > 0) size_ = kept;
   }
 
   // Index of the best entry by makespan, then release sum; -1 when empty.
@@ -119,20 +160,11 @@ class SubPlanFront {
     if (size_ == 0) return -1;
     int b = 0;
     for (int i = 1; i < size_; ++i)
-      if (better(value(i), value(b))) b = i;
+      if (model_.better(value(i), value(b))) b = i;
     return b;
   }
 
  private:
-  bool better(const SubPlanTime* a, const SubPlanTime* b) const {
-    const SubPlanTime ma = model_.makespan(a), mb = model_.makespan(b);
-    return ma < mb || (ma == mb && model_.releaseSum(a) < model_.releaseSum(b));
-  }
-  bool dominates(const SubPlanTime* a, const SubPlanTime* b) const {
-    for (int i = 0; i < stride_; ++i)
-      if (a[i] > b[i]) return false;
-    return true;
-  }
   void put(int i, const SubPlanTime* v, SubPlanBack back) {
     std::copy(v, v + stride_, &values_[static_cast<std::size_t>(i) * stride_]);
     backs_[i] = back;

@@ -1,0 +1,84 @@
+// SubsetDpLayer: one popcount layer of the subset DP's table (SubsetDp.hpp; paper Sec. IV-B,
+// Alg. 1; issue #4 item 1 "dense arrays indexed by combinatorial rank, not hash maps").
+// Subsets are addressed by their colex rank within the layer (SubsetNumbering). The layer is cut
+// into chunks of 2^chunkBits consecutive ranks, each filled by exactly one TBB task, so no two
+// threads ever write the same memory and the result does not depend on the thread count.
+//  - front capacity 1 (`dp`): per subset one back-pointer and one release vector, dense; an
+//    empty slot (no valid order removes that subset first) has object == kNoSubPlan;
+//  - capacity > 1 (`dp-pareto`): per chunk an offsets array and the fronts' entries packed.
+// Back-pointers (and offsets) stay for every layer: they recover the plan. The release times are
+// only read by the next layer, so dropValues() frees them once it is done: only two layers of
+// values are ever alive.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/planners/SubPlanFront.hpp"
+
+namespace mrcr {
+
+class SubsetDpLayer {
+ public:
+  static constexpr int kChunkBits = 12;
+  static constexpr std::uint64_t kChunk = 1ULL << kChunkBits;
+
+  struct Chunk {
+    std::vector<std::uint32_t> start;   // capacity > 1: entries of local subset i are [start[i], start[i+1])
+    std::vector<SubPlanBack> backs;
+    std::vector<SubPlanTime> values;    // stride floats per entry
+  };
+
+  SubsetDpLayer(std::uint64_t size, int stride, int capacity)
+      : size_(size), stride_(stride), capacity_(capacity), chunks_((size + kChunk - 1) / kChunk) {}
+
+  std::uint64_t size() const { return size_; }
+  std::size_t chunkCount() const { return chunks_.size(); }
+  std::uint64_t chunkBegin(std::size_t c) const { return c * kChunk; }
+  std::uint64_t chunkEnd(std::size_t c) const { return std::min(size_, (c + 1) * kChunk); }
+  Chunk& chunk(std::size_t c) { return chunks_[c]; }
+
+  int count(std::uint64_t r) const {
+    const Chunk& c = chunks_[r >> kChunkBits];
+    const std::size_t l = r & (kChunk - 1);
+    if (capacity_ == 1) return c.backs[l].object != kNoSubPlan;
+    return static_cast<int>(c.start[l + 1] - c.start[l]);
+  }
+  const SubPlanBack& back(std::uint64_t r, int i) const {
+    const Chunk& c = chunks_[r >> kChunkBits];
+    return c.backs[entry(c, r, i)];
+  }
+  const SubPlanTime* value(std::uint64_t r, int i) const {
+    const Chunk& c = chunks_[r >> kChunkBits];
+    return &c.values[entry(c, r, i) * stride_];
+  }
+
+  void dropValues() {
+    for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
+  }
+  std::size_t bytes() const {
+    std::size_t b = chunks_.capacity() * sizeof(Chunk);
+    for (const Chunk& c : chunks_)
+      b += c.start.capacity() * sizeof(std::uint32_t) + c.backs.capacity() * sizeof(SubPlanBack) +
+           c.values.capacity() * sizeof(SubPlanTime);
+    return b;
+  }
+  std::uint64_t entries() const {
+    std::uint64_t e = 0;
+    for (const Chunk& c : chunks_) e += c.backs.size();
+    return e;
+  }
+
+ private:
+  std::size_t entry(const Chunk& c, std::uint64_t r, int i) const {
+    const std::size_t l = r & (kChunk - 1);
+    return capacity_ == 1 ? l : c.start[l] + static_cast<std::size_t>(i);
+  }
+
+  std::uint64_t size_;
+  int stride_, capacity_;
+  std::vector<Chunk> chunks_;
+};
+
+}  // namespace mrcr
