@@ -57,7 +57,7 @@ class SubsetDpRunner {
       : instance_(motion.instance()), settings_(settings), term_(term), n_(instance_.size()),
         model_(settings.robots, instance_.exits.at(0).capacity, instance_.robot.max_speed,
                instance_.robot.pick_time, instance_.robot.drop_time),
-        numbering_(std::min(n_, kMaxSubsetDpObjects)), memo_(motion),
+        numbering_(std::min(n_, kMaxSubsetDpObjects)), memo_(motion, settings.motion),
         full_(n_ >= 64 ? ~0ULL : (1ULL << n_) - 1) {}
 
   SubsetDpRun run() {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "engine/planner/Termination.hpp"
+#include "engine/planners/SubsetDpMotion.hpp"
 #include "parallel/MotionCostCache.hpp"
 
 namespace mrcr {
@@ -32,6 +33,9 @@ struct SubsetDpSettings {
   // Sub-plans kept per subset: 1 is the paper's DP (the best by makespan, then by the sum of
   // release times); more also keeps up to front_cap - 1 non-dominated ones. At most 255.
   int front_cap = 1;
+  // How the DP gets d(o, S): the blocker trees (fast, exact where the oracle is monotone) or
+  // the cache for every query (exact; see SubsetDpMotion.hpp).
+  DpMotionMode motion = DpMotionMode::BlockerTree;
 };
 
 enum class SubsetDpStatus { Solved, Timeout, OutOfMemory, Infeasible };
@@ -45,7 +49,7 @@ struct SubsetDpStats {
   int layers = 0;                      // popcount layers completed (n when solved)
   std::size_t memory_bytes = 0;        // peak bytes of the DP table
   std::size_t memory_need = 0;         // the bound checked before allocating
-  std::uint64_t motion_answers = 0;    // distinct d(o, S) answers the DP's memos hold
+  std::uint64_t motion_answers = 0;    // blocker-tree nodes (or exact answers) of all threads
   double seconds = 0;
 };
 

@@ -1,25 +1,100 @@
 #include "engine/planners/SubsetDpMotion.hpp"
 
+#include <bit>
 #include <limits>
+
+#include "engine/motion/VisibilityGraph.hpp"
 
 namespace mrcr {
 
-SubsetDpMotion::SubsetDpMotion(MotionCostCache& cache)
-    : memos_([&cache] { return Memo(cache, cache.instance().size()); }) {}
+SubsetDpMotion::SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode)
+    : cache_(cache), mode_(mode), memos_([this] { return Memo(*this, cache_.instance().size()); }) {
+  for (int o = 0; o < cache.instance().size(); ++o) polygons_.emplace_back(cache.oracle().inflatedPolygon(o));
+}
 
-double SubsetDpMotion::Memo::miss(int o, std::uint64_t present) {
-  ++misses_;
-  const MotionResult& m = cache_->query(o, ObjectSet::fromMask(present));
+void SubsetDpMotion::pathBlockers(int o, const std::vector<Vec2>& path, std::vector<std::int8_t>& order,
+                                  std::uint64_t& mask) const {
+  // The oracle's own test of a free path (VisibilityGraph: no polygon interior entered deeper
+  // than its tolerance, no vertex strictly inside a polygon), object by object along the path.
+  constexpr double tol = VisibilityGraph::kTolerance;
+  mask = 0;
+  order.clear();
+  const int n = static_cast<int>(polygons_.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (int j = 0; j < n; ++j) {
+      if (j == o || (mask >> j & 1)) continue;
+      const ConvexPolygon& p = polygons_[j];
+      if (p.containsStrictly(path[i], tol) || (i > 0 && p.segmentEntersInterior(path[i - 1], path[i], tol))) {
+        mask |= 1ULL << j;
+        order.push_back(static_cast<std::int8_t>(j));
+      }
+    }
+}
+
+SubsetDpMotion::Memo::Memo(const SubsetDpMotion& owner, int objects)
+    : owner_(&owner), trees_(objects), answers_(objects) {}
+
+std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
+  const MotionResult& m = owner_->cache_.query(o, ObjectSet::fromMask(standing));
+  Node node;
+  if (m.reachable) {
+    node.length = m.length;
+    owner_->pathBlockers(o, m.path, node.order, node.blockers);
+    node.child.assign(node.order.size(), -1);
+  } else {
+    node.length = std::numeric_limits<double>::infinity();
+  }
+  trees_[o].push_back(std::move(node));
+  return static_cast<std::int32_t>(trees_[o].size() - 1);
+}
+
+double SubsetDpMotion::Memo::length(int o, std::uint64_t present) {
+  present &= ~(1ULL << o);
+  if (owner_->mode_ == DpMotionMode::Exact) return exact(o, present);
+  std::vector<Node>& tree = trees_[o];
+  if (tree.empty()) build(o, 0);
+  std::int32_t at = 0;
+  std::uint64_t standing = 0;  // T of node `at`
+  for (;;) {
+    const Node& node = tree[at];
+    if ((node.blockers & present) == 0) return node.length;  // free in S (or T unreachable)
+    std::size_t i = 0;
+    while (!(present >> node.order[i] & 1)) ++i;
+    standing |= 1ULL << node.order[i];
+    std::int32_t next = node.child[i];
+    if (next < 0) {
+      next = build(o, standing);  // may reallocate the tree: no reference to `node` below
+      tree[at].child[i] = next;
+    }
+    at = next;
+  }
+}
+
+double SubsetDpMotion::Memo::exact(int o, std::uint64_t present) {
+  auto& answers = answers_[o];
+  for (std::size_t i = 0; i < answers.size(); ++i) {
+    if ((present & answers[i].care) != answers[i].key) continue;
+    // Move the hit one place forward: answers that cover many sets drift to the front.
+    if (i > 0) std::swap(answers[i], answers[i - 1]), --i;
+    return answers[i].length;
+  }
+  const MotionResult& m = owner_->cache_.query(o, ObjectSet::fromMask(present));
   const std::uint64_t care = m.care.low64();
   const double length = m.reachable ? m.length : std::numeric_limits<double>::infinity();
-  perObject_[o].push_back({care, present & care, length});
+  answers.push_back({care, present & care, length});
   return length;
+}
+
+std::uint64_t SubsetDpMotion::Memo::nodes() const {
+  std::uint64_t total = 0;
+  for (const auto& t : trees_) total += t.size();
+  for (const auto& a : answers_) total += a.size();
+  return total;
 }
 
 std::uint64_t SubsetDpMotion::answers() const {
   std::uint64_t total = 0;
-  for (const auto& memo : memos_)
-    for (const auto& list : memo.perObject_) total += list.size();
+  for (const auto& memo : memos_) total += memo.nodes();
   return total;
 }
 

@@ -1,61 +1,83 @@
 // SubsetDpMotion: the motion costs d(o, S) of the subset DP (paper Sec. IV-B; MODEL.md
-// "Reachable"), for present sets given as 64-bit masks. The DP asks about 2^n * n / 2 of them
-// and every (o, S) exactly once, so what makes it affordable is that one answer of the shared
-// MotionCostCache holds for every S that agrees with it on its `care` mask. Each thread keeps,
-// per object, the answers it has seen as (care, S & care, length) and scans them before asking
-// the shared cache: no locks and no 256-bit sets on the hot path, and the lengths are the
-// cache's own, so the DP sees exactly the oracle's d.
+// "Reachable") for present sets given as 64-bit masks. The DP asks about n 2^(n-1) of them, each
+// (o, S) once, so the cache's care-mask keys cannot help: in clutter the care mask of a far
+// object holds nearly every other object, and 4608 of 4608 queries were distinct keys for one
+// object of cluttered-n14-s1 (with 47 distinct lengths among them). What the DP needs instead is
+// the fact the model states: d(o, S) is monotone in S (more obstacles, never shorter), so
+//   if T is a subset of S and the shortest path with only T standing is free in S, d(o, S) = d(o, T).
+// Each object gets a blocker tree, canonical in S: the root is T = {} (d(o, {o}) and its path);
+// a node T knows the objects its path runs through, in order along the path; for a query S it
+// descends to T + {the first of them present in S}, until its path is free in S (the answer)
+// or T alone leaves o unreachable (then so does S). A node is one oracle query (through the
+// shared MotionCostCache) with a small present set; a query is a few mask tests per level.
+// The answer depends only on S, never on which queries came first, so the DP's result does not
+// depend on the thread count. Per thread one set of trees (enumerable_thread_specific): no locks
+// on the hot path; the trees of different threads are equal node for node.
+//
+// Exactness: the oracle approximates the grasp band (ApproachSearch), so its d is not exactly
+// monotone; on cluttered-n18-s1 the tree's answer differs from the oracle's own d(o, S) for
+// about 2% of the DP's queries, by 1% on average (at most 7%), and never in reachability. That
+// only moves the DP's estimate, which is approximate anyway: the plan is rebuilt with the
+// oracle's d through the TimingModel. Mode Exact (option motion=exact) asks the cache for every
+// (o, S) instead: exact, and slow beyond about 14 objects in clutter.
 #pragma once
 #include <tbb/enumerable_thread_specific.h>
 
 #include <cstdint>
 #include <vector>
 
+#include "engine/geometry/ConvexPolygon.hpp"
 #include "parallel/MotionCostCache.hpp"
 
 namespace mrcr {
 
+enum class DpMotionMode { BlockerTree, Exact };
+
 class SubsetDpMotion {
  public:
-  explicit SubsetDpMotion(MotionCostCache& cache);
+  SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode);
 
   // One thread's memo; obtain it once per chunk of work with local().
   class Memo {
    public:
     // d(o, S) in metres for the objects of `present` standing (o's own bit is ignored);
     // +infinity when o cannot be reached.
-    double length(int o, std::uint64_t present) {
-      present &= ~(1ULL << o);
-      auto& answers = perObject_[o];
-      for (std::size_t i = 0; i < answers.size(); ++i) {
-        if ((present & answers[i].care) != answers[i].key) continue;
-        // Move the hit one place forward: answers that cover many sets drift to the front.
-        if (i > 0) std::swap(answers[i], answers[i - 1]), --i;
-        return answers[i].length;
-      }
-      return miss(o, present);
-    }
-    std::uint64_t misses() const { return misses_; }
+    double length(int o, std::uint64_t present);
+    std::uint64_t nodes() const;
 
    private:
     friend class SubsetDpMotion;
-    struct Answer {
+    struct Node {
+      std::uint64_t blockers = 0;       // objects the node's path runs through
+      std::vector<std::int8_t> order;   // the same, in order along the path
+      std::vector<std::int32_t> child;  // per entry of `order`: node T + {order[i]}, -1 until built
+      double length = 0;                // d(o, T), +infinity if unreachable
+    };
+    struct Answer {  // Exact mode: one cache answer, valid where (S & care) == key
       std::uint64_t care, key;
       double length;
     };
-    explicit Memo(MotionCostCache& cache, int objects) : cache_(&cache), perObject_(objects) {}
-    double miss(int o, std::uint64_t present);
+    Memo(const SubsetDpMotion& owner, int objects);
+    std::int32_t build(int o, std::uint64_t standing);
+    double exact(int o, std::uint64_t present);
 
-    MotionCostCache* cache_;
-    std::vector<std::vector<Answer>> perObject_;
-    std::uint64_t misses_ = 0;
+    const SubsetDpMotion* owner_;
+    std::vector<std::vector<Node>> trees_;      // per object; node 0 is the root
+    std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
   };
 
   Memo& local() { return memos_.local(); }
-  // Answers held by all threads together (a measure of how many distinct d values the DP met).
+  // Tree nodes (or Exact answers) held by all threads together.
   std::uint64_t answers() const;
 
  private:
+  // The objects other than o whose inflated polygon `path` enters, in order along it.
+  void pathBlockers(int o, const std::vector<Vec2>& path, std::vector<std::int8_t>& order,
+                    std::uint64_t& mask) const;
+
+  MotionCostCache& cache_;
+  DpMotionMode mode_;
+  std::vector<ConvexPolygon> polygons_;
   tbb::enumerable_thread_specific<Memo> memos_;
 };
 

@@ -17,7 +17,8 @@
 //                         own, plus up to front_cap - 1 non-dominated ones; when there are more,
 //                         the best by makespan, then release sum). Memory and time grow about
 //                         linearly with the fronts' mean size (stats.sub_plans / stats.states).
-//   dp         none.
+//   both       motion     tree (default) or exact: how the DP gets d(o, S) (SubsetDpMotion.hpp;
+//                         exact asks the cache for every query: exact, slow beyond ~14 objects).
 #include <algorithm>
 
 #include "engine/model/InputError.hpp"
@@ -28,18 +29,26 @@
 namespace mrcr {
 namespace {
 
-int parseFrontCap(const nlohmann::json& options, bool pareto) {
-  int cap = pareto ? 8 : 1;
+SubsetDpSettings parseOptions(const nlohmann::json& options, bool pareto, int robots) {
+  const std::string planner = pareto ? "dp-pareto" : "dp";
+  SubsetDpSettings s;
+  s.robots = robots;
+  s.front_cap = pareto ? 8 : 1;
   for (const auto& [key, value] : options.items()) {
     if (pareto && key == "front_cap") {
       if (!value.is_number_integer() || value.get<long long>() < 2 || value.get<long long>() > 255)
         throw InputError("--option front_cap: planner dp-pareto expects an integer from 2 to 255");
-      cap = value.get<int>();
+      s.front_cap = value.get<int>();
+    } else if (key == "motion") {
+      if (!value.is_string() || (value != "tree" && value != "exact"))
+        throw InputError("--option motion: planner " + planner + " expects tree or exact");
+      s.motion = value == "exact" ? DpMotionMode::Exact : DpMotionMode::BlockerTree;
     } else {
-      throw InputError("--option " + key + ": unknown option of planner " + (pareto ? "dp-pareto (known: front_cap)" : "dp (it has none)"));
+      throw InputError("--option " + key + ": unknown option of planner " + planner + " (known: " +
+                       (pareto ? "front_cap, motion)" : "motion)"));
     }
   }
-  return cap;
+  return s;
 }
 
 const char* toString(RobotChoice c) { return c == RobotChoice::SlotRank ? "slot_rank" : "dp_robot"; }
@@ -60,9 +69,7 @@ class SubsetDpPlanner final : public Planner {
   explicit SubsetDpPlanner(bool pareto) : pareto_(pareto) {}
 
   SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
-    SubsetDpSettings settings;
-    settings.robots = request.robots;
-    settings.front_cap = parseFrontCap(request.options, pareto_);
+    const SubsetDpSettings settings = parseOptions(request.options, pareto_, request.robots);
     const SubsetDpRun run = runSubsetDp(problem.motion, settings, term);
     const TimingModel model(problem.motion, request.lookahead);
 
@@ -70,43 +77,53 @@ class SubsetDpPlanner final : public Planner {
     writeStats(result.stats, run.stats, settings);
     result.message = run.message;
     std::optional<Chosen> best;
+    // A DP sub-plan through the timing model; where the model finds an object the DP's
+    // approximate d called reachable out of reach (never seen, but possible, SubsetDpMotion.hpp)
+    // the rest is completed greedily and `how` says so.
+    auto offer = [&](const std::vector<SubsetDpStep>& steps, const std::string& how) {
+      for (RobotChoice choice : {RobotChoice::SlotRank, RobotChoice::DpRobot}) {
+        RebuiltPlan plan = rebuildSubPlan(model, request.robots, steps, choice);
+        const bool whole = plan.replayed == steps.size();
+        if (completeGreedily(model, plan))
+          keepShorter(best, std::move(plan), how + ", " + toString(choice) + (whole ? "" : ", greedy repair"));
+      }
+    };
+    auto offerGreedy = [&] {
+      RebuiltPlan greedy{{}, DecisionState::initial(request.robots, problem.instance.size()), 0};
+      if (completeGreedily(model, greedy)) keepShorter(best, std::move(greedy), "greedy");
+    };
     switch (run.status) {
       case SubsetDpStatus::OutOfMemory:
         result.status = PlanStatus::OutOfMemory;
         return result;
       case SubsetDpStatus::Infeasible:
-        result.status = PlanStatus::Infeasible;
-        return result;
-      case SubsetDpStatus::Solved:
-        for (std::size_t c = 0; c < run.candidates.size(); ++c)
-          for (RobotChoice choice : {RobotChoice::SlotRank, RobotChoice::DpRobot})
-            if (auto plan = rebuildSubPlan(model, request.robots, run.candidates[c].steps, choice))
-              keepShorter(best, std::move(*plan), "front entry " + std::to_string(c) + ", " + toString(choice));
-        if (!best) {  // cannot happen for a valid removal order; say so rather than hide it
+        // solveInstance has checked that every object can be reached: the DP's approximate d
+        // must have cut the last valid order. Say so and return the greedy plan.
+        offerGreedy();
+        if (!best) {
           result.status = PlanStatus::Infeasible;
-          result.message = "subset DP: the timing model could not replay the DP's removal order";
           return result;
         }
+        result.message += "; returning the greedy plan";
+        break;
+      case SubsetDpStatus::Solved:
+        for (std::size_t c = 0; c < run.candidates.size(); ++c)
+          offer(run.candidates[c].steps, "front entry " + std::to_string(c));
         result.stats["dp_estimate"] = run.candidates.front().estimate;
         break;
-      case SubsetDpStatus::Timeout: {
+      case SubsetDpStatus::Timeout:
         result.status = PlanStatus::Timeout;
         if (!run.candidates.empty()) {
           result.stats["dp_prefix"] = run.candidates.front().steps.size();
-          for (RobotChoice choice : {RobotChoice::SlotRank, RobotChoice::DpRobot}) {
-            auto plan = rebuildSubPlan(model, request.robots, run.candidates.front().steps, choice);
-            if (plan && completeGreedily(model, *plan))
-              keepShorter(best, std::move(*plan), std::string("dp prefix, ") + toString(choice) + ", greedy completion");
-          }
+          offer(run.candidates.front().steps, "dp prefix + greedy completion");
         }
-        RebuiltPlan greedy{{}, DecisionState::initial(request.robots, problem.instance.size())};
-        if (completeGreedily(model, greedy)) keepShorter(best, std::move(greedy), "greedy");
-        if (!best) {
-          result.message += "; no complete plan";
-          return result;
-        }
+        offerGreedy();
         break;
-      }
+    }
+    if (!best) {
+      result.status = PlanStatus::Infeasible;
+      result.message += "; the timing model found no complete plan";
+      return result;
     }
     std::stable_sort(best->plan.trips.begin(), best->plan.trips.end(),
                      [](const Trip& a, const Trip& b) { return a.path.front().t < b.path.front().t; });
@@ -119,6 +136,7 @@ class SubsetDpPlanner final : public Planner {
  private:
   static void writeStats(nlohmann::json& j, const SubsetDpStats& s, const SubsetDpSettings& settings) {
     j["front_cap"] = settings.front_cap;
+    j["motion"] = settings.motion == DpMotionMode::Exact ? "exact" : "tree";
     j["states"] = s.states;
     j["feasible_states"] = s.feasible_states;
     j["sub_plans"] = s.sub_plans;

@@ -20,6 +20,7 @@ std::vector<int> dpRobots(MotionCostCache& motion, int robots, const std::vector
   std::vector<int> out;
   for (const SubsetDpStep& s : steps) {
     const MotionResult& m = motion.query(s.object, present);
+    if (!m.reachable) break;  // the replay stops here too
     const int robot = bySlot[s.slot];
     out.push_back(robot);
     const int pos = model.extend(v.data(), s.slot, model.tripTime(m.length), next.data());
@@ -40,17 +41,19 @@ int robotOfRank(const DecisionState& state, int slot) {
 
 }  // namespace
 
-std::optional<RebuiltPlan> rebuildSubPlan(const TimingModel& model, int robots,
-                                          const std::vector<SubsetDpStep>& steps, RobotChoice choice) {
+RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vector<SubsetDpStep>& steps,
+                           RobotChoice choice) {
   const std::vector<int> fixed = choice == RobotChoice::DpRobot ? dpRobots(model.motion(), robots, steps)
                                                                 : std::vector<int>{};
-  RebuiltPlan plan{{}, DecisionState::initial(robots, model.instance().size())};
+  RebuiltPlan plan{{}, DecisionState::initial(robots, model.instance().size()), 0};
   for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (choice == RobotChoice::DpRobot && i >= fixed.size()) break;
     const int robot = choice == RobotChoice::DpRobot ? fixed[i] : robotOfRank(plan.state, steps[i].slot);
     const auto tp = model.plan(plan.state, robot, steps[i].object);
-    if (!tp) return std::nullopt;
+    if (!tp) break;
     plan.trips.push_back(model.materialize(*tp));
     model.apply(plan.state, *tp);
+    plan.replayed = i + 1;
   }
   return plan;
 }

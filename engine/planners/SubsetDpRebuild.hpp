@@ -21,12 +21,14 @@ enum class RobotChoice { SlotRank, DpRobot };
 struct RebuiltPlan {
   std::vector<Trip> trips;  // in the DP's order (each robot's trips in time order)
   DecisionState state;      // after the last trip
+  std::size_t replayed = 0; // steps replayed: all of them, unless the timing model found the
+                            // next object unreachable (the DP's d is approximate, see
+                            // SubsetDpMotion.hpp); the caller then completes greedily
 };
 
-// Replays `steps` (a valid removal order, so it never fails for a DP sub-plan); nullopt if the
-// timing model finds some object unreachable.
-std::optional<RebuiltPlan> rebuildSubPlan(const TimingModel& model, int robots,
-                                          const std::vector<SubsetDpStep>& steps, RobotChoice choice);
+// Replays `steps`, a removal order the DP found valid, as far as the timing model agrees.
+RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vector<SubsetDpStep>& steps,
+                           RobotChoice choice);
 
 // Assigns the objects still unassigned in `plan.state` by the greedy rule of Greedy.cpp (paper
 // Sec. IV-C: the robot released first takes the object it reaches first); false at a dead end.
