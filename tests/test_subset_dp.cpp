@@ -187,7 +187,10 @@ TEST_CASE("dp's result does not depend on the thread count", "[subset_dp][parall
 TEST_CASE("dp with one robot equals the single-robot optimum T1", "[subset_dp]") {
   // With k = 1 the DP's recursion is T1's (each trip costs 2 d / v + pick + drop, the drop never
   // waits) and the timing model adds only its 1e-9 relative rounding of travel times; the DP
-  // sums in float, so the tolerance is float's, relative to the makespan.
+  // sums in float, so the tolerance is float's, relative to the makespan. That holds with the
+  // oracle's own d (motion=exact). The default blocker trees use d(o, T) for a subset T of S
+  // where the oracle is not quite monotone (SubsetDpMotion.hpp), so there the DP may pick a
+  // slightly worse order: T1 stays a lower bound, and the gap is small.
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
     const Instance in = generated(kind, 9, 4);
     MotionOracle oracle(in);
@@ -196,10 +199,14 @@ TEST_CASE("dp with one robot equals the single-robot optimum T1", "[subset_dp]")
     REQUIRE(t1.solution);
     for (bool lookahead : {true, false}) {
       INFO(in.name << " lookahead " << lookahead);
-      const SolveOutcome out = solveWith(in, "dp", 1, lookahead);
-      requireValid(in, out.plan);
-      CHECK(out.plan.makespan == Approx(t1.solution->t1).epsilon(1e-5));
-      CHECK(out.plan.makespan >= t1.solution->t1 * (1 - 1e-12));  // T1 is the optimum
+      const SolveOutcome exact = solveWith(in, "dp", 1, lookahead, 1, 0, {{"motion", "exact"}});
+      requireValid(in, exact.plan);
+      CHECK(exact.plan.makespan == Approx(t1.solution->t1).epsilon(1e-5));
+      CHECK(exact.plan.makespan >= t1.solution->t1 * (1 - 1e-12));  // T1 is the optimum
+      const SolveOutcome tree = solveWith(in, "dp", 1, lookahead);
+      requireValid(in, tree.plan);
+      CHECK(tree.plan.makespan >= t1.solution->t1 * (1 - 1e-12));
+      CHECK(tree.plan.makespan == Approx(t1.solution->t1).epsilon(0.01));
     }
   }
 }
@@ -253,14 +260,14 @@ TEST_CASE("a DP prefix completed greedily is a valid plan", "[subset_dp]") {
     const TimingModel model(cache, lookahead);
     for (RobotChoice choice : {RobotChoice::SlotRank, RobotChoice::DpRobot}) {
       std::vector<SubsetDpStep> prefix(run.candidates[0].steps.begin(), run.candidates[0].steps.begin() + 4);
-      auto rebuilt = rebuildSubPlan(model, 2, prefix, choice);
-      REQUIRE(rebuilt);
-      REQUIRE(completeGreedily(model, *rebuilt));
+      RebuiltPlan rebuilt = rebuildSubPlan(model, 2, prefix, choice);
+      REQUIRE(rebuilt.replayed == prefix.size());
+      REQUIRE(completeGreedily(model, rebuilt));
       Plan plan;
       plan.instance = in.name;
       plan.robots = 2;
-      plan.makespan = rebuilt->state.makespan;
-      plan.trips = rebuilt->trips;
+      plan.makespan = rebuilt.state.makespan;
+      plan.trips = rebuilt.trips;
       requireValid(in, plan);
     }
   }
