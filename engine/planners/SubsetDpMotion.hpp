@@ -15,8 +15,10 @@
 // on the hot path; the trees of different threads are equal node for node.
 //
 // Exactness: the oracle approximates the grasp band (ApproachSearch), so its d is not exactly
-// monotone; on cluttered-n18-s1 the tree's answer differs from the oracle's own d(o, S) for
-// about 2% of the DP's queries, by 1% on average (at most 7%), and never in reachability. That
+// monotone (cluttered-n14-s1, object 5: d(o, S = 0x2bdf) = 8.3992 m but d(o, S - {8}) = 8.5210 m).
+// Measured against the oracle's own d(o, S) over every query of the DP (cluttered, seed 1):
+// n = 14: 0.9% of queries differ, n = 16: none, n = 18: 1.7%, n = 20: 1.3% (a sample); the tree
+// is then longer by 1.4% on average, 6.6% at most, and it never differed in reachability. That
 // only moves the DP's estimate, which is approximate anyway: the plan is rebuilt with the
 // oracle's d through the TimingModel. Mode Exact (option motion=exact) asks the cache for every
 // (o, S) instead: exact, and slow beyond about 14 objects in clutter.

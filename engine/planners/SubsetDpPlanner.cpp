@@ -109,7 +109,10 @@ class SubsetDpPlanner final : public Planner {
       case SubsetDpStatus::Solved:
         for (std::size_t c = 0; c < run.candidates.size(); ++c)
           offer(run.candidates[c].steps, "front entry " + std::to_string(c));
-        result.stats["dp_estimate"] = run.candidates.front().estimate;
+        // The DP's own makespan: the least over the full set's front (entry 0 for dp).
+        result.stats["dp_estimate"] = std::min_element(run.candidates.begin(), run.candidates.end(),
+                                                       [](auto& a, auto& b) { return a.estimate < b.estimate; })->estimate;
+        result.stats["full_set_front"] = run.candidates.size();
         break;
       case SubsetDpStatus::Timeout:
         result.status = PlanStatus::Timeout;
