@@ -17,6 +17,9 @@
 //                         own, plus up to front_cap - 1 non-dominated ones; when there are more,
 //                         the best by makespan, then release sum). Memory and time grow about
 //                         linearly with the fronts' mean size (stats.sub_plans / stats.states).
+//                         Measured (k = 2, n = 14, seeds 1-3, narrow exit): dp-pareto's plans
+//                         are 0.05-1.2% shorter than dp's with cap 8 (0.4-1.3% with cap 255),
+//                         for 1.2-25x dp's time with cap 8 (10-1000x with cap 255).
 //   both       motion     tree (default) or exact: how the DP gets d(o, S) (SubsetDpMotion.hpp;
 //                         exact asks the cache for every query: exact, slow beyond ~14 objects).
 #include <algorithm>

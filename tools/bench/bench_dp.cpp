@@ -3,6 +3,10 @@
 // generator's deterministic instances, so nothing has to be on disk). Prints a markdown table.
 // Short by default (n = 12, 14, 16: a few seconds); the figures need e.g.
 //   bench_dp --n 20,25 --threads 2 --planners dp
+// Seen on 2026-12-13 (2 shared cores, heavily loaded by other builds), dp, k = 2, cluttered seed 1:
+// about 1.1-1.4 million states/s; n = 20 in 0.7-1.0 s, n = 25 in 24 s, n = 28 in 200 s wall
+// (73 s CPU) with a 1.2 GB table (`mrcr solve`). 1 versus 2 threads could not be told apart
+// under that load (n = 22: 3.9 s both); measure again on a quiet machine.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <sstream>
