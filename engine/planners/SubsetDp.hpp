@@ -7,8 +7,9 @@
 // only taken when it is reachable among them (MODEL.md "Reachable") and every sub-plan is a
 // valid removal order. A sub-plan is summarised by the robots' release times (sorted: robots are
 // identical; see SubPlanModel). C(M) is pulled from C(M \ {o}) for every o in M and every robot
-// slot: the trip takes 2 d(o, All \ M) / v + pick (o's own bit is ignored by the oracle), then
-// its drop waits for a free exit slot. The estimate ignores lookahead waits and when the objects
+// slot: the trip takes 2 d(o, All \ M) / v + pick (o's own bit is ignored by the oracle; d comes
+// from SubsetDpMotion's blocker trees over the shared MotionCostCache), then its drop waits for
+// a free exit slot. The estimate ignores lookahead waits and when the objects
 // removed earlier are really lifted, hence "approximate"; the planners rebuild the chosen order
 // through the TimingModel (SubsetDpRebuild) and report that plan's makespan.
 //
