@@ -35,6 +35,9 @@ class ObjectSet {
   bool containsAll(const ObjectSet& o) const { return (*this & o) == o; }
   bool intersects(const ObjectSet& o) const { return !(*this & o).empty(); }
   std::uint64_t low64() const { return w_[0]; }
+  // Raw 64-bit words, for compact encodings (engine/search/StateCodec.hpp).
+  std::uint64_t word(int w) const { return w_[w]; }
+  void setWord(int w, std::uint64_t bits) { w_[w] = bits; }
 
   ObjectSet operator&(const ObjectSet& o) const { ObjectSet s; for (int i = 0; i < kWords; ++i) s.w_[i] = w_[i] & o.w_[i]; return s; }
   ObjectSet operator|(const ObjectSet& o) const { ObjectSet s; for (int i = 0; i < kWords; ++i) s.w_[i] = w_[i] | o.w_[i]; return s; }

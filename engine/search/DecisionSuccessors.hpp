@@ -1,0 +1,68 @@
+// DecisionSuccessors: the model's decision epochs as a search graph (paper Sec. IV: the state
+// tree every planner explores; issue #4 item 3). At a state the robot with the earliest release
+// (DecisionState::nextRobot) decides, so every plan greedy, crp-dp and A* build lies in this
+// graph, built through the same TimingModel:
+//  - lookahead on: it takes any unassigned object the timing model can plan (plan() already
+//    considers crossing the places of pending lifts);
+//  - lookahead off: it takes any unassigned object the timing model can plan, whether the trip
+//    departs now or after a pending lift (crp-dp's plans do the latter), or it idles until the
+//    next lift (greedy does when nothing is reachable now, crp-dp when its next object is not).
+//    Offering all of these makes the graph contain every plan those planners can return.
+// A state with no unassigned object is a goal; its makespan is exact.
+#pragma once
+#include <optional>
+
+#include "engine/timing/TimingModel.hpp"
+
+namespace mrcr {
+
+class DecisionSuccessors {
+ public:
+  // The action "wait for the next lift" (lookahead off); every other action is an object index.
+  static constexpr int kIdle = -1;
+
+  explicit DecisionSuccessors(const TimingModel& model) : model_(model) {}
+  const TimingModel& model() const { return model_; }
+
+  // Calls emit(action, child) for every successor of `s`. `child` is the caller's scratch state:
+  // reusing it keeps the expansion loop free of allocations once its buffers have grown.
+  template <class Emit>
+  void expand(const DecisionState& s, DecisionState& child, Emit&& emit) const {
+    const int robot = s.nextRobot();
+    s.unassigned.forEach([&](int o) {
+      const auto trip = model_.plan(s, robot, o);
+      if (!trip) return;
+      child = s;
+      model_.apply(child, *trip);
+      emit(o, static_cast<const DecisionState&>(child));
+    });
+    if (!model_.lookahead()) {
+      child = s;
+      if (model_.idleUntilNextLift(child, robot)) emit(kIdle, static_cast<const DecisionState&>(child));
+    }
+  }
+
+  // Applies `action` to `s` exactly as expand() does (plan recovery).
+  struct Step {
+    bool available = false;          // false: the action is not a successor of the state
+    std::optional<TripPlan> trip;    // the committed trip (none for kIdle)
+  };
+  Step step(DecisionState& s, int action) const {
+    const int robot = s.nextRobot();
+    Step out;
+    if (action == kIdle) {
+      out.available = !model_.lookahead() && model_.idleUntilNextLift(s, robot);
+      return out;
+    }
+    if (action < 0 || action >= model_.instance().size() || !s.unassigned.test(action)) return out;
+    out.trip = model_.plan(s, robot, action);
+    out.available = out.trip.has_value();
+    if (out.available) model_.apply(s, *out.trip);
+    return out;
+  }
+
+ private:
+  const TimingModel& model_;
+};
+
+}  // namespace mrcr
