@@ -44,9 +44,12 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
 }
 
 double TripTimeBounds::paperHeuristic(const DecisionState& s) const {
+  // The paper's g + h with g = now = r_min: h = (sum_j (r_j - r_min) + sum_o 2 d(o) / v) / k,
+  // the robots' unfinished work plus the remaining minimal travel, shared by k robots.
   double travel = 0;
   s.unassigned.forEach([&](int o) { travel += minTravel_[o]; });
-  return std::max(s.makespan, s.earliestRelease() + travel / s.robots());
+  const double rsum = std::accumulate(s.release.begin(), s.release.end(), 0.0);
+  return std::max(s.makespan, (rsum + travel) / s.robots());
 }
 
 double instanceLowerBound(const TripTimeBounds& bounds, int robots, int objects, double t1) {

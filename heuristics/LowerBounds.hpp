@@ -23,8 +23,10 @@ class TripTimeBounds {
   //        exit: max_j e_(j) + ceil((m - j + 1) / c) * drop ), e_o = r_min + p_o - drop.
   double remaining(const DecisionState& state) const;
 
-  // The paper's H(s) (Sec. IV-A): the remaining minimal travel over k v, plus the makespan so
-  // far's part that is certain. Weaker than remaining(); kept for comparison in A*.
+  // The paper's f = g + H(s) (Sec. IV-A): the robots' unfinished work (release - now, the
+  // paper's d(o_j) / v of the objects being retrieved) plus the remaining objects' minimal travel
+  // 2 d(o, {o}) / v, over k; at least the makespan so far. It leaves out pick and drop times and
+  // the exit, so it is weaker than remaining(); kept as the paper's heuristic for A*.
   double paperHeuristic(const DecisionState& state) const;
 
  private:

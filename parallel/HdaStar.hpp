@@ -1,6 +1,6 @@
 // HdaStar: hash-distributed A* (Kishimoto, Fukunaga, Botea, "Evaluation of a simple, scalable,
 // parallel best-first search strategy", AIJ 2013) over the model's decision epochs, with an
-// incumbent (issue #4 items 3, 4 and 6).
+// incumbent (issue #4 items 3, 4 and 6). With one thread it is plain A* in the calling thread.
 //  - Each worker thread owns the states whose hash maps to it: its own open list (binary heap)
 //    and its own StateTable. A generated state is sent to its owner in batches through that
 //    owner's mailbox, so the threads share no search structure and synchronise once per batch.
@@ -8,10 +8,11 @@
 //    path cost to improve): a state reached twice is dropped, and no state is re-opened.
 //    f = max(f(parent), h(child)) (pathmax), still a bound on every completion of the child.
 //  - Incumbent: a goal's makespan is exact, so a goal generated with makespan C becomes the
-//    incumbent at once; states with f >= incumbent are pruned. With one thread this is A*.
-//    Expansion order across threads is relaxed, so the search stops only when no worker has an
-//    open state with f < incumbent and no batch is in flight: then the incumbent is optimal in
-//    the graph, whatever the thread count.
+//    incumbent at once; states with f >= incumbent are pruned. Expansion order across threads is
+//    relaxed, so the search stops only when no worker has an open state with f < incumbent and
+//    no batch is in flight (one atomic counts busy workers plus batches in flight; once it is
+//    zero nothing can make it positive again): then the incumbent is optimal in the graph,
+//    whatever the thread count.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -31,18 +32,20 @@ struct SearchOutcome {
   // its decisions from the root (objects, or DecisionSuccessors::kIdle).
   double best = std::numeric_limits<double>::infinity();
   std::vector<int> actions;
-  // The least f still open when the search stopped (infinity when exhausted): together with
-  // `best` and the incumbent, a bound on the optimum of the graph.
+  // A bound on the optimum of the graph when the search stopped early: the least f still open or
+  // in flight (infinity when exhausted; then the incumbent is optimal).
   double openBound = std::numeric_limits<double>::infinity();
+  double rootBound = 0;    // h(root)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, stored = 0, batches = 0;
   std::vector<std::uint64_t> expandedPerThread;
-  std::size_t bytes = 0;   // tables, open lists and mailboxes at the end
+  std::size_t peakBytes = 0;   // most bytes held by tables, open lists and mailboxes at once
+  double seconds = 0;
 };
 
 struct SearchSettings {
   int threads = 1;
   double incumbent = std::numeric_limits<double>::infinity();  // makespan of a known plan
-  std::size_t batchStates = 64;   // states per message batch
+  std::size_t batchStates = 32;   // states per message batch (HDA*: one lock per batch)
 };
 
 // Runs the search from `root` (not a goal) until exhausted, expired or out of memory budget.

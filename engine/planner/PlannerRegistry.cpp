@@ -10,12 +10,14 @@ namespace mrcr {
 std::unique_ptr<Planner> makeGreedyPlanner();
 std::unique_ptr<Planner> makeCrpDpPlanner();
 std::unique_ptr<Planner> makeMctsPlanner();
+std::unique_ptr<Planner> makeAStarPlanner();
 
 const std::vector<PlannerInfo>& plannerRegistry() {
   static const std::vector<PlannerInfo> registry = {
       {"greedy", "paper Sec. IV-C: each idle robot takes the closest available object", makeGreedyPlanner},
       {"crp-dp", "exact single-robot optimum by subset DP; its order dealt to the first free robot", makeCrpDpPlanner},
       {"mcts", "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts", makeMctsPlanner},
+      {"astar", "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy", makeAStarPlanner},
   };
   return registry;
 }

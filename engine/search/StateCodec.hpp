@@ -21,9 +21,10 @@ namespace mrcr {
 
 class StateCodec {
  public:
-  StateCodec(int robots, int objects) : robots_(robots), setWords_((objects + 63) / 64) {}
+  StateCodec(int robots, int objects) : robots_(robots), objects_(objects), setWords_((objects + 63) / 64) {}
 
   int robots() const { return robots_; }
+  int objects() const { return objects_; }
 
   // Appends the canonical encoding of `s` to `out`; returns the number of words written.
   std::size_t encode(const DecisionState& s, std::vector<std::uint64_t>& out) const {
@@ -96,6 +97,7 @@ class StateCodec {
 
  private:
   int robots_;
+  int objects_;
   int setWords_;
 };
 

@@ -59,9 +59,16 @@ class StateTable {
     return arena_.capacity() * sizeof(std::uint64_t) + nodes_.capacity() * sizeof(Node) +
            slots_.capacity() * sizeof(std::uint64_t);
   }
-  std::size_t growthBytes() const {
-    return 2 * std::max({arena_.capacity() * sizeof(std::uint64_t), nodes_.capacity() * sizeof(Node),
-                         slots_.capacity() * sizeof(std::uint64_t)});
+  // The bytes of the new buffers that inserting a state of `length` words would allocate (0 when
+  // it fits in place): old and new buffers coexist while a container moves, so a memory budget
+  // must allow this much on top of bytes().
+  std::size_t insertGrowthBytes(std::size_t length) const {
+    std::size_t extra = 0;
+    if (arena_.size() + length > arena_.capacity())
+      extra += std::max(2 * arena_.capacity(), arena_.size() + length) * sizeof(std::uint64_t);
+    if (nodes_.size() == nodes_.capacity()) extra += std::max<std::size_t>(2 * nodes_.capacity(), 1) * sizeof(Node);
+    if (2 * (nodes_.size() + 1) > slots_.size()) extra += 2 * slots_.size() * sizeof(std::uint64_t);
+    return extra;
   }
 
  private:

@@ -1,0 +1,200 @@
+// astar: the paper's near-optimal A* (Sec. IV-A; issue #4 items 3, 4 and 6) over the model's
+// decision epochs (engine/search/DecisionSuccessors.hpp: the robot released first takes any
+// object the timing model can plan), run by parallel/HdaStar. It is exact for those epochs: when
+// it ends with status `solved`, no plan in that graph has a smaller makespan, and every plan
+// greedy, crp-dp and mcts build lies in it.
+//
+// Threads: one planner name for serial and parallel search. `--threads N` (Limits::threads)
+// runs hash-distributed A* with N workers; N = 1 is plain A* in the calling thread. The makespan
+// is the same for every N (the stopping rule keeps optimality); the plan may differ on ties.
+//
+// Anytime: the search starts with an incumbent, the best plan of the `incumbent` planners, and
+// prunes every state with f >= incumbent; a goal found with a smaller makespan replaces it. When
+// the time limit is reached the incumbent is returned with status `timeout` and `lower_bound` =
+// the least f left unexplored. When the memory budget (--memory-limit: state tables, open lists
+// and message buffers, counted in bytes) would be exceeded the search stops the same way: the
+// incumbent with status `timeout` and stats.stopped_by = "memory", or status `out_of_memory`
+// when there is no incumbent.
+//
+// Options (SolveRequest::options, `--option KEY=VALUE`):
+//   heuristic  bounds (default) | paper | blind: heuristics/SearchHeuristic.hpp. `bounds` is
+//              TripTimeBounds::remaining (parallel-machine bounds over the remaining objects'
+//              minimal trip times given the robots' release times, and the exit's capacity);
+//              `paper` the paper's H(s); both admissible, `bounds` the stronger.
+//   incumbent  comma-separated planner names whose best plan seeds the search (default greedy;
+//              for example greedy,crp-dp or mcts), or none. Each may use a fifth of the time
+//              left when it starts (anytime planners such as mcts would otherwise take it all).
+//   batch      integer >= 1, default 32: states per message between HDA* workers.
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/model/InputError.hpp"
+#include "engine/planner/Planner.hpp"
+#include "engine/search/DecisionSuccessors.hpp"
+#include "engine/search/StateCodec.hpp"
+#include "heuristics/LowerBounds.hpp"
+#include "heuristics/SearchHeuristic.hpp"
+#include "parallel/HdaStar.hpp"
+
+namespace mrcr {
+namespace {
+
+constexpr double kSeedTimeShare = 0.2;
+
+struct AStarOptions {
+  std::string heuristic = "bounds";
+  std::vector<std::string> incumbent{"greedy"};
+  int batch = 32;
+};
+
+AStarOptions parseOptions(const nlohmann::json& options) {
+  AStarOptions o;
+  for (const auto& [key, value] : options.items()) {
+    if (key == "heuristic") {
+      if (!value.is_string()) throw InputError("--option heuristic: planner astar expects a name");
+      o.heuristic = value.get<std::string>();
+    } else if (key == "incumbent") {
+      if (!value.is_string()) throw InputError("--option incumbent: planner astar expects planner names or none");
+      o.incumbent.clear();
+      std::stringstream names(value.get<std::string>());
+      for (std::string name; std::getline(names, name, ',');) {
+        if (name == "none" || name.empty()) continue;
+        if (name == "astar") throw InputError("--option incumbent: astar cannot seed itself");
+        makePlanner(name);  // throws InputError naming the known planners
+        o.incumbent.push_back(name);
+      }
+    } else if (key == "batch") {
+      if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 1'000'000)
+        throw InputError("--option batch: planner astar expects an integer between 1 and 1000000");
+      o.batch = value.get<int>();
+    } else {
+      throw InputError("--option " + key + ": unknown option of planner astar (known: heuristic, incumbent, batch)");
+    }
+  }
+  return o;
+}
+
+const char* endName(SearchOutcome::End e) {
+  switch (e) {
+    case SearchOutcome::End::Exhausted: return "exhausted";
+    case SearchOutcome::End::Timeout: return "time";
+    case SearchOutcome::End::OutOfMemory: return "memory";
+  }
+  return "?";
+}
+
+class AStarPlanner final : public Planner {
+ public:
+  SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
+    const AStarOptions opt = parseOptions(request.options);
+    const TripTimeBounds bounds(problem.motion);
+    const SearchHeuristic heuristic = makeHeuristic(opt.heuristic, bounds);
+    const TimingModel model(problem.motion, request.lookahead);
+    const DecisionSuccessors successors(model);
+    const StateCodec codec(request.robots, problem.instance.size());
+    const DecisionState root = DecisionState::initial(request.robots, problem.instance.size());
+
+    SolveResult result;
+    if (root.done()) return result;
+
+    // The incumbent: the best plan of the seeding planners.
+    SolveResult incumbent;
+    incumbent.status = PlanStatus::Infeasible;
+    std::string source = "none";
+    nlohmann::json seeds = nlohmann::json::object();
+    for (const auto& name : opt.incumbent) {
+      SolveRequest seedRequest = request;
+      seedRequest.options = nlohmann::json::object();
+      seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
+      const Termination seedTerm(seedRequest.limits);
+      SolveResult r = makePlanner(name)->solve(problem, seedRequest, seedTerm);
+      seeds[name] = r.trips.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.makespan);
+      if (!r.trips.empty() && (incumbent.trips.empty() || r.makespan < incumbent.makespan)) {
+        incumbent = std::move(r);
+        source = name;
+      }
+    }
+
+    SearchSettings settings;
+    settings.threads = request.limits.threads;
+    settings.batchStates = static_cast<std::size_t>(opt.batch);
+    if (!incumbent.trips.empty()) settings.incumbent = incumbent.makespan;
+    const SearchOutcome out = hdaStar(successors, codec, heuristic, root, settings, term);
+
+    const bool improved = !out.actions.empty();
+    if (improved) {
+      result.trips = replayActions(successors, root, out.actions, out.best);
+      result.makespan = out.best;
+      source = "search";
+    } else if (!incumbent.trips.empty()) {
+      result.trips = std::move(incumbent.trips);
+      result.makespan = incumbent.makespan;
+    }
+    const bool havePlan = !result.trips.empty();
+
+    switch (out.end) {
+      case SearchOutcome::End::Exhausted:
+        if (havePlan) {
+          result.status = PlanStatus::Solved;
+          result.lower_bound = result.makespan;
+        } else {
+          result.status = PlanStatus::Infeasible;
+          result.message = "no complete plan in the decision graph";
+        }
+        break;
+      case SearchOutcome::End::Timeout:
+      case SearchOutcome::End::OutOfMemory: {
+        const bool memory = out.end == SearchOutcome::End::OutOfMemory;
+        result.status = memory && !havePlan ? PlanStatus::OutOfMemory : PlanStatus::Timeout;
+        result.lower_bound = std::max(out.rootBound, havePlan ? std::min(result.makespan, out.openBound) : out.openBound);
+        if (!std::isfinite(result.lower_bound)) result.lower_bound = out.rootBound;
+        result.message = std::string(memory ? "memory budget" : "time limit") + " reached; " +
+                         (havePlan ? "returning the best plan so far (from " + source + ")" : "no plan found");
+        break;
+      }
+    }
+
+    auto& st = result.stats;
+    st["heuristic"] = opt.heuristic;
+    st["stopped_by"] = endName(out.end);
+    st["incumbent_source"] = source;
+    st["seeds"] = seeds;
+    st["root_bound"] = out.rootBound;
+    st["expanded"] = out.expanded;
+    st["generated"] = out.generated;
+    st["duplicates"] = out.duplicates;
+    st["pruned"] = out.pruned;
+    st["stored"] = out.stored;
+    st["batches"] = out.batches;
+    st["expanded_per_thread"] = out.expandedPerThread;
+    st["search_s"] = out.seconds;
+    st["expansions_per_s"] = out.seconds > 0 ? static_cast<double>(out.expanded) / out.seconds : 0.0;
+    st["peak_state_bytes"] = out.peakBytes;
+    st["search_threads"] = settings.threads;
+    return result;
+  }
+
+ private:
+  // The plan of a goal found by the search: its decisions replayed from the real root (the table
+  // holds canonical states, whose robot order may differ; the trips' times do not).
+  static std::vector<Trip> replayActions(const DecisionSuccessors& successors, const DecisionState& root,
+                                         const std::vector<int>& actions, double makespan) {
+    DecisionState s = root;
+    std::vector<Trip> trips;
+    for (int a : actions) {
+      const auto step = successors.step(s, a);
+      if (!step.available) throw std::logic_error("astar: a recovered decision is not available on replay");
+      if (step.trip) trips.push_back(successors.model().materialize(*step.trip));
+    }
+    if (!s.done() || s.makespan != makespan)
+      throw std::logic_error("astar: the replayed plan differs from the goal the search found");
+    return trips;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> makeAStarPlanner() { return std::make_unique<AStarPlanner>(); }
+
+}  // namespace mrcr

@@ -1,0 +1,353 @@
+// HdaStar (see HdaStar.hpp): workers, mailboxes and the termination rule.
+#include "parallel/HdaStar.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "engine/search/StateTable.hpp"
+
+namespace mrcr {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
+std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
+
+struct OpenEntry {
+  double f;
+  std::uint32_t depth;  // decisions made: deeper first among equal f, to reach goals sooner
+  std::uint32_t id;
+};
+// std::push_heap keeps the greatest on top; "greater" here means "expand first".
+struct ExpandLater {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.depth != b.depth) return a.depth < b.depth;
+    return a.id > b.id;
+  }
+};
+
+// A batch is a run of records: [length | action << 32][f][parent][hash][length words].
+constexpr std::size_t kRecordHeader = 4;
+
+struct Mailbox {
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::vector<std::vector<std::uint64_t>> batches;
+};
+
+struct Worker {
+  StateTable table;
+  std::vector<OpenEntry> open;                   // a heap under ExpandLater
+  std::vector<std::vector<std::uint64_t>> out;   // per destination worker
+  std::vector<std::size_t> outStates;
+  Mailbox box;
+  std::size_t reportedBytes = 0;
+  std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0;
+};
+
+struct Goal {
+  double makespan = kInf;
+  std::uint64_t parent = StateTable::kNoParent;
+  int action = 0;
+};
+
+class Search {
+ public:
+  Search(const DecisionSuccessors& successors, const StateCodec& codec, const SearchHeuristic& heuristic,
+         const SearchSettings& settings, const Termination& termination)
+      : successors_(successors), codec_(codec), heuristic_(heuristic), settings_(settings),
+        term_(termination), workers_(settings.threads), incumbent_(settings.incumbent),
+        busy_(settings.threads) {
+    for (auto& w : workers_) {
+      w.out.resize(workers_.size());
+      w.outStates.assign(workers_.size(), 0);
+    }
+  }
+
+  SearchOutcome run(const DecisionState& root) {
+    const auto start = std::chrono::steady_clock::now();
+    SearchOutcome out;
+    out.rootBound = heuristic_(root);
+    std::vector<std::uint64_t> enc;
+    const auto len = static_cast<std::uint32_t>(codec_.encode(root, enc));
+    const std::uint64_t h = StateCodec::hash(enc.data(), len);
+    if (out.rootBound < incumbent_.load()) {
+      Worker& w = workers_[owner(h)];
+      const std::uint32_t id = w.table.insert(enc.data(), len, h, StateTable::kNoParent, 0);
+      pushOpen(w, {out.rootBound, 0, id});
+    }
+    if (workers_.size() == 1) {
+      work(0);
+    } else {
+      std::vector<std::thread> threads;
+      for (std::size_t i = 0; i < workers_.size(); ++i) threads.emplace_back([this, i] { work(int(i)); });
+      for (auto& t : threads) t.join();
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.end = end_.load() < 0 ? SearchOutcome::End::Exhausted : static_cast<SearchOutcome::End>(end_.load());
+    for (auto& w : workers_) {
+      out.expanded += w.expanded;
+      out.generated += w.generated;
+      out.duplicates += w.duplicates;
+      out.pruned += w.pruned;
+      out.batches += w.batches;
+      out.stored += w.table.size();
+      out.expandedPerThread.push_back(w.expanded);
+    }
+    out.peakBytes = peakBytes_.load();
+    if (out.end != SearchOutcome::End::Exhausted) out.openBound = unexploredBound();
+    if (goal_.parent != StateTable::kNoParent) {
+      out.best = goal_.makespan;
+      out.actions = recover(goal_);
+    }
+    return out;
+  }
+
+ private:
+  int owner(std::uint64_t hash) const {
+    return static_cast<int>(((hash >> 32) * workers_.size()) >> 32);
+  }
+
+  void pushOpen(Worker& w, OpenEntry e) {
+    w.open.push_back(e);
+    std::push_heap(w.open.begin(), w.open.end(), ExpandLater{});
+  }
+
+  std::size_t bytesOf(const Worker& w) const {
+    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry);
+    for (const auto& o : w.out) b += o.capacity() * sizeof(std::uint64_t);
+    return b;
+  }
+  void reportBytes(Worker& w) {
+    const std::size_t now = bytesOf(w);
+    const std::size_t total = bytes_.fetch_add(now - w.reportedBytes) + (now - w.reportedBytes);
+    w.reportedBytes = now;
+    std::size_t peak = peakBytes_.load(std::memory_order_relaxed);
+    while (total > peak && !peakBytes_.compare_exchange_weak(peak, total)) {}
+  }
+
+  void stop(SearchOutcome::End why) {
+    int expected = -1;
+    end_.compare_exchange_strong(expected, static_cast<int>(why));
+    stop_.store(true);
+    for (auto& w : workers_) w.box.wake.notify_all();
+  }
+
+  // Stores a state this worker owns, unless it is a duplicate, pruned, or over the budget.
+  void receive(Worker& w, const std::uint64_t* words, std::uint32_t length, double f,
+               std::uint64_t parent, std::uint64_t hash, int action) {
+    if (f >= incumbent_.load(std::memory_order_relaxed)) {
+      ++w.pruned;
+      return;
+    }
+    const std::size_t extra = w.table.insertGrowthBytes(length) +
+                              (w.open.size() == w.open.capacity() ? 2 * w.open.capacity() * sizeof(OpenEntry) : 0);
+    if (extra > 0 && !term_.memoryAllows(bytes_.load() + extra)) {
+      stop(SearchOutcome::End::OutOfMemory);
+      // The state is lost; remember its f so that the reported bound stays a bound.
+      lostBound(f);
+      return;
+    }
+    const std::uint32_t id = w.table.insert(words, length, hash, parent, action);
+    if (id == StateTable::kPresent) {
+      ++w.duplicates;
+      return;
+    }
+    const int depth = static_cast<int>(codec_.objects()) - codec_.unassignedCount(words);
+    pushOpen(w, {f, static_cast<std::uint32_t>(depth), id});
+    if (extra > 0) reportBytes(w);
+  }
+
+  void lostBound(double f) {
+    std::lock_guard lock(goalMutex_);
+    lost_ = std::min(lost_, f);
+  }
+
+  void flush(int me, int to) {
+    Worker& w = workers_[me];
+    if (w.out[to].empty()) return;
+    busy_.fetch_add(1);  // the batch is in flight from now until its owner has stored it
+    Worker& dest = workers_[to];
+    {
+      std::lock_guard lock(dest.box.mutex);
+      dest.box.batches.push_back(std::move(w.out[to]));
+    }
+    dest.box.wake.notify_one();
+    w.out[to] = {};
+    w.outStates[to] = 0;
+    ++w.batches;
+  }
+  void flushAll(int me) {
+    for (int to = 0; to < static_cast<int>(workers_.size()); ++to) flush(me, to);
+  }
+
+  // Stores every batch in the mailbox; returns whether there was any.
+  bool drain(Worker& w) {
+    std::vector<std::vector<std::uint64_t>> taken;
+    {
+      std::lock_guard lock(w.box.mutex);
+      taken.swap(w.box.batches);
+    }
+    for (const auto& batch : taken) {
+      for (std::size_t i = 0; i < batch.size();) {
+        const auto length = static_cast<std::uint32_t>(batch[i] & 0xFFFFFFFFu);
+        const int action = static_cast<std::int32_t>(batch[i] >> 32);
+        receive(w, batch.data() + i + kRecordHeader, length, std::bit_cast<double>(batch[i + 1]),
+                batch[i + 2], batch[i + 3], action);
+        i += kRecordHeader + length;
+      }
+    }
+    if (!taken.empty()) busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
+    return !taken.empty();
+  }
+
+  void recordGoal(std::uint64_t parent, int action, double makespan) {
+    std::lock_guard lock(goalMutex_);
+    if (makespan >= goal_.makespan || makespan >= incumbent_.load()) return;
+    goal_ = {makespan, parent, action};
+    incumbent_.store(makespan);
+  }
+
+  void expand(int me, const OpenEntry& e, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
+    Worker& w = workers_[me];
+    ++w.expanded;
+    codec_.decode(w.table.words(e.id), s);
+    const std::uint64_t parent = nodeRef(me, e.id);
+    successors_.expand(s, child, [&](int action, const DecisionState& c) {
+      ++w.generated;
+      if (c.done()) {
+        if (c.makespan < incumbent_.load()) recordGoal(parent, action, c.makespan);
+        return;
+      }
+      const double f = std::max(e.f, heuristic_(c));
+      if (f >= incumbent_.load(std::memory_order_relaxed)) {
+        ++w.pruned;
+        return;
+      }
+      enc.clear();
+      const auto length = static_cast<std::uint32_t>(codec_.encode(c, enc));
+      const std::uint64_t h = StateCodec::hash(enc.data(), length);
+      const int to = owner(h);
+      if (to == me) {
+        receive(w, enc.data(), length, f, parent, h, action);
+        return;
+      }
+      auto& buf = w.out[to];
+      buf.push_back(length | (std::uint64_t(static_cast<std::uint32_t>(action)) << 32));
+      buf.push_back(std::bit_cast<std::uint64_t>(f));
+      buf.push_back(parent);
+      buf.push_back(h);
+      buf.insert(buf.end(), enc.begin(), enc.end());
+      if (++w.outStates[to] >= settings_.batchStates) flush(me, to);
+    });
+  }
+
+  void work(int me) {
+    Worker& w = workers_[me];
+    DecisionState s, child;
+    std::vector<std::uint64_t> enc;
+    std::uint64_t sinceCheck = 0;
+    while (!stop_.load(std::memory_order_relaxed)) {
+      drain(w);
+      if (!w.open.empty() && w.open.front().f < incumbent_.load(std::memory_order_relaxed)) {
+        std::pop_heap(w.open.begin(), w.open.end(), ExpandLater{});
+        const OpenEntry e = w.open.back();
+        w.open.pop_back();
+        expand(me, e, s, child, enc);
+        if (++sinceCheck >= 16) {
+          sinceCheck = 0;
+          flushAll(me);  // keep the others fed even while this worker has work of its own
+          reportBytes(w);
+          if (term_.expired()) stop(SearchOutcome::End::Timeout);
+        }
+        continue;
+      }
+      // Nothing here can beat the incumbent (which only falls): drop it, hand off, go idle.
+      w.open.clear();
+      flushAll(me);
+      reportBytes(w);
+      busy_.fetch_sub(1);
+      for (;;) {
+        if (busy_.load() == 0) {  // every worker idle and no batch in flight: done, for good
+          stop(SearchOutcome::End::Exhausted);
+          return;
+        }
+        if (stop_.load()) return;
+        if (term_.expired()) {
+          stop(SearchOutcome::End::Timeout);
+          return;
+        }
+        std::unique_lock lock(w.box.mutex);
+        if (!w.box.batches.empty()) {
+          busy_.fetch_add(1);  // busy again before the batches stop counting as in flight
+          break;
+        }
+        w.box.wake.wait_for(lock, std::chrono::milliseconds(1));
+      }
+    }
+  }
+
+  // The least f of any state that was generated, not pruned, and not expanded: open, in a
+  // mailbox, in an outgoing buffer, or lost to the memory budget.
+  double unexploredBound() const {
+    double b = lost_;
+    auto scan = [&b](const std::vector<std::uint64_t>& batch) {
+      for (std::size_t i = 0; i < batch.size(); i += kRecordHeader + (batch[i] & 0xFFFFFFFFu))
+        b = std::min(b, std::bit_cast<double>(batch[i + 1]));
+    };
+    for (const auto& w : workers_) {
+      for (const auto& e : w.open) b = std::min(b, e.f);
+      for (const auto& batch : w.box.batches) scan(batch);
+      for (const auto& batch : w.out) scan(batch);
+    }
+    return b;
+  }
+
+  std::vector<int> recover(const Goal& g) const {
+    std::vector<int> actions{g.action};
+    for (std::uint64_t ref = g.parent;;) {
+      const auto& node = workers_[ref >> 32].table.node(static_cast<std::uint32_t>(ref & 0xFFFFFFFFu));
+      if (node.parent == StateTable::kNoParent) break;
+      actions.push_back(node.action);
+      ref = node.parent;
+    }
+    std::reverse(actions.begin(), actions.end());
+    return actions;
+  }
+
+  const DecisionSuccessors& successors_;
+  const StateCodec& codec_;
+  const SearchHeuristic& heuristic_;
+  const SearchSettings& settings_;
+  const Termination& term_;
+  std::vector<Worker> workers_;
+  std::atomic<double> incumbent_;
+  std::atomic<std::int64_t> busy_;       // busy workers + batches in flight
+  std::atomic<bool> stop_{false};
+  std::atomic<int> end_{-1};             // SearchOutcome::End; -1 while running
+  std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
+  std::mutex goalMutex_;
+  Goal goal_;
+  double lost_ = kInf;                   // guarded by goalMutex_
+};
+
+}  // namespace
+
+SearchOutcome hdaStar(const DecisionSuccessors& successors, const StateCodec& codec,
+                      const SearchHeuristic& heuristic, const DecisionState& root,
+                      const SearchSettings& settings, const Termination& termination) {
+  SearchSettings s = settings;
+  s.threads = std::max(1, s.threads);
+  s.batchStates = std::max<std::size_t>(1, s.batchStates);
+  Search search(successors, codec, heuristic, s, termination);
+  return search.run(root);
+}
+
+}  // namespace mrcr

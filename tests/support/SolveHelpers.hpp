@@ -1,0 +1,40 @@
+// Helpers for planner tests: solve an instance through solveInstance (the `mrcr solve` path) and
+// require that the plan passes the independent validator (COMMON.md: every test that makes a plan
+// validates it).
+#pragma once
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "engine/planner/Solve.hpp"
+#include "tools/validate/Validator.hpp"
+
+namespace mrcr::test {
+
+struct SolveCall {
+  std::string planner = "greedy";
+  int robots = 2;
+  bool lookahead = true;
+  int threads = 1;
+  double time_s = 600;
+  double memory_mb = 0;
+  nlohmann::json options = nlohmann::json::object();
+};
+
+inline Plan solveValidated(const Instance& in, const SolveCall& c) {
+  SolveSettings st;
+  st.planner = c.planner;
+  st.request.robots = c.robots;
+  st.request.lookahead = c.lookahead;
+  st.request.limits = {c.time_s, c.memory_mb, c.threads};
+  st.request.options = c.options;
+  st.t1_time_share = 0;  // T1 is not what these tests look at
+  const SolveOutcome out = solveInstance(in, st);
+  const ValidationReport report = validatePlan(in, out.plan);
+  INFO(c.planner << " on " << in.name << ": " << out.summary);
+  if (!report.valid()) FAIL_CHECK("invalid plan: " << describe(report.violations.front()));
+  if (report.trips_checked) CHECK(report.makespan == Approx(out.plan.makespan).epsilon(1e-12));
+  return out.plan;
+}
+
+}  // namespace mrcr::test

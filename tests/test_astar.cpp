@@ -1,0 +1,149 @@
+// The A* planner (engine/planners/AStar.cpp; issue #4 items 3 and 6): its plans validate, no
+// other planner beats it on small instances, it equals brute force over the decision graph on
+// tiny ones, and it is anytime under a stopped clock and a small memory budget.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+
+#include "engine/model/InputError.hpp"
+#include "engine/search/DecisionSuccessors.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/RandomRooms.hpp"
+#include "tests/support/SolveHelpers.hpp"
+
+using namespace mrcr;
+
+namespace {
+
+Instance generated(LayoutKind kind, int n, std::uint64_t seed) {
+  return generateInstance({kind, n, seed, ExitWidth::Narrow}).instance;
+}
+
+// a <= b up to the issue's relative tolerance for "beaten".
+bool noWorse(double a, double b) { return a <= b * (1 + 1e-6); }
+
+// Every path of the decision graph, depth first: no duplicate detection, no bound.
+double graphOptimum(const DecisionSuccessors& successors, const DecisionState& s) {
+  if (s.done()) return s.makespan;
+  std::vector<DecisionState> children;
+  DecisionState scratch;
+  successors.expand(s, scratch, [&](int, const DecisionState& c) { children.push_back(c); });
+  double best = INFINITY;
+  for (const auto& c : children) best = std::min(best, graphOptimum(successors, c));
+  return best;
+}
+
+// Every removal order with every robot assignment (k^n of them per order), replayed through the
+// timing model: the sequences any dispatcher could produce, in any decision order.
+double assignmentOptimum(const TimingModel& model, int robots) {
+  const int n = model.instance().size();
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  int assignments = 1;
+  for (int i = 0; i < n; ++i) assignments *= robots;
+  double best = INFINITY;
+  do {
+    for (int a = 0; a < assignments; ++a) {
+      std::vector<Assignment> seq;
+      for (int i = 0, code = a; i < n; ++i, code /= robots) seq.push_back({order[i], code % robots});
+      if (const auto s = replay(model, robots, seq)) best = std::min(best, s->makespan);
+    }
+  } while (std::next_permutation(order.begin(), order.end()));
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("astar: valid plans that greedy, mcts and crp-dp never beat on small instances", "[astar]") {
+  for (const LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+    for (const int n : {5, 7}) {
+      const Instance in = generated(kind, n, 1);
+      for (const bool lookahead : {true, false}) {
+        INFO(in.name << " lookahead " << lookahead);
+        const Plan astar = test::solveValidated(in, {.planner = "astar", .lookahead = lookahead});
+        REQUIRE(astar.status == PlanStatus::Solved);
+        CHECK(astar.lower_bound == astar.makespan);
+        for (const char* other : {"greedy", "mcts", "crp-dp"}) {
+          const Plan p = test::solveValidated(in, {.planner = other, .lookahead = lookahead});
+          REQUIRE(p.status == PlanStatus::Solved);
+          INFO(other << " " << p.makespan << " astar " << astar.makespan);
+          CHECK(noWorse(astar.makespan, p.makespan));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("astar equals brute force over the decision graph on tiny instances", "[astar]") {
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    const Instance in = test::randomRoom(4 + static_cast<int>(seed % 2), seed, 0.05, 3.5, 2.0, 6.5, 6.0);
+    MotionOracle oracle(in);
+    MotionCostCache cache(oracle);
+    for (const bool lookahead : {true, false}) {
+      INFO(in.name << " lookahead " << lookahead);
+      const TimingModel model(cache, lookahead);
+      const DecisionSuccessors successors(model);
+      const double graph = graphOptimum(successors, DecisionState::initial(2, in.size()));
+      REQUIRE(std::isfinite(graph));
+      // Every heuristic, and no incumbent, so that the search itself must find the optimum.
+      for (const char* h : {"bounds", "paper", "blind"}) {
+        const Plan p = test::solveValidated(
+            in, {.planner = "astar", .lookahead = lookahead, .options = {{"heuristic", h}, {"incumbent", "none"}}});
+        REQUIRE(p.status == PlanStatus::Solved);
+        INFO("heuristic " << h);
+        CHECK(p.makespan == Approx(graph).epsilon(1e-12));
+      }
+      // Dispatching in any decision order (not only the robot released first deciding) finds
+      // nothing better: the canonical order loses no plan of these instances.
+      if (lookahead) CHECK(noWorse(graph, assignmentOptimum(model, 2)));
+    }
+  }
+}
+
+TEST_CASE("astar under a stopped clock returns its incumbent with status timeout", "[astar]") {
+  const Instance in = generated(LayoutKind::Cluttered, 10, 3);
+  MotionOracle oracle(in);
+  MotionCostCache cache(oracle);
+  const Problem problem{in, cache};
+  SolveRequest request;
+  request.robots = 2;
+  const Termination stopped(request.limits);
+  stopped.requestStop();
+  const SolveResult r = makePlanner("astar")->solve(problem, request, stopped);
+  REQUIRE(r.status == PlanStatus::Timeout);
+  REQUIRE_FALSE(r.trips.empty());
+  CHECK(r.lower_bound <= r.makespan);
+  CHECK(r.lower_bound > 0);
+  Plan plan;
+  plan.instance = in.name;
+  plan.robots = 2;
+  plan.planner = "astar";
+  plan.status = r.status;
+  plan.makespan = r.makespan;
+  plan.trips = r.trips;
+  const ValidationReport report = validatePlan(in, plan);
+  REQUIRE(report.trips_checked);
+  CHECK(report.valid());
+  const Plan greedy = test::solveValidated(in, {.planner = "greedy"});
+  CHECK(r.makespan <= greedy.makespan);
+}
+
+TEST_CASE("astar under a small memory budget stops with its incumbent, or out_of_memory without one", "[astar]") {
+  const Instance in = generated(LayoutKind::Cluttered, 10, 4);
+  const Plan seeded = test::solveValidated(in, {.planner = "astar", .memory_mb = 0.01});
+  CHECK(seeded.status == PlanStatus::Timeout);
+  CHECK(seeded.stats.at("stopped_by") == "memory");
+  CHECK_FALSE(seeded.trips.empty());
+  const Plan bare = test::solveValidated(
+      in, {.planner = "astar", .memory_mb = 0.01, .options = {{"incumbent", "none"}}});
+  CHECK(bare.status == PlanStatus::OutOfMemory);
+  CHECK(bare.trips.empty());
+}
+
+TEST_CASE("astar options: unknown names are input errors", "[astar]") {
+  const Instance in = test::randomRoom(3, 7);
+  CHECK_THROWS_AS(test::solveValidated(in, {.planner = "astar", .options = {{"heuristic", "magic"}}}), InputError);
+  CHECK_THROWS_AS(test::solveValidated(in, {.planner = "astar", .options = {{"incumbent", "astar"}}}), InputError);
+  CHECK_THROWS_AS(test::solveValidated(in, {.planner = "astar", .options = {{"depth", 3}}}), InputError);
+}

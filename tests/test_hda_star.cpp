@@ -1,0 +1,48 @@
+// Hash-distributed A* (parallel/HdaStar; issue #4 item 4): the same makespan as serial A* for 1,
+// 2 and 3 worker threads, valid plans, and the anytime stops under several threads. Run under
+// TSan in CI (tag [parallel]).
+#include <catch2/catch.hpp>
+
+#include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/RandomRooms.hpp"
+#include "tests/support/SolveHelpers.hpp"
+
+using namespace mrcr;
+
+TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][astar]") {
+  const std::vector<Instance> instances = {
+      generateInstance({LayoutKind::Cluttered, 6, 2, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Scattered, 6, 5, ExitWidth::Wide}).instance,
+      test::randomRoom(5, 11),
+  };
+  for (const auto& in : instances) {
+    for (const bool lookahead : {true, false}) {
+      // Without an incumbent the workers race to find goals, which is what the stopping rule
+      // must survive; with the greedy one most states are pruned.
+      for (const char* incumbent : {"none", "greedy"}) {
+        INFO(in.name << " lookahead " << lookahead << " incumbent " << incumbent);
+        const nlohmann::json options = {{"incumbent", incumbent}, {"batch", 4}};
+        const Plan serial = test::solveValidated(
+            in, {.planner = "astar", .lookahead = lookahead, .threads = 1, .options = options});
+        REQUIRE(serial.status == PlanStatus::Solved);
+        for (const int threads : {2, 3}) {
+          const Plan parallel = test::solveValidated(
+              in, {.planner = "astar", .lookahead = lookahead, .threads = threads, .options = options});
+          INFO("threads " << threads);
+          REQUIRE(parallel.status == PlanStatus::Solved);
+          CHECK(parallel.makespan == serial.makespan);
+          CHECK(parallel.stats.at("search_threads") == threads);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("hda*: a memory stop under two threads keeps a valid incumbent", "[parallel][astar]") {
+  const Instance in = generateInstance({LayoutKind::Cluttered, 9, 6, ExitWidth::Narrow}).instance;
+  const Plan p = test::solveValidated(in, {.planner = "astar", .threads = 2, .memory_mb = 0.05});
+  CHECK(p.status == PlanStatus::Timeout);
+  CHECK(p.stats.at("stopped_by") == "memory");
+  CHECK_FALSE(p.trips.empty());
+  CHECK(p.lower_bound <= p.makespan);
+}
