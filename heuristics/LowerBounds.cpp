@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <numeric>
 
 namespace mrcr {
@@ -33,6 +34,25 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
   lb = std::max(lb, rmin + p[0]);
   lb = std::max(lb, (rsum + psum) / k);
   if (m > k) lb = std::max(lb, rmin + p[k - 1] + p[k]);
+  // Last drops: let F be the robots that take a future trip (|F| = f >= 1). Robot i in F ends
+  // with a drop at e_i >= r_i + (its share of sum p), and no more than c drops share an instant,
+  // so the j-th latest of those ends is at most M - floor((j - 1) / c) * drop. Summing over F,
+  // f M >= sum_F r_i + sum p + drop * g(f), g(f) = sum_{j<f} floor(j / c); with M >= r_i for
+  // the robots outside F (a release is a past drop end or a lift before a later drop end),
+  // k M >= sum r + sum p + drop * g(f). F is unknown, so take the least over f (for each f the
+  // f earliest releases give the least sum_F r_i).
+  {
+    thread_local std::vector<double> r;
+    r.assign(s.release.begin(), s.release.end());
+    std::sort(r.begin(), r.end());
+    double spaced = std::numeric_limits<double>::infinity(), prefix = 0, g = 0;
+    for (int f = 1; f <= std::min(k, m); ++f) {
+      prefix += r[f - 1];
+      g += (f - 1) / capacity_;
+      spaced = std::min(spaced, std::max((rsum + psum + drop_ * g) / k, (prefix + psum + drop_ * g) / f));
+    }
+    lb = std::max(lb, spaced);
+  }
   // Exit: the drops of the last j objects (by earliest possible drop start) all start after
   // the j-th latest such start and need ceil(j / c) rounds of `drop` seconds.
   for (int j = 1; j <= m; ++j) {

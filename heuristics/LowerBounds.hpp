@@ -17,10 +17,16 @@ class TripTimeBounds {
   // p_o, the least time any trip for object o takes from departure to drop end.
   double minimalTrip(int o) const { return minTrip_[o]; }
   const std::vector<double>& minimalTrips() const { return minTrip_; }
+  double dropTime() const { return drop_; }
+  int exitCapacity() const { return capacity_; }
 
   // A bound on the makespan of every completion of `state` (its committed trips included):
   //   max( makespan so far, r_min + p_max, (sum r_i + sum p) / k, r_min + p_k + p_(k+1),
-  //        exit: max_j e_(j) + ceil((m - j + 1) / c) * drop ), e_o = r_min + p_o - drop.
+  //        exit: max_j e_(j) + ceil((m - j + 1) / c) * drop ), e_o = r_min + p_o - drop,
+  //        last drops: min_f max((sum r + sum p + drop g(f)) / k, (sum of the f least r + sum p
+  //        + drop g(f)) / f), g(f) = sum_{j<f} floor(j / c): the robots' final drops cannot all
+  //        end together at an exit of capacity c ).
+  // For k = 2 and c = 1 the last term adds drop / 2 to the load-balance bound.
   double remaining(const DecisionState& state) const;
 
   // The paper's f = g + H(s) (Sec. IV-A): the robots' unfinished work (release - now, the

@@ -3,17 +3,23 @@
 #include <sstream>
 
 #include "engine/model/InputError.hpp"
+#include "heuristics/PartitionBound.hpp"
 
 namespace mrcr {
 
 const std::vector<HeuristicInfo>& heuristicRegistry() {
   static const std::vector<HeuristicInfo> registry = {
-      {"bounds", "parallel-machine and exit bounds over minimal trip times, given release times",
-       [](const TripTimeBounds& b) -> SearchHeuristic { return [&b](const DecisionState& s) { return b.remaining(s); }; }},
-      {"paper", "the paper's H(s): remaining minimal travel over k v (Sec. IV-A)",
-       [](const TripTimeBounds& b) -> SearchHeuristic { return [&b](const DecisionState& s) { return b.paperHeuristic(s); }; }},
+      {"bounds", "machine bounds when generated, exact two-robot partition when expanded",
+       [](const TripTimeBounds& b) {
+         return SearchHeuristic{[&b](const DecisionState& s) { return b.remaining(s); },
+                                [p = PartitionBound(b)](const DecisionState& s) { return p(s); }};
+       }},
+      {"machines", "parallel-machine, exit and last-drop bounds over minimal trip times, given release times",
+       [](const TripTimeBounds& b) { return SearchHeuristic{[&b](const DecisionState& s) { return b.remaining(s); }, {}}; }},
+      {"paper", "the paper's H(s): unfinished work plus remaining minimal travel, over k (Sec. IV-A)",
+       [](const TripTimeBounds& b) { return SearchHeuristic{[&b](const DecisionState& s) { return b.paperHeuristic(s); }, {}}; }},
       {"blind", "the makespan so far (no estimate of the remaining work)",
-       [](const TripTimeBounds&) -> SearchHeuristic { return [](const DecisionState& s) { return s.makespan; }; }},
+       [](const TripTimeBounds&) { return SearchHeuristic{[](const DecisionState& s) { return s.makespan; }, {}}; }},
   };
   return registry;
 }

@@ -1,10 +1,17 @@
 // SearchHeuristic: admissible estimates, for A* (issue #4 item 3), of the least makespan of any
 // completion of a DecisionState, its committed trips included. They are registered by name, as
 // Fast Downward registers its heuristics, so that `astar` picks one with `heuristic=NAME`:
-//   bounds  TripTimeBounds::remaining: parallel-machine bounds with release times plus the exit
-//           (heuristics/LowerBounds.hpp); the default, and the stronger one;
-//   paper   the paper's H(s) (Sec. IV-A): remaining minimal travel over k v;
-//   blind   the makespan so far: uninformed, to check the others against on small instances.
+//   bounds    (default, the strongest) TripTimeBounds::remaining when a state is generated, then,
+//             when it reaches the top of the open list, the exact two-robot partition of the
+//             remaining trips (heuristics/PartitionBound.hpp; k = 2 only, <= 18 objects left);
+//   machines  TripTimeBounds::remaining alone: parallel-machine bounds with release times,
+//             the exit's capacity and the robots' last drops (heuristics/LowerBounds.hpp);
+//   paper     the paper's H(s) (Sec. IV-A): unfinished work plus minimal travel, over k;
+//   blind     the makespan so far: uninformed, to check the others against on small instances.
+// A heuristic is a cheap `estimate`, evaluated on every generated state, and an optional
+// `refine`, evaluated once per state when it is about to be expanded (lazy evaluation: a state
+// whose refined f reaches the incumbent is never expanded, and states pruned by the cheap
+// estimate never pay for the expensive one).
 #pragma once
 #include <functional>
 #include <string>
@@ -16,7 +23,10 @@
 namespace mrcr {
 
 // Thread-safe: A* workers call one instance concurrently.
-using SearchHeuristic = std::function<double(const DecisionState&)>;
+struct SearchHeuristic {
+  std::function<double(const DecisionState&)> estimate;
+  std::function<double(const DecisionState&)> refine;  // may be empty
+};
 
 struct HeuristicInfo {
   std::string name;
@@ -26,7 +36,7 @@ struct HeuristicInfo {
 
 const std::vector<HeuristicInfo>& heuristicRegistry();
 // The heuristic called `name`, bound to `bounds` (which must outlive it); throws InputError
-// naming the known heuristics.
+// naming the known heuristics. `refine`, when set, is never below `estimate`.
 SearchHeuristic makeHeuristic(const std::string& name, const TripTimeBounds& bounds);
 
 }  // namespace mrcr

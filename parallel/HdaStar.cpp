@@ -21,7 +21,8 @@ std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(work
 
 struct OpenEntry {
   double f;
-  std::uint32_t depth;  // decisions made: deeper first among equal f, to reach goals sooner
+  std::uint16_t depth;    // decisions made: deeper first among equal f, to reach goals sooner
+  std::uint16_t refined;  // f includes SearchHeuristic::refine
   std::uint32_t id;
 };
 // std::push_heap keeps the greatest on top; "greater" here means "expand first".
@@ -49,7 +50,7 @@ struct Worker {
   std::vector<std::size_t> outStates;
   Mailbox box;
   std::size_t reportedBytes = 0;
-  std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0;
+  std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0, refined = 0;
 };
 
 struct Goal {
@@ -74,14 +75,15 @@ class Search {
   SearchOutcome run(const DecisionState& root) {
     const auto start = std::chrono::steady_clock::now();
     SearchOutcome out;
-    out.rootBound = heuristic_(root);
+    out.rootBound = heuristic_.estimate(root);
+    if (heuristic_.refine) out.rootBound = std::max(out.rootBound, heuristic_.refine(root));
     std::vector<std::uint64_t> enc;
     const auto len = static_cast<std::uint32_t>(codec_.encode(root, enc));
     const std::uint64_t h = StateCodec::hash(enc.data(), len);
     if (out.rootBound < incumbent_.load()) {
       Worker& w = workers_[owner(h)];
       const std::uint32_t id = w.table.insert(enc.data(), len, h, StateTable::kNoParent, 0);
-      pushOpen(w, {out.rootBound, 0, id});
+      pushOpen(w, {out.rootBound, 0, 1, id});
     }
     if (workers_.size() == 1) {
       work(0);
@@ -98,6 +100,7 @@ class Search {
       out.duplicates += w.duplicates;
       out.pruned += w.pruned;
       out.batches += w.batches;
+      out.refined += w.refined;
       out.stored += w.table.size();
       out.expandedPerThread.push_back(w.expanded);
     }
@@ -160,8 +163,8 @@ class Search {
       ++w.duplicates;
       return;
     }
-    const int depth = static_cast<int>(codec_.objects()) - codec_.unassignedCount(words);
-    pushOpen(w, {f, static_cast<std::uint32_t>(depth), id});
+    const int depth = codec_.objects() - codec_.unassignedCount(words);
+    pushOpen(w, {f, static_cast<std::uint16_t>(depth), 0, id});
     if (extra > 0) reportBytes(w);
   }
 
@@ -215,10 +218,10 @@ class Search {
     incumbent_.store(makespan);
   }
 
-  void expand(int me, const OpenEntry& e, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
+  // Expands the decoded state `s` of entry `e`.
+  void expand(int me, const OpenEntry& e, const DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
     Worker& w = workers_[me];
     ++w.expanded;
-    codec_.decode(w.table.words(e.id), s);
     const std::uint64_t parent = nodeRef(me, e.id);
     successors_.expand(s, child, [&](int action, const DecisionState& c) {
       ++w.generated;
@@ -226,7 +229,7 @@ class Search {
         if (c.makespan < incumbent_.load()) recordGoal(parent, action, c.makespan);
         return;
       }
-      const double f = std::max(e.f, heuristic_(c));
+      const double f = std::max(e.f, heuristic_.estimate(c));
       if (f >= incumbent_.load(std::memory_order_relaxed)) {
         ++w.pruned;
         return;
@@ -258,8 +261,24 @@ class Search {
       drain(w);
       if (!w.open.empty() && w.open.front().f < incumbent_.load(std::memory_order_relaxed)) {
         std::pop_heap(w.open.begin(), w.open.end(), ExpandLater{});
-        const OpenEntry e = w.open.back();
+        OpenEntry e = w.open.back();
         w.open.pop_back();
+        codec_.decode(w.table.words(e.id), s);
+        if (!e.refined && heuristic_.refine) {
+          // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
+          ++w.refined;
+          const double f = std::max(e.f, heuristic_.refine(s));
+          e.refined = 1;
+          if (f > e.f) {
+            e.f = f;
+            if (f >= incumbent_.load(std::memory_order_relaxed)) {
+              ++w.pruned;
+            } else {
+              pushOpen(w, e);
+            }
+            continue;
+          }
+        }
         expand(me, e, s, child, enc);
         if (++sinceCheck >= 16) {
           sinceCheck = 0;

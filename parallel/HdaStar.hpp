@@ -37,6 +37,7 @@ struct SearchOutcome {
   double openBound = std::numeric_limits<double>::infinity();
   double rootBound = 0;    // h(root)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, stored = 0, batches = 0;
+  std::uint64_t refined = 0;  // states whose f SearchHeuristic::refine recomputed
   std::vector<std::uint64_t> expandedPerThread;
   std::size_t peakBytes = 0;   // most bytes held by tables, open lists and mailboxes at once
   double seconds = 0;

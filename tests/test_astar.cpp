@@ -87,7 +87,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
       const double graph = graphOptimum(successors, DecisionState::initial(2, in.size()));
       REQUIRE(std::isfinite(graph));
       // Every heuristic, and no incumbent, so that the search itself must find the optimum.
-      for (const char* h : {"bounds", "paper", "blind"}) {
+      for (const char* h : {"bounds", "machines", "paper", "blind"}) {
         const Plan p = test::solveValidated(
             in, {.planner = "astar", .lookahead = lookahead, .options = {{"heuristic", h}, {"incumbent", "none"}}});
         REQUIRE(p.status == PlanStatus::Solved);

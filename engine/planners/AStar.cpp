@@ -17,10 +17,12 @@
 // when there is no incumbent.
 //
 // Options (SolveRequest::options, `--option KEY=VALUE`):
-//   heuristic  bounds (default) | paper | blind: heuristics/SearchHeuristic.hpp. `bounds` is
-//              TripTimeBounds::remaining (parallel-machine bounds over the remaining objects'
-//              minimal trip times given the robots' release times, and the exit's capacity);
-//              `paper` the paper's H(s); both admissible, `bounds` the stronger.
+//   heuristic  bounds (default) | machines | paper | blind: heuristics/SearchHeuristic.hpp.
+//              `machines` is TripTimeBounds::remaining (parallel-machine bounds over the
+//              remaining objects' minimal trip times given the robots' release times, the exit's
+//              capacity and the robots' last drops); `bounds` adds the exact two-robot partition
+//              of those trips when a state is expanded; `paper` is the paper's H(s). All are
+//              admissible; bounds >= machines >= paper.
 //   incumbent  comma-separated planner names whose best plan seeds the search (default greedy;
 //              for example greedy,crp-dp or mcts), or none. Each may use a fifth of the time
 //              left when it starts (anytime planners such as mcts would otherwise take it all).
@@ -167,6 +169,7 @@ class AStarPlanner final : public Planner {
     st["pruned"] = out.pruned;
     st["stored"] = out.stored;
     st["batches"] = out.batches;
+    st["refined"] = out.refined;
     st["expanded_per_thread"] = out.expandedPerThread;
     st["search_s"] = out.seconds;
     st["expansions_per_s"] = out.seconds > 0 ? static_cast<double>(out.expanded) / out.seconds : 0.0;

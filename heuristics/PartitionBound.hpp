@@ -1,0 +1,31 @@
+// PartitionBound: for two robots, the exact two-machine partition of the remaining objects'
+// minimal trip times, given the robots' release times and the exit's drop spacing (issue #4
+// item 3, "a stronger admissible heuristic"). TripTimeBounds::remaining() shares the remaining
+// work out evenly; here it must be shared as whole trips: over every split A | B of the
+// unassigned objects U between robots a and b,
+//   M >= min_{A} value(A),   x = r_a + sum_A p,  y = r_b + sum_B p,
+//   value(A) = max(x, y)                       with A or B empty (that robot ends with no trip),
+//            = max(x, y, min(x, y) + drop)     otherwise, at an exit of capacity 1 (the two last
+//                                              drops do not overlap), max(x, y) at a wider one.
+// It costs 2^|U| additions, so A* applies it lazily (when a state reaches the top of its open
+// list, not when it is generated) and only for |U| <= kMaxObjects.
+#pragma once
+#include "heuristics/LowerBounds.hpp"
+
+namespace mrcr {
+
+class PartitionBound {
+ public:
+  static constexpr int kMaxObjects = 18;
+
+  explicit PartitionBound(const TripTimeBounds& bounds) : bounds_(bounds) {}
+
+  // max(bounds.remaining(s), the partition bound) when s has two robots and at most kMaxObjects
+  // unassigned objects; bounds.remaining(s) otherwise.
+  double operator()(const DecisionState& s) const;
+
+ private:
+  const TripTimeBounds& bounds_;
+};
+
+}  // namespace mrcr

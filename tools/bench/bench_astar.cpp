@@ -1,0 +1,107 @@
+// bench_astar: issue #4 item 7 and its A* figures ("astar, k = 2: n = 14 within 60 s; two
+// threads at least 1.6 times faster than one on the same instances"). Generates instances with
+// the generator (`mrcr generate --kind K --objects N --seed S`), solves each with astar under
+// each thread count, alternating the thread counts run by run so that a shared machine's noise
+// hits them alike, and prints one markdown row per (instance, threads) plus the speedups.
+//   bench_astar                                  short default: n = 12, both kinds, seeds 1-2
+//   bench_astar --n 14 --seeds 1-5 --reps 2      the issue's figure
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "engine/planner/Solve.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::vector<int> ints(const std::string& s) {
+  std::vector<int> out;
+  for (const auto& item : split(s)) {
+    const auto dash = item.find('-');
+    if (dash == std::string::npos) { out.push_back(std::stoi(item)); continue; }
+    for (int i = std::stoi(item.substr(0, dash)); i <= std::stoi(item.substr(dash + 1)); ++i) out.push_back(i);
+  }
+  return out;
+}
+
+struct Run {
+  double wall = 0, expansionsPerS = 0, makespan = 0;
+  std::uint64_t expanded = 0;
+  std::string status;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"A* wall time and expansions/s, one thread count against another, same run"};
+  std::string ns = "12", kinds = "cluttered,scattered", seeds = "1-2", threads = "1,2", lookahead = "on",
+              heuristic = "bounds", exit = "narrow";
+  int robots = 2, reps = 1;
+  double limit = 60;
+  app.add_option("--n", ns, "Object counts (list or ranges a-b)")->capture_default_str();
+  app.add_option("--kinds", kinds, "cluttered,scattered")->capture_default_str();
+  app.add_option("--seeds", seeds, "Generator seeds")->capture_default_str();
+  app.add_option("--threads", threads, "Thread counts, alternated run by run")->capture_default_str();
+  app.add_option("--reps", reps, "Runs per (instance, threads); the fastest counts")->capture_default_str();
+  app.add_option("--robots", robots, "k")->capture_default_str();
+  app.add_option("--lookahead", lookahead, "on|off")->capture_default_str();
+  app.add_option("--heuristic", heuristic, "astar heuristic: bounds|paper|blind")->capture_default_str();
+  app.add_option("--exit", exit, "narrow|wide")->capture_default_str();
+  app.add_option("--time-limit", limit, "Per-run limit (s)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  const std::vector<int> threadCounts = ints(threads);
+  std::map<int, double> total;  // threads -> summed best wall over instances all counts solved
+  std::printf("| instance | threads | status | wall s | expanded | expansions/s | makespan |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& kind : split(kinds))
+    for (int n : ints(ns))
+      for (int seed : ints(seeds)) {
+        const mrcr::GeneratorOptions g{mrcr::layoutKindFromString(kind), n, static_cast<std::uint64_t>(seed),
+                                       mrcr::exitWidthFromString(exit)};
+        const mrcr::Instance in = mrcr::generateInstance(g).instance;
+        std::map<int, Run> best;
+        for (int r = 0; r < reps; ++r)
+          for (int t : threadCounts) {
+            mrcr::SolveSettings st;
+            st.planner = "astar";
+            st.request.robots = robots;
+            st.request.lookahead = lookahead == "on";
+            st.request.limits = {limit, 0, t};
+            st.request.options = {{"heuristic", heuristic}};
+            st.t1_time_share = 0;
+            const auto out = mrcr::solveInstance(in, st);
+            const auto& s = out.plan.stats;
+            Run run{s.value("wall_s", 0.0), s.value("expansions_per_s", 0.0), out.plan.makespan,
+                    s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status)};
+            if (!best.count(t) || run.wall < best[t].wall) best[t] = run;
+          }
+        bool allSolved = true;
+        for (int t : threadCounts) {
+          const Run& b = best[t];
+          allSolved = allSolved && b.status == "solved";
+          std::printf("| %s | %d | %s | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t, b.status.c_str(), b.wall,
+                      static_cast<unsigned long long>(b.expanded), b.expansionsPerS, b.makespan);
+        }
+        if (allSolved)
+          for (int t : threadCounts) total[t] += best[t].wall;
+        std::fflush(stdout);
+      }
+  if (!total.empty()) {
+    const double base = total.begin()->second;
+    std::printf("\nsummed wall time over instances every thread count solved:\n");
+    for (const auto& [t, w] : total)
+      std::printf("  threads %d: %.3f s, speedup over %d thread(s): %.2fx\n", t, w, total.begin()->first,
+                  w > 0 ? base / w : 0.0);
+  }
+  return 0;
+}
