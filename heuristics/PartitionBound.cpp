@@ -3,9 +3,70 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace mrcr {
+namespace {
+
+// Up to this many objects every split is enumerated (Gray code); above, meet in the middle.
+constexpr int kEnumerateAll = 12;
+
+// The value of a split whose robot a takes trips summing to `sumA`: see the header. x + y = T is
+// fixed, so as a function of x it falls to (T - drop) / 2, rises to T / 2, falls to (T + drop) / 2
+// and rises again: over any set of sums its least value is at a neighbour of those two minima.
+struct SplitValue {
+  double ra, rb, total, drop;
+  double operator()(double sumA) const {
+    const double x = ra + sumA, y = rb + (total - sumA);
+    return std::max(std::max(x, y), std::min(x, y) + drop);
+  }
+};
+
+double enumerateAll(const std::vector<double>& p, const SplitValue& value) {
+  const int m = static_cast<int>(p.size());
+  double best = std::numeric_limits<double>::infinity(), sumA = 0;
+  const std::uint32_t splits = std::uint32_t{1} << m;
+  for (std::uint32_t i = 1; i < splits; ++i) {
+    const int flip = std::countr_zero(i);
+    const std::uint32_t gray = i ^ (i >> 1);
+    sumA += (gray >> flip) & 1u ? p[flip] : -p[flip];
+    if (gray != splits - 1) best = std::min(best, value(sumA));
+  }
+  return best;
+}
+
+// Every subset sum of p[from, to), unsorted, the empty sum first.
+void subsetSums(const std::vector<double>& p, int from, int to, std::vector<double>& sums) {
+  sums.assign(1, 0.0);
+  for (int i = from; i < to; ++i) {
+    const std::size_t n = sums.size();
+    for (std::size_t j = 0; j < n; ++j) sums.push_back(sums[j] + p[i]);
+  }
+}
+
+double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value) {
+  const int m = static_cast<int>(p.size()), h = m / 2;
+  thread_local std::vector<double> left, right;
+  subsetSums(p, 0, h, left);
+  subsetSums(p, h, m, right);
+  std::sort(right.begin(), right.end());
+  // The two minima of the value, as sums of robot a's trips.
+  const double T = value.ra + value.rb + value.total;
+  const double targets[2] = {(T - value.drop) / 2 - value.ra, (T + value.drop) / 2 - value.ra};
+  double best = std::numeric_limits<double>::infinity();
+  for (double s1 : left)
+    for (double t : targets) {
+      const auto it = std::lower_bound(right.begin(), right.end(), t - s1);
+      if (it != right.end()) best = std::min(best, value(s1 + *it));
+      if (it != right.begin()) best = std::min(best, value(s1 + *std::prev(it)));
+    }
+  // The empty and the full split were valued as two-sided splits, which is never below their
+  // one-sided value (counted by the caller), so the least value is unchanged.
+  return best;
+}
+
+}  // namespace
 
 double PartitionBound::operator()(const DecisionState& s) const {
   const double base = bounds_.remaining(s);
@@ -16,23 +77,13 @@ double PartitionBound::operator()(const DecisionState& s) const {
   s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
   double total = 0;
   for (double x : p) total += x;
-  const double ra = s.release[0], rb = s.release[1];
-  const double drop = bounds_.exitCapacity() == 1 ? bounds_.dropTime() : 0.0;
+  const SplitValue value{s.release[0], s.release[1], total,
+                         bounds_.exitCapacity() == 1 ? bounds_.dropTime() : 0.0};
   // The two one-sided splits: one robot takes every remaining trip.
-  double best = std::min(std::max(ra + total, rb), std::max(ra, rb + total));
-  // Every other split, in Gray-code order: one object changes side per step.
-  double sumA = 0;
-  const std::uint32_t splits = std::uint32_t{1} << m;
-  for (std::uint32_t i = 1; i < splits; ++i) {
-    const int flip = std::countr_zero(i);
-    const std::uint32_t gray = i ^ (i >> 1);
-    sumA += (gray >> flip) & 1u ? p[flip] : -p[flip];
-    if (gray == splits - 1) continue;  // all on robot a: counted above
-    const double x = ra + sumA, y = rb + (total - sumA);
-    best = std::min(best, std::max(std::max(x, y), std::min(x, y) + drop));
-  }
-  // The running sum drifts by at most one rounding per step; shaving a relative 1e-10 keeps the
-  // bound below the exact value (2^18 steps at 1e-16 each are far less).
+  double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
+  best = std::min(best, m <= kEnumerateAll ? enumerateAll(p, value) : meetInTheMiddle(p, value));
+  // Sums drift by at most one rounding per addition; shaving a relative 1e-10 keeps the bound
+  // below the exact value (2^kMaxObjects additions at 1e-16 each are far less).
   return std::max(base, best * (1 - 1e-10));
 }
 
