@@ -53,8 +53,22 @@ struct MotionCostCache::Impl {
     return *added;
   }
 
+  // Hits are counted in cache-line-sized shards picked by thread: one shared counter would be
+  // written by every query of every thread, and that line bouncing between cores cost parallel
+  // A* a sizeable share of its speedup. Misses are rare and stay plain atomics.
+  struct alignas(64) HitShard {
+    std::atomic<std::uint64_t> n{0};
+  };
+  static constexpr std::size_t kHitShards = 16;
+  static std::size_t shardOfThisThread() {
+    static std::atomic<std::size_t> next{0};
+    thread_local const std::size_t shard = next.fetch_add(1, std::memory_order_relaxed) % kHitShards;
+    return shard;
+  }
+
   std::vector<ObjectLevels> per_object;
-  std::atomic<std::uint64_t> hits{0}, misses{0}, miss_nanoseconds{0}, entries{0};
+  HitShard hits[kHitShards];
+  std::atomic<std::uint64_t> misses{0}, miss_nanoseconds{0}, entries{0};
 };
 
 MotionCostCache::MotionCostCache(const MotionOracle& oracle)
@@ -67,7 +81,7 @@ const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto found = l->answers.find(present & l->care);
     if (found != l->answers.end()) {
-      impl_->hits.fetch_add(1, std::memory_order_relaxed);
+      impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
       return found->second;
     }
   }
@@ -86,7 +100,7 @@ const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
 
 MotionCostCache::Stats MotionCostCache::stats() const {
   Stats s;
-  s.hits = impl_->hits.load();
+  for (const auto& shard : impl_->hits) s.hits += shard.n.load();
   s.misses = impl_->misses.load();
   s.miss_seconds = static_cast<double>(impl_->miss_nanoseconds.load()) * 1e-9;
   s.entries = impl_->entries.load();

@@ -13,6 +13,7 @@
 
 #include "engine/planner/Solve.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tools/validate/Validator.hpp"
 
 namespace {
 
@@ -34,9 +35,10 @@ std::vector<int> ints(const std::string& s) {
 }
 
 struct Run {
-  double wall = 0, expansionsPerS = 0, makespan = 0;
+  double wall = 0, search = 0, expansionsPerS = 0, makespan = 0;
   std::uint64_t expanded = 0;
   std::string status;
+  bool valid = false;
 };
 
 }  // namespace
@@ -60,9 +62,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const std::vector<int> threadCounts = ints(threads);
-  std::map<int, double> total;  // threads -> summed best wall over instances all counts solved
-  std::printf("| instance | threads | status | wall s | expanded | expansions/s | makespan |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::map<int, double> total, totalSearch;  // threads -> summed best times over instances all counts solved
+  std::printf("| instance | threads | status | valid | wall s | search s | expanded | expansions/s | makespan |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& kind : split(kinds))
     for (int n : ints(ns))
       for (int seed : ints(seeds)) {
@@ -81,27 +83,34 @@ int main(int argc, char** argv) {
             st.t1_time_share = 0;
             const auto out = mrcr::solveInstance(in, st);
             const auto& s = out.plan.stats;
-            Run run{s.value("wall_s", 0.0), s.value("expansions_per_s", 0.0), out.plan.makespan,
-                    s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status)};
+            Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), s.value("expansions_per_s", 0.0), out.plan.makespan,
+                    s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status),
+                    mrcr::validatePlan(in, out.plan).valid()};
             if (!best.count(t) || run.wall < best[t].wall) best[t] = run;
           }
         bool allSolved = true;
         for (int t : threadCounts) {
           const Run& b = best[t];
           allSolved = allSolved && b.status == "solved";
-          std::printf("| %s | %d | %s | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t, b.status.c_str(), b.wall,
+          std::printf("| %s | %d | %s | %s | %.3f | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t, b.status.c_str(),
+                      b.valid ? "yes" : "NO", b.wall, b.search,
                       static_cast<unsigned long long>(b.expanded), b.expansionsPerS, b.makespan);
         }
         if (allSolved)
-          for (int t : threadCounts) total[t] += best[t].wall;
+          for (int t : threadCounts) {
+            total[t] += best[t].wall;
+            totalSearch[t] += best[t].search;
+          }
         std::fflush(stdout);
       }
   if (!total.empty()) {
     const double base = total.begin()->second;
     std::printf("\nsummed wall time over instances every thread count solved:\n");
+    const double baseSearch = totalSearch.begin()->second;
     for (const auto& [t, w] : total)
-      std::printf("  threads %d: %.3f s, speedup over %d thread(s): %.2fx\n", t, w, total.begin()->first,
-                  w > 0 ? base / w : 0.0);
+      std::printf("  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx) over %d thread(s)\n", t, w,
+                  w > 0 ? base / w : 0.0, totalSearch[t], totalSearch[t] > 0 ? baseSearch / totalSearch[t] : 0.0,
+                  total.begin()->first);
   }
   return 0;
 }
