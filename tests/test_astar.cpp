@@ -76,7 +76,7 @@ TEST_CASE("astar: valid plans that greedy, mcts and crp-dp never beat on small i
 }
 
 TEST_CASE("astar equals brute force over the decision graph on tiny instances", "[astar]") {
-  for (const std::uint64_t seed : {1, 2, 3}) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Instance in = test::randomRoom(4 + static_cast<int>(seed % 2), seed, 0.05, 3.5, 2.0, 6.5, 6.0);
     MotionOracle oracle(in);
     MotionCostCache cache(oracle);
@@ -96,7 +96,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
       }
       // Dispatching in any decision order (not only the robot released first deciding) finds
       // nothing better: the canonical order loses no plan of these instances.
-      if (lookahead) CHECK(noWorse(graph, assignmentOptimum(model, 2)));
+      CHECK(noWorse(graph, assignmentOptimum(model, 2)));
     }
   }
 }
