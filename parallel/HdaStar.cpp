@@ -264,6 +264,7 @@ class Search {
         OpenEntry e = w.open.back();
         w.open.pop_back();
         codec_.decode(w.table.words(e.id), s);
+        bool expandNow = true;
         if (!e.refined && heuristic_.refine) {
           // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
           ++w.refined;
@@ -271,16 +272,16 @@ class Search {
           e.refined = 1;
           if (f > e.f) {
             e.f = f;
+            expandNow = false;
             if (f >= incumbent_.load(std::memory_order_relaxed)) {
               ++w.pruned;
             } else {
               pushOpen(w, e);
             }
-            continue;
           }
         }
-        expand(me, e, s, child, enc);
-        if (++sinceCheck >= 16) {
+        if (expandNow) expand(me, e, s, child, enc);
+        if (++sinceCheck >= 16) {  // refinements count: one can cost as much as an expansion
           sinceCheck = 0;
           flushAll(me);  // keep the others fed even while this worker has work of its own
           reportBytes(w);
