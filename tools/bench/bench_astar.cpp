@@ -6,6 +6,8 @@
 //   bench_astar                                  short default: n = 12, both kinds, seeds 1-2
 //   bench_astar --n 14 --seeds 1-5 --reps 2      the figure
 #include <CLI/CLI.hpp>
+#include <time.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -34,8 +36,16 @@ std::vector<int> ints(const std::string& s) {
   return out;
 }
 
+// CPU seconds of the whole process (all threads): on a machine shared with other jobs, wall
+// time says what the threads were given, CPU time what they needed.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Run {
-  double wall = 0, search = 0, expansionsPerS = 0, makespan = 0;
+  double wall = 0, search = 0, cpu = 0, expansionsPerS = 0, makespan = 0;
   std::uint64_t expanded = 0;
   std::string status;
   bool valid = false;
@@ -62,9 +72,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const std::vector<int> threadCounts = ints(threads);
-  std::map<int, double> total, totalSearch;  // threads -> summed best times over instances all counts solved
-  std::printf("| instance | threads | status | valid | wall s | search s | expanded | expansions/s | makespan |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::map<int, double> total, totalSearch, totalCpu;  // threads -> summed best times over instances all counts solved
+  std::printf("| instance | threads | status | valid | wall s | search s | cpu s | expanded | expansions/s | makespan |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& kind : split(kinds))
     for (int n : ints(ns))
       for (int seed : ints(seeds)) {
@@ -81,25 +91,29 @@ int main(int argc, char** argv) {
             st.request.limits = {limit, 0, t};
             st.request.options = {{"heuristic", heuristic}};
             st.t1_time_share = 0;
+            const double cpu0 = processCpuSeconds();
             const auto out = mrcr::solveInstance(in, st);
+            const double cpu = processCpuSeconds() - cpu0;
             const auto& s = out.plan.stats;
             Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), s.value("expansions_per_s", 0.0), out.plan.makespan,
                     s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status),
                     mrcr::validatePlan(in, out.plan).valid()};
+            run.cpu = cpu;
             if (!best.count(t) || run.wall < best[t].wall) best[t] = run;
           }
         bool allSolved = true;
         for (int t : threadCounts) {
           const Run& b = best[t];
           allSolved = allSolved && b.status == "solved";
-          std::printf("| %s | %d | %s | %s | %.3f | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t, b.status.c_str(),
-                      b.valid ? "yes" : "NO", b.wall, b.search,
+          std::printf("| %s | %d | %s | %s | %.3f | %.3f | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t,
+                      b.status.c_str(), b.valid ? "yes" : "NO", b.wall, b.search, b.cpu,
                       static_cast<unsigned long long>(b.expanded), b.expansionsPerS, b.makespan);
         }
         if (allSolved)
           for (int t : threadCounts) {
             total[t] += best[t].wall;
             totalSearch[t] += best[t].search;
+            totalCpu[t] += best[t].cpu;
           }
         std::fflush(stdout);
       }
@@ -108,9 +122,9 @@ int main(int argc, char** argv) {
     std::printf("\nsummed wall time over instances every thread count solved:\n");
     const double baseSearch = totalSearch.begin()->second;
     for (const auto& [t, w] : total)
-      std::printf("  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx) over %d thread(s)\n", t, w,
-                  w > 0 ? base / w : 0.0, totalSearch[t], totalSearch[t] > 0 ? baseSearch / totalSearch[t] : 0.0,
-                  total.begin()->first);
+      std::printf("  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx), cpu %.3f s, over %d thread(s)\n",
+                  t, w, w > 0 ? base / w : 0.0, totalSearch[t], totalSearch[t] > 0 ? baseSearch / totalSearch[t] : 0.0,
+                  totalCpu[t], total.begin()->first);
   }
   return 0;
 }
