@@ -95,10 +95,9 @@ int main(int argc, char** argv) {
             const auto out = mrcr::solveInstance(in, st);
             const double cpu = processCpuSeconds() - cpu0;
             const auto& s = out.plan.stats;
-            Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), s.value("expansions_per_s", 0.0), out.plan.makespan,
+            Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), cpu, s.value("expansions_per_s", 0.0), out.plan.makespan,
                     s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status),
                     mrcr::validatePlan(in, out.plan).valid()};
-            run.cpu = cpu;
             if (!best.count(t) || run.wall < best[t].wall) best[t] = run;
           }
         bool allSolved = true;
