@@ -87,7 +87,7 @@ class Search {
     }
     if (workers_.size() == 1) {
       work(0);
-    } else {
+    } else if (warmUp()) {
       std::vector<std::thread> threads;
       for (std::size_t i = 0; i < workers_.size(); ++i) threads.emplace_back([this, i] { work(int(i)); });
       for (auto& t : threads) t.join();
@@ -238,8 +238,8 @@ class Search {
       const auto length = static_cast<std::uint32_t>(codec_.encode(c, enc));
       const std::uint64_t h = StateCodec::hash(enc.data(), length);
       const int to = owner(h);
-      if (to == me) {
-        receive(w, enc.data(), length, f, parent, h, action);
+      if (to == me || serialPhase_) {  // alone, a worker may store into any table
+        receive(workers_[to], enc.data(), length, f, parent, h, action);
         return;
       }
       auto& buf = w.out[to];
@@ -252,6 +252,59 @@ class Search {
     });
   }
 
+  // Serial A* over the workers' tables until settings_.warmupExpansions states are expanded:
+  // each step expands the best open state of any worker, as that worker, and stores children
+  // straight into their owners' tables. Easy instances end here without starting a thread (whose
+  // start and hand-offs would cost more than the search), and the threads then start with full
+  // open lists. Returns whether the search goes on in parallel.
+  bool warmUp() {
+    serialPhase_ = true;
+    DecisionState s, child;
+    std::vector<std::uint64_t> enc;
+    for (std::uint64_t done = 0; done < settings_.warmupExpansions; ++done) {
+      int best = -1;
+      for (int i = 0; i < static_cast<int>(workers_.size()); ++i) {
+        const auto& open = workers_[i].open;
+        if (!open.empty() && (best < 0 || ExpandLater{}(workers_[best].open.front(), open.front()))) best = i;
+      }
+      if (best < 0 || !(workers_[best].open.front().f < incumbent_.load())) {
+        stop(SearchOutcome::End::Exhausted);
+        break;
+      }
+      step(best, s, child, enc);
+      if (done % 16 == 15 && term_.expired()) stop(SearchOutcome::End::Timeout);
+      if (stop_.load()) break;
+    }
+    serialPhase_ = false;
+    for (auto& w : workers_) reportBytes(w);
+    return !stop_.load();
+  }
+
+  // Pops worker `me`'s best open state and refines or expands it.
+  void step(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
+    Worker& w = workers_[me];
+    std::pop_heap(w.open.begin(), w.open.end(), ExpandLater{});
+    OpenEntry e = w.open.back();
+    w.open.pop_back();
+    codec_.decode(w.table.words(e.id), s);
+    if (!e.refined && heuristic_.refine) {
+      // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
+      ++w.refined;
+      const double f = std::max(e.f, heuristic_.refine(s));
+      e.refined = 1;
+      if (f > e.f) {
+        e.f = f;
+        if (f >= incumbent_.load(std::memory_order_relaxed)) {
+          ++w.pruned;
+        } else {
+          pushOpen(w, e);
+        }
+        return;
+      }
+    }
+    expand(me, e, s, child, enc);
+  }
+
   void work(int me) {
     Worker& w = workers_[me];
     DecisionState s, child;
@@ -260,27 +313,7 @@ class Search {
     while (!stop_.load(std::memory_order_relaxed)) {
       drain(w);
       if (!w.open.empty() && w.open.front().f < incumbent_.load(std::memory_order_relaxed)) {
-        std::pop_heap(w.open.begin(), w.open.end(), ExpandLater{});
-        OpenEntry e = w.open.back();
-        w.open.pop_back();
-        codec_.decode(w.table.words(e.id), s);
-        bool expandNow = true;
-        if (!e.refined && heuristic_.refine) {
-          // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
-          ++w.refined;
-          const double f = std::max(e.f, heuristic_.refine(s));
-          e.refined = 1;
-          if (f > e.f) {
-            e.f = f;
-            expandNow = false;
-            if (f >= incumbent_.load(std::memory_order_relaxed)) {
-              ++w.pruned;
-            } else {
-              pushOpen(w, e);
-            }
-          }
-        }
-        if (expandNow) expand(me, e, s, child, enc);
+        step(me, s, child, enc);
         if (++sinceCheck >= 16) {  // refinements count: one can cost as much as an expansion
           sinceCheck = 0;
           flushAll(me);  // keep the others fed even while this worker has work of its own
@@ -351,6 +384,7 @@ class Search {
   std::atomic<double> incumbent_;
   std::atomic<std::int64_t> busy_;       // busy workers + batches in flight
   std::atomic<bool> stop_{false};
+  bool serialPhase_ = false;             // warmUp() is running: no thread but the caller's
   std::atomic<int> end_{-1};             // SearchOutcome::End; -1 while running
   std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
   std::mutex goalMutex_;

@@ -20,8 +20,10 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
       // Without an incumbent the workers race to find goals, which is what the stopping rule
       // must survive; with the greedy one most states are pruned.
       for (const char* incumbent : {"none", "greedy"}) {
-        INFO(in.name << " lookahead " << lookahead << " incumbent " << incumbent);
-        const nlohmann::json options = {{"incumbent", incumbent}, {"batch", 4}};
+        // warmup 0: parallel from the root; 25: serial first, then the threads take over.
+        const int warmup = incumbent[0] == 'n' ? 0 : 25;
+        INFO(in.name << " lookahead " << lookahead << " incumbent " << incumbent << " warmup " << warmup);
+        const nlohmann::json options = {{"incumbent", incumbent}, {"batch", 4}, {"warmup", warmup}};
         const Plan serial = test::solveValidated(
             in, {.planner = "astar", .lookahead = lookahead, .threads = 1, .options = options});
         REQUIRE(serial.status == PlanStatus::Solved);
@@ -40,7 +42,8 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
 
 TEST_CASE("hda*: a memory stop under two threads keeps a valid incumbent", "[parallel][astar]") {
   const Instance in = generateInstance({LayoutKind::Cluttered, 9, 6, ExitWidth::Narrow}).instance;
-  const Plan p = test::solveValidated(in, {.planner = "astar", .threads = 2, .memory_mb = 0.05});
+  const Plan p = test::solveValidated(
+      in, {.planner = "astar", .threads = 2, .memory_mb = 0.05, .options = {{"warmup", 0}}});
   CHECK(p.status == PlanStatus::Timeout);
   CHECK(p.stats.at("stopped_by") == "memory");
   CHECK_FALSE(p.trips.empty());

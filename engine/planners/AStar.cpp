@@ -27,6 +27,8 @@
 //              for example greedy,crp-dp or mcts), or none. Each may use a fifth of the time
 //              left when it starts (anytime planners such as mcts would otherwise take it all).
 //   batch      integer >= 1, default 32: states per message between HDA* workers.
+//   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
+//              the worker threads start (an easy instance ends before; 0 starts them at once).
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +50,7 @@ struct AStarOptions {
   std::string heuristic = "bounds";
   std::vector<std::string> incumbent{"greedy"};
   int batch = 32;
+  long long warmup = 2000;
 };
 
 AStarOptions parseOptions(const nlohmann::json& options) {
@@ -70,8 +73,12 @@ AStarOptions parseOptions(const nlohmann::json& options) {
       if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 1'000'000)
         throw InputError("--option batch: planner astar expects an integer between 1 and 1000000");
       o.batch = value.get<int>();
+    } else if (key == "warmup") {
+      if (!value.is_number_integer() || value.get<long long>() < 0)
+        throw InputError("--option warmup: planner astar expects an integer >= 0");
+      o.warmup = value.get<long long>();
     } else {
-      throw InputError("--option " + key + ": unknown option of planner astar (known: heuristic, incumbent, batch)");
+      throw InputError("--option " + key + ": unknown option of planner astar (known: heuristic, incumbent, batch, warmup)");
     }
   }
   return o;
@@ -121,6 +128,7 @@ class AStarPlanner final : public Planner {
     SearchSettings settings;
     settings.threads = request.limits.threads;
     settings.batchStates = static_cast<std::size_t>(opt.batch);
+    settings.warmupExpansions = static_cast<std::uint64_t>(opt.warmup);
     if (!incumbent.trips.empty()) settings.incumbent = incumbent.makespan;
     const SearchOutcome out = hdaStar(successors, codec, heuristic, root, settings, term);
 
