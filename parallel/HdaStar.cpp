@@ -9,12 +9,20 @@
 #include <mutex>
 #include <thread>
 
+#include <time.h>
+
 #include "engine/search/StateTable.hpp"
 
 namespace mrcr {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
 std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
@@ -50,6 +58,7 @@ struct Worker {
   std::vector<std::size_t> outStates;
   Mailbox box;
   std::size_t reportedBytes = 0;
+  double cpu = 0;  // CPU seconds of the thread that ran this worker (warm-up not included)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0, refined = 0;
 };
 
@@ -89,7 +98,12 @@ class Search {
       work(0);
     } else if (warmUp()) {
       std::vector<std::thread> threads;
-      for (std::size_t i = 0; i < workers_.size(); ++i) threads.emplace_back([this, i] { work(int(i)); });
+      for (std::size_t i = 0; i < workers_.size(); ++i)
+        threads.emplace_back([this, i] {
+          const double cpu0 = threadCpuSeconds();
+          work(int(i));
+          workers_[i].cpu = threadCpuSeconds() - cpu0;
+        });
       for (auto& t : threads) t.join();
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -103,6 +117,7 @@ class Search {
       out.refined += w.refined;
       out.stored += w.table.size();
       out.expandedPerThread.push_back(w.expanded);
+      out.cpuPerThread.push_back(w.cpu);
     }
     out.peakBytes = peakBytes_.load();
     if (out.end != SearchOutcome::End::Exhausted) out.openBound = unexploredBound();

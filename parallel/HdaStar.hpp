@@ -39,6 +39,9 @@ struct SearchOutcome {
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, stored = 0, batches = 0;
   std::uint64_t refined = 0;  // states whose f SearchHeuristic::refine recomputed
   std::vector<std::uint64_t> expandedPerThread;
+  // CPU seconds each worker thread ran (threads > 1, after the warm-up): on a machine shared with
+  // other jobs, the largest of them is what the search would take on free cores.
+  std::vector<double> cpuPerThread;
   std::size_t peakBytes = 0;   // most bytes held by tables, open lists and mailboxes at once
   double seconds = 0;
 };

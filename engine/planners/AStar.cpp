@@ -179,6 +179,7 @@ class AStarPlanner final : public Planner {
     st["batches"] = out.batches;
     st["refined"] = out.refined;
     st["expanded_per_thread"] = out.expandedPerThread;
+    if (settings.threads > 1) st["cpu_s_per_thread"] = out.cpuPerThread;
     st["search_s"] = out.seconds;
     st["expansions_per_s"] = out.seconds > 0 ? static_cast<double>(out.expanded) / out.seconds : 0.0;
     st["peak_state_bytes"] = out.peakBytes;

@@ -5,6 +5,9 @@
 // hits them alike, and prints one markdown row per (instance, threads) plus the speedups.
 //   bench_astar                                  short default: n = 12, both kinds, seeds 1-2
 //   bench_astar --n 14 --seeds 1-5 --reps 2      the figure
+// Columns: wall and search time; CPU time of the process; the free-core estimate (serial CPU
+// time plus the longest worker thread's CPU time: what the run takes when its threads each get
+// a core, which a machine shared with other jobs does not give them); expansions and their rate.
 #include <CLI/CLI.hpp>
 #include <time.h>
 
@@ -45,7 +48,7 @@ double processCpuSeconds() {
 }
 
 struct Run {
-  double wall = 0, search = 0, cpu = 0, expansionsPerS = 0, makespan = 0;
+  double wall = 0, search = 0, cpu = 0, freeCores = 0, expansionsPerS = 0, makespan = 0;
   std::uint64_t expanded = 0;
   std::string status;
   bool valid = false;
@@ -72,9 +75,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const std::vector<int> threadCounts = ints(threads);
-  std::map<int, double> total, totalSearch, totalCpu;  // threads -> summed best times over instances all counts solved
-  std::printf("| instance | threads | status | valid | wall s | search s | cpu s | expanded | expansions/s | makespan |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::map<int, double> total, totalSearch, totalCpu, totalFree;  // threads -> summed best times over instances all counts solved
+  std::printf("| instance | threads | status | valid | wall s | search s | cpu s | free-core s | expanded | expansions/s | makespan |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& kind : split(kinds))
     for (int n : ints(ns))
       for (int seed : ints(seeds)) {
@@ -95,17 +98,25 @@ int main(int argc, char** argv) {
             const auto out = mrcr::solveInstance(in, st);
             const double cpu = processCpuSeconds() - cpu0;
             const auto& s = out.plan.stats;
-            Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), cpu, s.value("expansions_per_s", 0.0), out.plan.makespan,
+            Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), cpu, cpu, s.value("expansions_per_s", 0.0), out.plan.makespan,
                     s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status),
                     mrcr::validatePlan(in, out.plan).valid()};
+            // What the run would take on free cores: its serial CPU time (process CPU minus the
+            // worker threads') plus its longest worker thread.
+            run.freeCores = cpu;
+            if (s.contains("cpu_s_per_thread")) {
+              double sum = 0, most = 0;
+              for (double c : s["cpu_s_per_thread"]) sum += c, most = std::max(most, c);
+              run.freeCores = cpu - sum + most;
+            }
             if (!best.count(t) || run.wall < best[t].wall) best[t] = run;
           }
         bool allSolved = true;
         for (int t : threadCounts) {
           const Run& b = best[t];
           allSolved = allSolved && b.status == "solved";
-          std::printf("| %s | %d | %s | %s | %.3f | %.3f | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t,
-                      b.status.c_str(), b.valid ? "yes" : "NO", b.wall, b.search, b.cpu,
+          std::printf("| %s | %d | %s | %s | %.3f | %.3f | %.3f | %.3f | %llu | %.0f | %.6f |\n", in.name.c_str(), t,
+                      b.status.c_str(), b.valid ? "yes" : "NO", b.wall, b.search, b.cpu, b.freeCores,
                       static_cast<unsigned long long>(b.expanded), b.expansionsPerS, b.makespan);
         }
         if (allSolved)
@@ -113,17 +124,19 @@ int main(int argc, char** argv) {
             total[t] += best[t].wall;
             totalSearch[t] += best[t].search;
             totalCpu[t] += best[t].cpu;
+            totalFree[t] += best[t].freeCores;
           }
         std::fflush(stdout);
       }
   if (!total.empty()) {
     const double base = total.begin()->second;
     std::printf("\nsummed wall time over instances every thread count solved:\n");
-    const double baseSearch = totalSearch.begin()->second;
+    const double baseSearch = totalSearch.begin()->second, baseFree = totalFree.begin()->second;
     for (const auto& [t, w] : total)
-      std::printf("  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx), cpu %.3f s, over %d thread(s)\n",
+      std::printf("  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx), cpu %.3f s, "
+                  "free-core estimate %.3f s (speedup %.2fx), over %d thread(s)\n",
                   t, w, w > 0 ? base / w : 0.0, totalSearch[t], totalSearch[t] > 0 ? baseSearch / totalSearch[t] : 0.0,
-                  totalCpu[t], total.begin()->first);
+                  totalCpu[t], totalFree[t], totalFree[t] > 0 ? baseFree / totalFree[t] : 0.0, total.begin()->first);
   }
   return 0;
 }
