@@ -13,6 +13,12 @@
 //    no batch is in flight (one atomic counts busy workers plus batches in flight; once it is
 //    zero nothing can make it positive again): then the incumbent is optimal in the graph,
 //    whatever the thread count.
+//  - Warm-up: with several threads the search first runs serially, best first over all
+//    workers' open lists, storing each state in its owner's table; the threads start only if
+//    it has not ended after SearchSettings::warmupExpansions steps, so easy instances pay
+//    nothing for threads and hard ones start with every worker's open list filled.
+//  - Heuristics are evaluated lazily in two stages (SearchHeuristic: `estimate` on generation,
+//    `refine` once, when a state first reaches the top of an open list).
 #pragma once
 #include <cstdint>
 #include <limits>
