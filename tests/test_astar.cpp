@@ -147,3 +147,20 @@ TEST_CASE("astar options: unknown names are input errors", "[astar]") {
   CHECK_THROWS_AS(test::solveValidated(in, {.planner = "astar", .options = {{"incumbent", "astar"}}}), InputError);
   CHECK_THROWS_AS(test::solveValidated(in, {.planner = "astar", .options = {{"depth", 3}}}), InputError);
 }
+
+TEST_CASE("astar with one robot finds the single-robot optimum T1", "[astar]") {
+  for (const LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+    const Instance in = generated(kind, 8, 5);
+    SolveSettings st;
+    st.planner = "astar";
+    st.request.robots = 1;
+    st.t1_time_share = 1;  // T1 by the subset DP (engine/planners/SingleRobotOptimum)
+    const SolveOutcome out = solveInstance(in, st);
+    INFO(out.summary);
+    REQUIRE(out.plan.status == PlanStatus::Solved);
+    REQUIRE(out.plan.single_robot_optimum);
+    CHECK(validatePlan(in, out.plan).valid());
+    // The timing model rounds each leg's travel time up by a relative 1e-9.
+    CHECK(out.plan.makespan == Approx(*out.plan.single_robot_optimum).epsilon(1e-8));
+  }
+}
