@@ -17,14 +17,22 @@ class TripTimeBounds {
   // p_o, the least time any trip for object o takes from departure to drop end.
   double minimalTrip(int o) const { return minTrip_[o]; }
   const std::vector<double>& minimalTrips() const { return minTrip_; }
+  double dropTime() const { return drop_; }
+  int exitCapacity() const { return capacity_; }
 
   // A bound on the makespan of every completion of `state` (its committed trips included):
   //   max( makespan so far, r_min + p_max, (sum r_i + sum p) / k, r_min + p_k + p_(k+1),
-  //        exit: max_j e_(j) + ceil((m - j + 1) / c) * drop ), e_o = r_min + p_o - drop.
+  //        exit: max_j e_(j) + ceil((m - j + 1) / c) * drop ), e_o = r_min + p_o - drop,
+  //        last drops: min_f max((sum r + sum p + drop g(f)) / k, (sum of the f least r + sum p
+  //        + drop g(f)) / f), g(f) = sum_{j<f} floor(j / c): the robots' final drops cannot all
+  //        end together at an exit of capacity c ).
+  // For k = 2 and c = 1 the last term adds drop / 2 to the load-balance bound.
   double remaining(const DecisionState& state) const;
 
-  // The paper's H(s) (Sec. IV-A): the remaining minimal travel over k v, plus the makespan so
-  // far's part that is certain. Weaker than remaining(); kept for comparison in A*.
+  // The paper's f = g + H(s) (Sec. IV-A): the robots' unfinished work (release - now, the
+  // paper's d(o_j) / v of the objects being retrieved) plus the remaining objects' minimal travel
+  // 2 d(o, {o}) / v, over k; at least the makespan so far. It leaves out pick and drop times and
+  // the exit, so it is weaker than remaining(); kept as the paper's heuristic for A*.
   double paperHeuristic(const DecisionState& state) const;
 
  private:

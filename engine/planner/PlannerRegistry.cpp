@@ -12,6 +12,7 @@ std::unique_ptr<Planner> makeCrpDpPlanner();
 std::unique_ptr<Planner> makeMctsPlanner();
 std::unique_ptr<Planner> makeSubsetDpPlanner();
 std::unique_ptr<Planner> makeSubsetDpParetoPlanner();
+std::unique_ptr<Planner> makeAStarPlanner();
 
 const std::vector<PlannerInfo>& plannerRegistry() {
   static const std::vector<PlannerInfo> registry = {
@@ -20,6 +21,7 @@ const std::vector<PlannerInfo>& plannerRegistry() {
       {"mcts", "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts", makeMctsPlanner},
       {"dp", "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model", makeSubsetDpPlanner},
       {"dp-pareto", "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)", makeSubsetDpParetoPlanner},
+      {"astar", "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy", makeAStarPlanner},
   };
   return registry;
 }
