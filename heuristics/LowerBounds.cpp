@@ -12,8 +12,16 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
   const auto& oracle = motion.oracle();
   drop_ = in.robot.drop_time;
   capacity_ = in.exits.at(0).capacity;
+  const Vec2 home = in.home();
+  const double grasp = in.robot.radius + in.robot.reach;
   for (int o = 0; o < in.size(); ++o) {
-    const double travel = 2 * oracle.minimalLength(o) / in.robot.max_speed;
+    // Any grasp point lies within r + g of the rectangle, so every approach is at least
+    // dist(home, rect) - (r + g) long, whatever the oracle's discretisation does. The oracle's
+    // d(o, {o}) is equal but for its clearance margin (1e-5 m) where the straight approach is
+    // free, yet it is not guaranteed below every d(o, S) near walls (its grasp candidates are
+    // samples), and a bound must never exceed a real plan.
+    const double shortest = std::min(oracle.minimalLength(o), std::max(0.0, in.objects[o].distanceTo(home) - grasp));
+    const double travel = 2 * shortest / in.robot.max_speed;
     minTravel_.push_back(travel);
     minTrip_.push_back(travel + in.robot.pick_time + in.robot.drop_time);
   }

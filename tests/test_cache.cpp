@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "parallel/MotionCostCache.hpp"
+#include "parallel/TsanHandOff.hpp"
 #include "tests/TestInstances.hpp"
 
 using namespace mrcr;
@@ -45,9 +46,13 @@ TEST_CASE("concurrent cached answers equal fresh computations", "[cache]") {
   const std::vector<Query> again = queries;
   queries.insert(queries.end(), again.begin(), again.end());
   std::vector<const MotionResult*> answers(queries.size());
+  TsanHandOff handOff;
+  handOff.publish();
   tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+    const TsanHandOff::Body body(handOff);
     answers[i] = &cache.query(queries[i].o, queries[i].present);
   });
+  handOff.join();
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const MotionResult fresh = oracle.compute(queries[i].o, queries[i].present);
     REQUIRE(answers[i]->reachable == fresh.reachable);

@@ -46,8 +46,10 @@ TEST_CASE("parallel-machine and exit bounds on three equal boxes", "[bounds]") {
   MotionCostCache cache(oracle);
   const TripTimeBounds bounds(cache);
   std::vector<double> p = bounds.minimalTrips();
-  for (int o = 0; o < 3; ++o)
-    CHECK(p[o] == Approx(2 * oracle.minimalLength(o) + 10).epsilon(1e-12));
+  for (int o = 0; o < 3; ++o) {
+    CHECK(p[o] <= 2 * oracle.minimalLength(o) + 10);
+    CHECK(p[o] == Approx(2 * oracle.minimalLength(o) + 10).margin(1e-4));
+  }
   std::sort(p.begin(), p.end(), std::greater<>());
   // k = 3: one trip each, then three drops of 5 s through a capacity-1 exit: the last drop ends
   // no earlier than the smallest drop start plus 3 * 5.

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 
+#include "parallel/TsanHandOff.hpp"
+
 namespace mrcr {
 namespace {
 
@@ -82,7 +84,10 @@ void MctsTree::expand(int x) {
     objects.clear();
     s.unassigned.forEach([&](int o) { objects.push_back(o); });
     slots.assign(objects.size(), std::nullopt);
+    TsanHandOff handOff;
+    handOff.publish();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects.size()), [&](const auto& range) {
+      const TsanHandOff::Body body(handOff);
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         auto tp = model_.plan(s, robot, objects[i]);
         if (!tp || (!model_.lookahead() && tp->depart > s.release[robot])) continue;
@@ -97,6 +102,7 @@ void MctsTree::expand(int x) {
         if (std::isfinite(c.makespan)) slots[i] = std::move(c);
       }
     });
+    handOff.join();
     if (std::any_of(slots.begin(), slots.end(), [](const auto& c) { return c.has_value(); })) break;
     // Lookahead off and nothing reachable now: the robot idles until the next lift, inside this
     // node (it is not a decision). Otherwise nothing will ever change: a dead end.

@@ -17,6 +17,7 @@
 #include "engine/planners/SubsetDpLayer.hpp"
 #include "engine/planners/SubsetDpMotion.hpp"
 #include "engine/planners/SubsetNumbering.hpp"
+#include "parallel/TsanHandOff.hpp"
 
 namespace mrcr {
 namespace {
@@ -117,14 +118,18 @@ class SubsetDpRunner {
       layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap);
       std::vector<ChunkStats> chunkStats(layers_[m].chunkCount());
       std::atomic<bool> stopped{false};
+      TsanHandOff handOff;
+      handOff.publish();
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layers_[m].chunkCount(), 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
+                          const TsanHandOff::Body body(handOff);
                           for (std::size_t c = range.begin(); c != range.end(); ++c) {
                             if (stopped.load(std::memory_order_relaxed)) return;
                             if (cap == 1) computeChunk<false>(m, c, chunkStats[c], stopped);
                             else computeChunk<true>(m, c, chunkStats[c], stopped);
                           }
                         });
+      handOff.join();
       if (stopped) {
         layers_.pop_back();
         return timeout(out, "time limit reached in layer " + std::to_string(m));
@@ -178,9 +183,12 @@ class SubsetDpRunner {
       double score = std::numeric_limits<double>::infinity();
       std::uint64_t rank = 0;
     };
+    TsanHandOff handOff;
+    handOff.publish();
     const Best best = tbb::parallel_reduce(
         tbb::blocked_range<std::uint64_t>(0, layer.size(), SubsetDpLayer::kChunk), Best{},
         [&](const tbb::blocked_range<std::uint64_t>& range, Best b) {
+          const TsanHandOff::Body body(handOff);
           std::uint64_t mask = numbering_.unrank(range.begin(), m);
           for (std::uint64_t r = range.begin(); r != range.end(); ++r, mask = SubsetNumbering::next(mask)) {
             if (layer.count(r) == 0) continue;
@@ -192,7 +200,11 @@ class SubsetDpRunner {
           }
           return b;
         },
-        [](const Best& a, const Best& b) { return b.score < a.score || (b.score == a.score && b.rank < a.rank) ? b : a; });
+        [&](const Best& a, const Best& b) {
+          const TsanHandOff::Body body(handOff);
+          return b.score < a.score || (b.score == a.score && b.rank < a.rank) ? b : a;
+        });
+    handOff.join();
     if (std::isfinite(best.score)) out.candidates.push_back(candidate(m, best.rank, 0));
     return out;
   }
