@@ -75,6 +75,27 @@ bool openDiscInterval(const Vec2& a, const Vec2& d, const Vec2& c, double radius
 
 }  // namespace
 
+bool OrientedRect::lineInterval(const Vec2& p, const Vec2& d, double offset, double& t0, double& t1) const {
+  // As in firstEntryArcLength: the union of two open boxes and four open corner discs; the line
+  // meets the convex union in one interval, from the smallest piece start to the largest end.
+  const Vec2 start = toLocal(p);
+  const Vec2 dir = toLocal(p + d) - start;
+  const double a = half_length_, b = half_width_;
+  const Vec2 corners[4] = {{-a, -b}, {a, -b}, {a, b}, {-a, b}};
+  t0 = std::numeric_limits<double>::infinity();
+  t1 = -std::numeric_limits<double>::infinity();
+  double s0 = 0, s1 = 0;
+  const auto take = [&](bool nonempty) {
+    if (!nonempty) return;
+    t0 = std::min(t0, s0);
+    t1 = std::max(t1, s1);
+  };
+  take(openBoxInterval(start, dir, a + offset, b, s0, s1));
+  take(openBoxInterval(start, dir, a, b + offset, s0, s1));
+  for (const Vec2& c : corners) take(openDiscInterval(start, dir, c, offset, s0, s1));
+  return t0 < t1;
+}
+
 std::optional<double> firstEntryArcLength(const std::vector<Vec2>& polyline, const Object& object,
                                           double radius) {
   // {dist < radius} is the union of two open boxes (the rectangle stretched along each axis) and

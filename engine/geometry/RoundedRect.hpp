@@ -29,6 +29,10 @@ class OrientedRect {
   // The point at distance `offset` (> 0) from the rectangle closest to p, for p farther than
   // `offset`: p moved straight towards the rectangle.
   Vec2 closestPointAtOffset(const Vec2& p, double offset) const;
+  // The open interval (t0, t1) of the line p + t d (world frame, d != 0) inside the open rounded
+  // rectangle {x : dist(x, rect) < offset}, which is convex, so the interval is one piece.
+  // False when the line misses it.
+  bool lineInterval(const Vec2& p, const Vec2& d, double offset, double& t0, double& t1) const;
 
  private:
   Vec2 center_, axis_;

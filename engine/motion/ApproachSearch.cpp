@@ -82,6 +82,17 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
     if (du + to_closest < best.length && graph.tangentAt(u, closest) && graph.pointFree(closest, present) &&
         graph.segmentFree(pu, closest, present))
       best.offer(du + to_closest, u, closest);
+    if (graph.vertex(u).owner >= 0) {
+      // The closest point may be hidden behind u's own polygon: then the best point u sees lies
+      // on the continuation of one of u's edges (see GraspTarget.hpp).
+      for (int side : {graph.vertex(u).prev, graph.vertex(u).next}) {
+        const auto hit = target.rayHit(pu, pu - graph.vertex(side).position);
+        if (!hit) continue;
+        const double l = du + (*hit - pu).norm();
+        if (l < best.length && graph.pointFree(*hit, present) && graph.segmentFree(pu, *hit, present))
+          best.offer(l, u, *hit);
+      }
+    }
     for (const GraspTarget::Sample& s : target.samples()) {
       const double l = du + (s.position - pu).norm();
       if (l < best.length && GraspTarget::usable(s, present) && graph.tangentAt(u, s.position) &&

@@ -3,7 +3,7 @@
 
 namespace mrcr {
 
-GraspTarget::GraspTarget(const Object& object, double inner, double outer, int samples_per_side,
+GraspTarget::GraspTarget(const Object& object, int self, double inner, double outer, int samples_per_side,
                          const VisibilityGraph& graph)
     : rect_(object), inner_(inner), outer_(outer) {
   const double a = rect_.halfLength(), b = rect_.halfWidth();
@@ -19,12 +19,40 @@ GraspTarget::GraspTarget(const Object& object, double inner, double outer, int s
     // The midpoint of the corner arc around `to`, at 45 degrees to both sides.
     local.push_back(to + outer_ * Vec2(to.x() > 0 ? 1 : -1, to.y() > 0 ? 1 : -1).normalized());
   }
-  for (const Vec2& l : local) {
+  std::vector<Vec2> world;
+  for (const Vec2& l : local) world.push_back(rect_.toWorld(l));
+  // Ends of free arcs: the curve's crossings with the edges of every polygon that can reach it.
+  const auto crossings = [&](const Vec2& a, const Vec2& b, std::vector<Vec2>& out) {
+    double t0 = 0, t1 = 0;
+    if (!rect_.lineInterval(a, b - a, outer_, t0, t1)) return;
+    for (double t : {t0, t1})
+      if (t >= 0 && t <= 1) out.push_back(a + t * (b - a));
+  };
+  const double reach = rect_.halfDiagonal() + outer_;
+  for (int j = 0; j < graph.objectCount(); ++j) {
+    const ConvexPolygon& p = graph.polygon(j);
+    if (j == self || (p.boundingCenter() - rect_.center()).norm() > p.boundingRadius() + reach) continue;
+    for (int i = 0; i < p.size(); ++i) crossings(p.vertices()[i], p.vertices()[(i + 1) % p.size()], world);
+  }
+  // ... and with the edges of the free box, put exactly on them (the box test is exact).
+  const Vec2 lo = graph.freeBoxLow(), hi = graph.freeBoxHigh();
+  for (int axis = 0; axis < 2; ++axis)
+    for (double wall : {lo[axis], hi[axis]}) {
+      Vec2 a = lo, b = hi;
+      a[axis] = b[axis] = wall;
+      std::vector<Vec2> on;
+      crossings(a, b, on);
+      for (Vec2& x : on) {
+        x[axis] = wall;
+        world.push_back(x);
+      }
+    }
+  for (const Vec2& w : world) {
     Sample s;
-    s.position = rect_.toWorld(l);
+    s.position = w;
     s.in_free_box = graph.inFreeBox(s.position);
     s.covered_by = graph.coveringObjects(s.position);
-    samples_.push_back(s);
+    if (s.in_free_box && !s.covered_by.test(self)) samples_.push_back(s);
   }
 }
 

@@ -22,8 +22,8 @@ struct MotionOracle::Impl {
         minimal_length(std::make_unique<std::atomic<double>[]>(inst.size())) {
     const double inner = inst.robot.radius + opts.clearance_margin;
     const double outer = inst.robot.radius + inst.robot.reach - opts.clearance_margin;
-    for (const Object& object : inst.objects)
-      targets.emplace_back(object, inner, outer, opts.grasp_samples_per_side, graph);
+    for (int o = 0; o < inst.size(); ++o)
+      targets.emplace_back(inst.objects[o], o, inner, outer, opts.grasp_samples_per_side, graph);
     for (int o = 0; o < inst.size(); ++o) minimal_length[o].store(std::numeric_limits<double>::quiet_NaN());
   }
 

@@ -1,0 +1,106 @@
+// Issue #2 "Done when": reachability and d(o, S) of the motion oracle agree with an independent
+// implementation (tests/support/ReferenceMotion.hpp: Boost.Geometry buffers, dense goal points,
+// plain Dijkstra) on instances this project has not seen: the same reachable sets and lengths
+// within 1%.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "engine/motion/MotionOracle.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
+#include "tests/TestInstances.hpp"
+#include "tests/support/RandomRooms.hpp"
+#include "tests/support/ReferenceMotion.hpp"
+
+using namespace mrcr;
+
+namespace {
+
+struct Tally {
+  int reachable = 0, unreachable = 0;
+  double worst_relative = 0;
+};
+
+// Compares oracle and reference for every object of `present`.
+void compareOn(const Instance& inst, const MotionOracle& oracle, const test::ReferenceMotion& reference,
+               const ObjectSet& present, Tally& tally) {
+  const std::vector<double> expected = reference.distances(present);
+  present.forEach([&](int o) {
+    const MotionResult m = oracle.compute(o, present);
+    const bool reference_reachable = std::isfinite(expected[o]);
+    INFO(inst.name << ": object " << o << " with " << present.count() << " present; oracle "
+                   << m.length << ", reference " << expected[o]);
+    REQUIRE(m.reachable == reference_reachable);
+    if (!m.reachable) {
+      ++tally.unreachable;
+      return;
+    }
+    ++tally.reachable;
+    const double relative = std::abs(m.length - expected[o]) / std::max(expected[o], 1e-9);
+    tally.worst_relative = std::max(tally.worst_relative, relative);
+    CHECK(relative <= 0.01);
+  });
+}
+
+}  // namespace
+
+TEST_CASE("the reference keeps clearance r and matches a hand-computed detour", "[motion][reference]") {
+  // The detour of test_motion.cpp: home (5, 0.3), a box x in [4, 6], y in [1.9, 2.1] in the way of
+  // a target whose lower side is y = 2.9.
+  Instance inst = test::emptyInstance();
+  test::addObject(inst, {5, 2}, 2.0, 0.2);
+  test::addObject(inst, {5, 3}, 4.0, 0.2);
+  const test::ReferenceMotion reference(inst);
+  CHECK(reference.minimumClearance() >= inst.robot.radius * (1 - 1e-12));
+  const double r = inst.robot.radius;
+  const Vec2 home = inst.home(), c(6, 1.9);
+  const double hc = (home - c).norm();
+  const Vec2 from_c = home - c;
+  const double arc = -(std::atan2(from_c.y(), from_c.x()) + std::acos(r / hc));
+  const double expected = std::sqrt(hc * hc - r * r) + r * arc + (2.9 - (r + inst.robot.reach) - 1.9);
+  const double got = reference.distances(ObjectSet::firstN(2))[1];
+  CHECK(got >= expected);
+  CHECK(got <= expected * 1.001);
+  // A target nobody can reach: boxed in on every side against the west wall.
+  Instance boxed = test::emptyInstance();
+  test::addObject(boxed, {0.5, 5}, 0.4, 0.4);   // 0: target
+  test::addObject(boxed, {0.55, 5.5}, 1.1, 0.2);  // 1: north
+  test::addObject(boxed, {0.55, 4.5}, 1.1, 0.2);  // 2: south
+  test::addObject(boxed, {1.2, 5}, 0.2, 1.2);   // 3: east
+  const test::ReferenceMotion walled(boxed);
+  const std::vector<double> d = walled.distances(ObjectSet::firstN(4));
+  CHECK(std::isinf(d[0]));
+  CHECK(std::isfinite(d[3]));
+}
+
+TEST_CASE("oracle and independent reference agree on unseen instances", "[motion][reference]") {
+  // Seeds far from instances/paper's 1..10, and rooms from two samplers that are not the generator.
+  std::vector<Instance> rooms = {
+      generateInstance({LayoutKind::Cluttered, 15, 1001, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Cluttered, 25, 1002, ExitWidth::Wide}).instance,
+      generateInstance({LayoutKind::Scattered, 20, 1003, ExitWidth::Narrow}).instance,
+      test::randomRoom(18, 77),
+      test::randomCluttered(15, 99),
+  };
+  std::mt19937_64 rng(2024);
+  Tally tally;
+  for (const Instance& inst : rooms) {
+    const MotionOracle oracle(inst);
+    const test::ReferenceMotion reference(inst);
+    const ObjectSet all = ObjectSet::firstN(inst.size());
+    compareOn(inst, oracle, reference, all, tally);
+    for (double keep : {0.85, 0.7, 0.5}) {
+      std::bernoulli_distribution coin(keep);
+      ObjectSet present;
+      for (int i = 0; i < inst.size(); ++i)
+        if (coin(rng)) present.set(i);
+      compareOn(inst, oracle, reference, present, tally);
+    }
+  }
+  INFO("worst relative difference " << tally.worst_relative);
+  CHECK(tally.reachable > 100);
+  CHECK(tally.unreachable > 10);
+  WARN("oracle vs reference: " << tally.reachable << " reachable, " << tally.unreachable
+                               << " unreachable answers agree; worst length difference "
+                               << 100 * tally.worst_relative << "%");
+}
