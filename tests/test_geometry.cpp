@@ -129,3 +129,24 @@ TEST_CASE("oriented rectangle distance matches Object::distanceTo", "[geometry]"
     if (o.distanceTo(p) > 0.5) REQUIRE(o.distanceTo(rect.closestPointAtOffset(p, 0.5)) == Approx(0.5).margin(1e-12));
   }
 }
+
+TEST_CASE("a line meets a rounded rectangle in one interval", "[geometry]") {
+  // Rectangle x in [4, 6], y in [4.9, 5.1], rounded by 0.5.
+  const OrientedRect rect(test::makeObject(0, {5, 5}, 2.0, 0.2));
+  double t0 = 0, t1 = 0;
+  // Straight up through the middle: enters at y = 4.4, leaves at y = 5.6.
+  REQUIRE(rect.lineInterval({5, 0}, {0, 1}, 0.5, t0, t1));
+  CHECK(t0 == Approx(4.4));
+  CHECK(t1 == Approx(5.6));
+  // Through a corner disc: x = 6.3 meets the disc around (6, 5.1) and (6, 4.9) of radius 0.5.
+  REQUIRE(rect.lineInterval({6.3, 0}, {0, 2}, 0.5, t0, t1));
+  CHECK(2 * t0 == Approx(4.9 - 0.4));
+  CHECK(2 * t1 == Approx(5.1 + 0.4));
+  // Past it.
+  CHECK_FALSE(rect.lineInterval({6.6, 0}, {0, 1}, 0.5, t0, t1));
+  // A rotated rectangle gives the same interval as the rotated line.
+  const OrientedRect turned(test::makeObject(0, {5, 5}, 2.0, 0.2, 1.5707963267948966));
+  REQUIRE(turned.lineInterval({0, 5}, {1, 0}, 0.5, t0, t1));
+  CHECK(t0 == Approx(4.4));
+  CHECK(t1 == Approx(5.6));
+}

@@ -175,3 +175,60 @@ TEST_CASE("answers agree on every present set that agrees on care", "[motion]") 
   CHECK(reachable > 20);
   CHECK(unreachable > 10);
 }
+
+TEST_CASE("a band reached through a corridor as narrow as the robot", "[motion]") {
+  // The target at (5, 5) is boxed in on every side with 5 cm gaps, except a corridor from the
+  // south whose robot-centre width is only x in [5.09, 5.11]; the band's free part is that 2 cm
+  // window at y = 4.4, reached up the corridor wall's flat side.
+  Instance inst = test::emptyInstance();
+  test::addObject(inst, {5, 5}, 0.4, 0.4);                // 0: target, x and y in [4.8, 5.2]
+  test::addObject(inst, {4.195, 3.875}, 1.19, 1.75);      // 1: corridor wall, x in [3.6, 4.79]
+  test::addObject(inst, {5.905, 3.875}, 0.99, 1.75);      // 2: corridor wall, x in [5.41, 6.4]
+  test::addObject(inst, {4.175, 5.4}, 1.15, 1.2);         // 3: west of the target
+  test::addObject(inst, {5.825, 5.4}, 1.15, 1.2);         // 4: east of the target
+  test::addObject(inst, {5.0, 5.625}, 0.4, 0.75);         // 5: north of the target
+  const MotionOracle oracle(inst);
+  const ObjectSet all = ObjectSet::firstN(inst.size());
+  const MotionResult m = oracle.compute(0, all);
+  REQUIRE(m.reachable);
+  requireValidPath(oracle, 0, all, m);
+  CHECK(m.grasp.y() == Approx(4.4).margin(1e-4));
+  CHECK(m.grasp.x() >= 5.09);
+  CHECK(m.grasp.x() <= 5.11);
+  // Up the corridor: at least the straight line to the window, at most a few millimetres more.
+  const double straight = (Vec2(5.09, 4.4) - inst.home()).norm();
+  CHECK(m.length >= straight - 1e-9);
+  CHECK(m.length <= straight + 0.005);
+  // Close the corridor (move wall 2 west by 3 cm): now nothing reaches the target.
+  inst.objects[2].center.x() -= 0.03;
+  CHECK_FALSE(MotionOracle(inst).compute(0, all).reachable);
+}
+
+TEST_CASE("a band whose only free window is off every sample and closest point is found", "[motion]") {
+  // Regression, found by tests/test_reference_motion.cpp on generated room cluttered-n25-s1002:
+  // the pile around object 17 of that room (its 12 objects, copied). From home the target's
+  // closest band point is covered and so are the fixed samples, but a window of the band is in
+  // plain sight: the independent reference goes straight to it (7.068 m). Before the oracle
+  // offered the ends of free arcs, the target was unreachable in the full room, and on this copy
+  // it took a detour round the pile (8.966 m, 27% too long).
+  Instance inst = test::emptyInstance();
+  test::addObject(inst, {3.119, 8.231}, 0.798, 0.203, 1.179);
+  test::addObject(inst, {2.881, 8.301}, 0.493, 0.157, 1.0563);
+  test::addObject(inst, {3.41, 8.244}, 0.732, 0.179, 1.1254);
+  test::addObject(inst, {2.848, 7.761}, 0.591, 0.169, 2.6364);
+  test::addObject(inst, {3.497, 7.852}, 0.534, 0.191, 0.842);  // 4: target
+  test::addObject(inst, {2.707, 8.414}, 0.768, 0.169, 1.0424);
+  test::addObject(inst, {3.446, 8.786}, 0.471, 0.205, 2.7703);
+  test::addObject(inst, {3.84, 8.431}, 0.685, 0.237, 1.0618);
+  test::addObject(inst, {2.877, 8.924}, 0.402, 0.184, 2.5439);
+  test::addObject(inst, {2.385, 8.336}, 0.35, 0.247, 1.0388);
+  test::addObject(inst, {2.951, 7.461}, 0.644, 0.165, 2.7865);
+  test::addObject(inst, {3.82, 7.753}, 0.468, 0.255, 1.1175);
+  const MotionOracle oracle(inst);
+  const ObjectSet all = ObjectSet::firstN(inst.size());
+  const MotionResult m = oracle.compute(4, all);
+  REQUIRE(m.reachable);
+  requireValidPath(oracle, 4, all, m);
+  CHECK(m.path.size() == 2);
+  CHECK(m.length == Approx(7.0681).epsilon(1e-3));
+}

@@ -75,11 +75,17 @@ TEST_CASE("the reference keeps clearance r and matches a hand-computed detour", 
 
 TEST_CASE("oracle and independent reference agree on unseen instances", "[motion][reference]") {
   // Seeds far from instances/paper's 1..10, and rooms from two samplers that are not the generator.
+  // The first two rooms exposed the oracle's missing free-arc ends (object 17 of n25-s1002 was
+  // unreachable, reference 7.068 m) and hidden closest points (object 9 of n15-s1001 at 8.103 m,
+  // reference 7.900 m); they stay here as regressions.
   std::vector<Instance> rooms = {
       generateInstance({LayoutKind::Cluttered, 15, 1001, ExitWidth::Narrow}).instance,
       generateInstance({LayoutKind::Cluttered, 25, 1002, ExitWidth::Wide}).instance,
+      generateInstance({LayoutKind::Cluttered, 20, 2001, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Cluttered, 12, 2002, ExitWidth::Narrow}).instance,
       generateInstance({LayoutKind::Scattered, 20, 1003, ExitWidth::Narrow}).instance,
       test::randomRoom(18, 77),
+      test::randomRoom(25, 78, 0.02),
       test::randomCluttered(15, 99),
   };
   std::mt19937_64 rng(2024);

@@ -7,7 +7,8 @@
 //  - segment tests are Boost.Geometry's intersects() against the obstacles shrunk by a relative
 //    1e-9 (so sliding along an edge or touching a vertex is free), not the oracle's clipping;
 //  - the goal is a dense chain of points (every `spacing` metres) on the curve at distance
-//    r + g from the rectangle, not the oracle's closest-point construction;
+//    r + g from the rectangle, refined by bisection wherever the chain passes from free to
+//    blocked (so narrow free windows are found), not the oracle's closest-point construction;
 //  - one plain Dijkstra from home over the whole visibility graph of S per set, then for each
 //    target the best "last bend": min over settled vertices u that see a goal point x of
 //    dist(u) + |u x|.
@@ -58,7 +59,9 @@ class ReferenceMotion {
         p.y(o.center.y() + (p.y() - o.center.y()) * (1 - 1e-9));
       }
       bg::envelope(ob.grown, ob.bounds);
-      ob.goal = goalPoints(o, r_ + in.robot.reach - 1e-6, spacing);
+      ob.curve = Obstacle::Curve{o, r_ + in.robot.reach - 1e-6};
+      const int k = static_cast<int>(std::ceil(ob.curve.perimeter() / spacing));
+      for (int i = 0; i < k; ++i) ob.goal_s.push_back(ob.curve.perimeter() * i / k);
       obstacles_.push_back(std::move(ob));
     }
     switch (in.exits[0].side) {
@@ -146,8 +149,7 @@ class ReferenceMotion {
       int last = -1;
       Point goal;
       std::vector<std::pair<double, int>> candidates;
-      for (const Point& x : obstacles_[o].goal) {
-        if (!pointFree(x, ids)) continue;
+      for (const Point& x : goalPoints(obstacles_[o], ids)) {
         candidates.clear();
         for (int u : settled) {
           const double l = dist[u] + std::hypot(x.x() - vertex[u].x(), x.y() - vertex[u].y());
@@ -178,8 +180,71 @@ class ReferenceMotion {
     Polygon rect, grown, shrunk;
     std::vector<Point> ring;  // grown's vertices, without the closing repeat
     Box bounds;
-    std::vector<Point> goal;  // points at distance r + g from the rectangle
+    struct Curve {
+      Object object;
+      double d;  // the distance of the curve from the rectangle
+      double perimeter() const { return 2 * (object.length + object.width) + 2 * std::numbers::pi * d; }
+    } curve;
+    std::vector<double> goal_s;  // arc-length positions of the goal chain
   };
+
+  // The point at arc length s of the curve at distance d around the rectangle, starting at the
+  // left end of the bottom side and going counter-clockwise: side, corner arc, side, ...
+  static Point curvePoint(const Obstacle::Curve& curve, double s) {
+    const Object& o = curve.object;
+    const double c = std::cos(o.yaw), sn = std::sin(o.yaw), a = o.length / 2, b = o.width / 2, d = curve.d;
+    const double side[4] = {o.length, o.width, o.length, o.width};
+    const double start_x[4] = {-a, a, a, -a}, start_y[4] = {-b, -b, b, b};  // the corner each side starts at
+    const double dir_x[4] = {1, 0, -1, 0}, dir_y[4] = {0, 1, 0, -1};
+    const double quarter = std::numbers::pi / 2 * d;
+    double x = 0, y = 0;
+    for (int q = 0; q < 4; ++q) {
+      // The side q, pushed out by d along its outward normal (dir rotated clockwise).
+      if (s <= side[q]) {
+        x = start_x[q] + dir_x[q] * s + dir_y[q] * d;
+        y = start_y[q] + dir_y[q] * s - dir_x[q] * d;
+        break;
+      }
+      s -= side[q];
+      if (s <= quarter || q == 3) {
+        // The arc around the corner at the side's end, from the side's normal to the next one's.
+        // (The last arc also takes what rounding leaves over at the end of the curve.)
+        const double t = -std::numbers::pi / 2 + q * std::numbers::pi / 2 + std::min(s, quarter) / d;
+        x = start_x[q] + dir_x[q] * side[q] + d * std::cos(t);
+        y = start_y[q] + dir_y[q] * side[q] + d * std::sin(t);
+        break;
+      }
+      s -= quarter;
+    }
+    return Point(o.center.x() + c * x - sn * y, o.center.y() + sn * x + c * y);
+  }
+
+  // The free goal points of a target in the set `ids`: the free members of the chain, plus, for
+  // each step of the chain that goes from free to blocked or back, the free point next to the
+  // change found by bisection (a window narrower than the spacing still gets a point).
+  std::vector<Point> goalPoints(const Obstacle& ob, const std::vector<int>& ids) const {
+    const std::vector<double>& s = ob.goal_s;
+    std::vector<char> free(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) free[i] = pointFree(curvePoint(ob.curve, s[i]), ids);
+    std::vector<Point> points;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (free[i]) points.push_back(curvePoint(ob.curve, s[i]));
+      const std::size_t j = (i + 1) % s.size();
+      double lo = s[i], hi = j ? s[j] : ob.curve.perimeter();
+      // Also probe the middle of a blocked step: a window may open and close inside it.
+      for (const double mid : {0.25, 0.5, 0.75})
+        if (!free[i] && !free[j] && pointFree(curvePoint(ob.curve, lo + mid * (hi - lo)), ids))
+          points.push_back(curvePoint(ob.curve, lo + mid * (hi - lo)));
+      if (free[i] == free[j]) continue;
+      bool lo_free = free[i];
+      for (int step = 0; step < 50; ++step) {
+        const double m = 0.5 * (lo + hi);
+        (pointFree(curvePoint(ob.curve, m), ids) == lo_free ? lo : hi) = m;
+      }
+      points.push_back(curvePoint(ob.curve, lo_free ? lo : hi));
+    }
+    return points;
+  }
 
   static Polygon rectangle(const Object& o) {
     const double c = std::cos(o.yaw), s = std::sin(o.yaw), a = o.length / 2, b = o.width / 2;
@@ -188,32 +253,6 @@ class ReferenceMotion {
     for (const auto& [x, y] : {std::pair{-a, -b}, {-a, b}, {a, b}, {a, -b}, {-a, -b}})
       boost::geometry::append(p.outer(), Point(o.center.x() + c * x - s * y, o.center.y() + s * x + c * y));
     return p;
-  }
-
-  // Points every `spacing` m along the curve at distance `d` around the rectangle: the four sides
-  // pushed out by d, and quarter circles of radius d around the corners.
-  static std::vector<Point> goalPoints(const Object& o, double d, double spacing) {
-    const double c = std::cos(o.yaw), s = std::sin(o.yaw), a = o.length / 2, b = o.width / 2;
-    const auto world = [&](double x, double y) {
-      return Point(o.center.x() + c * x - s * y, o.center.y() + s * x + c * y);
-    };
-    std::vector<Point> points;
-    const auto line = [&](double x0, double y0, double x1, double y1) {
-      const int k = std::max(1, static_cast<int>(std::ceil(std::hypot(x1 - x0, y1 - y0) / spacing)));
-      for (int i = 0; i <= k; ++i) points.push_back(world(x0 + (x1 - x0) * i / k, y0 + (y1 - y0) * i / k));
-    };
-    line(-a, -b - d, a, -b - d);
-    line(a + d, -b, a + d, b);
-    line(a, b + d, -a, b + d);
-    line(-a - d, b, -a - d, -b);
-    const int k = std::max(2, static_cast<int>(std::ceil(std::numbers::pi / 2 * d / spacing)));
-    const double sx[4] = {a, a, -a, -a}, sy[4] = {-b, b, b, -b};
-    for (int q = 0; q < 4; ++q)
-      for (int i = 1; i < k; ++i) {
-        const double t = -std::numbers::pi / 2 + q * std::numbers::pi / 2 + std::numbers::pi / 2 * i / k;
-        points.push_back(world(sx[q] + d * std::cos(t), sy[q] + d * std::sin(t)));
-      }
-    return points;
   }
 
   bool pointFree(const Point& p, const std::vector<int>& ids) const {
