@@ -98,6 +98,16 @@ TEST_CASE("every generated instance is feasible", "[generator]") {
       }
 }
 
+TEST_CASE("large cluttered rooms (more than two piles) are generated and feasible", "[generator]") {
+  // n > 30 needs three or more piles, which the far band of the room cannot hold side by side.
+  for (int n : {40, 50}) {
+    const Instance in = generateInstance({LayoutKind::Cluttered, n, 1, ExitWidth::Narrow}).instance;
+    INFO(in.name);
+    REQUIRE(in.size() == n);
+    CHECK(clearableOneByOne(in));
+  }
+}
+
 TEST_CASE("cluttered rooms block at least a quarter of the objects, scattered ones almost none", "[generator]") {
   // Issue #2 item 4, on average over seeds, for n >= 10.
   for (int n : {10, 15, 20}) {

@@ -1,6 +1,7 @@
 // Scattered and cluttered object layouts (ObjectLayouts.hpp; paper Sec. V, Fig. 7).
 #include "instances/generator/ObjectLayouts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -89,6 +90,10 @@ constexpr int kCandidatesPerObject = 300;
 // also far objects, as in the paper's Fig. 7 (left).
 constexpr double kPileRegionLow = 0.8, kPileRegionHigh = 0.95;  // share of the height
 constexpr double kPileRegionSide = 0.15;                         // share of the width kept free
+// Three or more piles (n > 30) do not fit side by side in that band: each pile beyond the second
+// lowers its bottom edge by this share of the height, down to kPileRegionLowest. One or two piles
+// (every instance of instances/paper) keep the band above.
+constexpr double kPileRegionDrop = 0.15, kPileRegionLowest = 0.3;
 
 // By rejection from the square rather than by angle and radius: only exact IEEE arithmetic, so
 // the sampled positions do not depend on a platform's sin and cos.
@@ -108,11 +113,13 @@ double pileRadius(int objects) {
 // Centres for piles of the given sizes, far enough apart that a robot passes between piles.
 std::optional<std::vector<Vec2>> samplePileCentres(const Instance& room, const std::vector<int>& sizes, Xoshiro256& rng) {
   std::vector<Vec2> centres;
+  const double extra = static_cast<double>(std::max<std::size_t>(sizes.size(), 2) - 2);
+  const double low = std::max(kPileRegionLowest, kPileRegionLow - kPileRegionDrop * extra);
   for (std::size_t p = 0; p < sizes.size(); ++p) {
     bool done = false;
     for (int t = 0; t < kTriesPerObject && !done; ++t) {
       const double x = rng.uniform(kPileRegionSide * room.width, (1 - kPileRegionSide) * room.width);
-      const double y = rng.uniform(kPileRegionLow * room.height, kPileRegionHigh * room.height);
+      const double y = rng.uniform(low * room.height, kPileRegionHigh * room.height);
       const Vec2 c(x, y);
       done = true;
       for (std::size_t q = 0; q < centres.size() && done; ++q)
