@@ -1,10 +1,15 @@
 // MotionCostCache: lazy shared cache of d(o, S) keyed by care masks (issue #2 design item 5).
-// Per object, a list of "levels": one per distinct care mask seen so far, each a concurrent map
-// (S & care) -> answer. An answer is valid for every S' with (S' & care) == (S & care) (see
-// engine/motion/CareMask.hpp), so a lookup tries each level of o with its own key. Levels form a
-// lock-free singly linked list (newest first) so readers never wait for a writer; new levels
-// are added under a per-object mutex so one care mask never gets two levels. Two threads may
-// compute the same miss at once; both answers are equal, the first inserted one is kept.
+// An answer is valid for every S' with (S' & care) == (S & care) (engine/motion/CareMask.hpp).
+// Per object, two lock-free singly linked lists (newest first, so readers never wait for a
+// writer; writers add under a per-object mutex):
+//  - unreachable answers, as their certificates B (B is part of S, so the condition reads
+//    "S' contains B"): tested with four word-wise ANDs each. They get a list of their own
+//    because certificates are nearly all distinct: as "levels" below they made hundreds of
+//    levels per object and every lookup paid one hash probe per level (bench_motion, n = 25:
+//    916 certificate levels against 39 reachable ones);
+//  - reachable answers, in "levels": one per distinct care mask (the ellipse masks take at most
+//    n + 1 values per object), each a concurrent map (S & care) -> answer.
+// Two threads may compute the same miss at once; both answers are equal, the first one kept.
 #include "parallel/MotionCostCache.hpp"
 
 #include <tbb/concurrent_unordered_map.h>
@@ -25,8 +30,22 @@ struct Level {
   mutable tbb::concurrent_unordered_map<ObjectSet, MotionResult, ObjectSetHash> answers;
 };
 
+struct Blocked {
+  Blocked(const ObjectSet& c, MotionResult a, const Blocked* n) : certificate(c), answer(std::move(a)), next(n) {}
+  const ObjectSet certificate;
+  const MotionResult answer;
+  const Blocked* const next;
+};
+
+const Blocked* findBlocked(const Blocked* head, const ObjectSet& present) {
+  for (const Blocked* b = head; b; b = b->next)
+    if (present.containsAll(b->certificate)) return b;
+  return nullptr;
+}
+
 struct ObjectLevels {
   std::atomic<const Level*> head{nullptr};
+  std::atomic<const Blocked*> blocked{nullptr};
   std::mutex adding;
 };
 
@@ -35,12 +54,31 @@ struct ObjectLevels {
 struct MotionCostCache::Impl {
   explicit Impl(int n) : per_object(n) {}
   ~Impl() {
-    for (ObjectLevels& levels : per_object)
+    for (ObjectLevels& levels : per_object) {
       for (const Level* l = levels.head.load(); l;) {
         const Level* next = l->next;
         delete l;
         l = next;
       }
+      for (const Blocked* b = levels.blocked.load(); b;) {
+        const Blocked* next = b->next;
+        delete b;
+        b = next;
+      }
+    }
+  }
+
+  // The answer kept for an unreachable miss: an equivalent one another thread stored meanwhile,
+  // or this one.
+  const MotionResult& addBlocked(ObjectLevels& levels, const ObjectSet& present, MotionResult computed) {
+    std::lock_guard lock(levels.adding);
+    const Blocked* head = levels.blocked.load(std::memory_order_acquire);
+    if (const Blocked* b = findBlocked(head, present)) return b->answer;
+    const ObjectSet certificate = computed.care;
+    const Blocked* added = new Blocked(certificate, std::move(computed), head);
+    levels.blocked.store(added, std::memory_order_release);
+    entries.fetch_add(1, std::memory_order_relaxed);
+    return added->answer;
   }
 
   const Level& levelFor(ObjectLevels& levels, const ObjectSet& care) {
@@ -64,6 +102,10 @@ MotionCostCache::~MotionCostCache() = default;
 
 const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
   ObjectLevels& levels = impl_->per_object[o];
+  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+    impl_->hits.fetch_add(1, std::memory_order_relaxed);
+    return b->answer;
+  }
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto found = l->answers.find(present & l->care);
     if (found != l->answers.end()) {
@@ -77,6 +119,7 @@ const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
   impl_->misses.fetch_add(1, std::memory_order_relaxed);
   impl_->miss_nanoseconds.fetch_add(
       std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(), std::memory_order_relaxed);
+  if (!computed.reachable) return impl_->addBlocked(levels, present, std::move(computed));
   const Level& level = impl_->levelFor(levels, computed.care);
   const ObjectSet key = present & computed.care;
   const auto [it, inserted] = level.answers.emplace(key, std::move(computed));

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <vector>
 
+#include "instances/generator/InstanceGenerator.hpp"
 #include "parallel/MotionCostCache.hpp"
 #include "tests/TestInstances.hpp"
 
@@ -36,7 +37,7 @@ std::vector<Query> randomQueries(const Instance& inst, int count, unsigned seed)
 
 }  // namespace
 
-TEST_CASE("concurrent cached answers equal fresh computations", "[cache]") {
+TEST_CASE("concurrent cached answers equal fresh computations", "[cache][parallel]") {
   const Instance inst = test::randomCluttered(24, 21);
   const MotionOracle oracle(inst);
   MotionCostCache cache(oracle);
@@ -77,4 +78,39 @@ TEST_CASE("a cached answer serves sets that differ outside its care mask", "[cac
   CHECK(stats.misses == 1);
   CHECK(stats.hitRate() == Approx(0.5));
   CHECK(stats.miss_seconds > 0);
+}
+
+TEST_CASE("concurrent cached answers are exact on a cluttered room where most sets block", "[cache][parallel]") {
+  // Unreachable answers are cached by certificate ("S contains B"), reachable ones by care mask
+  // levels; mostly-full sets make both kinds common, and threads race on the same misses.
+  const Instance inst = generateInstance({LayoutKind::Cluttered, 20, 7, ExitWidth::Narrow}).instance;
+  const MotionOracle oracle(inst);
+  MotionCostCache cache(oracle);
+  std::mt19937_64 rng(8);
+  std::vector<Query> queries;
+  for (int q = 0; q < 400; ++q) {
+    std::bernoulli_distribution coin(q % 2 ? 0.9 : 0.6);
+    ObjectSet s;
+    for (int i = 0; i < inst.size(); ++i)
+      if (coin(rng)) s.set(i);
+    queries.push_back({std::uniform_int_distribution<int>(0, inst.size() - 1)(rng), s});
+  }
+  const std::vector<Query> again = queries;
+  queries.insert(queries.end(), again.begin(), again.end());
+  std::vector<const MotionResult*> answers(queries.size());
+  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+    answers[i] = &cache.query(queries[i].o, queries[i].present);
+  });
+  int unreachable = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const MotionResult fresh = oracle.compute(queries[i].o, queries[i].present);
+    REQUIRE(answers[i]->reachable == fresh.reachable);
+    if (fresh.reachable) REQUIRE(answers[i]->length == fresh.length);
+    unreachable += !fresh.reachable;
+  }
+  CHECK(unreachable > 100);
+  CHECK(unreachable < static_cast<int>(queries.size()) - 100);
+  const auto stats = cache.stats();
+  CHECK(stats.hits + stats.misses == queries.size());
+  CHECK(stats.entries <= stats.misses);
 }
