@@ -8,10 +8,10 @@
 //  2. the full subset DP for n = 10..14: every present set S of the removal closure (the sets
 //     reachable from "all present" by removing reachable objects), layer by popcount from the
 //     full set down, querying d(o, S) for every o in S: the hit rate the DP itself gets.
-// Single thread; the cache's concurrency is tested in tests/test_cache.cpp.
+// Single thread, timed in CPU time; the cache's concurrency is tested in tests/test_cache.cpp.
 //   bench_motion [--n 10,25,50] [--walks 40] [--seeds 1-3] [--dp-n 10-14]
 #include <CLI/CLI.hpp>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -22,11 +22,20 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Timings are this thread's CPU time, not wall time: the machine is shared, and CPU time stays
+// meaningful while other jobs run. (So the time per miss is derived here: the cold pass's time
+// less its hits at the warm pass's time per query, over its misses. The cache's own miss_seconds
+// is wall time.)
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(double start) { return Clock::now() - start; }
 
 std::vector<int> ints(const std::string& s) {
   std::vector<int> out;
@@ -92,7 +101,7 @@ void walkTable(const std::vector<int>& ns, const std::vector<int>& seeds, int wa
   std::printf("| n | rooms | queries | oracle us/query | cold us/query | warm us/query | cold hit rate | misses | us/miss | cache entries |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : ns) {
-    double oracle_s = 0, cold_s = 0, warm_s = 0, miss_s = 0;
+    double oracle_s = 0, cold_s = 0, warm_s = 0, miss_s = 0;  // CPU seconds
     std::uint64_t queries = 0, hits = 0, misses = 0, entries = 0;
     for (int seed : seeds) {
       const mrcr::Instance inst =
@@ -118,7 +127,8 @@ void walkTable(const std::vector<int>& ns, const std::vector<int>& seeds, int wa
       queries += qs.size();
       hits += cold.stats.hits;
       misses += cold.stats.misses;
-      miss_s += cold.stats.miss_seconds;
+      const double warm_per_query = warm.seconds / static_cast<double>(qs.size());
+      miss_s += cold.seconds - static_cast<double>(cold.stats.hits) * warm_per_query;
       entries += cache.stats().entries;
     }
     const double q = static_cast<double>(queries);
