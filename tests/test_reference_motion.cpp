@@ -2,6 +2,13 @@
 // implementation (tests/support/ReferenceMotion.hpp: Boost.Geometry buffers, dense goal points,
 // plain Dijkstra) on instances this project has not seen: the same reachable sets and lengths
 // within 1%.
+// Known limit, by design: the oracle's obstacles are conservative polygons (6 edges per quarter
+// circle, corners up to 2.6 mm beyond r), so a gap whose true width is within about 5 mm of 2 r
+// is closed for the oracle but open for the reference (64-gons, 0.4 mm). Then the oracle's path
+// is longer or missing, never invalid. Seen on random rooms with arbitrary gaps (randomRoom(17,
+// 305, 0.02), object 6: 3.888 m against 3.533 m; 24 edges per quarter give 3.533 m); the rooms
+// below have none. `OracleOptions::arc_segments` trades this band against speed (12 edges: band
+// 1.3 mm, misses about 3 times slower; bench_motion --arc-segments).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>

@@ -6,9 +6,11 @@
 //    oracle's hand-made circumscribed polygons;
 //  - segment tests are Boost.Geometry's intersects() against the obstacles shrunk by a relative
 //    1e-9 (so sliding along an edge or touching a vertex is free), not the oracle's clipping;
-//  - the goal is a dense chain of points (every `spacing` metres) on the curve at distance
-//    r + g from the rectangle, refined by bisection wherever the chain passes from free to
-//    blocked (so narrow free windows are found), not the oracle's closest-point construction;
+//  - the goal is a dense polyline (points every `spacing` metres) along the curve at distance
+//    r + g from the rectangle, cut by Boost.Geometry's difference() with every present obstacle
+//    and clipped to the free box; its free pieces' points (their ends exactly on obstacle
+//    boundaries, so narrow free windows are found) are the goal points. Not the oracle's
+//    closest points, edge rays and analytic crossings;
 //  - one plain Dijkstra from home over the whole visibility graph of S per set, then for each
 //    target the best "last bend": min over settled vertices u that see a goal point x of
 //    dist(u) + |u x|.
@@ -61,7 +63,8 @@ class ReferenceMotion {
       bg::envelope(ob.grown, ob.bounds);
       ob.curve = Obstacle::Curve{o, r_ + in.robot.reach - 1e-6};
       const int k = static_cast<int>(std::ceil(ob.curve.perimeter() / spacing));
-      for (int i = 0; i < k; ++i) ob.goal_s.push_back(ob.curve.perimeter() * i / k);
+      for (int i = 0; i <= k; ++i) ob.goal.push_back(curvePoint(ob.curve, ob.curve.perimeter() * i / k));
+      bg::envelope(ob.goal, ob.goal_bounds);
       obstacles_.push_back(std::move(ob));
     }
     switch (in.exits[0].side) {
@@ -185,7 +188,8 @@ class ReferenceMotion {
       double d;  // the distance of the curve from the rectangle
       double perimeter() const { return 2 * (object.length + object.width) + 2 * std::numbers::pi * d; }
     } curve;
-    std::vector<double> goal_s;  // arc-length positions of the goal chain
+    boost::geometry::model::linestring<Point> goal;  // the closed curve as a dense polyline
+    Box goal_bounds;
   };
 
   // The point at arc length s of the curve at distance d around the rectangle, starting at the
@@ -219,30 +223,26 @@ class ReferenceMotion {
     return Point(o.center.x() + c * x - sn * y, o.center.y() + sn * x + c * y);
   }
 
-  // The free goal points of a target in the set `ids`: the free members of the chain, plus, for
-  // each step of the chain that goes from free to blocked or back, the free point next to the
-  // change found by bisection (a window narrower than the spacing still gets a point).
+  // The free goal points of a target in the set `ids`: the points of the pieces of its goal
+  // polyline outside every present obstacle and inside the free box.
   std::vector<Point> goalPoints(const Obstacle& ob, const std::vector<int>& ids) const {
-    const std::vector<double>& s = ob.goal_s;
-    std::vector<char> free(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) free[i] = pointFree(curvePoint(ob.curve, s[i]), ids);
-    std::vector<Point> points;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (free[i]) points.push_back(curvePoint(ob.curve, s[i]));
-      const std::size_t j = (i + 1) % s.size();
-      double lo = s[i], hi = j ? s[j] : ob.curve.perimeter();
-      // Also probe the middle of a blocked step: a window may open and close inside it.
-      for (const double mid : {0.25, 0.5, 0.75})
-        if (!free[i] && !free[j] && pointFree(curvePoint(ob.curve, lo + mid * (hi - lo)), ids))
-          points.push_back(curvePoint(ob.curve, lo + mid * (hi - lo)));
-      if (free[i] == free[j]) continue;
-      bool lo_free = free[i];
-      for (int step = 0; step < 50; ++step) {
-        const double m = 0.5 * (lo + hi);
-        (pointFree(curvePoint(ob.curve, m), ids) == lo_free ? lo : hi) = m;
-      }
-      points.push_back(curvePoint(ob.curve, lo_free ? lo : hi));
+    namespace bg = boost::geometry;
+    using Lines = bg::model::multi_linestring<bg::model::linestring<Point>>;
+    Lines free;
+    free.push_back(ob.goal);
+    for (int j : ids) {
+      if (&obstacles_[j] == &ob || !bg::intersects(ob.goal_bounds, obstacles_[j].bounds)) continue;
+      Lines cut;
+      bg::difference(free, obstacles_[j].grown, cut);
+      free = std::move(cut);
     }
+    const Box box(Point(r_, r_), Point(in_.width - r_, in_.height - r_));
+    Lines inside;
+    bg::intersection(free, box, inside);
+    std::vector<Point> points;
+    for (const auto& line : inside)
+      for (const Point& p : line)
+        if (pointFree(p, ids)) points.push_back(p);
     return points;
   }
 

@@ -9,7 +9,7 @@
 //     reachable from "all present" by removing reachable objects), layer by popcount from the
 //     full set down, querying d(o, S) for every o in S: the hit rate the DP itself gets.
 // Single thread, timed in CPU time; the cache's concurrency is tested in tests/test_cache.cpp.
-//   bench_motion [--n 10,25,50] [--walks 40] [--seeds 1-3] [--dp-n 10-14]
+//   bench_motion [--n 10,25,50] [--walks 40] [--seeds 1-3] [--dp-n 10-14] [--arc-segments 6]
 #include <CLI/CLI.hpp>
 #include <ctime>
 #include <cstdio>
@@ -96,6 +96,8 @@ PassFigures runPass(mrcr::MotionCostCache& cache, const std::vector<Query>& quer
   return f;
 }
 
+mrcr::OracleOptions oracleOptions;  // --arc-segments
+
 void walkTable(const std::vector<int>& ns, const std::vector<int>& seeds, int walks) {
   std::printf("## d(o, S) over DP-like walks (cluttered, %d walks per room, single thread)\n\n", walks);
   std::printf("| n | rooms | queries | oracle us/query | cold us/query | warm us/query | cold hit rate | misses | us/miss | cache entries |\n");
@@ -108,7 +110,7 @@ void walkTable(const std::vector<int>& ns, const std::vector<int>& seeds, int wa
           mrcr::generateInstance({mrcr::LayoutKind::Cluttered, n, static_cast<std::uint64_t>(seed),
                                   mrcr::ExitWidth::Narrow})
               .instance;
-      const mrcr::MotionOracle oracle(inst);
+      const mrcr::MotionOracle oracle(inst, oracleOptions);
       const std::vector<Query> qs = walkQueries(oracle, walks, static_cast<std::uint64_t>(seed));
       {
         // The walk above already built the graph's lazy edge lists, so the bare-oracle time is the
@@ -150,7 +152,7 @@ void dpTable(const std::vector<int>& ns, int seed) {
         mrcr::generateInstance({mrcr::LayoutKind::Cluttered, n, static_cast<std::uint64_t>(seed),
                                 mrcr::ExitWidth::Narrow})
             .instance;
-    const mrcr::MotionOracle oracle(inst);
+    const mrcr::MotionOracle oracle(inst, oracleOptions);
     mrcr::MotionCostCache cache(oracle);
     // Layer by layer from the full set down: the next layer is every S - o with o reachable in S.
     std::vector<mrcr::ObjectSet> layer{mrcr::ObjectSet::firstN(n)};
@@ -190,7 +192,10 @@ int main(int argc, char** argv) {
   app.add_option("--walks", walks, "random removal sequences per room")->capture_default_str();
   app.add_option("--dp-n", dp_ns, "object counts of the full-DP table (empty: skip)")->capture_default_str();
   app.add_option("--dp-seed", dp_seed, "cluttered seed of the full-DP table")->capture_default_str();
+  app.add_option("--arc-segments", oracleOptions.arc_segments, "oracle polygon edges per quarter circle")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  std::printf("oracle: %d polygon edges per quarter circle\n\n", oracleOptions.arc_segments);
   walkTable(ints(ns), ints(seeds), walks);
   if (!dp_ns.empty()) dpTable(ints(dp_ns), dp_seed);
   return 0;
