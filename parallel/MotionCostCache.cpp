@@ -117,7 +117,7 @@ MotionCostCache::~MotionCostCache() = default;
 const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
   ObjectLevels& levels = impl_->per_object[o];
   if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
-    impl_->hits.fetch_add(1, std::memory_order_relaxed);
+    impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
     return b->answer;
   }
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
