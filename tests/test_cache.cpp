@@ -2,17 +2,30 @@
 // or care-equivalent queries hit (parallel/MotionCostCache; issue #2 item 6).
 #include <catch2/catch.hpp>
 #include <random>
-#include <tbb/parallel_for.h>
+#include <thread>
 #include <vector>
 
 #include "instances/generator/InstanceGenerator.hpp"
 #include "parallel/MotionCostCache.hpp"
-#include "parallel/TsanHandOff.hpp"
 #include "tests/TestInstances.hpp"
 
 using namespace mrcr;
 
 namespace {
+
+// f(i) for i in [0, n) on four plain threads taking every fourth index, so neighbouring
+// queries (and the repeated second half) run at the same time. Plain threads rather than TBB:
+// ThreadSanitizer sees all of their synchronisation, so the cache itself is what it checks.
+template <class F>
+void forEachConcurrently(std::size_t n, const F& f) {
+  constexpr std::size_t kThreads = 4;
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t i = t; i < n; i += kThreads) f(i);
+    });
+  for (std::thread& th : threads) th.join();
+}
 
 struct Query {
   int o;
@@ -47,13 +60,9 @@ TEST_CASE("concurrent cached answers equal fresh computations", "[cache][paralle
   const std::vector<Query> again = queries;
   queries.insert(queries.end(), again.begin(), again.end());
   std::vector<const MotionResult*> answers(queries.size());
-  TsanHandOff handOff;
-  handOff.publish();
-  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
-    const TsanHandOff::Body body(handOff);
+  forEachConcurrently(queries.size(), [&](std::size_t i) {
     answers[i] = &cache.query(queries[i].o, queries[i].present);
   });
-  handOff.join();
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const MotionResult fresh = oracle.compute(queries[i].o, queries[i].present);
     REQUIRE(answers[i]->reachable == fresh.reachable);
@@ -61,9 +70,14 @@ TEST_CASE("concurrent cached answers equal fresh computations", "[cache][paralle
   }
   const auto stats = cache.stats();
   CHECK(stats.hits + stats.misses == queries.size());
-  CHECK(stats.hits >= queries.size() / 2);
+  // Two threads may miss the same key at once (both compute, one answer is kept), so how many
+  // of the repeated queries hit depends on timing; once the parallel phase is over, all do.
   CHECK(stats.entries <= stats.misses);
   CHECK(stats.entries > 0);
+  for (const Query& q : queries) cache.query(q.o, q.present);
+  const auto after = cache.stats();
+  CHECK(after.misses == stats.misses);
+  CHECK(after.hits == stats.hits + queries.size());
 }
 
 TEST_CASE("a cached answer serves sets that differ outside its care mask", "[cache]") {
@@ -103,7 +117,7 @@ TEST_CASE("concurrent cached answers are exact on a cluttered room where most se
   const std::vector<Query> again = queries;
   queries.insert(queries.end(), again.begin(), again.end());
   std::vector<const MotionResult*> answers(queries.size());
-  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+  forEachConcurrently(queries.size(), [&](std::size_t i) {
     answers[i] = &cache.query(queries[i].o, queries[i].present);
   });
   int unreachable = 0;
