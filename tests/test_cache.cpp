@@ -7,7 +7,7 @@
 
 #include "instances/generator/InstanceGenerator.hpp"
 #include "parallel/MotionCostCache.hpp"
-#include "tests/TestInstances.hpp"
+#include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
 

@@ -8,7 +8,7 @@
 #include "engine/geometry/ConvexPolygon.hpp"
 #include "engine/geometry/Inflation.hpp"
 #include "engine/geometry/RoundedRect.hpp"
-#include "tests/TestInstances.hpp"
+#include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
 

@@ -6,7 +6,7 @@
 
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
-#include "tests/TestInstances.hpp"
+#include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
 

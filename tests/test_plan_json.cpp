@@ -8,7 +8,7 @@
 
 #include "engine/model/InputError.hpp"
 #include "engine/plan/PlanJson.hpp"
-#include "tests/PlanBuilders.hpp"
+#include "tests/support/PlanBuilders.hpp"
 
 using namespace mrcr;
 namespace fs = std::filesystem;

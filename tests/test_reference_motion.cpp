@@ -15,7 +15,7 @@
 
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
-#include "tests/TestInstances.hpp"
+#include "tests/support/TestInstances.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/ReferenceMotion.hpp"
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
-#include "tests/PlanBuilders.hpp"
+#include "tests/support/PlanBuilders.hpp"
 #include "tools/validate/Validator.hpp"
 
 using namespace mrcr;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "tests/PlanBuilders.hpp"
+#include "tests/support/PlanBuilders.hpp"
 #include "tools/validate/RectDistance.hpp"
 
 using namespace mrcr;

@@ -20,7 +20,7 @@ ctest --preset release -j"$jobs" -LE parallel
 
 stage "ASan + UBSan build"
 cmake --preset asan >/dev/null
-cmake --build --preset asan -j"$jobs"
+cmake --build --preset asan -j"$jobs" --target mrcr mrcr_tests  # benches are built (and kept compiling) by Release
 stage "ASan + UBSan tests"
 ctest --preset asan -j"$jobs" -LE parallel
 

@@ -4,28 +4,20 @@
 // box closes, with a prize inside.
 #pragma once
 #include "engine/model/Instance.hpp"
+#include "tests/support/TestInstances.hpp"
 
 namespace mrcr::test {
 
 inline Instance emptyRoom(double w = 10, double h = 10) {
-  Instance in;
+  Instance in = emptyInstance(w, h);
   in.name = "room";
-  in.width = w;
-  in.height = h;
-  in.exits.push_back(Exit{Side::South, w / 2, 1.0, 1});
   in.robot.pick_time = in.robot.drop_time = w / 2;
   return in;
 }
 
 inline int addBox(Instance& in, double x, double y, double length, double width, double yaw = 0) {
-  Object o;
-  o.id = in.size();
-  o.center = {x, y};
-  o.length = length;
-  o.width = width;
-  o.yaw = yaw;
-  in.objects.push_back(o);
-  return o.id;
+  in.objects.push_back(makeObject(in.size(), {x, y}, length, width, yaw));
+  return in.objects.back().id;
 }
 
 // A pocket open to the south: side walls of boxes at x = 3.9 and x = 6.1 (y 5.6..8.2), a back

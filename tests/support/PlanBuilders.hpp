@@ -9,17 +9,12 @@
 
 #include "engine/model/Instance.hpp"
 #include "engine/plan/Plan.hpp"
+#include "tests/support/TestInstances.hpp"
 
 namespace mrcr::test {
 
 inline Object box(int id, Vec2 center, double length, double width, double yaw = 0) {
-  Object o;
-  o.id = id;
-  o.center = center;
-  o.length = length;
-  o.width = width;
-  o.yaw = yaw;
-  return o;
+  return makeObject(id, center, length, width, yaw);
 }
 
 // 10 x 10, r 0.3, v 1, reach 0.1, pick and drop 2 s, one south exit at 5 of capacity 1.
