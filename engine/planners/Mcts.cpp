@@ -39,6 +39,7 @@
 
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
+#include "engine/planners/GreedyRule.hpp"
 #include "engine/planners/MctsTree.hpp"
 #include "engine/timing/TimingModel.hpp"
 
@@ -76,28 +77,6 @@ MctsOptions parseOptions(const nlohmann::json& options) {
     }
   }
   return o;
-}
-
-// One decision by the greedy rule of Greedy.cpp: the robot released first takes the object it
-// reaches first (lookahead off: only objects reachable now; with none it idles until the next
-// lift). Returns false at a dead end.
-bool greedyDecision(const TimingModel& model, DecisionState& state, std::vector<Trip>& trips) {
-  for (;;) {
-    const int robot = state.nextRobot();
-    const double t0 = state.release[robot];
-    std::optional<TripPlan> best;
-    state.unassigned.forEach([&](int o) {
-      auto tp = model.plan(state, robot, o);
-      if (!tp || (!model.lookahead() && tp->depart > t0)) return;
-      if (!best || tp->arrive < best->arrive) best = std::move(tp);
-    });
-    if (best) {
-      trips.push_back(model.materialize(*best));
-      model.apply(state, *best);
-      return true;
-    }
-    if (model.lookahead() || !model.idleUntilNextLift(state, robot)) return false;
-  }
 }
 
 class MctsPlanner final : public Planner {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "engine/planners/GreedyRule.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 
 namespace mrcr {
@@ -59,23 +60,8 @@ RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vect
 }
 
 bool completeGreedily(const TimingModel& model, RebuiltPlan& plan) {
-  DecisionState& state = plan.state;
-  while (!state.done()) {
-    const int robot = state.nextRobot();
-    const double t0 = state.release[robot];
-    std::optional<TripPlan> best;
-    state.unassigned.forEach([&](int o) {
-      auto tp = model.plan(state, robot, o);
-      if (!tp || (!model.lookahead() && tp->depart > t0)) return;
-      if (!best || tp->arrive < best->arrive) best = std::move(tp);
-    });
-    if (best) {
-      plan.trips.push_back(model.materialize(*best));
-      model.apply(state, *best);
-    } else if (model.lookahead() || !model.idleUntilNextLift(state, robot)) {
-      return false;
-    }
-  }
+  while (!plan.state.done())
+    if (!greedyDecision(model, plan.state, plan.trips)) return false;
   return true;
 }
 

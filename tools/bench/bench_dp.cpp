@@ -13,15 +13,12 @@
 
 #include "engine/planner/Solve.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tools/bench/BenchArgs.hpp"
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
-  return out;
-}
+using mrcr::bench::ints;
+using mrcr::bench::split;
 
 double num(const nlohmann::json& stats, const char* key) {
   return stats.contains(key) && stats[key].is_number() ? stats[key].get<double>() : 0.0;

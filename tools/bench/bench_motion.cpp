@@ -19,8 +19,12 @@
 
 #include "instances/generator/InstanceGenerator.hpp"
 #include "parallel/MotionCostCache.hpp"
+#include "tools/bench/BenchArgs.hpp"
 
 namespace {
+
+using mrcr::bench::ints;
+using mrcr::bench::split;
 
 // Timings are this thread's CPU time, not wall time: the machine is shared, and CPU time stays
 // meaningful while other jobs run. (So the time per miss is derived here: the cold pass's time
@@ -36,20 +40,6 @@ struct Clock {
 };
 
 double secondsSince(double start) { return Clock::now() - start; }
-
-std::vector<int> ints(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) {
-    const auto dash = item.find('-');
-    if (dash == std::string::npos) {
-      out.push_back(std::stoi(item));
-      continue;
-    }
-    for (int i = std::stoi(item.substr(0, dash)); i <= std::stoi(item.substr(dash + 1)); ++i) out.push_back(i);
-  }
-  return out;
-}
 
 struct Query {
   int o;

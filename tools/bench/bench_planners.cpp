@@ -15,25 +15,12 @@
 #include "engine/planner/Solve.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "tools/validate/Validator.hpp"
+#include "tools/bench/BenchArgs.hpp"
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
-  return out;
-}
-
-std::vector<int> ints(const std::string& s) {
-  std::vector<int> out;
-  for (const auto& item : split(s)) {
-    const auto dash = item.find('-');
-    if (dash == std::string::npos) { out.push_back(std::stoi(item)); continue; }
-    for (int i = std::stoi(item.substr(0, dash)); i <= std::stoi(item.substr(dash + 1)); ++i) out.push_back(i);
-  }
-  return out;
-}
+using mrcr::bench::ints;
+using mrcr::bench::split;
 
 // The first throughput figure a planner reports, with its unit.
 std::string throughput(const nlohmann::json& stats) {
