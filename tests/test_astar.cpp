@@ -9,6 +9,7 @@
 #include "engine/model/InputError.hpp"
 #include "engine/search/DecisionSuccessors.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/BruteForce.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
 
@@ -31,25 +32,6 @@ double graphOptimum(const DecisionSuccessors& successors, const DecisionState& s
   successors.expand(s, scratch, [&](int, const DecisionState& c) { children.push_back(c); });
   double best = INFINITY;
   for (const auto& c : children) best = std::min(best, graphOptimum(successors, c));
-  return best;
-}
-
-// Every removal order with every robot assignment (k^n of them per order), replayed through the
-// timing model: the sequences any dispatcher could produce, in any decision order.
-double assignmentOptimum(const TimingModel& model, int robots) {
-  const int n = model.instance().size();
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  int assignments = 1;
-  for (int i = 0; i < n; ++i) assignments *= robots;
-  double best = INFINITY;
-  do {
-    for (int a = 0; a < assignments; ++a) {
-      std::vector<Assignment> seq;
-      for (int i = 0, code = a; i < n; ++i, code /= robots) seq.push_back({order[i], code % robots});
-      if (const auto s = replay(model, robots, seq)) best = std::min(best, s->makespan);
-    }
-  } while (std::next_permutation(order.begin(), order.end()));
   return best;
 }
 
@@ -96,7 +78,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
       }
       // Dispatching in any decision order (not only the robot released first deciding) finds
       // nothing better: the canonical order loses no plan of these instances.
-      CHECK(noWorse(graph, assignmentOptimum(model, 2)));
+      CHECK(noWorse(graph, test::assignmentOptimum(model, 2)));
     }
   }
 }

@@ -10,31 +10,10 @@
 #include "engine/timing/TimingModel.hpp"
 #include "heuristics/LowerBounds.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/BruteForce.hpp"
 #include "tests/support/Rooms.hpp"
 
 using namespace mrcr;
-
-namespace {
-
-// The least makespan over every removal order and every robot for each trip, replayed through
-// the timing model (the model's decision epochs).
-double bruteForceMakespan(const TimingModel& model, int n, int k) {
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  double best = INFINITY;
-  int codes = 1;
-  for (int i = 0; i < n; ++i) codes *= k;
-  do {
-    for (int code = 0; code < codes; ++code) {
-      std::vector<Assignment> seq;
-      for (int i = 0, c = code; i < n; ++i, c /= k) seq.push_back({order[i], c % k});
-      if (const auto schedule = replay(model, k, seq)) best = std::min(best, schedule->makespan);
-    }
-  } while (std::next_permutation(order.begin(), order.end()));
-  return best;
-}
-
-}  // namespace
 
 TEST_CASE("parallel-machine and exit bounds on three equal boxes", "[bounds]") {
   // Three boxes at the same distance from home: p = 2d + 10 each.
@@ -75,7 +54,7 @@ TEST_CASE("lower bounds never exceed the best makespan of the timing model", "[b
       REQUIRE(t1.solution);
       for (int k : {1, 2}) {
         const TimingModel model(cache, true);
-        const double best = bruteForceMakespan(model, in.size(), k);
+        const double best = test::assignmentOptimum(model, k);
         INFO(in.name << " k=" << k << " brute force " << best);
         REQUIRE(std::isfinite(best));
         CHECK(bounds.remaining(DecisionState::initial(k, in.size())) <= best * (1 + 1e-12));
