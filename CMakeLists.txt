@@ -17,6 +17,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 
+# ccache (Debian's package, installed by tools/scripts/install-deps.sh) when present: rebuilds of
+# unchanged translation units, and the second and third build of the gate, come from its cache.
+find_program(MRCR_CCACHE ccache)
+if(MRCR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MRCR_CCACHE})
+endif()
+
 set(MRCR_SANITIZE "" CACHE STRING "'' | address | thread")
 if(MRCR_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

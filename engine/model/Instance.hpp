@@ -49,8 +49,14 @@ struct Instance {
   std::vector<Exit> exits;
   RobotSpec robot;
   std::vector<Object> objects;
+  // Static obstacles (MODEL.md "Instance"): oriented rectangles that are never removed and never
+  // grasped; their `id` is their index in the file.
+  std::vector<Object> obstacles;
 
   int size() const { return static_cast<int>(objects.size()); }
+  int exitCount() const { return static_cast<int>(exits.size()); }
+  // MODEL.md "Robots": robot i starts outside, at exit i mod E.
+  int startExit(int robot) const { return robot % exitCount(); }
   // The exit's centre moved inward by r: every trip starts and ends here.
   Vec2 home(int exit = 0) const;
   // The exit's centre on its wall.

@@ -22,7 +22,8 @@ struct Trip {
   Vec2 grasp{0, 0};
   std::vector<Waypoint> path;     // home -> grasp, timed (waits are repeated points)
   double lift = 0;
-  std::vector<Waypoint> ret;      // grasp -> home, the same points reversed ("return" in the file)
+  // grasp -> home of `exit` ("return" in the file); need not retrace `path` (MODEL.md "A trip").
+  std::vector<Waypoint> ret;
   double drop_start = 0, drop_end = 0;
 };
 
@@ -35,6 +36,9 @@ struct Plan {
   int robots = 1;
   std::string planner;
   PlanStatus status = PlanStatus::Solved;
+  // MODEL.md "Robot-robot separation": true claims that two robots inside at the same instant
+  // are always at least 2 r apart (an executed or separation-planned plan).
+  bool separated = false;
   double makespan = 0;
   double lower_bound = 0;
   std::optional<double> single_robot_optimum;

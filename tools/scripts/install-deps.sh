@@ -2,7 +2,7 @@
 # Installs what the engine needs from Debian 12's packages, only if something is missing.
 # Usage: tools/scripts/install-deps.sh [--with-slurm] [--with-plot]
 set -euo pipefail
-pkgs=(g++ cmake ninja-build libtbb-dev libeigen3-dev libboost-dev libboost-graph-dev catch2
+pkgs=(g++ cmake ninja-build ccache libtbb-dev libeigen3-dev libboost-dev libboost-graph-dev catch2
       nlohmann-json3-dev libcli11-dev python3)
 for a in "$@"; do
   case "$a" in
