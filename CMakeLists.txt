@@ -68,7 +68,7 @@ mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
 
 mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.cpp
           engine/planner/*.cpp engine/planners/*.cpp heuristics/*.cpp parallel/*.cpp
-          instances/generator/*.cpp instances/render/*.cpp)
+          engine/execution/*.cpp instances/generator/*.cpp instances/render/*.cpp)
 mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boost Threads::Threads)
 
 mrcr_glob(RUNNER_SRC experiments/*.cpp)

@@ -1,0 +1,59 @@
+// RobotAgent: one robot during execution (MODEL.md "A trip", "Inside and outside"). Outside it is
+// not simulated: it drops, queues for a drop slot or waits to depart. Inside it follows a leg of
+// its current trip (path or return) or picks; what it did is recorded step by step.
+#pragma once
+#include <limits>
+#include <vector>
+
+#include "engine/execution/TripFollower.hpp"
+#include "engine/plan/Plan.hpp"
+
+namespace mrcr {
+
+enum class Phase { Outside, Path, Pick, Return, Done };
+
+// A robot that yields (StallResolver) first backs off along its own trajectory, then holds still.
+enum class YieldMode { None, BackOff, Hold };
+
+// A point the robot passed on its current leg, with the waypoint it was then heading for.
+struct Breadcrumb {
+  Vec2 p;
+  int next;
+};
+
+struct RobotAgent {
+  int id = 0;
+  std::vector<int> trips;  // the plan's trip indices of this robot, in departure order
+  std::size_t current = 0; // the trip under way or next
+  int exit = 0;            // the exit it is at (outside) or last departed from
+  Phase phase = Phase::Outside;
+  Vec2 p{0, 0};
+  Vec2 velocity{0, 0};     // of the last step, for ORCA
+  double ready_at = 0;     // outside: earliest departure
+  double left_at = -std::numeric_limits<double>::infinity();  // last arrival home
+  double pick_until = 0;
+  double planned_event = 0;  // planned time of its next event: earlier goes first
+
+  TripFollower follower;
+  std::vector<Waypoint> leg;         // the current leg, one waypoint per step
+  std::vector<Breadcrumb> crumbs;    // for backing off
+  bool waiting_for_object = false;
+
+  // Stall detection: the best remaining route length and when it was last improved.
+  double best_remaining = 0;
+  double progress_at = 0;
+
+  YieldMode yield = YieldMode::None;
+  double backed = 0;        // distance backed off so far
+  double hold_until = 0;
+  int stall_record = -1;    // the stall this robot is resolving (index into the records)
+
+  bool inside() const { return phase == Phase::Path || phase == Phase::Pick || phase == Phase::Return; }
+  bool moving() const { return phase == Phase::Path || phase == Phase::Return; }
+  void resetProgress(double now) {
+    best_remaining = follower.remaining(p);
+    progress_at = now;
+  }
+};
+
+}  // namespace mrcr

@@ -1,0 +1,362 @@
+// Simulation: see Simulation.hpp for the step. MODEL.md sections cited where each rule is kept.
+#include "engine/execution/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "engine/execution/PairSeparation.hpp"
+#include "engine/execution/WaypointMerge.hpp"
+
+namespace mrcr {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Centres are kept 2 r + kPairMargin apart, so rounding never takes them below 2 r.
+constexpr double kPairMargin = 1e-7;
+// Times within this of a grid instant count as that instant (steps are multiples of dt).
+constexpr double kTimeSlack = 1e-9;
+
+std::vector<Vec2> positions(const std::vector<Waypoint>& w) {
+  std::vector<Vec2> out;
+  for (const Waypoint& x : w) out.push_back(x.p);
+  return out;
+}
+
+// A deterministic value in [0, 1) from (seed, robot, step): SplitMix64 of their mix. Independent
+// of the order in which robots are processed.
+double hashUniform(std::uint64_t seed, std::uint64_t robot, std::uint64_t step, std::uint64_t salt) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL ^ (robot + 1) * 0xBF58476D1CE4E5B9ULL ^ (step + 1) * 0x94D049BB133111EBULL ^ salt;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return double(z >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Instance& instance, const Plan& plan, const ExecutionOptions& options)
+    : in_(instance),
+      plan_(plan),
+      opt_(options),
+      r_(instance.robot.radius),
+      // A relative margin below v so that no segment is ever measured faster than v.
+      speed_(instance.robot.max_speed * (1 - 1e-9)),
+      dt_(options.time_step),
+      map_(instance),
+      stalls_(options, instance.robot.radius),
+      min_separation_(kInf) {
+  for (const Exit& e : in_.exits) queues_.emplace_back(e.capacity);
+  robots_.resize(plan.robots);
+  out_ = plan.trips;
+  for (int i = 0; i < plan.robots; ++i) {
+    robots_[i].id = i;
+    robots_[i].exit = in_.startExit(i);
+  }
+  for (int t = 0; t < static_cast<int>(plan.trips.size()); ++t) robots_[plan.trips[t].robot].trips.push_back(t);
+  for (RobotAgent& a : robots_) {
+    std::stable_sort(a.trips.begin(), a.trips.end(),
+                     [&](int x, int y) { return plan.trips[x].path.front().t < plan.trips[y].path.front().t; });
+    if (a.trips.empty())
+      a.phase = Phase::Done;
+    else
+      a.ready_at = plan.trips[a.trips.front()].path.front().t;
+  }
+  move_.assign(robots_.size(), Vec2(0, 0));
+  pref_.assign(robots_.size(), Preference{});
+  exact_.assign(robots_.size(), false);
+}
+
+void Simulation::liftFinishedPicks(double t) {
+  // MODEL.md "A trip" 2: lift >= arrival + pick_time; the object disappears at the lift.
+  for (RobotAgent& a : robots_) {
+    if (a.phase != Phase::Pick || t < a.pick_until - kTimeSlack) continue;
+    Trip& trip = out_[a.trips[a.current]];
+    trip.lift = std::max(t, a.pick_until);
+    map_.remove(in_.indexOfId(trip.object));
+    a.phase = Phase::Return;
+    a.leg = {{a.p, trip.lift}};
+    // The plan's return runs grasp point -> home of the trip's exit; it ends exactly there.
+    std::vector<Vec2> route = positions(plan_.trips[a.trips[a.current]].ret);
+    route.front() = a.p;
+    route.back() = in_.home(trip.exit);
+    a.follower = TripFollower(route, -1, 0);
+    a.crumbs = {{a.p, 1}};
+    a.planned_event = plan_.trips[a.trips[a.current]].ret.back().t;
+    a.yield = YieldMode::None;
+    a.resetProgress(t);
+  }
+}
+
+bool Simulation::homeClear(int exit, double t, int self) const {
+  // MODEL.md "Robot-robot separation": a robot that arrives home at t is still inside at t.
+  const Vec2 home = in_.home(exit);
+  for (const RobotAgent& b : robots_) {
+    if (b.id == self) continue;
+    const bool present = b.inside() || b.left_at >= t - kTimeSlack;
+    if (present && (b.p - home).norm() < 2 * r_ + opt_.home_margin) return false;
+  }
+  return true;
+}
+
+void Simulation::enterRoom(RobotAgent& a, double t) {
+  const Trip& planned = plan_.trips[a.trips[a.current]];
+  Trip& trip = out_[a.trips[a.current]];
+  const double departure = std::max(t, a.ready_at);
+  a.phase = Phase::Path;
+  a.p = in_.home(a.exit);
+  a.velocity = Vec2(0, 0);
+  a.leg = {{a.p, departure}};
+  std::vector<Vec2> route = positions(planned.path);
+  route.front() = a.p;
+  route.back() = trip.grasp;
+  const int own = in_.indexOfId(trip.object);
+  // Against its own object the robot may come as close as its planned grasp point.
+  const double grasp_clearance = map_.clearanceTo(own, trip.grasp);
+  a.follower = TripFollower(route, own, std::min(r_ + ObstacleMap::kExactMargin, grasp_clearance - 1e-9));
+  a.crumbs = {{a.p, 1}};
+  a.planned_event = planned.path.back().t;
+  a.yield = YieldMode::None;
+  a.resetProgress(departure);
+}
+
+void Simulation::departures(double t) {
+  for (RobotAgent& a : robots_) {
+    if (a.phase != Phase::Outside || t < a.ready_at - kTimeSlack) continue;
+    if (homeClear(a.exit, t, a.id)) enterRoom(a, t);
+  }
+}
+
+Preference Simulation::backOff(RobotAgent& a, double t) {
+  while (a.crumbs.size() > 1 && (a.crumbs.back().p - a.p).norm() <= 1e-9) a.crumbs.pop_back();
+  const bool at_start = a.crumbs.size() == 1 && (a.crumbs.front().p - a.p).norm() <= 1e-9;
+  if (a.backed >= opt_.backoff_distance || at_start) {
+    a.follower.setNext(a.crumbs.back().next);
+    if (at_start && a.phase == Phase::Path) {
+      // Back at its home: it leaves the room and departs again once the hold is over. The trip
+      // restarts, so the partial path is not part of the plan.
+      stalls_.leftRoom(a);
+      a.phase = Phase::Outside;
+      a.ready_at = t + opt_.hold_seconds;
+      a.left_at = t;
+      a.leg.clear();
+      a.yield = YieldMode::None;
+      return {};
+    }
+    a.yield = YieldMode::Hold;
+    a.hold_until = t + opt_.hold_seconds;
+    return {};
+  }
+  return towards(a.p, a.crumbs.back().p, dt_, speed_);
+}
+
+void Simulation::chooseMotions(long step, double t) {
+  std::vector<OrcaLine> lines;
+  std::vector<ObstacleEdge> edges;
+  std::vector<std::pair<double, int>> near;
+  const double orca_radius = r_ + opt_.robot_margin;
+  const double obstacle_radius = r_ + opt_.obstacle_margin;
+  for (RobotAgent& a : robots_) {
+    move_[a.id] = Vec2(0, 0);
+    exact_[a.id] = false;
+    pref_[a.id] = Preference{};
+    if (!a.moving()) continue;
+    if (a.yield == YieldMode::Hold && t >= a.hold_until - kTimeSlack) {
+      a.yield = YieldMode::None;
+      a.resetProgress(t);
+    }
+    if (a.yield == YieldMode::Hold) continue;
+    Preference pref = a.yield == YieldMode::BackOff ? backOff(a, t) : a.follower.prefer(a.p, map_, dt_, speed_, obstacle_radius);
+    if (!a.moving() || a.yield == YieldMode::Hold) continue;  // backing off ended this step
+    a.waiting_for_object = pref.waiting_for_object;
+
+    near.clear();
+    for (const RobotAgent& b : robots_)
+      if (b.id != a.id && b.inside() && (b.p - a.p).norm() < opt_.neighbour_distance)
+        near.emplace_back((b.p - a.p).norm(), b.id);
+    std::sort(near.begin(), near.end());
+    if (near.size() > static_cast<std::size_t>(opt_.max_neighbours)) near.resize(opt_.max_neighbours);
+
+    // Symmetric encounters (two robots exactly head-on) are ORCA's blind spot; a tiny seeded
+    // perturbation breaks them. Never on the approach to a landing, which must be exact.
+    if (!near.empty() && !pref.lands && pref.velocity.squaredNorm() > 0) {
+      const double angle = 2 * M_PI * hashUniform(opt_.seed, a.id, step, 1);
+      const double size = opt_.perturbation * in_.robot.max_speed * hashUniform(opt_.seed, a.id, step, 2);
+      pref.velocity += size * Vec2(std::cos(angle), std::sin(angle));
+    }
+
+    lines.clear();
+    const OrcaAgent self{a.p, a.velocity, orca_radius};
+    const double own_radius = std::min(obstacle_radius, a.follower.own() >= 0 ? a.follower.ownClearance() - 1e-9 : obstacle_radius);
+    map_.edgesNear(a.p, opt_.time_horizon_obstacles * in_.robot.max_speed + obstacle_radius, obstacle_radius,
+                   a.phase == Phase::Path ? a.follower.own() : -1, own_radius, edges);
+    addObstacleLines(self, edges, opt_.time_horizon_obstacles, lines);
+    map_.addBoxLines(a.p, dt_, 2 * in_.robot.max_speed * dt_, lines);
+    const std::size_t hard = lines.size();
+    for (const auto& [dist, j] : near) {
+      const RobotAgent& b = robots_[j];
+      // A robot that will not move this step (picking, holding) leaves all avoidance to this one.
+      const bool reactive = b.moving() && b.yield != YieldMode::Hold;
+      addRobotLine(self, {b.p, b.velocity, orca_radius, reactive ? 0.5 : 1.0}, opt_.time_horizon, dt_, lines);
+    }
+    const Vec2 u = solveOrca(lines, hard, speed_, pref.velocity);
+    move_[a.id] = u * dt_;
+    exact_[a.id] = pref.lands && (u - pref.velocity).norm() <= 1e-12;
+    pref_[a.id] = pref;
+  }
+}
+
+void Simulation::fixMotions() {
+  // Objects, obstacles and the box: cut each step where its clearance would fall below r.
+  for (RobotAgent& a : robots_) {
+    if (!a.moving() || move_[a.id].squaredNorm() == 0) continue;
+    const int own = a.phase == Phase::Path ? a.follower.own() : -1;
+    const double s = map_.safeFraction(a.p, a.p + move_[a.id], own, a.follower.ownClearance());
+    if (s < 1) {
+      move_[a.id] *= s;
+      exact_[a.id] = false;
+    }
+  }
+  // Robots: in priority order, each against the motions fixed before it and the others standing.
+  std::vector<int> order;
+  for (const RobotAgent& a : robots_)
+    if (a.moving() && move_[a.id].squaredNorm() > 0) order.push_back(a.id);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    const RobotAgent &a = robots_[x], &b = robots_[y];
+    const bool ya = a.yield != YieldMode::None, yb = b.yield != YieldMode::None;
+    if (ya != yb) return !ya;
+    return a.planned_event < b.planned_event;
+  });
+  std::vector<bool> fixed(robots_.size(), false);
+  const double separation = 2 * r_ + kPairMargin;
+  for (int i : order) {
+    RobotAgent& a = robots_[i];
+    double f = 1;
+    for (int pass = 0; pass < 4; ++pass) {
+      bool changed = false;
+      for (const RobotAgent& b : robots_) {
+        if (b.id == i || !b.inside()) continue;
+        const Vec2 b1 = fixed[b.id] ? Vec2(b.p + move_[b.id]) : b.p;
+        if ((a.p - b.p).norm() > separation + move_[i].norm() + (b1 - b.p).norm()) continue;
+        const double g = allowedFraction(a.p, f * move_[i], b.p, b1, separation);
+        if (g < 1) {
+          f *= g;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+      if (pass == 3) f = 0;  // no fraction found that suits every neighbour: stand still
+    }
+    if (f < 1) {
+      move_[i] *= f;
+      exact_[i] = false;
+    }
+    fixed[i] = true;
+  }
+  // The smallest distance of two robots inside over this step.
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (!robots_[i].inside()) continue;
+    for (std::size_t j = i + 1; j < robots_.size(); ++j) {
+      if (!robots_[j].inside()) continue;
+      const Vec2 d0 = robots_[i].p - robots_[j].p;
+      if (d0.norm() > min_separation_ + move_[i].norm() + move_[j].norm()) continue;
+      min_separation_ = std::min(min_separation_, closestApproach(d0, d0 + move_[i] - move_[j]));
+    }
+  }
+}
+
+void Simulation::arrive(RobotAgent& a, double t_end) {
+  Trip& trip = out_[a.trips[a.current]];
+  if (a.phase == Phase::Path) {
+    trip.path = mergeCollinear(a.leg);
+    a.phase = Phase::Pick;
+    a.pick_until = t_end + in_.robot.pick_time;
+    a.velocity = Vec2(0, 0);
+    return;
+  }
+  // Home: the robot leaves the room and drops outside (MODEL.md "Inside and outside").
+  trip.ret = mergeCollinear(a.leg);
+  const ExitQueue::Slot slot = queues_[trip.exit].drop(t_end, in_.robot.drop_time);
+  trip.drop_start = slot.start;
+  trip.drop_end = slot.end;
+  a.left_at = t_end;
+  a.exit = trip.exit;
+  a.velocity = Vec2(0, 0);
+  a.leg.clear();
+  a.crumbs.clear();
+  ++a.current;
+  if (a.current == a.trips.size()) {
+    a.phase = Phase::Done;
+    return;
+  }
+  a.phase = Phase::Outside;
+  a.ready_at = std::max(slot.end, plan_.trips[a.trips[a.current]].path.front().t);
+}
+
+void Simulation::advance(double t_end) {
+  for (RobotAgent& a : robots_) {
+    if (!a.moving()) continue;
+    const Vec2 before = a.p;
+    a.p = exact_[a.id] ? pref_[a.id].landing : Vec2(a.p + move_[a.id]);
+    a.velocity = (a.p - before) / dt_;
+    a.leg.push_back({a.p, t_end});
+    const double moved = (a.p - before).norm();
+    if (a.yield == YieldMode::BackOff)
+      a.backed += moved;
+    else if (moved > 1e-9)
+      a.crumbs.push_back({a.p, a.follower.next()});
+    if (a.yield == YieldMode::None && a.p == a.follower.goal()) {
+      arrive(a, t_end);
+      continue;
+    }
+    if (a.yield == YieldMode::None) stalls_.check(robots_, a.id, t_end);
+  }
+}
+
+std::string Simulation::unfinished() const {
+  std::string s;
+  char buf[160];
+  for (const RobotAgent& a : robots_) {
+    if (a.phase == Phase::Done) continue;
+    const char* doing = a.phase == Phase::Path ? "on its path to object" : a.phase == Phase::Return ? "returning object" :
+                        a.phase == Phase::Pick ? "picking object" : "waiting to depart for object";
+    std::snprintf(buf, sizeof buf, "%srobot %d at (%.3f, %.3f) %s %d", s.empty() ? "" : ", ", a.id, a.p.x(), a.p.y(), doing,
+                  plan_.trips[a.trips[a.current]].object);
+    s += buf;
+  }
+  return s;
+}
+
+SimulationResult Simulation::run() {
+  SimulationResult result;
+  // Bounded simulated time (ExecutionOptions::max_time_factor, max_time_extra).
+  const double t_max = opt_.max_time_factor * plan_.makespan + opt_.max_time_extra;
+  long step = 0;
+  for (;; ++step) {
+    const double t = static_cast<double>(step) * dt_;
+    liftFinishedPicks(t);
+    departures(t);
+    if (std::all_of(robots_.begin(), robots_.end(), [](const RobotAgent& a) { return a.phase == Phase::Done; })) break;
+    if (t > t_max) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "execution did not complete by t = %.1f s (bound: %.3g x planned makespan + %.3g s): ",
+                    t, opt_.max_time_factor, opt_.max_time_extra);
+      result.failure = buf + unfinished();
+      result.steps = step;
+      result.stalls = stalls_.records();
+      return result;
+    }
+    chooseMotions(step, t);
+    fixMotions();
+    advance(static_cast<double>(step + 1) * dt_);
+  }
+  result.completed = true;
+  result.trips = out_;
+  result.min_separation = min_separation_;
+  result.steps = step;
+  result.stalls = stalls_.records();
+  return result;
+}
+
+}  // namespace mrcr
