@@ -100,9 +100,9 @@ if(BUILD_TESTING)
   target_compile_definitions(mrcr_tests PRIVATE
     MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRCR_CLI="$<TARGET_FILE:mrcr>")
   add_dependencies(mrcr_tests mrcr)
-  catch_discover_tests(mrcr_tests TEST_PREFIX "mrcr:" PROPERTIES TIMEOUT 600)
-  # The tests of parallel code (Catch2 tag [parallel]) once more under the label `parallel`, so
-  # the TSan build can run just them: `ctest --preset tsan -L parallel`.
+  # Every test once: the tests of parallel code (Catch2 tag [parallel]) carry the label
+  # `parallel`, so the TSan build can run just them (`ctest --preset tsan -L parallel`).
+  catch_discover_tests(mrcr_tests TEST_SPEC "~[parallel]" TEST_PREFIX "mrcr:" PROPERTIES TIMEOUT 600)
   catch_discover_tests(mrcr_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
                        PROPERTIES TIMEOUT 900 LABELS parallel)
 endif()

@@ -16,13 +16,13 @@ stage "Release build"
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$jobs"
 stage "Release tests"
-ctest --preset release -j"$jobs" -LE parallel
+ctest --preset release -j"$jobs"
 
 stage "ASan + UBSan build"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j"$jobs" --target mrcr mrcr_tests  # benches are built (and kept compiling) by Release
 stage "ASan + UBSan tests"
-ctest --preset asan -j"$jobs" -LE parallel
+ctest --preset asan -j"$jobs"
 
 stage "TSan build (parallel code)"
 cmake --preset tsan >/dev/null
