@@ -1,5 +1,5 @@
 // `mrcr sweep-validate INSTANCE PLAN` (hidden): the validation step of one sweep run, in its own
-// process (issue #5, item 1: a run's status is `invalid` when the validator rejects its plan).
+// process (a run's status is `invalid` when the validator rejects its plan).
 // It runs the same independent checker as `mrcr validate` (tools/validate/Validator.hpp); the
 // runner keeps its own entry point so that its contract -- exit 0 valid, 1 invalid with the first
 // violation as the last line, 2 unreadable input -- does not depend on another command's output.
@@ -18,7 +18,8 @@ int runSweepValidate(const std::string& instance_file, const std::string& plan_f
   const mrcr::Plan plan = mrcr::loadPlan(plan_file);
   const mrcr::ValidationReport report = mrcr::validatePlan(instance, plan);
   if (report.valid()) {
-    std::cout << "valid makespan " << report.makespan << "\n";
+    std::cout << "valid makespan " << report.makespan << ", "
+              << mrcr::describeSeparation(report, plan) << "\n";
     return 0;
   }
   // The runner quotes the last line of this log as the run's error: the first violation.

@@ -1,6 +1,8 @@
-// `mrcr validate INSTANCE PLAN` (issue #3 item 3): checks a plan against every rule of MODEL.md
-// with the independent validator (tools/validate), which shares no geometry with the planners.
-// Prints `valid makespan X` or one line per violation; exit 0 when valid, 1 when not.
+// `mrcr validate INSTANCE PLAN`: checks a plan against every rule of MODEL.md with the
+// independent validator (tools/validate), which shares no geometry with the planners.
+// Prints `valid makespan X, smallest robot distance D m (...)` (scripts and tests parse the
+// `valid makespan X` prefix; MODEL.md "Motion": checkers always report the smallest distance)
+// or one line per violation; exit 0 when valid, 1 when not.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -24,7 +26,8 @@ int runValidate(const ValidateArgs& a) {
   if (report.valid()) {
     if (!a.quiet) {
       if (report.trips_checked)
-        std::printf("valid makespan %.9g\n", report.makespan);
+        std::printf("valid makespan %.9g, %s\n", report.makespan,
+                    mrcr::describeSeparation(report, plan).c_str());
       else
         std::printf("valid %s plan (no trips to check)\n", mrcr::toString(plan.status));
     }

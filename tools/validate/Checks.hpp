@@ -1,6 +1,7 @@
 // Internal to the validator: the state shared by its rule groups (TripRules, ScheduleRules,
 // CollisionRules), each of which checks one part of MODEL.md and appends what it finds.
 #pragma once
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -8,6 +9,7 @@
 
 #include "engine/model/Instance.hpp"
 #include "engine/plan/Plan.hpp"
+#include "tools/validate/Separation.hpp"
 #include "tools/validate/Validator.hpp"
 
 namespace mrcr::validate {
@@ -53,5 +55,7 @@ void checkObjectsLiftedOnce(CheckContext& ctx);
 void checkRobotSequences(CheckContext& ctx);
 void checkExitCapacity(CheckContext& ctx);
 void checkCollisions(CheckContext& ctx);
+// Reports pairs closer than 2r when the plan claims separation; returns the closest approach.
+std::optional<RobotApproach> checkSeparation(CheckContext& ctx);
 
 }  // namespace mrcr::validate

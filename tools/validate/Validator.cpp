@@ -80,6 +80,7 @@ ValidationReport validatePlan(const Instance& instance, const Plan& plan,
     validate::checkRobotSequences(ctx);
     validate::checkExitCapacity(ctx);
     validate::checkCollisions(ctx);
+    report.closest_robots = validate::checkSeparation(ctx);
 
     if (!(std::abs(plan.makespan - report.makespan) <= tol.time))
       ctx.report(ViolationKind::Makespan, -1, Violation::kNone, plan.makespan, report.makespan,
@@ -99,6 +100,14 @@ ValidationReport validatePlan(const Instance& instance, const Plan& plan,
   }
   report.violations = ctx.take();
   return report;
+}
+
+std::string describeSeparation(const ValidationReport& report, const Plan& plan) {
+  if (!report.closest_robots) return "no two robots inside at once";
+  const RobotApproach& a = *report.closest_robots;
+  return validate::cat("smallest robot distance ", a.distance, " m (",
+                       plan.separated ? "separated" : "separation not claimed", "; robots ",
+                       a.robot_a, " and ", a.robot_b, " at t=", a.time, ")");
 }
 
 }  // namespace mrcr

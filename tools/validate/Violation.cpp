@@ -35,6 +35,7 @@ const char* toString(ViolationKind kind) {
     case ViolationKind::RobotRelocated: return "robot-relocated";
     case ViolationKind::Collision: return "collision";
     case ViolationKind::Makespan: return "makespan";
+    case ViolationKind::Separation: return "separation";
   }
   return "unknown";
 }

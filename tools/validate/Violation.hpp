@@ -35,6 +35,7 @@ enum class ViolationKind {
   RobotRelocated,    // Instance / A trip: a robot departs from where it last stood
   Collision,         // Motion: distance to every present object >= r
   Makespan,          // A trip: makespan = the largest drop_end
+  Separation,        // Motion: a plan claiming separation keeps robots inside >= 2r apart
 };
 
 const char* toString(ViolationKind kind);
