@@ -48,8 +48,13 @@ struct ExecutionOptions {
   // ...and then holds still this long (s) before it follows its path again. One that backs off
   // all the way to its home leaves the room and departs again after hold_seconds.
   double hold_seconds = 3.0;
+  // A robot whose grasp point or home another robot stands within 2 r of waits while within
+  // 2 r + goal_standoff (m) of it, so that the other can leave.
+  double goal_standoff = 0.3;
   // A robot departs only when no robot inside is within 2 r + home_margin (m) of its home.
   double home_margin = 0.05;
+  // ...and while a robot returning there is within 2 r + goal_standoff + queue_margin (m) of it.
+  double queue_margin = 0.5;
 
   // Bound on simulated time: an execution that has not finished by
   // max_time_factor * planned makespan + max_time_extra (s) fails, naming its unfinished robots.

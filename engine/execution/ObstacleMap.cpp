@@ -96,6 +96,21 @@ bool ObstacleMap::segmentClear(const Vec2& a, const Vec2& b, double clearance, i
   return true;
 }
 
+void ObstacleMap::blockers(const Vec2& a, const Vec2& b, double clearance, std::vector<int>& out) const {
+  const double reach = clearance + 1.0;
+  std::vector<int> near;
+  query(a.cwiseMin(b) - Vec2(reach, reach), a.cwiseMax(b) + Vec2(reach, reach), near);
+  out.clear();
+  const Vec2 d = b - a;
+  for (int o : near) {
+    if (o >= objects_) continue;
+    double t0 = 0, t1 = 0;
+    const bool hit = d.squaredNorm() == 0 ? rects_[o].distanceTo(a) < clearance
+                                          : rects_[o].lineInterval(a, d, clearance, t0, t1) && t0 < 1 && t1 > 0;
+    if (hit) out.push_back(o);
+  }
+}
+
 void ObstacleMap::edgesNear(const Vec2& p, double range, double radius, int own, double own_radius,
                             std::vector<ObstacleEdge>& out) const {
   out.clear();

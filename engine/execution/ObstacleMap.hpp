@@ -35,6 +35,10 @@ class ObstacleMap {
   // The straight move a -> b keeps clearance >= `clearance` from every present rectangle (no box).
   bool segmentClear(const Vec2& a, const Vec2& b, double clearance, int own = -1, double own_clearance = 0) const;
 
+  // The present objects (instance indices, ascending) that the straight move a -> b comes closer
+  // than `clearance` to.
+  void blockers(const Vec2& a, const Vec2& b, double clearance, std::vector<int>& out) const;
+
   // ORCA's obstacle edges within `range` of p, nearest first, each seen with radius `radius`
   // (own target: `own_radius`); only edges that face p (p on their outer side), as in RVO2.
   void edgesNear(const Vec2& p, double range, double radius, int own, double own_radius,

@@ -37,7 +37,8 @@ struct RobotAgent {
   TripFollower follower;
   std::vector<Waypoint> leg;         // the current leg, one waypoint per step
   std::vector<Breadcrumb> crumbs;    // for backing off
-  bool waiting_for_object = false;
+  bool waiting_for_object = false;  // before a lookahead crossing whose object is present
+  bool waiting_for_goal = false;    // its grasp point or home is taken by another robot
 
   // Stall detection: the best remaining route length and when it was last improved.
   double best_remaining = 0;
@@ -45,6 +46,7 @@ struct RobotAgent {
 
   YieldMode yield = YieldMode::None;
   double backed = 0;        // distance backed off so far
+  double backoff_until = 0; // backing off ends by then even when blocked
   double hold_until = 0;
   int stall_record = -1;    // the stall this robot is resolving (index into the records)
 

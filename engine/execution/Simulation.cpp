@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "engine/execution/PairSeparation.hpp"
@@ -45,7 +46,7 @@ Simulation::Simulation(const Instance& instance, const Plan& plan, const Executi
       speed_(instance.robot.max_speed * (1 - 1e-9)),
       dt_(options.time_step),
       map_(instance),
-      stalls_(options, instance.robot.radius),
+      stalls_(options, instance.robot.radius, instance.robot.max_speed),
       min_separation_(kInf) {
   for (const Exit& e : in_.exits) queues_.emplace_back(e.capacity);
   robots_.resize(plan.robots);
@@ -91,11 +92,16 @@ void Simulation::liftFinishedPicks(double t) {
 
 bool Simulation::homeClear(int exit, double t, int self) const {
   // MODEL.md "Robot-robot separation": a robot that arrives home at t is still inside at t.
+  // Nor does it depart while robots queue to come home here: it would have to push out through
+  // them, and they wait for the home it stands on.
   const Vec2 home = in_.home(exit);
   for (const RobotAgent& b : robots_) {
     if (b.id == self) continue;
     const bool present = b.inside() || b.left_at >= t - kTimeSlack;
-    if (present && (b.p - home).norm() < 2 * r_ + opt_.home_margin) return false;
+    const double d = (b.p - home).norm();
+    if (present && d < 2 * r_ + opt_.home_margin) return false;
+    if (b.phase == Phase::Return && (b.follower.goal() - home).norm() <= 1e-9 && d < 2 * r_ + opt_.goal_standoff + opt_.queue_margin)
+      return false;
   }
   return true;
 }
@@ -121,17 +127,75 @@ void Simulation::enterRoom(RobotAgent& a, double t) {
   a.resetProgress(departure);
 }
 
+bool Simulation::pathOpen(const RobotAgent& a) const {
+  // MODEL.md "Lookahead": the planned path may cross objects that the plan lifts first. A robot
+  // departs only when each of those is already being picked, so that it waits inside for at
+  // most a pick and never stands in the way of the robot that has yet to come for the object.
+  const std::vector<Waypoint>& path = plan_.trips[a.trips[a.current]].path;
+  const int own = in_.indexOfId(plan_.trips[a.trips[a.current]].object);
+  std::vector<int> blocking;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    map_.blockers(path[i - 1].p, path[i].p, r_, blocking);
+    for (int o : blocking) {
+      if (o == own) continue;
+      const bool picked = std::any_of(robots_.begin(), robots_.end(), [&](const RobotAgent& b) {
+        return b.phase == Phase::Pick && in_.indexOfId(plan_.trips[b.trips[b.current]].object) == o;
+      });
+      if (!picked) return false;
+    }
+  }
+  return true;
+}
+
 void Simulation::departures(double t) {
   for (RobotAgent& a : robots_) {
     if (a.phase != Phase::Outside || t < a.ready_at - kTimeSlack) continue;
-    if (homeClear(a.exit, t, a.id)) enterRoom(a, t);
+    if (homeClear(a.exit, t, a.id) && pathOpen(a)) enterRoom(a, t);
   }
+}
+
+bool Simulation::goalTaken(const RobotAgent& a) const {
+  // Another robot inside stands within 2 r of a's goal. Two robots that wait for goals near each
+  // other (two returns to one home) do not wait for each other: the one with the earlier
+  // planned event goes first.
+  const Vec2& goal = a.follower.goal();
+  for (const RobotAgent& b : robots_) {
+    if (b.id == a.id || !b.inside() || (b.p - goal).norm() >= 2 * r_ + opt_.home_margin) continue;
+    // Same goal (two returns to one home): the nearer goes first, so no one has to pass the
+    // others. Different goals: the earlier planned event.
+    const bool same = (b.follower.goal() - goal).norm() <= 1e-9;
+    const double ka = same ? (a.p - goal).norm() : a.planned_event;
+    const double kb = same ? (b.p - goal).norm() : b.planned_event;
+    const bool a_first = ka < kb || (ka == kb && a.id < b.id);
+    if (b.waiting_for_goal && a_first) continue;
+    return true;
+  }
+  return false;
+}
+
+bool Simulation::onGoalOfOther(const RobotAgent& a) const {
+  // A waiting robot must not itself stand on the goal of a robot that is not waiting.
+  for (const RobotAgent& b : robots_)
+    if (b.id != a.id && b.moving() && !b.waiting_for_goal && b.yield == YieldMode::None &&
+        (b.follower.goal() - a.p).norm() < 2 * r_ + opt_.home_margin)
+      return true;
+  return false;
+}
+
+Preference Simulation::retreat(RobotAgent& a) {
+  while (a.crumbs.size() > 1 && (a.crumbs.back().p - a.p).norm() <= 1e-9) a.crumbs.pop_back();
+  if ((a.crumbs.back().p - a.p).norm() <= 1e-9) return {};
+  Preference pref = towards(a.p, a.crumbs.back().p, dt_, speed_);
+  a.follower.setNext(a.crumbs.back().next);
+  return pref;
 }
 
 Preference Simulation::backOff(RobotAgent& a, double t) {
   while (a.crumbs.size() > 1 && (a.crumbs.back().p - a.p).norm() <= 1e-9) a.crumbs.pop_back();
   const bool at_start = a.crumbs.size() == 1 && (a.crumbs.front().p - a.p).norm() <= 1e-9;
-  if (a.backed >= opt_.backoff_distance || at_start) {
+  // Backing off ends after backoff_distance, at the leg's start, or at its deadline (when it is
+  // blocked itself).
+  if (a.backed >= opt_.backoff_distance || at_start || t >= a.backoff_until) {
     a.follower.setNext(a.crumbs.back().next);
     if (at_start && a.phase == Phase::Path) {
       // Back at its home: it leaves the room and departs again once the hold is over. The trip
@@ -166,9 +230,26 @@ void Simulation::chooseMotions(long step, double t) {
       a.yield = YieldMode::None;
       a.resetProgress(t);
     }
-    if (a.yield == YieldMode::Hold) continue;
-    Preference pref = a.yield == YieldMode::BackOff ? backOff(a, t) : a.follower.prefer(a.p, map_, dt_, speed_, obstacle_radius);
-    if (!a.moving() || a.yield == YieldMode::Hold) continue;  // backing off ended this step
+    Preference pref;  // holding: stand, but still make way (ORCA with no preferred velocity)
+    if (a.yield == YieldMode::BackOff) pref = backOff(a, t);
+    if (!a.moving()) continue;  // backed off to its home and left
+    a.waiting_for_goal = false;
+    if (a.yield == YieldMode::None) {
+      pref = a.follower.prefer(a.p, map_, dt_, speed_, obstacle_radius);
+      const double to_goal = (a.follower.goal() - a.p).norm();
+      if (to_goal < 2 * r_ + opt_.goal_standoff && goalTaken(a)) {
+        // Its grasp point or home is taken: wait clear of it, moving straight away while within
+        // 2 r of it, and back along its own trajectory while on another robot's goal.
+        a.waiting_for_goal = true;
+        if (to_goal < 2 * r_ + opt_.home_margin)
+          pref = towards(a.p, a.follower.goal() + (a.p - a.follower.goal()).normalized() * (2 * r_ + opt_.goal_standoff), dt_, speed_);
+        else if (onGoalOfOther(a))
+          pref = retreat(a);
+        else
+          pref = Preference{};
+        pref.lands = false;
+      }
+    }
     a.waiting_for_object = pref.waiting_for_object;
 
     near.clear();
@@ -196,14 +277,29 @@ void Simulation::chooseMotions(long step, double t) {
     const std::size_t hard = lines.size();
     for (const auto& [dist, j] : near) {
       const RobotAgent& b = robots_[j];
-      // A robot that will not move this step (picking, holding) leaves all avoidance to this one.
-      const bool reactive = b.moving() && b.yield != YieldMode::Hold;
-      addRobotLine(self, {b.p, b.velocity, orca_radius, reactive ? 0.5 : 1.0}, opt_.time_horizon, dt_, lines);
+      // A picking robot does not move: it leaves all the avoidance to this one.
+      addRobotLine(self, {b.p, b.velocity, orca_radius, b.moving() ? 0.5 : 1.0}, opt_.time_horizon, dt_, lines);
+    }
+    // The obstacle lines only stand in for the exact check, conservatively (their horizon slows
+    // every approach to an object, and grasp points and waypoints lie next to objects): a
+    // preferred velocity that every robot line admits and whose step is exactly clear is taken
+    // as it is.
+    bool admissible = std::clamp(pref.velocity.norm(), 0.0, speed_) == pref.velocity.norm();
+    for (std::size_t l = hard; admissible && l < lines.size(); ++l)
+      admissible = det(lines[l].direction, lines[l].point - pref.velocity) <= 0;
+    const int own = a.phase == Phase::Path ? a.follower.own() : -1;
+    if (admissible && map_.safeFraction(a.p, a.p + pref.velocity * dt_, own, a.follower.ownClearance()) == 1) {
+      move_[a.id] = pref.velocity * dt_;
+      exact_[a.id] = pref.lands;
+      pref_[a.id] = pref;
+      continue;
     }
     const Vec2 u = solveOrca(lines, hard, speed_, pref.velocity);
     move_[a.id] = u * dt_;
     exact_[a.id] = pref.lands && (u - pref.velocity).norm() <= 1e-12;
     pref_[a.id] = pref;
+    if (const char* tr = std::getenv("MRCR_TRACE_ROBOT"); tr && std::atoi(tr) == a.id)
+      std::fprintf(stderr, "t=%.1f r%d p=(%.6f,%.6f) pref=(%.6f,%.6f) u=(%.6f,%.6f) lands=%d exact=%d lines=%zu hard=%zu near=%zu\n", t, a.id, a.p.x(), a.p.y(), pref.velocity.x(), pref.velocity.y(), u.x(), u.y(), int(pref.lands), int(exact_[a.id]), lines.size(), hard, near.size());
   }
 }
 
@@ -213,6 +309,7 @@ void Simulation::fixMotions() {
     if (!a.moving() || move_[a.id].squaredNorm() == 0) continue;
     const int own = a.phase == Phase::Path ? a.follower.own() : -1;
     const double s = map_.safeFraction(a.p, a.p + move_[a.id], own, a.follower.ownClearance());
+    if (const char* tr = std::getenv("MRCR_TRACE_ROBOT"); tr && std::atoi(tr) == a.id) std::fprintf(stderr, "  s_obj=%.6f\n", s);
     if (s < 1) {
       move_[a.id] *= s;
       exact_[a.id] = false;
@@ -248,6 +345,7 @@ void Simulation::fixMotions() {
       if (!changed) break;
       if (pass == 3) f = 0;  // no fraction found that suits every neighbour: stand still
     }
+    if (const char* tr = std::getenv("MRCR_TRACE_ROBOT"); tr && std::atoi(tr) == i) std::fprintf(stderr, "  f=%.6f\n", f);
     if (f < 1) {
       move_[i] *= f;
       exact_[i] = false;
@@ -304,7 +402,7 @@ void Simulation::advance(double t_end) {
     const double moved = (a.p - before).norm();
     if (a.yield == YieldMode::BackOff)
       a.backed += moved;
-    else if (moved > 1e-9)
+    else if (moved > 1e-9 && !a.waiting_for_goal)
       a.crumbs.push_back({a.p, a.follower.next()});
     if (a.yield == YieldMode::None && a.p == a.follower.goal()) {
       arrive(a, t_end);
@@ -346,6 +444,11 @@ SimulationResult Simulation::run() {
       result.steps = step;
       result.stalls = stalls_.records();
       return result;
+    }
+    if (std::getenv("MRCR_TRACE") && step % 50 == 0) {
+      std::fprintf(stderr, "t=%.1f\n", t);
+      for (const RobotAgent& a : robots_) if (a.inside())
+        std::fprintf(stderr, "  r%d ph%d y%d w%d p=(%.3f,%.3f) next=%d rem=%.3f goal=(%.3f,%.3f)\n", a.id, int(a.phase), int(a.yield), int(a.waiting_for_object), a.p.x(), a.p.y(), a.follower.next(), a.inside()?a.follower.remaining(a.p):0.0, a.follower.goal().x(), a.follower.goal().y());
     }
     chooseMotions(step, t);
     fixMotions();

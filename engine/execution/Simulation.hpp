@@ -45,9 +45,13 @@ class Simulation {
   void liftFinishedPicks(double t);
   void departures(double t);
   bool homeClear(int exit, double t, int self) const;
+  bool pathOpen(const RobotAgent& a) const;
   void enterRoom(RobotAgent& a, double t);
   void chooseMotions(long step, double t);
   Preference backOff(RobotAgent& a, double t);
+  bool goalTaken(const RobotAgent& a) const;
+  bool onGoalOfOther(const RobotAgent& a) const;
+  Preference retreat(RobotAgent& a);
   void fixMotions();
   void advance(double t_end);
   void arrive(RobotAgent& a, double t_end);

@@ -11,7 +11,8 @@ nlohmann::json StallRecord::toJson() const {
 
 void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   RobotAgent& a = robots[i];
-  if (a.waiting_for_object) a.progress_at = now;  // waiting for a lift is not a stall
+  // Waiting for a lift or for a taken goal is not a stall.
+  if (a.waiting_for_object || a.waiting_for_goal) a.progress_at = now;
   const double remaining = a.follower.remaining(a.p);
   if (remaining < a.best_remaining - options_.stall_progress) {
     a.best_remaining = remaining;
@@ -36,10 +37,26 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   if (other >= 0) {
     RobotAgent& b = robots[other];
     record.robots.push_back(b.id);
-    const bool b_may_yield = b.moving() && b.yield == YieldMode::None;
-    if (b_may_yield && (b.planned_event > a.planned_event || (b.planned_event == a.planned_event && b.id > a.id)))
+    // A robot can back off if it has moved on its leg (or, on its path, by leaving the room).
+    const auto can_back_off = [](const RobotAgent& x) {
+      return x.moving() && x.yield == YieldMode::None && (x.crumbs.size() > 1 || x.phase == Phase::Path);
+    };
+    const auto blocks_goal = [&](const RobotAgent& x, const RobotAgent& y) {  // y stands on x's goal
+      return (x.follower.goal() - y.p).norm() < 2 * radius_ + options_.home_margin;
+    };
+    const bool b_later = b.planned_event > a.planned_event || (b.planned_event == a.planned_event && b.id > a.id);
+    // The one standing on the other's goal makes way; else one waiting for a lift; else the
+    // one whose planned event comes later.
+    if (!can_back_off(a) && can_back_off(b)) {
       yielder = b.id;
-    std::snprintf(text, sizeof text, "robot %d (planned event later) yields to robot %d: backs off up to %.3g m along its trajectory, then holds %.3g s",
+    } else if (can_back_off(a) && can_back_off(b)) {
+      const bool b_on_goal = blocks_goal(a, b), a_on_goal = blocks_goal(b, a);
+      if (b_on_goal != a_on_goal)
+        yielder = b_on_goal ? b.id : a.id;
+      else if (b.waiting_for_object || b_later)
+        yielder = b.id;
+    }
+    std::snprintf(text, sizeof text, "robot %d yields to robot %d: backs off up to %.3g m along its trajectory, then holds %.3g s",
                   yielder, yielder == a.id ? b.id : a.id, options_.backoff_distance, options_.hold_seconds);
     b.resetProgress(now);
   } else {
@@ -52,6 +69,7 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   RobotAgent& y = robots[yielder];
   y.yield = YieldMode::BackOff;
   y.backed = 0;
+  y.backoff_until = now + options_.backoff_distance / speed_ + options_.stall_seconds;
   y.stall_record = static_cast<int>(records_.size());
   records_.push_back(record);
 }

@@ -4,7 +4,7 @@
 // way, the one whose planned event (arrival at its grasp point or home) comes later yields. It
 // backs off along its own executed trajectory (free of objects, since objects only disappear)
 // and holds still; one that backs off to its home leaves the room and departs again later.
-// A robot that is picking never yields. Every stall is recorded for stats.execution.stalls.
+// A robot that is picking never yields; one waiting before a lookahead crossing always does. Every stall is recorded for stats.execution.stalls.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,7 +26,8 @@ struct StallRecord {
 
 class StallResolver {
  public:
-  StallResolver(const ExecutionOptions& options, double radius) : options_(options), radius_(radius) {}
+  StallResolver(const ExecutionOptions& options, double radius, double speed)
+      : options_(options), radius_(radius), speed_(speed) {}
 
   // Checks robot `i` (inside, moving, not yielding) after a step ending at `now`; when it is
   // stalled, starts the yield and appends a record.
@@ -38,7 +39,7 @@ class StallResolver {
 
  private:
   const ExecutionOptions& options_;
-  double radius_;
+  double radius_, speed_;
   std::vector<StallRecord> records_;
 };
 
