@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "engine/execution/PairSeparation.hpp"
@@ -173,21 +172,13 @@ bool Simulation::goalTaken(const RobotAgent& a) const {
   return false;
 }
 
-bool Simulation::onGoalOfOther(const RobotAgent& a) const {
+const Vec2* Simulation::goalOfOtherUnder(const RobotAgent& a) const {
   // A waiting robot must not itself stand on the goal of a robot that is not waiting.
   for (const RobotAgent& b : robots_)
     if (b.id != a.id && b.moving() && !b.waiting_for_goal && b.yield == YieldMode::None &&
         (b.follower.goal() - a.p).norm() < 2 * r_ + opt_.home_margin)
-      return true;
-  return false;
-}
-
-Preference Simulation::retreat(RobotAgent& a) {
-  while (a.crumbs.size() > 1 && (a.crumbs.back().p - a.p).norm() <= 1e-9) a.crumbs.pop_back();
-  if ((a.crumbs.back().p - a.p).norm() <= 1e-9) return {};
-  Preference pref = towards(a.p, a.crumbs.back().p, dt_, speed_);
-  a.follower.setNext(a.crumbs.back().next);
-  return pref;
+      return &b.follower.goal();
+  return nullptr;
 }
 
 Preference Simulation::backOff(RobotAgent& a, double t) {
@@ -197,6 +188,7 @@ Preference Simulation::backOff(RobotAgent& a, double t) {
   // blocked itself).
   if (a.backed >= opt_.backoff_distance || at_start || t >= a.backoff_until) {
     a.follower.setNext(a.crumbs.back().next);
+    a.backoff_failed = !at_start && a.backed < 0.2 * opt_.backoff_distance;
     if (at_start && a.phase == Phase::Path) {
       // Back at its home: it leaves the room and departs again once the hold is over. The trip
       // restarts, so the partial path is not part of the plan.
@@ -239,12 +231,16 @@ void Simulation::chooseMotions(long step, double t) {
       const double to_goal = (a.follower.goal() - a.p).norm();
       if (to_goal < 2 * r_ + opt_.goal_standoff && goalTaken(a)) {
         // Its grasp point or home is taken: wait clear of it, moving straight away while within
-        // 2 r of it, and back along its own trajectory while on another robot's goal.
+        // 2 r of it or of the goal of a robot that does not wait.
         a.waiting_for_goal = true;
+        const auto away = [&](const Vec2& g) {
+          return towards(a.p, g + (a.p - g).normalized() * (2 * r_ + opt_.goal_standoff), dt_, speed_);
+        };
+        const Vec2* other_goal = goalOfOtherUnder(a);
         if (to_goal < 2 * r_ + opt_.home_margin)
-          pref = towards(a.p, a.follower.goal() + (a.p - a.follower.goal()).normalized() * (2 * r_ + opt_.goal_standoff), dt_, speed_);
-        else if (onGoalOfOther(a))
-          pref = retreat(a);
+          pref = away(a.follower.goal());
+        else if (other_goal)
+          pref = away(*other_goal);
         else
           pref = Preference{};
         pref.lands = false;
@@ -298,8 +294,6 @@ void Simulation::chooseMotions(long step, double t) {
     move_[a.id] = u * dt_;
     exact_[a.id] = pref.lands && (u - pref.velocity).norm() <= 1e-12;
     pref_[a.id] = pref;
-    if (const char* tr = std::getenv("MRCR_TRACE_ROBOT"); tr && std::atoi(tr) == a.id)
-      std::fprintf(stderr, "t=%.1f r%d p=(%.6f,%.6f) pref=(%.6f,%.6f) u=(%.6f,%.6f) lands=%d exact=%d lines=%zu hard=%zu near=%zu\n", t, a.id, a.p.x(), a.p.y(), pref.velocity.x(), pref.velocity.y(), u.x(), u.y(), int(pref.lands), int(exact_[a.id]), lines.size(), hard, near.size());
   }
 }
 
@@ -309,7 +303,6 @@ void Simulation::fixMotions() {
     if (!a.moving() || move_[a.id].squaredNorm() == 0) continue;
     const int own = a.phase == Phase::Path ? a.follower.own() : -1;
     const double s = map_.safeFraction(a.p, a.p + move_[a.id], own, a.follower.ownClearance());
-    if (const char* tr = std::getenv("MRCR_TRACE_ROBOT"); tr && std::atoi(tr) == a.id) std::fprintf(stderr, "  s_obj=%.6f\n", s);
     if (s < 1) {
       move_[a.id] *= s;
       exact_[a.id] = false;
@@ -345,7 +338,6 @@ void Simulation::fixMotions() {
       if (!changed) break;
       if (pass == 3) f = 0;  // no fraction found that suits every neighbour: stand still
     }
-    if (const char* tr = std::getenv("MRCR_TRACE_ROBOT"); tr && std::atoi(tr) == i) std::fprintf(stderr, "  f=%.6f\n", f);
     if (f < 1) {
       move_[i] *= f;
       exact_[i] = false;
@@ -444,11 +436,6 @@ SimulationResult Simulation::run() {
       result.steps = step;
       result.stalls = stalls_.records();
       return result;
-    }
-    if (std::getenv("MRCR_TRACE") && step % 50 == 0) {
-      std::fprintf(stderr, "t=%.1f\n", t);
-      for (const RobotAgent& a : robots_) if (a.inside())
-        std::fprintf(stderr, "  r%d ph%d y%d w%d p=(%.3f,%.3f) next=%d rem=%.3f goal=(%.3f,%.3f)\n", a.id, int(a.phase), int(a.yield), int(a.waiting_for_object), a.p.x(), a.p.y(), a.follower.next(), a.inside()?a.follower.remaining(a.p):0.0, a.follower.goal().x(), a.follower.goal().y());
     }
     chooseMotions(step, t);
     fixMotions();

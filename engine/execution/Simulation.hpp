@@ -50,8 +50,7 @@ class Simulation {
   void chooseMotions(long step, double t);
   Preference backOff(RobotAgent& a, double t);
   bool goalTaken(const RobotAgent& a) const;
-  bool onGoalOfOther(const RobotAgent& a) const;
-  Preference retreat(RobotAgent& a);
+  const Vec2* goalOfOtherUnder(const RobotAgent& a) const;
   void fixMotions();
   void advance(double t_end);
   void arrive(RobotAgent& a, double t_end);

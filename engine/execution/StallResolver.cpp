@@ -39,7 +39,8 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
     record.robots.push_back(b.id);
     // A robot can back off if it has moved on its leg (or, on its path, by leaving the room).
     const auto can_back_off = [](const RobotAgent& x) {
-      return x.moving() && x.yield == YieldMode::None && (x.crumbs.size() > 1 || x.phase == Phase::Path);
+      return x.moving() && x.yield == YieldMode::None && !x.backoff_failed &&
+             (x.crumbs.size() > 1 || x.phase == Phase::Path);
     };
     const auto blocks_goal = [&](const RobotAgent& x, const RobotAgent& y) {  // y stands on x's goal
       return (x.follower.goal() - y.p).norm() < 2 * radius_ + options_.home_margin;
@@ -49,6 +50,8 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
     // one whose planned event comes later.
     if (!can_back_off(a) && can_back_off(b)) {
       yielder = b.id;
+    } else if (!can_back_off(a) && !can_back_off(b)) {
+      if (a.backoff_failed && b.moving() && b.yield == YieldMode::None) yielder = b.id;
     } else if (can_back_off(a) && can_back_off(b)) {
       const bool b_on_goal = blocks_goal(a, b), a_on_goal = blocks_goal(b, a);
       if (b_on_goal != a_on_goal)
@@ -67,6 +70,7 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   record.yielder = yielder;
   record.resolution = text;
   RobotAgent& y = robots[yielder];
+  y.backoff_failed = false;
   y.yield = YieldMode::BackOff;
   y.backed = 0;
   y.backoff_until = now + options_.backoff_distance / speed_ + options_.stall_seconds;
