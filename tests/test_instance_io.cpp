@@ -1,8 +1,10 @@
-// The mrcr-instance/1 loader (instances/io; issue #2 item 3, MODEL.md "Instance file"): every bad
-// input the issue lists is rejected with one line that names the file and the field or object;
-// valid files load with their defaults and survive a save/load round trip unchanged.
+// The mrcr-instance/1 loader (instances/io, MODEL.md "Instance" and "Instance file"): every bad
+// input is rejected with one line that names the file and the field or object; valid files
+// (several exits, static obstacles) load with their defaults and survive a save/load round trip
+// unchanged.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <climits>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -241,4 +243,120 @@ TEST_CASE("a missing file is an error naming it", "[instance_io]") {
   TempDir tmp;
   const std::string path = (tmp.dir / "nowhere.json").string();
   CHECK_THROWS_WITH(loadInstance(path), Contains(path + ": cannot open"));
+}
+
+TEST_CASE("several exits load in file order with their own capacities", "[instance_io]") {
+  nlohmann::json j = validInstance();
+  j["exits"].push_back({{"side", "south"}, {"offset", 8.0}, {"width", 2.0}});  // touches no one
+  j["exits"].push_back({{"side", "west"}, {"offset", 4.0}, {"width", 1.2}, {"capacity", 3}});
+  j["exits"].push_back({{"side", "south"}, {"offset", 6.5}, {"width", 1.0}});  // [6, 7] meets [7, 9]
+  TempDir tmp;
+  const Instance in = loadInstance(writeText(tmp, j.dump()));
+  REQUIRE(in.exitCount() == 4);
+  CHECK(in.exits[1].capacity == 3);  // default floor(2.0 / 0.6)
+  CHECK(in.exits[2].side == Side::West);
+  CHECK(in.exits[2].capacity == 3);
+  CHECK(in.startExit(5) == 1);
+  CHECK(in.home(2) == Vec2(0.3, 4.0));
+  CHECK(formatInstance(loadInstance(writeText(tmp, formatInstance(in), "again.json"))) ==
+        formatInstance(in));
+}
+
+TEST_CASE("two exits whose gaps overlap on one wall are an error naming both", "[instance_io]") {
+  nlohmann::json j = validInstance();
+  j["exits"].push_back({{"side", "south"}, {"offset", 5.8}, {"width", 1.0}});  // [5.3, 6.3]
+  CHECK_THAT(loadError(j), Contains("exits[1]: the gap [5.3, 6.3] overlaps the gap [4.5, 5.5] of "
+                                    "exits[0] on the south wall"));
+}
+
+TEST_CASE("two exits meeting at a corner are an error naming both", "[instance_io]") {
+  nlohmann::json j = validInstance();
+  j["exits"] = {{{"side", "east"}, {"offset", 0.5}, {"width", 1.0}},    // [0, 1] from (10, 0)
+                {{"side", "south"}, {"offset", 9.6}, {"width", 0.8}}};  // [9.2, 10] to (10, 0)
+  CHECK_THAT(loadError(j), Contains("exits[1]: the gap on the south wall meets the gap of exits[0] "
+                                    "on the east wall at their common corner"));
+  // The same two gaps at corners they do not share are fine.
+  j["exits"][1]["offset"] = 0.4;  // [0, 0.8] on the south wall reaches (0, 0), not (10, 0)
+  TempDir tmp;
+  CHECK(loadInstance(writeText(tmp, j.dump())).exitCount() == 2);
+}
+
+TEST_CASE("a default capacity of a huge exit does not overflow", "[instance_io]") {
+  nlohmann::json j = validInstance();
+  j["workspace"]["width"] = 1e300;
+  j["exits"][0] = {{"side", "south"}, {"offset", 5e299}, {"width", 1e300}};
+  TempDir tmp;
+  CHECK(loadInstance(writeText(tmp, j.dump())).exits[0].capacity == INT_MAX);
+}
+
+namespace {
+
+nlohmann::json withObstacles() {
+  nlohmann::json j = validInstance();
+  j["obstacles"] = nlohmann::json::parse(R"([{"center": [6.0, 2.0], "size": [1.0, 0.5], "yaw": 0.3},
+                                             {"center": [5.0, 5.0], "size": [0.4, 2.0], "yaw": 0.0}])");
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("static obstacles load, round-trip and are written only when present", "[instance_io]") {
+  TempDir tmp;
+  const Instance in = loadInstance(writeText(tmp, withObstacles().dump()));
+  REQUIRE(in.obstacles.size() == 2);
+  CHECK(in.obstacles[1].id == 1);  // its index in the file
+  CHECK(in.obstacles[0].center == Vec2(6.0, 2.0));
+  CHECK(in.obstacles[0].yaw == 0.3);
+  CHECK(in.obstacles[1].width == 2.0);
+  const std::string text = formatInstance(in);
+  CHECK_THAT(text, Contains("\"obstacles\": [\n    {\"center\":[6.0,2.0]"));
+  CHECK(formatInstance(loadInstance(writeText(tmp, text, "again.json"))) == text);
+  CHECK_THAT(formatInstance(loadInstance(writeText(tmp, validInstance().dump(), "none.json"))),
+             !Contains("obstacles"));
+}
+
+TEST_CASE("bundled instance files round-trip byte for byte", "[instance_io]") {
+  for (const char* name : {"instances/default.json", "instances/paper/cluttered-n10-s1.json",
+                           "instances/paper/scattered-n10-s1-wide.json"}) {
+    const std::string path = std::string(MRCR_SOURCE_DIR) + "/" + name;
+    std::ifstream file(path, std::ios::binary);
+    REQUIRE(file);
+    std::ostringstream text;
+    text << file.rdbuf();
+    INFO(name);
+    CHECK(formatInstance(loadInstance(path)) == text.str());
+  }
+}
+
+TEST_CASE("a bad obstacle is an error naming it", "[instance_io]") {
+  nlohmann::json unknown = withObstacles();
+  unknown["obstacles"][1]["id"] = 4;  // obstacles have no id
+  CHECK_THAT(loadError(unknown), Contains("obstacles[1].id: unknown field"));
+  nlohmann::json missing = withObstacles();
+  missing["obstacles"][0].erase("yaw");
+  CHECK_THAT(loadError(missing), Contains("obstacles[0].yaw: missing required field"));
+  nlohmann::json size = withObstacles();
+  size["obstacles"][0]["size"] = {1.0, 0.0};
+  CHECK_THAT(loadError(size), Contains("obstacles[0].size: length and width must be positive"));
+  nlohmann::json type = withObstacles();
+  type["obstacles"] = {{"center", {1, 1}}};
+  CHECK_THAT(loadError(type), Contains("obstacles: expected an array, got object"));
+}
+
+TEST_CASE("an obstacle outside the workspace is an error naming it", "[instance_io]") {
+  nlohmann::json j = withObstacles();
+  j["obstacles"][1]["center"] = {5.0, 7.5};  // 2 m tall, pokes through the north wall at 8
+  CHECK_THAT(loadError(j), Contains("obstacles[1]: a corner lies outside the workspace"));
+}
+
+TEST_CASE("an obstacle overlapping an object is an error naming both", "[instance_io]") {
+  nlohmann::json j = withObstacles();
+  j["obstacles"][0]["center"] = {2.5, 2.2};  // onto id 7 at (2, 2)
+  CHECK_THAT(loadError(j), Contains("obstacles[0]: overlaps object id 7"));
+}
+
+TEST_CASE("two overlapping obstacles are an error naming both", "[instance_io]") {
+  nlohmann::json j = withObstacles();
+  j["obstacles"][1]["center"] = {6.0, 2.5};  // onto obstacles[0]
+  CHECK_THAT(loadError(j), Contains("obstacles[1]: overlaps obstacles[0]"));
 }

@@ -43,6 +43,7 @@ void requireSamePlan(const Plan& a, const Plan& b) {
   CHECK(a.robots == b.robots);
   CHECK(a.planner == b.planner);
   CHECK(a.status == b.status);
+  CHECK(a.separated == b.separated);
   CHECK(a.makespan == b.makespan);
   CHECK(a.lower_bound == b.lower_bound);
   CHECK(a.single_robot_optimum == b.single_robot_optimum);
@@ -121,6 +122,31 @@ TEST_CASE("plan file fields come in MODEL.md order, one trip per line", "[plan_j
   CHECK(text.find("\"format\": \"mrcr-plan/1\"") != std::string::npos);
   // "{", 10 fields (the last opens the trips), 2 trips, "]" and "}"
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 10 + 2 + 2);
+}
+
+TEST_CASE("plan JSON: the separated claim round-trips beside status; absent reads as false",
+          "[plan_json]") {
+  Plan p = samplePlan();
+  TempDir tmp;
+  const std::string file = (tmp.dir / "plan.json").string();
+  savePlan(p, file);
+  CHECK(slurp(file).find("separated") == std::string::npos);  // false is the default, unwritten
+  CHECK_FALSE(loadPlan(file).separated);
+
+  p.separated = true;
+  savePlan(p, file);
+  const std::string text = slurp(file);
+  const std::size_t status = text.find("\"status\""), claim = text.find("\"separated\": true");
+  REQUIRE(claim != std::string::npos);
+  CHECK(status < claim);
+  CHECK(claim < text.find("\"makespan\""));
+  requireSamePlan(p, loadPlan(file));
+
+  nlohmann::json j = planToJson(p);
+  j["separated"] = false;
+  CHECK_FALSE(planFromJson(j, "mem").separated);
+  j["separated"] = "yes";
+  CHECK(parseError(j.dump()) == "plan.json: separated: expected true or false");
 }
 
 TEST_CASE("plan save is atomic and leaves no temporary file", "[plan_json]") {

@@ -125,8 +125,8 @@ class PlanReader {
 
   Plan plan(const json& j) const {
     if (!j.is_object()) fail("", "expected a JSON object");
-    onlyFields(j, {"format", "instance", "robots", "planner", "status", "makespan", "lower_bound",
-                   "single_robot_optimum", "stats", "trips"}, "");
+    onlyFields(j, {"format", "instance", "robots", "planner", "status", "separated", "makespan",
+                   "lower_bound", "single_robot_optimum", "stats", "trips"}, "");
     const std::string format = string(field(j, "format", ""), "format");
     if (format != kFormat) fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
     Plan p;
@@ -138,6 +138,11 @@ class PlanReader {
       p.status = planStatusFromString(status);
     } catch (const InputError& e) {
       fail("status", e.what());
+    }
+    // MODEL.md "Robot-robot separation": absent means false (the paper's planning model).
+    if (const auto it = j.find("separated"); it != j.end()) {
+      if (!it->is_boolean()) fail("separated", "expected true or false");
+      p.separated = it->get<bool>();
     }
     p.makespan = number(field(j, "makespan", ""), "makespan");
     p.lower_bound = number(field(j, "lower_bound", ""), "lower_bound");
@@ -165,6 +170,8 @@ ordered_json planToOrderedJson(const Plan& plan) {
   j["robots"] = plan.robots;
   j["planner"] = plan.planner;
   j["status"] = toString(plan.status);
+  // Written only when claimed, so that the plans of the paper's model keep their bytes.
+  if (plan.separated) j["separated"] = true;
   j["makespan"] = plan.makespan;
   j["lower_bound"] = plan.lower_bound;
   j["single_robot_optimum"] = plan.single_robot_optimum ? ordered_json(*plan.single_robot_optimum) : ordered_json();

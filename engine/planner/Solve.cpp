@@ -27,6 +27,10 @@ void checkRequest(const Instance& in, const SolveSettings& st) {
   if (!(r.limits.time_s > 0)) throw InputError("--time-limit: must be positive");
   if (r.limits.memory_mb < 0) throw InputError("--memory-limit: must not be negative");
   if (in.exits.size() != 1) throw InputError(in.name + ": exits: the planners support exactly one exit for now");
+  // MODEL.md "Static obstacles": the motion oracle does not know them yet, so a planner would
+  // plan straight through them; refuse rather than write a plan that ignores them.
+  if (!in.obstacles.empty())
+    throw InputError(in.name + ": obstacles: the planners do not support static obstacles yet");
 }
 
 }  // namespace

@@ -36,6 +36,52 @@ void checkExit(const Instance& in, int e, const std::string& source) {
   if (x.capacity < 1) throw InputError(where + ".capacity: must be at least 1");
 }
 
+// The gap of an exit as an interval of its wall's coordinate (x on south and north, y on west
+// and east).
+struct Gap {
+  double lo, hi;
+};
+
+Gap gapOf(const Exit& x) { return {x.offset - x.width / 2, x.offset + x.width / 2}; }
+
+// Two walls that share a corner (one horizontal, one vertical).
+bool adjacent(Side a, Side b) {
+  const bool a_horizontal = a == Side::South || a == Side::North;
+  const bool b_horizontal = b == Side::South || b == Side::North;
+  return a_horizontal != b_horizontal;
+}
+
+// MODEL.md "Exit": no two exits' gaps overlap. On one wall, their intervals must not overlap
+// (touching end to end is allowed: they are two gaps side by side). On adjacent walls, they must
+// not both reach the corner the walls share, where they would meet.
+void checkExitPair(const Instance& in, int e, int f, const std::string& source) {
+  const Exit &a = in.exits[e], &b = in.exits[f];
+  const Gap ga = gapOf(a), gb = gapOf(b);
+  const std::string where = source + ": exits[" + std::to_string(e) + "]";
+  const std::string other = "exits[" + std::to_string(f) + "]";
+  if (a.side == b.side) {
+    if (ga.lo < gb.hi && gb.lo < ga.hi)
+      throw InputError(where + ": the gap [" + num(ga.lo) + ", " + num(ga.hi) + "] overlaps the gap [" +
+                       num(gb.lo) + ", " + num(gb.hi) + "] of " + other + " on the " +
+                       toString(a.side) + " wall");
+    return;
+  }
+  if (!adjacent(a.side, b.side)) return;
+  // The corner's coordinate along each wall: 0 or the wall's length. South and north meet west
+  // at x = 0 and east at x = W; west and east meet south at y = 0 and north at y = H.
+  auto cornerOn = [&](Side wall, Side towards) {
+    const bool high = towards == Side::East || towards == Side::North;
+    return high ? wallLength(in, wall) : 0.0;
+  };
+  auto reaches = [](const Gap& g, double at) { return g.lo <= at && at <= g.hi; };
+  if (reaches(ga, cornerOn(a.side, b.side)) && reaches(gb, cornerOn(b.side, a.side)))
+    throw InputError(where + ": the gap on the " + std::string(toString(a.side)) +
+                     " wall meets the gap of " + other + " on the " + toString(b.side) +
+                     " wall at their common corner");
+}
+
+std::string describeObstacle(int i) { return "obstacles[" + std::to_string(i) + "]"; }
+
 }  // namespace
 
 std::string describeObject(const Instance& instance, int i) {
@@ -47,7 +93,9 @@ void checkInstanceRules(const Instance& in, const std::string& source) {
   if (in.width < 2 * r || in.height < 2 * r)
     throw InputError(source + ": workspace: " + num(in.width) + " x " + num(in.height) +
                      " is smaller than a robot (2 r = " + num(2 * r) + ")");
-  for (int e = 0; e < static_cast<int>(in.exits.size()); ++e) checkExit(in, e, source);
+  for (int e = 0; e < in.exitCount(); ++e) checkExit(in, e, source);
+  for (int e = 0; e < in.exitCount(); ++e)
+    for (int f = 0; f < e; ++f) checkExitPair(in, e, f, source);
 
   std::unordered_map<int, int> indexById;
   for (int i = 0; i < in.size(); ++i) {
@@ -67,6 +115,23 @@ void checkInstanceRules(const Instance& in, const std::string& source) {
       if (objectsOverlap(in.objects[i], in.objects[j]))
         throw InputError(source + ": " + describeObject(in, i) + ": overlaps object id " +
                          std::to_string(in.objects[j].id));
+
+  // Static obstacles (MODEL.md "Instance"): inside the workspace, overlapping no object and no
+  // other obstacle. All pairs again: both counts are bounded by the loader (kMaxObjects).
+  const int m = static_cast<int>(in.obstacles.size());
+  for (int i = 0; i < m; ++i) {
+    const Object& o = in.obstacles[i];
+    if (!insideWorkspace(o, in.width, in.height))
+      throw InputError(source + ": " + describeObstacle(i) + ": a corner lies outside the workspace [0, " +
+                       num(in.width) + "] x [0, " + num(in.height) + "]");
+    for (int j = 0; j < in.size(); ++j)
+      if (objectsOverlap(o, in.objects[j]))
+        throw InputError(source + ": " + describeObstacle(i) + ": overlaps object id " +
+                         std::to_string(in.objects[j].id));
+    for (int j = 0; j < i; ++j)
+      if (objectsOverlap(o, in.obstacles[j]))
+        throw InputError(source + ": " + describeObstacle(i) + ": overlaps " + describeObstacle(j));
+  }
 }
 
 }  // namespace mrcr

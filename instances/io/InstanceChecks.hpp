@@ -1,7 +1,8 @@
 // The rules every instance obeys beyond its field types (MODEL.md "Instance"): the robot fits in
-// the workspace; each exit is a gap at least one robot wide lying within its wall; every object
-// lies inside [0,W] x [0,H]; object ids are unique; no two objects overlap (touching is allowed,
-// see ObjectGeometry.hpp).
+// the workspace; each exit is a gap at least one robot wide lying within its wall, and no two
+// exits' gaps overlap or meet at a corner; every object and static obstacle lies inside
+// [0,W] x [0,H]; object ids are unique; no two of them overlap (touching is allowed, see
+// ObjectGeometry.hpp).
 #pragma once
 #include <string>
 

@@ -57,9 +57,23 @@ Exit parseExit(const JsonFields& f, double robotRadius) {
     if (c > INT_MAX) f.fail("capacity", "out of range");
     x.capacity = static_cast<int>(c);
   } else {
-    x.capacity = std::max(1, static_cast<int>(std::floor(x.width / (2 * robotRadius))));
+    // MODEL.md default max(1, floor(width / 2r)), clamped in double before the cast so that a
+    // huge width cannot overflow the int.
+    const double fit = std::floor(x.width / (2 * robotRadius));
+    x.capacity = static_cast<int>(std::clamp(fit, 1.0, static_cast<double>(INT_MAX)));
   }
   return x;
+}
+
+// The rectangle fields shared by objects and static obstacles.
+void parseRectangle(const JsonFields& f, Object& o) {
+  const auto c = f.numberPair("center");
+  o.center = Vec2(c[0], c[1]);
+  const auto s = f.numberPair("size");
+  if (!(s[0] > 0) || !(s[1] > 0)) f.fail("size", "length and width must be positive");
+  o.length = s[0];
+  o.width = s[1];
+  o.yaw = f.number("yaw");
 }
 
 Object parseObject(const JsonFields& f) {
@@ -68,13 +82,17 @@ Object parseObject(const JsonFields& f) {
   const long long id = f.integer("id");
   if (id < 0 || id > INT_MAX) f.fail("id", "must be a non-negative integer below 2^31");
   o.id = static_cast<int>(id);
-  const auto c = f.numberPair("center");
-  o.center = Vec2(c[0], c[1]);
-  const auto s = f.numberPair("size");
-  if (!(s[0] > 0) || !(s[1] > 0)) f.fail("size", "length and width must be positive");
-  o.length = s[0];
-  o.width = s[1];
-  o.yaw = f.number("yaw");
+  parseRectangle(f, o);
+  return o;
+}
+
+// MODEL.md "Static obstacles": the form of an object without an id; Instance keeps its index
+// in the file as the id.
+Object parseObstacle(const JsonFields& f, int index) {
+  f.rejectUnknown({"center", "size", "yaw"});
+  Object o;
+  o.id = index;
+  parseRectangle(f, o);
   return o;
 }
 
@@ -113,20 +131,30 @@ nlohmann::ordered_json toOrderedJson(const Instance& in) {
                        {"size", {o.length, o.width}},
                        {"yaw", o.yaw}});
   const RobotSpec& r = in.robot;
-  return {{"format", kFormat},
+  oj j = {{"format", kFormat},
           {"name", in.name},
           {"workspace", {{"width", in.width}, {"height", in.height}}},
           {"exits", exits},
           {"robot", {{"radius", r.radius}, {"max_speed", r.max_speed}, {"pick_time", r.pick_time},
                      {"drop_time", r.drop_time}, {"reach", r.reach}}},
           {"objects", objects}};
+  // Only when there are any, so that files without obstacles keep their bytes.
+  if (!in.obstacles.empty()) {
+    oj obstacles = oj::array();
+    for (const Object& o : in.obstacles)
+      obstacles.push_back({{"center", {o.center.x(), o.center.y()}},
+                           {"size", {o.length, o.width}},
+                           {"yaw", o.yaw}});
+    j["obstacles"] = std::move(obstacles);
+  }
+  return j;
 }
 
 }  // namespace
 
 Instance parseInstance(const nlohmann::json& j, const std::string& source) {
   const JsonFields top(j, source, "");
-  top.rejectUnknown({"format", "name", "workspace", "exits", "robot", "objects"});
+  top.rejectUnknown({"format", "name", "workspace", "exits", "robot", "objects", "obstacles"});
   const std::string format = top.string("format");
   if (format != kFormat) top.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
 
@@ -140,8 +168,6 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
 
   const nlohmann::json& exits = top.array("exits");
   if (exits.empty()) top.fail("exits", "at least one exit is required");
-  // MODEL.md: several exits are a later extension, to be specified there first.
-  if (exits.size() > 1) top.fail("exits", "only one exit is supported (MODEL.md \"Instance\")");
   for (std::size_t e = 0; e < exits.size(); ++e)
     in.exits.push_back(parseExit(JsonFields(exits[e], source, "exits[" + std::to_string(e) + "]"),
                                  in.robot.radius));
@@ -152,6 +178,18 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
                             std::to_string(kMaxObjects) + " are supported");
   for (std::size_t i = 0; i < objects.size(); ++i)
     in.objects.push_back(parseObject(JsonFields(objects[i], source, "objects[" + std::to_string(i) + "]")));
+
+  if (top.has("obstacles")) {
+    const nlohmann::json& obstacles = top.array("obstacles");
+    // The same bound as objects: it keeps the loader's pairwise checks and every later
+    // consumer's obstacle loops within what the engine is built for.
+    if (obstacles.size() > static_cast<std::size_t>(kMaxObjects))
+      top.fail("obstacles", std::to_string(obstacles.size()) + " obstacles, at most " +
+                                std::to_string(kMaxObjects) + " are supported");
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      in.obstacles.push_back(parseObstacle(
+          JsonFields(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"), static_cast<int>(i)));
+  }
 
   checkInstanceRules(in, source);
   return in;
@@ -182,7 +220,7 @@ std::string formatInstance(const Instance& instance) {
   std::string out = "{\n";
   for (auto it = j.begin(); it != j.end(); ++it) {
     out += "  \"" + it.key() + "\": ";
-    if (it.key() == "objects" && !it->empty()) {
+    if ((it.key() == "objects" || it.key() == "obstacles") && !it->empty()) {
       out += "[\n";
       for (std::size_t i = 0; i < it->size(); ++i)
         out += "    " + (*it)[i].dump() + (i + 1 < it->size() ? ",\n" : "\n");

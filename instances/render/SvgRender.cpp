@@ -15,6 +15,8 @@ constexpr double kMargin = 30;        // px around the workspace
 constexpr double kLegendHeight = 40;  // px below it
 constexpr const char* kReachableFill = "#8fd18f";
 constexpr const char* kBlockedFill = "#f08a7e";
+constexpr const char* kUnknownFill = "#f2e6a0";   // reachability not computed
+constexpr const char* kObstacleFill = "#9a9a9a";  // static obstacles (MODEL.md "Instance")
 // Distinct colours for robots (Okabe-Ito palette, readable with colour blindness), reused
 // cyclically beyond eight robots.
 constexpr const char* kRobotColours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7",
@@ -128,10 +130,13 @@ void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const st
     const Object& o = in.objects[i];
     std::string points;
     for (const Vec2& p : o.corners()) appendPoint(points, c.point(p));
+    const bool known = !reachable.empty();
     const bool ok = i < static_cast<int>(reachable.size()) && reachable[i];
-    svg += "  <polygon points=\"" + points + "\" fill=\"" + (ok ? kReachableFill : kBlockedFill) +
-           "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) +
-           (ok ? ", reachable" : ", blocked") + " at the start</title></polygon>\n";
+    const char* fill = !known ? kUnknownFill : ok ? kReachableFill : kBlockedFill;
+    const char* state = !known ? ", reachability not computed" : ok ? ", reachable at the start" : ", blocked at the start";
+    svg += "  <polygon points=\"" + points + "\" fill=\"" + fill +
+           "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) + state +
+           "</title></polygon>\n";
     // With a plan the label is "#rank:id" (removal order first, as that is what a plan shows).
     std::string label = std::to_string(o.id);
     if (ranks && (*ranks)[i] > 0) label = std::string("#") + std::to_string((*ranks)[i]) + ":" + label;
@@ -140,7 +145,18 @@ void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const st
   }
 }
 
-void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widthPx) {
+void drawObstacles(std::string& svg, const Canvas& c, const Instance& in) {
+  for (const Object& o : in.obstacles) {
+    std::string points;
+    for (const Vec2& p : o.corners()) appendPoint(points, c.point(p));
+    svg += "  <polygon points=\"" + points + "\" fill=\"" + kObstacleFill +
+           "\" stroke=\"#444\" stroke-width=\"1\"><title>obstacle " + std::to_string(o.id) +
+           "</title></polygon>\n";
+  }
+}
+
+void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reachability,
+                const Plan* plan, double widthPx) {
   double y = c.y(0) + kMargin + 10;
   double x = kMargin;
   const auto swatch = [&](const std::string& fill, const std::string& text) {
@@ -154,8 +170,13 @@ void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widt
     svg += "  <text x=\"" + fmt(x + 16) + "\" y=\"" + fmt(y) + "\" font-size=\"11\">" + escapeXml(text) + "</text>\n";
     x += advance;
   };
-  swatch(kReachableFill, "reachable at the start");
-  swatch(kBlockedFill, "blocked at the start");
+  if (reachability) {
+    swatch(kReachableFill, "reachable at the start");
+    swatch(kBlockedFill, "blocked at the start");
+  } else {
+    swatch(kUnknownFill, "object (reachability not computed)");
+  }
+  if (!in.obstacles.empty()) swatch(kObstacleFill, "static obstacle");
   if (!plan) return;
   for (int r = 0; r < plan->robots; ++r) swatch(robotColour(r), "robot " + std::to_string(r));
   svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 18) + "\" font-size=\"11\">labels #removal order:id; " +
@@ -185,8 +206,9 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
     drawPaths(svg, c, *plan);
     ranks = removalRanks(in, *plan);
   }
+  drawObstacles(svg, c, in);
   drawObjects(svg, c, in, reachable, plan ? &ranks : nullptr);
-  drawLegend(svg, c, plan, widthPx);
+  drawLegend(svg, c, in, !reachable.empty(), plan, widthPx);
   return svg + "</svg>\n";
 }
 

@@ -1,4 +1,4 @@
-// `mrcr inspect INSTANCE [--json]` (issue #2 item 7): the state at time 0 as the motion oracle
+// `mrcr inspect INSTANCE [--json]` the state at time 0 as the motion oracle
 // sees it. For every object: reachable or not with every object present, d(o, S) for the
 // reachable ones, and for the unreachable ones the objects that block it.
 //
@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/Blocking.hpp"
 #include "instances/io/InstanceIO.hpp"
@@ -89,6 +90,13 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
 
 int runInspect(const InspectArgs& a) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
+  // The motion oracle plans from the home of exit 0 among the objects only; on an instance with
+  // static obstacles or several exits its reachability and d(o, S) would be wrong, not merely
+  // rough (MODEL.md "Reachable": from the nearest home, in the free space of S and obstacles).
+  if (!instance.obstacles.empty())
+    throw mrcr::InputError(a.instance + ": obstacles: inspect does not support static obstacles yet");
+  if (instance.exitCount() != 1)
+    throw mrcr::InputError(a.instance + ": exits: inspect supports exactly one exit for now");
   const std::vector<ObjectReport> reports = inspect(instance);
   if (a.json)
     std::printf("%s\n", toJsonLine(reports).c_str());

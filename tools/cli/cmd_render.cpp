@@ -1,5 +1,6 @@
-// `mrcr render INSTANCE [PLAN] -o FILE.svg` (issue #2 item 7): an SVG picture of an instance, its
-// objects coloured by reachability at the start (motion oracle), optionally with a plan's paths.
+// `mrcr render INSTANCE [PLAN] -o FILE.svg`: an SVG picture of an instance, its objects coloured
+// by reachability at the start (motion oracle), static obstacles in grey, optionally with a
+// plan's paths.
 #include <memory>
 
 #include "engine/model/InputError.hpp"
@@ -19,9 +20,13 @@ struct RenderArgs {
 
 int runRender(const RenderArgs& a) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
-  const mrcr::MotionOracle oracle(instance);
+  // The motion oracle knows one exit and no static obstacles; elsewhere its colours would lie,
+  // so the picture leaves reachability out.
   std::vector<bool> reachable;
-  for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
+  if (instance.obstacles.empty() && instance.exitCount() == 1) {
+    const mrcr::MotionOracle oracle(instance);
+    for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
+  }
   std::unique_ptr<mrcr::Plan> plan;
   if (!a.plan.empty()) {
     plan = std::make_unique<mrcr::Plan>(mrcr::loadPlan(a.plan));
