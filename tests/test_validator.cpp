@@ -1,5 +1,6 @@
 // The independent validator (tools/validate, MODEL.md): accepts a hand-made valid plan and
-// rejects hand-made broken plans, one broken rule each, naming that rule.
+// rejects hand-made broken plans, one broken rule each, naming that rule. Several exits and
+// static obstacles: test_validator_exits.cpp; robot separation: test_validator_separation.cpp.
 #include <catch2/catch.hpp>
 #include <set>
 
@@ -32,6 +33,7 @@ struct Scenario {
                                      box(30, {7, 1}, 0.4, 0.4)});
   Vec2 home = in.home(0);
   std::vector<Vec2> path_a{home, {5, 2.45}};
+  std::vector<Vec2> return_a;  // empty: retrace path_a
   std::vector<Vec2> path_b{home, {4.0, 2.5}, {4.0, 3.5}, {5, 5.45}};
   std::map<int, double> waits_b{{2, 1.0}};
   double depart_b = 0;
@@ -41,7 +43,7 @@ struct Scenario {
 
   Plan build() const {
     std::vector<Trip> trips;
-    trips.push_back(makeTrip(in, 0, 10, path_a, 0.0));
+    trips.push_back(makeTrip(in, 0, 10, path_a, 0.0, {}, return_a));
     trips.push_back(makeTrip(in, 1, 20, path_b, depart_b, waits_b));
     trips.push_back(makeTrip(in, 0, 30, path_c, trips[0].drop_end - depart_c_early, {}, return_c));
     test::queueDrops(trips, in.robot.drop_time);
@@ -115,13 +117,42 @@ TEST_CASE("validator rejects a segment faster than v", "[validator]") {
   CHECK(r.violations[0].trip == 0);
 }
 
-TEST_CASE("validator rejects a return through different points", "[validator]") {
+TEST_CASE("validator accepts a return by another way that keeps clear", "[validator]") {
   Scenario s;
   s.return_c = {s.path_c.back(), {5.8, 1.3}, s.home};
   const ValidationReport r = check(s, s.build());
   INFO(lines(r));
-  REQUIRE(kindsOf(r) == std::set{ViolationKind::NoRetrace});
-  CHECK(r.violations[0].trip == 2);
+  CHECK(r.valid());
+}
+
+TEST_CASE("validator rejects a return through an object still present", "[validator]") {
+  Scenario s;
+  s.waits_b = {{2, 3.0}};  // robot 1 lifts B at t = 10.6
+  // Robot 0 carries A home by way of B's side, 0.15 from it at t = 9.15, before B's lift.
+  s.return_a = {s.path_a.back(), {5.9, 2.45}, {5.9, 6.0}, {5.35, 6.0}, {5.9, 5.5}, s.home};
+  const ValidationReport r = check(s, s.build());
+  INFO(lines(r));
+  REQUIRE(kindsOf(r) == std::set{ViolationKind::Collision});
+  const Violation& v = r.violations[0];
+  CHECK(v.trip == 0);
+  CHECK(v.obstacle == 20);
+  CHECK(v.measured == Approx(0.15));
+  CHECK(v.time == Approx(9.15));
+  CHECK_THAT(v.detail, Catch::Contains("on the return"));
+}
+
+TEST_CASE("validator rejects a return faster than v or outside the box", "[validator]") {
+  const Scenario s;
+  Plan p = s.build();
+  p.trips[2].ret.back().t -= 1.0;  // 1.6 m in 0.6 s
+  CHECK(kindsOf(check(s, p)) == std::set{ViolationKind::TooFast});
+
+  Scenario out;
+  out.return_c = {out.path_c.back(), {6.0, 0.1}, out.home};
+  const ValidationReport r = check(out, out.build());
+  INFO(lines(r));
+  REQUIRE(kindsOf(r) == std::set{ViolationKind::OutsideBox});
+  CHECK_THAT(r.violations[0].detail, Catch::StartsWith("return waypoint 1"));
 }
 
 TEST_CASE("validator allows different waits on the return", "[validator]") {
@@ -261,7 +292,7 @@ TEST_CASE("validator rejects a path not starting at home", "[validator]") {
   const Scenario s;
   Plan p = s.build();
   p.trips[0].path[0].p = Vec2(5, 0.5);
-  p.trips[0].ret.back().p = Vec2(5, 0.5);  // so that the return still retraces the path
+  p.trips[0].ret.back().p = Vec2(5, 0.5);
   const ValidationReport r = check(s, p);
   INFO(lines(r));
   REQUIRE(kindsOf(r) == std::set{ViolationKind::PathStart, ViolationKind::ReturnEnd});
@@ -316,18 +347,44 @@ TEST_CASE("validator checks the header and the claimed bounds", "[validator]") {
   CHECK(kindsOf(check(s, p)) == std::set{ViolationKind::LowerBound});
 }
 
+TEST_CASE("validator holds only retracing one-exit plans to T1 / k", "[validator]") {
+  // MODEL.md "Reachable": T1 / k bounds plans whose returns retrace; one that does not may beat
+  // it, so the same claimed T1 is no violation there.
+  Scenario s;
+  s.return_c = {s.path_c.back(), {5.8, 1.3}, s.home};
+  Plan p = s.build();
+  p.single_robot_optimum = 2 * p.makespan + 1;
+  CHECK(check(s, p).valid());
+  p.lower_bound = p.makespan + 1;  // lower_bound must hold for every plan
+  CHECK(kindsOf(check(s, p)) == std::set{ViolationKind::LowerBound});
+}
+
+TEST_CASE("validator rejects trips in a plan whose status says there is none", "[validator]") {
+  const Scenario s;
+  for (PlanStatus status : {PlanStatus::Infeasible, PlanStatus::OutOfMemory}) {
+    Plan p = s.build();
+    p.status = status;
+    const ValidationReport r = check(s, p);
+    INFO(lines(r));
+    REQUIRE(kindsOf(r) == std::set{ViolationKind::StatusCarriesTrips});
+    CHECK(r.violations[0].measured == 3);
+    CHECK_FALSE(r.trips_checked);
+    p.trips.clear();
+    CHECK(check(s, p).valid());
+  }
+}
+
 TEST_CASE("validator checks no trips of infeasible plans or timeouts without trips",
           "[validator]") {
   const Scenario s;
   Plan p = s.build();
   p.status = PlanStatus::Infeasible;
-  p.trips[0].path.clear();
+  p.trips.clear();
   ValidationReport r = check(s, p);
   CHECK(r.valid());
   CHECK_FALSE(r.trips_checked);
 
   p.status = PlanStatus::Timeout;
-  p.trips.clear();
   r = check(s, p);
   CHECK(r.valid());
   CHECK_FALSE(r.trips_checked);

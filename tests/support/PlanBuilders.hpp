@@ -42,14 +42,16 @@ inline std::vector<Waypoint> timed(const std::vector<Vec2>& points, double start
 }
 
 // A trip along `points` (home ... grasp) departing at `depart`, lifting after pick_time,
-// returning along `back` (default: `points` reversed) and dropping on arrival.
+// returning along `back` (default: `points` reversed) to the home of `exit` and dropping on
+// arrival.
 inline Trip makeTrip(const Instance& in, int robot, int object, const std::vector<Vec2>& points,
                      double depart, const std::map<int, double>& waits = {},
-                     std::vector<Vec2> back = {}) {
+                     std::vector<Vec2> back = {}, int exit = 0) {
   const double v = in.robot.max_speed;
   Trip t;
   t.robot = robot;
   t.object = object;
+  t.exit = exit;
   t.grasp = points.back();
   t.path = timed(points, depart, v, waits);
   t.lift = t.path.back().t + in.robot.pick_time;
@@ -60,16 +62,18 @@ inline Trip makeTrip(const Instance& in, int robot, int object, const std::vecto
   return t;
 }
 
-// Capacity-1 exit queue: drops in order of arrival home, each after the previous one ends.
+// A capacity-1 queue at each exit: drops in order of arrival home, each after the previous one
+// at the same exit ends.
 inline void queueDrops(std::vector<Trip>& trips, double drop_time) {
   std::vector<int> order(trips.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return trips[a].ret.back().t < trips[b].ret.back().t; });
-  double free_at = 0;
+  std::map<int, double> free_at;  // per exit
   for (int i : order) {
-    trips[i].drop_start = std::max(trips[i].ret.back().t, free_at);
-    trips[i].drop_end = free_at = trips[i].drop_start + drop_time;
+    double& free = free_at[trips[i].exit];
+    trips[i].drop_start = std::max(trips[i].ret.back().t, free);
+    trips[i].drop_end = free = trips[i].drop_start + drop_time;
   }
 }
 

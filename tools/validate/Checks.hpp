@@ -51,6 +51,9 @@ class CheckContext {
 };
 
 void checkTrip(CheckContext& ctx, int trip);
+// Whether the return visits the path's points in reverse order (waits aside), within `same` m:
+// MODEL.md "Reachable" defines T1 over such plans.
+bool retracesPath(const Trip& trip, double same);
 void checkObjectsLiftedOnce(CheckContext& ctx);
 void checkRobotSequences(CheckContext& ctx);
 void checkExitCapacity(CheckContext& ctx);

@@ -1,6 +1,7 @@
 // The rules between trips (MODEL.md "A trip" and "Instance: robots"): every object lifted
-// exactly once, each robot's trips in sequence from its start at home of exit 0, and the exit
-// capacity during drops.
+// exactly once; each robot's trips in sequence, the first departing from the home of its start
+// exit (robot mod E), each later one from the home of the exit its previous trip dropped at;
+// and each exit's capacity during drops.
 #include <algorithm>
 #include <set>
 #include <tuple>
@@ -46,7 +47,11 @@ void checkRobotSequences(CheckContext& ctx) {
   for (std::vector<int>& trips : by_robot) {
     auto departure = [&](int i) { return plan.trips[i].path.front().t; };
     std::stable_sort(trips.begin(), trips.end(), [&](int a, int b) { return departure(a) < departure(b); });
-    Vec2 at = ctx.instance.home(0);  // MODEL.md: all robots start at the home of exit 0
+    if (trips.empty()) continue;
+    const int robot = plan.trips[trips[0]].robot;
+    // The exit the robot is at; -1 once a trip with an invalid exit leaves it unknown (reported
+    // as an exit-index violation).
+    int at_exit = ctx.instance.startExit(robot);
     for (std::size_t k = 0; k < trips.size(); ++k) {
       const int i = trips[k];
       const Trip& t = plan.trips[i];
@@ -60,13 +65,18 @@ void checkRobotSequences(CheckContext& ctx) {
                      cat("departs at t=", departure(i), " before the robot's trip ", trips[k - 1],
                          " ends its drop at t=", prev.drop_end));
       }
-      if (!ctx.exitValid(i)) continue;
-      const Vec2 home = ctx.instance.home(t.exit);
-      if ((home - at).norm() > tol.length)
-        ctx.report(ViolationKind::RobotRelocated, i, departure(i), (home - at).norm(), tol.length,
-                   cat("departs from home ", point(home), " of exit ", t.exit,
-                       " but the robot stands at ", point(at)));
-      at = home;
+      if (at_exit >= 0) {
+        const Vec2 home = ctx.instance.home(at_exit);
+        const double off = (t.path.front().p - home).norm();
+        if (off > tol.length)
+          ctx.report(ViolationKind::PathStart, i, departure(i), off, tol.length,
+                     cat("path starts at ", point(t.path.front().p), ", not at home ", point(home),
+                         " of exit ", at_exit, " where the robot is (",
+                         k == 0 ? std::string("its start exit, robot mod E")
+                                : cat("the exit of its trip ", trips[k - 1]),
+                         ")"));
+      }
+      at_exit = ctx.exitValid(i) ? t.exit : -1;
     }
   }
 }

@@ -1,6 +1,7 @@
 // The rules of one trip in isolation (MODEL.md "Motion" and "A trip" steps 1-4): where its legs
-// start and end, their timing and speed, the box, the grasp reach, pick and drop durations, and
-// that the return retraces the path. Rules between trips live in ScheduleRules.cpp.
+// end, their timing and speed, the box (path and return alike: a return need not retrace the
+// path), the grasp reach, pick and drop durations. Where a path starts depends on the robot's
+// previous trip, so that rule lives with the rules between trips in ScheduleRules.cpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -65,28 +66,17 @@ void checkLeg(CheckContext& ctx, int trip, const std::vector<Waypoint>& leg, con
                    in.height - r, "]"));
 }
 
-void checkRetrace(CheckContext& ctx, int trip) {
-  const Trip& t = ctx.plan.trips[trip];
-  std::vector<Vec2> forward = distinctPoints(t.path, ctx.tol.length);
-  std::reverse(forward.begin(), forward.end());
-  const std::vector<Vec2> back = distinctPoints(t.ret, ctx.tol.length);
-  const std::size_t common = std::min(forward.size(), back.size());
-  for (std::size_t i = 0; i < common; ++i) {
-    const double off = (back[i] - forward[i]).norm();
-    if (off > ctx.tol.length) {
-      ctx.report(ViolationKind::NoRetrace, trip, t.lift, off, ctx.tol.length,
-                 cat("return point ", i, " ", point(back[i]), " is not path point ",
-                     forward.size() - 1 - i, " ", point(forward[i]), " (off by ", off, ")"));
-      return;
-    }
-  }
-  if (forward.size() != back.size())
-    ctx.report(ViolationKind::NoRetrace, trip, t.lift, static_cast<double>(back.size()),
-               static_cast<double>(forward.size()),
-               cat("return visits ", back.size(), " distinct points, path ", forward.size()));
-}
-
 }  // namespace
+
+bool retracesPath(const Trip& t, double same) {
+  std::vector<Vec2> forward = distinctPoints(t.path, same);
+  std::reverse(forward.begin(), forward.end());
+  const std::vector<Vec2> back = distinctPoints(t.ret, same);
+  if (forward.size() != back.size()) return false;
+  for (std::size_t i = 0; i < back.size(); ++i)
+    if ((back[i] - forward[i]).norm() > same) return false;
+  return true;
+}
 
 void checkTrip(CheckContext& ctx, int trip) {
   const Instance& in = ctx.instance;
@@ -120,12 +110,8 @@ void checkTrip(CheckContext& ctx, int trip) {
   checkLeg(ctx, trip, t.ret, "return");
 
   if (ctx.exitValid(trip)) {
+    // MODEL.md "A trip" 3: the return ends at the home of the trip's exit, whichever exit.
     const Vec2 home = in.home(t.exit);
-    const double start_off = (t.path.front().p - home).norm();
-    if (start_off > tol.length)
-      ctx.report(ViolationKind::PathStart, trip, t.path.front().t, start_off, tol.length,
-                 cat("path starts at ", point(t.path.front().p), ", not at home ", point(home),
-                     " of exit ", t.exit));
     const double end_off = (t.ret.back().p - home).norm();
     if (end_off > tol.length)
       ctx.report(ViolationKind::ReturnEnd, trip, t.ret.back().t, end_off, tol.length,
@@ -149,7 +135,6 @@ void checkTrip(CheckContext& ctx, int trip) {
     ctx.report(ViolationKind::ReturnStart, trip, ret0.t, ret0.t, t.lift,
                cat("return starts at ", point(ret0.p), " at t=", ret0.t, ", not at the grasp ",
                    point(t.grasp), " at lift t=", t.lift));
-  checkRetrace(ctx, trip);
 
   const double t_home = t.ret.back().t, drop = in.robot.drop_time;
   if (!(t.drop_start >= t_home - tol.time))

@@ -69,7 +69,14 @@ ValidationReport validatePlan(const Instance& instance, const Plan& plan,
                cat("robots ", plan.robots, " < 1"));
 
   // MODEL.md "Plan file": only solved plans, and timeout plans with trips, carry a schedule to
-  // check; a solved plan must remove every object even when it has no trips.
+  // check; a solved plan must remove every object even when it has no trips. A status that
+  // says there is no plan (infeasible, out_of_memory) must not carry one.
+  if ((plan.status == PlanStatus::Infeasible || plan.status == PlanStatus::OutOfMemory) &&
+      !plan.trips.empty())
+    ctx.report(ViolationKind::StatusCarriesTrips, -1, Violation::kNone,
+               static_cast<double>(plan.trips.size()), 0,
+               cat("status ", toString(plan.status), " says there is no plan, but the plan has ",
+                   plan.trips.size(), " trips"));
   report.trips_checked = plan.status == PlanStatus::Solved ||
                          (plan.status == PlanStatus::Timeout && !plan.trips.empty());
   for (const Trip& t : plan.trips) report.makespan = std::max(report.makespan, t.drop_end);
@@ -86,12 +93,19 @@ ValidationReport validatePlan(const Instance& instance, const Plan& plan,
       ctx.report(ViolationKind::Makespan, -1, Violation::kNone, plan.makespan, report.makespan,
                  cat("makespan ", plan.makespan, " != largest drop_end ", report.makespan));
     // A valid plan's makespan is an upper bound of the optimum, so a claimed lower bound above
-    // it is false. T1 / k is one by MODEL.md "Reachable" (the paper's Prop. III.1).
+    // it is false: MODEL.md "Reachable" requires lower_bound to hold for every plan of the model.
     if (!(plan.lower_bound <= report.makespan + tol.time))
       ctx.report(ViolationKind::LowerBound, -1, Violation::kNone, plan.lower_bound,
                  report.makespan,
                  cat("lower_bound ", plan.lower_bound, " > makespan ", report.makespan));
-    if (plan.single_robot_optimum && plan.robots >= 1) {
+    // T1 / k (the paper's Prop. III.1) bounds only plans with one exit whose returns retrace
+    // their paths (MODEL.md "Reachable"); a return by a shorter way, or to a nearer exit, can
+    // legitimately beat it, so other plans are not held to it.
+    const bool retracing =
+        instance.exitCount() == 1 &&
+        std::all_of(plan.trips.begin(), plan.trips.end(),
+                    [&](const Trip& t) { return validate::retracesPath(t, tol.length); });
+    if (retracing && plan.single_robot_optimum && plan.robots >= 1) {
       const double bound = *plan.single_robot_optimum / plan.robots;
       if (!(bound <= report.makespan + tol.time))
         ctx.report(ViolationKind::LowerBound, -1, Violation::kNone, bound, report.makespan,

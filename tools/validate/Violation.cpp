@@ -11,6 +11,7 @@ const char* toString(ViolationKind kind) {
     case ViolationKind::InstanceName: return "instance-name";
     case ViolationKind::RobotCount: return "robot-count";
     case ViolationKind::LowerBound: return "lower-bound";
+    case ViolationKind::StatusCarriesTrips: return "status-carries-trips";
     case ViolationKind::RobotIndex: return "robot-index";
     case ViolationKind::ExitIndex: return "exit-index";
     case ViolationKind::UnknownObject: return "unknown-object";
@@ -26,13 +27,11 @@ const char* toString(ViolationKind kind) {
     case ViolationKind::PickTooShort: return "pick-too-short";
     case ViolationKind::ReturnStart: return "return-start";
     case ViolationKind::ReturnEnd: return "return-end";
-    case ViolationKind::NoRetrace: return "no-retrace";
     case ViolationKind::DropBeforeArrival: return "drop-before-arrival";
     case ViolationKind::DropTooShort: return "drop-too-short";
     case ViolationKind::ExitCapacity: return "exit-capacity";
     case ViolationKind::TripOverlap: return "trip-overlap";
     case ViolationKind::NegativeTime: return "negative-time";
-    case ViolationKind::RobotRelocated: return "robot-relocated";
     case ViolationKind::Collision: return "collision";
     case ViolationKind::Makespan: return "makespan";
     case ViolationKind::Separation: return "separation";

@@ -10,14 +10,15 @@ namespace mrcr {
 enum class ViolationKind {
   InstanceName,      // Plan file: "instance" names the instance
   RobotCount,        // Instance: k >= 1
-  LowerBound,        // Reachable: lower_bound and T1 / k are lower bounds of a valid makespan
+  LowerBound,        // Reachable: lower_bound (and T1 / k where it is one) <= a valid makespan
+  StatusCarriesTrips,// Plan file: an infeasible or out_of_memory plan carries no trips
   RobotIndex,        // Instance: robots 0..k-1
   ExitIndex,         // Instance: exits of the file
   UnknownObject,     // Plan file: "object" is an object id of the instance
   ObjectTwice,       // A trip: every object is lifted exactly once
   ObjectNever,       //   "
   EmptyLeg,          // Motion: a path or return has at least one waypoint
-  PathStart,         // A trip 1: path starts at the exit's home
+  PathStart,         // A trip 1: path starts at the home of the exit the robot is at
   PathEnd,           // A trip 1: path ends at the grasp point
   TimeOrder,         // Motion: waypoint times never decrease
   TooFast,           // Motion: speed at most v
@@ -25,15 +26,13 @@ enum class ViolationKind {
   GraspReach,        // Instance: dist(grasp, rectangle) in [r, r+g]
   PickTooShort,      // A trip 2: lift >= t_arrive + pick_time
   ReturnStart,       // A trip 3: return starts at the grasp point at time lift
-  ReturnEnd,         // A trip 3: return ends at the exit's home
-  NoRetrace,         // A trip 3: return goes through the path's points in reverse order
+  ReturnEnd,         // A trip 3: return ends at the home of the trip's exit
   DropBeforeArrival, // A trip 4: drop_start >= arrival home
   DropTooShort,      // A trip 4: drop_end >= drop_start + drop_time
   ExitCapacity,      // A trip 4: at most capacity robots dropping at the same instant
   TripOverlap,       // A trip: next departure >= previous drop_end
   NegativeTime,      // Motion: times start at 0 (a robot's first departure)
-  RobotRelocated,    // Instance / A trip: a robot departs from where it last stood
-  Collision,         // Motion: distance to every present object >= r
+  Collision,         // Motion: distance to every present object and static obstacle >= r
   Makespan,          // A trip: makespan = the largest drop_end
   Separation,        // Motion: a plan claiming separation keeps robots inside >= 2r apart
 };
@@ -48,6 +47,7 @@ struct Violation {
   int robot = -1;
   int object = -1;        // file id of the trip's object (or of the object the rule is about)
   int obstacle = -1;      // collision: file id of the object hit
+  int static_obstacle = -1;  // collision: index of the static obstacle hit
   double time = kNone;    // the instant of the violation, when it has one
   double measured = kNone;
   double limit = kNone;
