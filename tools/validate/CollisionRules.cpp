@@ -11,6 +11,10 @@
 #include <limits>
 #include <map>
 #include <tuple>
+#include <utility>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
 
 #include "tools/validate/Checks.hpp"
 #include "tools/validate/RectDistance.hpp"
@@ -19,6 +23,12 @@ namespace mrcr::validate {
 namespace {
 
 constexpr double kForever = std::numeric_limits<double>::infinity();
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using IndexPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using IndexBox = bg::model::box<IndexPoint>;
+using IndexEntry = std::pair<IndexBox, int>;
 
 enum class Leg { Path, Pick, Return };
 
@@ -79,11 +89,26 @@ void checkCollisions(CheckContext& ctx) {
   for (const Object& o : in.obstacles) rects.emplace_back(o);
   const int n = in.size();
   auto gone = [&](int o) { return o < n ? ctx.lift_time[o] : kForever; };
+  // Only a candidate filter: Boost's R-tree of each rectangle's circumscribed disc grown by r,
+  // so a segment is tested (exactly, by RectDistance) only against rectangles near it. An
+  // executed plan has hundreds of thousands of segments.
+  std::vector<IndexEntry> entries;
+  for (int o = 0; o < static_cast<int>(rects.size()); ++o) {
+    const Vec2 c = rects[o].center();
+    const double reach = rects[o].circumradius() + r;
+    entries.push_back({IndexBox({c.x() - reach, c.y() - reach}, {c.x() + reach, c.y() + reach}), o});
+  }
+  const bgi::rtree<IndexEntry, bgi::quadratic<16>> index(entries.begin(), entries.end());
+  std::vector<IndexEntry> near_segment;
 
   // The deepest contact per (trip, leg, object): one line per offence, not one per segment.
   std::map<std::tuple<int, Leg, int>, Contact> worst;
   for (const Motion& m : timelines(ctx)) {
-    for (int o = 0; o < static_cast<int>(rects.size()); ++o) {
+    const IndexBox span({std::min(m.a.x(), m.b.x()), std::min(m.a.y(), m.b.y())},
+                        {std::max(m.a.x(), m.b.x()), std::max(m.a.y(), m.b.y())});
+    near_segment.clear();
+    index.query(bgi::intersects(span), std::back_inserter(near_segment));
+    for (const auto& [box, o] : near_segment) {
       const double until = gone(o);
       if (!(m.ta < until)) continue;
       const Rectangle& rect = rects[o];
