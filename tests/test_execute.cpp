@@ -22,8 +22,8 @@ using namespace mrcr::test;
 namespace {
 
 // Two exits facing each other; robot 0 (south, x = 5.2) and robot 1 (north, x = 4.7) head for
-// objects beyond a corridor of two walls (objects never lifted) that is too narrow for them to
-// pass side by side: they meet head-on in it, going and coming back.
+// objects beyond a corridor between two static obstacles that is too narrow for them to pass
+// side by side: they meet head-on in it, going and coming back.
 struct HeadOn {
   Instance in;
   Plan plan;
@@ -38,13 +38,12 @@ HeadOn headOnCorridor() {
   const double half_pi = M_PI / 2;
   addBox(in, 5.2, 8.0, 0.4, 0.2, half_pi);  // 0: robot 0's object
   addBox(in, 4.7, 2.0, 0.4, 0.2, half_pi);  // 1: robot 1's object
-  addBox(in, 3.9, 5.0, 1.0, 2.0);           // 2, 3: the corridor's walls, x in [4.4, 5.5]
-  addBox(in, 6.0, 5.0, 1.0, 2.0);
+  // x in [4.39, 5.51]: centres fit in [4.69, 5.21], less than 2 r side by side.
+  in.obstacles = {makeObject(0, {3.89, 5.0}, 1.0, 2.0), makeObject(1, {6.01, 5.0}, 1.0, 2.0)};
   Trip a = makeTrip(in, 0, 0, {in.home(0), Vec2(5.2, 7.8 - 0.35)}, 0);
   Trip b = makeTrip(in, 1, 1, {in.home(1), Vec2(4.7, 2.2 + 0.35)}, 0);
   b.exit = 1;
   h.plan = makePlan(in, 2, {a, b});
-  h.plan.status = PlanStatus::Timeout;  // the walls stay
   return h;
 }
 
@@ -81,7 +80,7 @@ TEST_CASE("execute: four robots crossing in the middle complete, >= 2r apart", "
   for (const Violation& v : executedViolations(in, plan)) FAIL(describe(v));
   const ValidationReport planned = validatePlan(in, plan);
   REQUIRE(planned.closest_robots);
-  CHECK(planned.closest_robots->distance < 2 * in.robot.radius);  // the plan itself collides
+  CHECK(planned.closest_robots->distance < 1.0);  // they meet in the middle, ORCA has to act
   executeValidated(in, plan);
 }
 

@@ -46,6 +46,7 @@ struct RobotAgent {
 
   YieldMode yield = YieldMode::None;
   double backed = 0;        // distance backed off so far
+  double backoff_since = 0; // when backing off began
   double backoff_until = 0; // backing off ends by then even when blocked
   bool backoff_failed = false;  // its last back-off was blocked: the other one yields next time
   double hold_until = 0;

@@ -204,6 +204,14 @@ Preference Simulation::backOff(RobotAgent& a, double t) {
     a.hold_until = t + opt_.hold_seconds;
     return {};
   }
+  if (t - a.backoff_since >= 1.0 && a.backed < 0.1 * opt_.backoff_distance) {
+    // Its own trajectory is blocked (by the robot it yields to, typically): it escapes in a
+    // seeded direction instead; ORCA and the exact checks keep that motion safe.
+    const double angle = 2 * M_PI * hashUniform(opt_.seed, a.id, static_cast<std::uint64_t>(a.stall_record), 3);
+    Preference pref;
+    pref.velocity = speed_ * Vec2(std::cos(angle), std::sin(angle));
+    return pref;
+  }
   return towards(a.p, a.crumbs.back().p, dt_, speed_);
 }
 

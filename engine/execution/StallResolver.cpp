@@ -73,6 +73,7 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   y.backoff_failed = false;
   y.yield = YieldMode::BackOff;
   y.backed = 0;
+  y.backoff_since = now;
   y.backoff_until = now + options_.backoff_distance / speed_ + options_.stall_seconds;
   y.stall_record = static_cast<int>(records_.size());
   records_.push_back(record);

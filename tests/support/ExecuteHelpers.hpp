@@ -19,14 +19,8 @@ inline ExecutionOptions quietExecution(std::uint64_t seed = 1) {
   return o;
 }
 
-// The violations of an executed plan, except one kind: the validator still checks that a return
-// retraces its path, a rule MODEL.md ("A trip" 3) has dropped ("it need not retrace path"), and
-// an executed return cannot retrace the executed path (other robots make each leg different).
 inline std::vector<Violation> executedViolations(const Instance& in, const Plan& executed) {
-  std::vector<Violation> out;
-  for (const Violation& v : validatePlan(in, executed).violations)
-    if (v.kind != ViolationKind::NoRetrace) out.push_back(v);
-  return out;
+  return validatePlan(in, executed).violations;
 }
 
 inline Plan executeValidated(const Instance& in, const Plan& plan, const ExecutionOptions& options = quietExecution()) {
