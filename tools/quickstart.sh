@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start, command 1: installs what is missing, builds Release and runs the main job on the
-# bundled default instance: reachability, a 2-robot plan, its validation and an SVG picture.
+# bundled default instance: reachability, a 2-robot plan, its validation, its execution with
+# collision avoidance among the robots (validated as a separated plan) and an SVG picture.
 # Output goes to out/ (override with OUT=dir).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,5 +17,8 @@ echo "== $inst: reachability at the start"
 echo "== planning with k = 2 robots (dp)"
 "$mrcr" solve "$inst" --robots 2 --planner dp --time-limit 60 -o "$out/default.plan.json"
 "$mrcr" validate "$inst" "$out/default.plan.json"
+echo "== executing the plan with ORCA among the robots (paper Sec. V)"
+"$mrcr" execute "$inst" "$out/default.plan.json" -o "$out/default.executed.json"
+"$mrcr" validate "$inst" "$out/default.executed.json"
 "$mrcr" render "$inst" "$out/default.plan.json" -o "$out/default.svg"
-echo "== wrote $out/default.plan.json and $out/default.svg"
+echo "== wrote $out/default.plan.json, $out/default.executed.json and $out/default.svg"
