@@ -44,12 +44,22 @@ std::string formatSize(double size) {
   return buffer;
 }
 
+std::optional<std::vector<Object>> sampleLayout(LayoutKind kind, const Instance& room, int n, Xoshiro256& rng) {
+  switch (kind) {
+    case LayoutKind::Scattered: return sampleScatteredLayout(room, n, rng);
+    case LayoutKind::Cluttered: return sampleClutteredLayout(room, n, rng);
+    case LayoutKind::Pile: return samplePileLayout(room, n, rng);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 LayoutKind layoutKindFromString(const std::string& s) {
   if (s == "scattered") return LayoutKind::Scattered;
   if (s == "cluttered") return LayoutKind::Cluttered;
-  throw InputError("--kind: expected scattered or cluttered, got '" + s + "'");
+  if (s == "pile") return LayoutKind::Pile;
+  throw InputError("--kind: expected scattered, cluttered or pile, got '" + s + "'");
 }
 
 ExitWidth exitWidthFromString(const std::string& s) {
@@ -58,8 +68,17 @@ ExitWidth exitWidthFromString(const std::string& s) {
   throw InputError("--exit: expected narrow or wide, got '" + s + "'");
 }
 
+std::string layoutKindName(LayoutKind kind) {
+  switch (kind) {
+    case LayoutKind::Scattered: return "scattered";
+    case LayoutKind::Cluttered: return "cluttered";
+    case LayoutKind::Pile: return "pile";
+  }
+  return "scattered";
+}
+
 std::string generatedInstanceName(const GeneratorOptions& options) {
-  return std::string(options.kind == LayoutKind::Cluttered ? "cluttered" : "scattered") + "-n" +
+  return layoutKindName(options.kind) + "-n" +
          std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
          (options.exit == ExitWidth::Wide ? "-wide" : "") +
          (options.size != 10 ? "-w" + formatSize(options.size) : std::string());
@@ -76,9 +95,7 @@ GeneratedInstance generateInstance(const GeneratorOptions& options) {
   // same objects, so the two exits can be compared on equal rooms.
   Xoshiro256 rng(options.seed);
   for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
-    auto objects = options.kind == LayoutKind::Cluttered
-                       ? sampleClutteredLayout(room, options.objects, rng)
-                       : sampleScatteredLayout(room, options.objects, rng);
+    auto objects = sampleLayout(options.kind, room, options.objects, rng);
     if (!objects) continue;
     GeneratedInstance out;
     out.instance = room;

@@ -1,5 +1,8 @@
-// InstanceGenerator: `mrcr generate` (issue #2 item 3). Random, feasible instances of the paper's
-// two test environments (Sec. V, Fig. 7) with the defaults of MODEL.md ("Defaults of the
+// InstanceGenerator: `mrcr generate`. Random, feasible instances of the paper's two test
+// environments (Sec. V, Fig. 7), `scattered` and `cluttered`, plus `pile` (the cluttered rooms of
+// earlier releases, kept so earlier results can be reproduced); ObjectLayouts.hpp says what each
+// kind draws (pile count, spread, placement) and LayoutSampling.hpp the object sizes. Rooms
+// have the defaults of MODEL.md ("Defaults of the
 // generator": W = H = 10, r = 0.3, v = 1, one south exit at offset 5, narrow = width 1.0 and
 // capacity 1, wide = width 2.0 and capacity 2). The same options give the same instance, byte for
 // byte, on every machine: all randomness is Xoshiro256 with hand-written sampling.
@@ -13,7 +16,7 @@
 
 namespace mrcr {
 
-enum class LayoutKind { Scattered, Cluttered };
+enum class LayoutKind { Scattered, Cluttered, Pile };
 enum class ExitWidth { Narrow, Wide };
 
 struct GeneratorOptions {
@@ -27,11 +30,13 @@ struct GeneratorOptions {
   double size = 10;
 };
 
-// Throw InputError for names other than scattered|cluttered and narrow|wide.
+// Throw InputError for names other than scattered|cluttered|pile and narrow|wide.
 LayoutKind layoutKindFromString(const std::string& s);
 ExitWidth exitWidthFromString(const std::string& s);
 
-// "cluttered-n12-s3", plus "-wide" for the wide exit and "-w30" for a 30 m room.
+// "cluttered-n12-s3", plus "-wide" for the wide exit and "-w30" for a 30 m room; "pile-n12-s3" for
+// kind pile (whose rooms equal those that earlier releases named "cluttered-n12-s3", name aside).
+std::string layoutKindName(LayoutKind kind);
 std::string generatedInstanceName(const GeneratorOptions& options);
 
 struct GeneratedInstance {

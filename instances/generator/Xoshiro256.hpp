@@ -1,5 +1,5 @@
-// Xoshiro256**: the generator's own random numbers (issue #2 item 3: instances are byte-identical
-// on every machine). std::mt19937 would be portable, but std:: distributions and std::shuffle are
+// Xoshiro256**: the generator's own random numbers (instances are byte-identical on every
+// machine). std::mt19937 would be portable, but std:: distributions and std::shuffle are
 // not specified bit for bit and differ between standard libraries, so sampling is done here too:
 // doubles from the top 53 bits, integers by rejection. Seeding expands the seed with SplitMix64,
 // as the xoshiro authors recommend (Blackman & Vigna, "Scrambled linear pseudorandom number

@@ -1,5 +1,5 @@
-// `mrcr generate`: writes a random feasible instance (issue #2 item 3; InstanceGenerator.hpp)
-// and prints the share of objects unreachable at the start.
+// `mrcr generate`: writes a random feasible instance (InstanceGenerator.hpp; paper Sec. V) and
+// prints the share of objects unreachable at the start.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -37,11 +37,13 @@ int runGenerate(const GenerateArgs& a) {
 }
 
 mrcr::cli::RegisterCommand reg{
-    "generate", "Write a random feasible instance (scattered or cluttered, as in the paper's Fig. 7)",
+    "generate", "Write a random feasible instance (scattered, cluttered or pile; the paper's Fig. 7)",
     [](CLI::App& sub) {
       auto a = std::make_shared<GenerateArgs>();
-      sub.add_option("--kind", a->kind, "scattered | cluttered")
-          ->check(CLI::IsMember({"scattered", "cluttered"}))
+      sub.add_option("--kind", a->kind,
+                     "scattered | cluttered (1-3 varied piles) | pile (the cluttered rooms of earlier "
+                     "releases, byte for byte)")
+          ->check(CLI::IsMember({"scattered", "cluttered", "pile"}))
           ->capture_default_str();
       sub.add_option("--objects,-n", a->objects, "number of objects")->capture_default_str();
       sub.add_option("--seed,-s", a->seed, "random seed (same seed, same file on every machine)")

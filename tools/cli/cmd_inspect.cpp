@@ -1,4 +1,4 @@
-// `mrcr inspect INSTANCE [--json]` (issue #2 item 7): the state at time 0 as the motion oracle
+// `mrcr inspect INSTANCE [--json]` (MODEL.md "Reachable"): the state at time 0 as the motion oracle
 // sees it. For every object: reachable or not with every object present, d(o, S) for the
 // reachable ones, and for the unreachable ones the objects that block it.
 //
@@ -8,6 +8,8 @@
 // near neighbours, the objects one would call "in the way". It is empty for reachable objects
 // and for an object that is unreachable even alone (walled in by the room itself; such an
 // instance is infeasible and `mrcr solve` says so).
+//
+// Statistics over rooms (blocked share, chain depth, trip cost): `mrcr stats` (cmd_stats.cpp).
 //
 // --json prints exactly one line:
 //   {"objects": [{"id": 0, "reachable": true, "distance": 4.21, "blocked_by": []}, ...]}
@@ -53,7 +55,7 @@ std::vector<ObjectReport> inspect(const mrcr::Instance& instance) {
   return reports;
 }
 
-// The spacing of the issue's example ("key": value, ", " between items) rather than nlohmann's
+// The spacing of the documented format above ("key": value, ", " between items) rather than nlohmann's
 // compact dump; numbers still go through nlohmann so they print the shortest exact decimal.
 std::string toJsonLine(const std::vector<ObjectReport>& reports) {
   std::string out = "{\"objects\": [";

@@ -1,0 +1,137 @@
+// Kind `cluttered` (ObjectLayouts.hpp; paper Sec. V, Fig. 7 left): one to three piles whose
+// number, sizes, tightness and places are drawn per seed, so that rooms of one n differ in what a
+// trip costs and in how deep the blocking goes; that spread is what lets the experiments of the
+// paper's Sec. VI tell planners apart (rooms that are all alike make every trip cost the same).
+//
+// The drawing rules, in the order of the draws:
+//  1. Pile count: uniform in [lo, hi], lo = ceil(n / 20) (no pile holds more than about 20
+//     objects), hi = max(lo, min(3, floor(n / 4))) (a pile has at least 4 objects): n = 5..7 gives
+//     one pile, 8..11 one or two, 12 and more one to three.
+//  2. Objects per pile: each pile gets min(4, n / piles), every further object joins a pile drawn
+//     uniformly, so piles of one room differ in size.
+//  3. Per pile, its gap between neighbours, uniform in [0.03, 0.25] m (always below a robot's
+//     diameter 2 r = 0.6, so a robot never slips between neighbours: a pile stays a pile), and its
+//     compactness: the number of fitting candidates of which the one nearest the centre is kept,
+//     uniform in [10, 300] (300: grown tight from the inside out; 10: loose, ragged).
+//  4. Pile centres: uniform over the floor at least 0.5 m from each wall (so a pile may press
+//     against a wall or sit in a corner, near the exit or far from it, or in the middle), at least
+//     the pile's estimated radius + 1.2 m from the home (the exit is never buried), and far
+//     enough from the other piles that a robot passes between them.
+//  5. Objects, pile after pile: shapes from kRoomShapes (boxes and one in four a long thin bar),
+//     positions grown as in kind `pile` (nearest the centre of the candidates that fit, the
+//     candidate disc widening when the pile jams).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "instances/generator/LayoutSampling.hpp"
+#include "instances/generator/ObjectLayouts.hpp"
+
+namespace mrcr {
+
+namespace {
+
+constexpr int kMaxPiles = 3;
+constexpr int kMinObjectsPerPile = 5;
+constexpr int kMaxObjectsPerPile = 20;
+constexpr double kMinGap = 0.03, kMaxGap = 0.12;  // m; 0.03 keeps inflated obstacles disjoint
+constexpr int kMinCandidates = 100, kMaxCandidates = 300;
+constexpr double kCentreWallMargin = 0.5;  // m
+constexpr double kExitLane = 1.2;          // m between the home and a pile's estimated rim
+// Density at which a pile's objects (with their gaps) cover its estimated disc, and the factors
+// of the candidate disc, as in kind `pile`.
+constexpr double kPileFill = 0.5;
+constexpr double kPileSpread = 1.2;
+constexpr double kWidening = 1.25;
+constexpr int kMaxWidenings = 8;
+
+struct PileSpec {
+  int objects = 0;
+  double gap = kMinGap;
+  int candidates = kMaxCandidates;
+  Vec2 centre{0, 0};
+};
+
+int uniformInt(Xoshiro256& rng, int lo, int hi) {
+  return lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
+}
+
+// Radius of the disc that `objects` objects of mean size, each padded by `gap`, cover at density
+// kPileFill.
+double pileRadius(int objects, double gap) {
+  const double side = std::sqrt(kRoomShapes.meanArea()) + gap;
+  return std::sqrt(objects * side * side / (kPileFill * std::numbers::pi));
+}
+
+std::vector<PileSpec> drawPiles(int n, Xoshiro256& rng) {
+  const int lo = (n + kMaxObjectsPerPile - 1) / kMaxObjectsPerPile;
+  const int hi = std::max(lo, std::min(kMaxPiles, n / kMinObjectsPerPile));
+  // One pile in half the rooms, two in a third, three in a sixth: a pile needs many objects to
+  // have an inside, so the rooms with few large piles are the ones with long blocking chains.
+  const int drawn = std::array{1, 1, 1, 2, 2, 3}[rng.below(6)];
+  std::vector<PileSpec> piles(std::clamp(drawn, lo, hi));
+  const int count = static_cast<int>(piles.size());
+  const int base = std::min(kMinObjectsPerPile, n / count);
+  for (PileSpec& p : piles) p.objects = base;
+  for (int extra = n - base * count; extra > 0; --extra) ++piles[rng.below(piles.size())].objects;
+  for (PileSpec& p : piles) {
+    p.gap = quantize(rng.uniform(kMinGap, kMaxGap), 1e3);
+    p.candidates = uniformInt(rng, kMinCandidates, kMaxCandidates);
+  }
+  return piles;
+}
+
+bool placeCentres(const Instance& room, std::vector<PileSpec>& piles, Xoshiro256& rng) {
+  const double passage = 2 * room.robot.radius + 0.1;
+  for (std::size_t p = 0; p < piles.size(); ++p) {
+    const double radius = pileRadius(piles[p].objects, piles[p].gap);
+    bool done = false;
+    for (int t = 0; t < kTriesPerObject && !done; ++t) {
+      const double x = rng.uniform(kCentreWallMargin, room.width - kCentreWallMargin);
+      const double y = rng.uniform(kCentreWallMargin, room.height - kCentreWallMargin);
+      const Vec2 c(x, y);
+      const double fromHome = (c - room.home(0)).norm();
+      const double nearest = radius + kExitLane;
+      // Uniform over the floor, a point at distance r from the home would be drawn with density
+      // growing like r; keeping it with probability nearest / r evens that out, so a pile is as
+      // likely near the exit as far from it (sqrt and division are exact IEEE operations).
+      done = fromHome >= nearest && rng.uniform01() * fromHome < nearest;
+      for (std::size_t q = 0; q < p && done; ++q)
+        done = (c - piles[q].centre).norm() >= radius + pileRadius(piles[q].objects, piles[q].gap) + passage;
+      if (done) piles[p].centre = c;
+    }
+    if (!done) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::vector<Object>> sampleClutteredLayout(const Instance& room, int n, Xoshiro256& rng) {
+  std::vector<PileSpec> piles = drawPiles(n, rng);
+  if (!placeCentres(room, piles, rng)) return std::nullopt;
+
+  std::vector<Object> placed;
+  for (const PileSpec& pile : piles) {
+    for (int k = 0; k < pile.objects; ++k) {
+      std::optional<Object> best;
+      double radius = kPileSpread * pileRadius(k + 1, pile.gap);
+      for (int widening = 0; widening < kMaxWidenings && !best; ++widening, radius *= kWidening) {
+        int found = 0;
+        for (int t = 0; t < kTriesPerObject && found < pile.candidates; ++t) {
+          const Vec2 at = pile.centre + radius * uniformInUnitDisc(rng);
+          const Object c = sampleObject(rng, kRoomShapes, static_cast<int>(placed.size()), at.x(), at.y());
+          if (!fitsLayout(room, placed, c, kMinGap, pile.gap)) continue;
+          ++found;
+          if (!best || (c.center - pile.centre).squaredNorm() < (best->center - pile.centre).squaredNorm()) best = c;
+        }
+      }
+      if (!best) return std::nullopt;
+      placed.push_back(*best);
+    }
+  }
+  return placed;
+}
+
+}  // namespace mrcr
