@@ -14,7 +14,7 @@ namespace {
 FamilySpec parseFamily(const ConfigField& f) {
   f.requireObject({"kind", "objects", "seeds", "exit"});
   FamilySpec family;
-  family.kind = f["kind"].choice({"cluttered", "scattered"});
+  family.kind = f["kind"].choice({"cluttered", "scattered", "pile"});
   family.objects = f["objects"].integerList(1);
   family.seeds = f["seeds"].integerList(0);
   family.exits = f.has("exit") ? f["exit"].choices({"narrow", "wide"})

@@ -14,7 +14,7 @@ namespace mrcr::runner {
 // Instances of one generator kind: every (exit, n, seed) combination. Such an instance is read
 // from the bundled directory when it is there, otherwise generated (InstanceSource.hpp).
 struct FamilySpec {
-  std::string kind;                 // "cluttered" | "scattered" (the paper's Fig. 7)
+  std::string kind;                 // "cluttered" | "scattered" (the paper's Fig. 7) | "pile" (earlier releases' cluttered)
   std::vector<int> objects;         // n values
   std::vector<int> seeds;
   std::vector<std::string> exits;   // "narrow" | "wide" (MODEL.md, defaults of the generator)

@@ -38,7 +38,7 @@ double graphOptimum(const DecisionSuccessors& successors, const DecisionState& s
 }  // namespace
 
 TEST_CASE("astar: valid plans that greedy, mcts and crp-dp never beat on small instances", "[astar]") {
-  for (const LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+  for (const LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
     for (const int n : {5, 7}) {
       const Instance in = generated(kind, n, 1);
       for (const bool lookahead : {true, false}) {
@@ -84,7 +84,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
 }
 
 TEST_CASE("astar under a stopped clock returns its incumbent with status timeout", "[astar]") {
-  const Instance in = generated(LayoutKind::Cluttered, 10, 3);
+  const Instance in = generated(LayoutKind::Pile, 10, 3);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   const Problem problem{in, cache};
@@ -112,7 +112,7 @@ TEST_CASE("astar under a stopped clock returns its incumbent with status timeout
 }
 
 TEST_CASE("astar under a small memory budget stops with its incumbent, or out_of_memory without one", "[astar]") {
-  const Instance in = generated(LayoutKind::Cluttered, 10, 4);
+  const Instance in = generated(LayoutKind::Pile, 10, 4);
   const Plan seeded = test::solveValidated(in, {.planner = "astar", .memory_mb = 0.01});
   CHECK(seeded.status == PlanStatus::Timeout);
   CHECK(seeded.stats.at("stopped_by") == "memory");
@@ -131,7 +131,7 @@ TEST_CASE("astar options: unknown names are input errors", "[astar]") {
 }
 
 TEST_CASE("astar with one robot finds the single-robot optimum T1", "[astar]") {
-  for (const LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+  for (const LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
     const Instance in = generated(kind, 8, 5);
     SolveSettings st;
     st.planner = "astar";

@@ -102,7 +102,7 @@ TEST_CASE("a cached answer serves sets that differ outside its care mask", "[cac
 TEST_CASE("concurrent cached answers are exact on a cluttered room where most sets block", "[cache][parallel]") {
   // Unreachable answers are cached by certificate ("S contains B"), reachable ones by care mask
   // levels; mostly-full sets make both kinds common, and threads race on the same misses.
-  const Instance inst = generateInstance({LayoutKind::Cluttered, 20, 7, ExitWidth::Narrow}).instance;
+  const Instance inst = generateInstance({LayoutKind::Pile, 20, 7, ExitWidth::Narrow}).instance;
   const MotionOracle oracle(inst);
   MotionCostCache cache(oracle);
   std::mt19937_64 rng(8);

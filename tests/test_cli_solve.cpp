@@ -16,7 +16,7 @@ using test::runCli;
 TEST_CASE("solve writes a valid plan, prints one summary line, validate and render accept it", "[cli]") {
   test::TempDir dir;
   const std::string inst = dir / "inst.json", plan = dir / "plan.json", svg = dir / "plan.svg";
-  saveInstance(generateInstance({LayoutKind::Cluttered, 8, 2, ExitWidth::Narrow}).instance, inst);
+  saveInstance(generateInstance({LayoutKind::Pile, 8, 2, ExitWidth::Narrow}).instance, inst);
   const auto solved = runCli({"solve", inst, "--robots", "2", "--planner", "greedy", "-o", plan});
   REQUIRE(solved.exit_code == 0);
   CHECK(test::lineCount(solved.out) == 1);

@@ -1,13 +1,20 @@
-// The instance generator (instances/generator; issue #2 item 4): deterministic for a seed, every
-// instance feasible and loadable, `cluttered` with real blocking (on average >= 25% unreachable
-// at the start for n >= 10) and `scattered` with almost none (<= 5%).
+// The instance generator (instances/generator; paper Sec. V, Fig. 7): deterministic for a seed,
+// every instance feasible and loadable; kind `pile` reproduces the cluttered rooms of earlier
+// releases byte for byte; kind `cluttered` varies from seed to seed (pile count, place, size,
+// blocking depth); `scattered` has almost nothing blocked (<= 5%). Object sizes stay inside the
+// documented ranges (LayoutSampling.hpp).
 #include <catch2/catch.hpp>
+#include <set>
 
 #include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/Blocking.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "instances/generator/LayoutSampling.hpp"
+#include "instances/generator/RoomStats.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "instances/io/ObjectGeometry.hpp"
+#include "tests/support/RunCli.hpp"
 
 using namespace mrcr;
 
@@ -29,16 +36,44 @@ bool clearableOneByOne(const Instance& instance) {
   return true;
 }
 
-double meanShare(LayoutKind kind, int n, std::initializer_list<std::uint64_t> seeds) {
+GeneratedInstance generated(LayoutKind kind, int n, std::uint64_t seed, ExitWidth exit = ExitWidth::Narrow) {
+  return generateInstance({kind, n, seed, exit});
+}
+
+double meanShare(LayoutKind kind, int n, int seeds) {
   double sum = 0;
-  for (std::uint64_t seed : seeds) sum += unreachableShare(generateInstance({kind, n, seed, ExitWidth::Narrow}).start);
-  return sum / static_cast<double>(seeds.size());
+  for (int seed = 1; seed <= seeds; ++seed) sum += unreachableShare(generated(kind, n, seed).start);
+  return sum / seeds;
+}
+
+// Objects grouped by "a robot cannot pass between them" (clearance below its diameter), i.e.
+// the piles of a room as one sees them.
+int clusterCount(const Instance& in) {
+  const int n = in.size();
+  std::vector<int> group(n);
+  for (int i = 0; i < n; ++i) group[i] = i;
+  const auto root = [&](int i) {
+    while (group[i] != i) i = group[i];
+    return i;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (objectClearance(in.objects[i], in.objects[j]) < 2 * in.robot.radius) group[root(i)] = root(j);
+  std::set<int> roots;
+  for (int i = 0; i < n; ++i) roots.insert(root(i));
+  return static_cast<int>(roots.size());
+}
+
+Vec2 centroid(const Instance& in) {
+  Vec2 sum(0, 0);
+  for (const Object& o : in.objects) sum += o.center;
+  return sum / in.size();
 }
 
 }  // namespace
 
 TEST_CASE("the same options give the same instance, byte for byte", "[generator]") {
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered, LayoutKind::Pile}) {
     const GeneratorOptions options{kind, 12, 42, ExitWidth::Narrow};
     const std::string a = formatInstance(generateInstance(options).instance);
     CHECK(a == formatInstance(generateInstance(options).instance));
@@ -55,11 +90,35 @@ TEST_CASE("the same options give the same instance, byte for byte", "[generator]
   }
 }
 
+TEST_CASE("kind pile is the cluttered layout of earlier releases, byte for byte", "[generator]") {
+  // tests/data holds files the generator wrote as --kind cluttered before the new layout (two of
+  // the bundled instances/paper files of that time and a large room with three piles).
+  struct Old {
+    const char* file;
+    GeneratorOptions options;
+  };
+  const Old olds[] = {
+      {"cluttered-n15-s1.json", {LayoutKind::Pile, 15, 1, ExitWidth::Narrow}},
+      {"cluttered-n25-s3-wide.json", {LayoutKind::Pile, 25, 3, ExitWidth::Wide}},
+      {"cluttered-n40-s2-w12.json", {LayoutKind::Pile, 40, 2, ExitWidth::Narrow, 12}},
+  };
+  for (const Old& old : olds) {
+    INFO(old.file);
+    const std::string text = test::readWhole(std::string(MRCR_SOURCE_DIR) + "/tests/data/" + old.file);
+    REQUIRE(!text.empty());
+    Instance now = generateInstance(old.options).instance;
+    CHECK(now.name.rfind("pile-", 0) == 0);
+    now.name.replace(0, 4, "cluttered");  // only the kind's name changed
+    CHECK(formatInstance(now) == text);
+  }
+}
+
 TEST_CASE("generated rooms use MODEL.md's defaults and load back unchanged", "[generator]") {
-  const GeneratedInstance narrow = generateInstance({LayoutKind::Cluttered, 10, 3, ExitWidth::Narrow});
-  const GeneratedInstance wide = generateInstance({LayoutKind::Scattered, 10, 3, ExitWidth::Wide});
+  const GeneratedInstance narrow = generated(LayoutKind::Cluttered, 10, 3);
+  const GeneratedInstance wide = generated(LayoutKind::Scattered, 10, 3, ExitWidth::Wide);
   CHECK(narrow.instance.name == "cluttered-n10-s3");
   CHECK(wide.instance.name == "scattered-n10-s3-wide");
+  CHECK(generated(LayoutKind::Pile, 10, 3).instance.name == "pile-n10-s3");
   for (const Instance* in : {&narrow.instance, &wide.instance}) {
     CHECK(in->width == 10);
     CHECK(in->height == 10);
@@ -88,32 +147,88 @@ TEST_CASE("generated rooms use MODEL.md's defaults and load back unchanged", "[g
 }
 
 TEST_CASE("every generated instance is feasible", "[generator]") {
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered})
+  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered, LayoutKind::Pile})
     for (int n : {5, 15, 25})
       for (std::uint64_t seed : {1, 2, 3}) {
-        const Instance in = generateInstance({kind, n, seed, ExitWidth::Narrow}).instance;
+        const Instance in = generated(kind, n, seed).instance;
         INFO(in.name);
         REQUIRE(in.size() == n);
         CHECK(clearableOneByOne(in));
       }
 }
 
-TEST_CASE("large cluttered rooms (more than two piles) are generated and feasible", "[generator]") {
-  // n > 30 needs three or more piles, which the far band of the room cannot hold side by side.
-  for (int n : {40, 50}) {
-    const Instance in = generateInstance({LayoutKind::Cluttered, n, 1, ExitWidth::Narrow}).instance;
-    INFO(in.name);
-    REQUIRE(in.size() == n);
-    CHECK(clearableOneByOne(in));
-  }
+TEST_CASE("large cluttered rooms (more piles than the usual three) are generated and feasible", "[generator]") {
+  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile})
+    for (int n : {40, 50}) {
+      const Instance in = generated(kind, n, 1).instance;
+      INFO(in.name);
+      REQUIRE(in.size() == n);
+      CHECK(clearableOneByOne(in));
+    }
 }
 
-TEST_CASE("cluttered rooms block at least a quarter of the objects, scattered ones almost none", "[generator]") {
-  // Issue #2 item 4, on average over seeds, for n >= 10.
+TEST_CASE("object sizes stay in the documented ranges, bars included", "[generator]") {
+  int bars = 0, objects = 0;
+  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered})
+    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+      for (const Object& o : generated(kind, 15, seed).instance.objects) {
+        ++objects;
+        const bool bar = o.length >= kRoomShapes.thin_length_min;
+        bars += bar;
+        INFO(o.length << " x " << o.width);
+        if (bar) {
+          CHECK(o.length <= kRoomShapes.thin_length_max);
+          CHECK(o.width >= kRoomShapes.thin_width_min);
+          CHECK(o.width <= kRoomShapes.thin_width_max);
+        } else {
+          CHECK(o.length >= kRoomShapes.length_min);
+          CHECK(o.length <= kRoomShapes.length_max);
+          CHECK(o.width >= kRoomShapes.width_min);
+          CHECK(o.width <= kRoomShapes.width_max);
+        }
+      }
+  // One object in four is a bar: of 120, far more than 10 and far fewer than 60.
+  CHECK(bars > 10);
+  CHECK(bars < 60);
+  CHECK(objects == 120);
+}
+
+TEST_CASE("cluttered rooms differ from seed to seed; pile rooms do not", "[generator]") {
+  std::set<int> clusters;
+  double nearest = 1e9, farthest = 0;
+  int deepest = 0;
+  std::vector<double> tripMeans;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Instance in = generated(LayoutKind::Cluttered, 15, seed).instance;
+    clusters.insert(clusterCount(in));
+    const double d = (centroid(in) - in.home(0)).norm();
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+    const RoomStats s = measureRoom(in);
+    deepest = std::max(deepest, s.chain_depth);
+    tripMeans.push_back(s.trip_mean);
+  }
+  CHECK(clusters.size() >= 2);         // the pile count is drawn
+  CHECK(farthest - nearest >= 2.0);    // piles near the exit and far from it
+  CHECK(deepest >= 2);                 // real chains: o1 behind o2 behind o3
+  CHECK(spreadOf(tripMeans).cv >= 0.1);  // rooms whose trips cost differently
+  // The old layout: always the far band, so trips cost alike.
+  std::vector<double> pileTrips;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Instance in = generated(LayoutKind::Pile, 15, seed).instance;
+    CHECK(centroid(in).y() >= 7.5);
+    pileTrips.push_back(measureRoom(in).trip_mean);
+  }
+  CHECK(spreadOf(pileTrips).cv < 0.05);
+}
+
+TEST_CASE("cluttered rooms block a fifth of the objects on average, scattered ones almost none", "[generator]") {
   for (int n : {10, 15, 20}) {
     INFO("n = " << n);
-    CHECK(meanShare(LayoutKind::Cluttered, n, {1, 2, 3, 4}) >= 0.25);
-    CHECK(meanShare(LayoutKind::Scattered, n, {1, 2, 3, 4}) <= 0.05);
+    CHECK(meanShare(LayoutKind::Cluttered, n, 10) >= 0.2);
+    CHECK(meanShare(LayoutKind::Pile, n, 4) >= 0.25);
+    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+      CHECK(unreachableShare(generated(LayoutKind::Scattered, n, seed).start) <= 0.05);
   }
 }
 
@@ -121,5 +236,6 @@ TEST_CASE("bad generator options are input errors", "[generator]") {
   CHECK_THROWS_AS(generateInstance({LayoutKind::Cluttered, 0, 1, ExitWidth::Narrow}), InputError);
   CHECK_THROWS_AS(generateInstance({LayoutKind::Cluttered, kMaxObjects + 1, 1, ExitWidth::Narrow}), InputError);
   CHECK_THROWS_AS(layoutKindFromString("heaps"), InputError);
+  CHECK(layoutKindFromString("pile") == LayoutKind::Pile);
   CHECK_THROWS_AS(exitWidthFromString("huge"), InputError);
 }

@@ -56,7 +56,7 @@ TEST_CASE("greedy on the paper's Fig. 3: lookahead goes straight through a bar b
 
 TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both lookahead settings",
           "[greedy]") {
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered})
+  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile, LayoutKind::Scattered})
     for (std::uint64_t seed : {1u, 2u}) {
       const Instance in = generateInstance({kind, 12, seed, ExitWidth::Narrow}).instance;
       for (int k = 1; k <= 4; ++k)
@@ -73,7 +73,7 @@ TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both look
 }
 
 TEST_CASE("crp-dp deals the optimal single-robot order, with one robot it is T1", "[greedy]") {
-  const Instance in = generateInstance({LayoutKind::Cluttered, 10, 3, ExitWidth::Narrow}).instance;
+  const Instance in = generateInstance({LayoutKind::Pile, 10, 3, ExitWidth::Narrow}).instance;
   const Plan one = solveWith(in, "crp-dp", 1, true);
   REQUIRE(one.single_robot_optimum);
   CHECK(one.makespan == Approx(*one.single_robot_optimum).epsilon(1e-9));

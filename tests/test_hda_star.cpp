@@ -11,7 +11,7 @@ using namespace mrcr;
 
 TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][astar]") {
   const std::vector<Instance> instances = {
-      generateInstance({LayoutKind::Cluttered, 6, 2, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Pile, 6, 2, ExitWidth::Narrow}).instance,
       generateInstance({LayoutKind::Scattered, 6, 5, ExitWidth::Wide}).instance,
       test::randomRoom(5, 11),
   };
@@ -41,7 +41,7 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
 }
 
 TEST_CASE("hda*: a memory stop under two threads keeps a valid incumbent", "[parallel][astar]") {
-  const Instance in = generateInstance({LayoutKind::Cluttered, 9, 6, ExitWidth::Narrow}).instance;
+  const Instance in = generateInstance({LayoutKind::Pile, 9, 6, ExitWidth::Narrow}).instance;
   const Plan p = test::solveValidated(
       in, {.planner = "astar", .threads = 2, .memory_mb = 0.05, .options = {{"warmup", 0}}});
   CHECK(p.status == PlanStatus::Timeout);

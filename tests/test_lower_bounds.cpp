@@ -44,7 +44,7 @@ TEST_CASE("parallel-machine and exit bounds on three equal boxes", "[bounds]") {
 }
 
 TEST_CASE("lower bounds never exceed the best makespan of the timing model", "[bounds]") {
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered})
+  for (LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered})
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       const Instance in = generateInstance({kind, 5, seed, ExitWidth::Narrow}).instance;
       MotionOracle oracle(in);

@@ -34,7 +34,7 @@ Plan runMcts(const Instance& in, int k, bool lookahead, int threads, std::uint64
 }  // namespace
 
 TEST_CASE("mcts plans are valid and the same for a seed on 1 and 2 threads", "[mcts][parallel]") {
-  const Instance in = generateInstance({LayoutKind::Cluttered, 10, 4, ExitWidth::Narrow}).instance;
+  const Instance in = generateInstance({LayoutKind::Pile, 10, 4, ExitWidth::Narrow}).instance;
   for (bool lookahead : {true, false}) {
     INFO("lookahead " << lookahead);
     const nlohmann::json pure = {{"incumbent", false}};
@@ -47,7 +47,7 @@ TEST_CASE("mcts plans are valid and the same for a seed on 1 and 2 threads", "[m
 }
 
 TEST_CASE("mcts with its incumbent is never worse than greedy", "[mcts]") {
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+  for (LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
     const Instance in = generateInstance({kind, 12, 2, ExitWidth::Wide}).instance;
     for (int k : {2, 4}) {
       INFO(in.name << " k=" << k);

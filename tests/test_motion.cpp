@@ -155,7 +155,7 @@ TEST_CASE("paths are valid and close to a much finer oracle on cluttered instanc
 
 TEST_CASE("answers agree on every present set that agrees on care", "[motion]") {
   // The generator's cluttered layouts have real blocking, so both kinds of answer occur.
-  const Instance inst = generateInstance({LayoutKind::Cluttered, 30, 11, ExitWidth::Narrow}).instance;
+  const Instance inst = generateInstance({LayoutKind::Pile, 30, 11, ExitWidth::Narrow}).instance;
   const MotionOracle oracle(inst);
   std::mt19937_64 rng(5);
   int reachable = 0, unreachable = 0;

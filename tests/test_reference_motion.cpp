@@ -86,10 +86,10 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
   // unreachable, reference 7.068 m) and hidden closest points (object 9 of n15-s1001 at 8.103 m,
   // reference 7.900 m); they stay here as regressions.
   std::vector<Instance> rooms = {
-      generateInstance({LayoutKind::Cluttered, 15, 1001, ExitWidth::Narrow}).instance,
-      generateInstance({LayoutKind::Cluttered, 25, 1002, ExitWidth::Wide}).instance,
-      generateInstance({LayoutKind::Cluttered, 20, 2001, ExitWidth::Narrow}).instance,
-      generateInstance({LayoutKind::Cluttered, 12, 2002, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Pile, 15, 1001, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Pile, 25, 1002, ExitWidth::Wide}).instance,
+      generateInstance({LayoutKind::Pile, 20, 2001, ExitWidth::Narrow}).instance,
+      generateInstance({LayoutKind::Pile, 12, 2002, ExitWidth::Narrow}).instance,
       generateInstance({LayoutKind::Scattered, 20, 1003, ExitWidth::Narrow}).instance,
       test::randomRoom(18, 77),
       test::randomRoom(25, 78, 0.02),

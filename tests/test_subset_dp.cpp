@@ -153,7 +153,7 @@ TEST_CASE("dp-pareto uncapped finds the optimum of the DP's cost model; dp never
 }
 
 TEST_CASE("dp and dp-pareto plans validate on generated instances", "[subset_dp][parallel]") {
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile, LayoutKind::Scattered}) {
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       const Instance in = generated(kind, 9, seed, seed == 2 ? ExitWidth::Wide : ExitWidth::Narrow);
       for (bool lookahead : {true, false}) {
@@ -173,7 +173,7 @@ TEST_CASE("dp and dp-pareto plans validate on generated instances", "[subset_dp]
 }
 
 TEST_CASE("dp's result does not depend on the thread count", "[subset_dp][parallel]") {
-  const Instance in = generated(LayoutKind::Cluttered, 12, 3);
+  const Instance in = generated(LayoutKind::Pile, 12, 3);
   for (const std::string planner : {"dp", "dp-pareto"}) {
     const SolveOutcome one = solveWith(in, planner, 2, true, 1);
     const SolveOutcome two = solveWith(in, planner, 2, true, 2);
@@ -191,7 +191,7 @@ TEST_CASE("dp with one robot equals the single-robot optimum T1", "[subset_dp]")
   // oracle's own d (motion=exact). The default blocker trees use d(o, T) for a subset T of S
   // where the oracle is not quite monotone (SubsetDpMotion.hpp), so there the DP may pick a
   // slightly worse order: T1 stays a lower bound, and the gap is small.
-  for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered}) {
+  for (LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
     const Instance in = generated(kind, 9, 4);
     MotionOracle oracle(in);
     MotionCostCache cache(oracle);
@@ -227,7 +227,7 @@ TEST_CASE("dp refuses with out_of_memory when the budget is too small", "[subset
 }
 
 TEST_CASE("dp on timeout returns a valid plan", "[subset_dp]") {
-  const Instance in = generated(LayoutKind::Cluttered, 10, 2);
+  const Instance in = generated(LayoutKind::Pile, 10, 2);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   const Problem problem{in, cache};
@@ -251,7 +251,7 @@ TEST_CASE("dp on timeout returns a valid plan", "[subset_dp]") {
 
 TEST_CASE("a DP prefix completed greedily is a valid plan", "[subset_dp]") {
   // The timeout path from a finished layer: the best sub-plan of layer m, replayed and completed.
-  const Instance in = generated(LayoutKind::Cluttered, 10, 5);
+  const Instance in = generated(LayoutKind::Pile, 10, 5);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   const SubsetDpRun run = runSubsetDp(cache, {2, 1}, Termination(Limits{}));
