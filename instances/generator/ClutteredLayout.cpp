@@ -4,22 +4,28 @@
 // paper's Sec. VI tell planners apart (rooms that are all alike make every trip cost the same).
 //
 // The drawing rules, in the order of the draws:
-//  1. Pile count: uniform in [lo, hi], lo = ceil(n / 20) (no pile holds more than about 20
-//     objects), hi = max(lo, min(3, floor(n / 4))) (a pile has at least 4 objects): n = 5..7 gives
-//     one pile, 8..11 one or two, 12 and more one to three.
-//  2. Objects per pile: each pile gets min(4, n / piles), every further object joins a pile drawn
-//     uniformly, so piles of one room differ in size.
-//  3. Per pile, its gap between neighbours, uniform in [0.03, 0.25] m (always below a robot's
+//  1. Pile count: 1 with probability 1/2, 2 with 1/3, 3 with 1/6 (a pile needs many objects to
+//     have an inside, so few large piles are what gives long blocking chains), clamped to
+//     [lo, hi]: lo = ceil(n / 20) (no pile holds more than about 20 objects), hi = max(lo,
+//     min(3, floor(n / 5))) (a pile has at least 5 objects). So n = 5..9 gives one pile, 10..14
+//     one or two, 15 and more one to three (and more than three only beyond n = 60).
+//  2. Objects per pile: each pile gets min(5, n / piles), every further object joins a pile drawn
+//     uniformly, so the piles of one room differ in size.
+//  3. Per pile, its gap between neighbours, uniform in [0.03, 0.12] m (far below a robot's
 //     diameter 2 r = 0.6, so a robot never slips between neighbours: a pile stays a pile), and its
 //     compactness: the number of fitting candidates of which the one nearest the centre is kept,
-//     uniform in [10, 300] (300: grown tight from the inside out; 10: loose, ragged).
-//  4. Pile centres: uniform over the floor at least 0.5 m from each wall (so a pile may press
-//     against a wall or sit in a corner, near the exit or far from it, or in the middle), at least
-//     the pile's estimated radius + 1.2 m from the home (the exit is never buried), and far
-//     enough from the other piles that a robot passes between them.
+//     uniform in [100, 300] (300: grown tight from the inside out; 100: a more ragged rim).
+//  4. Pile centres: anywhere on the floor at least 0.5 m from each wall (so a pile may press
+//     against a wall or sit in a corner, or stand in the middle), at least the pile's estimated
+//     radius + 1.2 m from the home (the exit is never buried), with the distance from the home
+//     uniform rather than the area (near-exit piles as common as far ones), and far enough from
+//     the other piles that a robot passes between them.
 //  5. Objects, pile after pile: shapes from kRoomShapes (boxes and one in four a long thin bar),
 //     positions grown as in kind `pile` (nearest the centre of the candidates that fit, the
 //     candidate disc widening when the pile jams).
+// Measured over instances/paper (README there): at n = 15 about 29% of the objects are blocked
+// at the start and chains reach depth 3; the mean trip cost varies by a cv of about 0.18 across
+// seeds (0.014 for kind `pile`).
 #include <algorithm>
 #include <array>
 #include <cmath>
