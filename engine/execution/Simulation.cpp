@@ -315,7 +315,8 @@ std::string Simulation::unfinished() const {
     if (a.phase == Phase::Done) continue;
     const char* doing = a.phase == Phase::Path ? "on its path to object" : a.phase == Phase::Return ? "returning object" :
                         a.phase == Phase::Pick ? "picking object" : "waiting to depart for object";
-    std::snprintf(buf, sizeof buf, "%srobot %d at (%.3f, %.3f) %s %d", s.empty() ? "" : ", ", a.id, a.p.x(), a.p.y(), doing,
+    const Vec2 at = a.phase == Phase::Outside ? in_.home(a.exit) : a.p;
+    std::snprintf(buf, sizeof buf, "%srobot %d at (%.3f, %.3f) %s %d", s.empty() ? "" : ", ", a.id, at.x(), at.y(), doing,
                   plan_.trips[a.trips[a.current]].object);
     s += buf;
   }
