@@ -70,6 +70,16 @@ mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.c
           engine/planner/*.cpp engine/planners/*.cpp heuristics/*.cpp parallel/*.cpp
           instances/generator/*.cpp instances/render/*.cpp)
 mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boost Threads::Threads)
+# The plan viewer's page template (instances/viewer: real .html/.js/.css files) embedded into the
+# binary as raw string literals by cmake/EmbedText.cmake: `mrcr view` writes a self-contained page.
+mrcr_glob(VIEWER_ASSETS instances/viewer/*.html instances/viewer/*.css instances/viewer/*.js)
+set(VIEWER_HEADER ${PROJECT_BINARY_DIR}/generated/instances/viewer/ViewerAssets.hpp)
+add_custom_command(OUTPUT ${VIEWER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${VIEWER_HEADER} -DNAMESPACE=mrcr::viewer_assets
+          "-DFILES=${VIEWER_ASSETS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${VIEWER_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake VERBATIM)
+target_sources(mrcr_engine PRIVATE ${VIEWER_HEADER})
+target_include_directories(mrcr_engine PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 mrcr_glob(RUNNER_SRC experiments/*.cpp)
 mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC} DEPS mrcr_engine mrcr_validate)
@@ -105,4 +115,9 @@ if(BUILD_TESTING)
   # the TSan build can run just them: `ctest --preset tsan -L parallel`.
   catch_discover_tests(mrcr_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
                        PROPERTIES TIMEOUT 900 LABELS parallel)
+  # The plan viewer in a real browser (headless chromium): pixels probed where the plan says the
+  # robots are. Exit 77 = skipped (chromium missing outside CI); in CI a missing chromium fails.
+  add_test(NAME browser:view COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/browser/test_view.py
+           --mrcr $<TARGET_FILE:mrcr> --work ${PROJECT_BINARY_DIR}/browser-test)
+  set_tests_properties(browser:view PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
