@@ -1,6 +1,8 @@
 // SvgRender: hand-written SVG of an instance and optionally a plan (SvgRender.hpp).
 #include "instances/render/SvgRender.hpp"
 
+#include "instances/render/SvgPrimitives.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -10,78 +12,21 @@ namespace mrcr {
 
 namespace {
 
-constexpr double kPixelsPerMetre = 60;
-constexpr double kMargin = 30;        // px around the workspace
+using svg::Canvas;
+using svg::escapeXml;
+using svg::fmt;
+using svg::kMargin;
+using svg::kPixelsPerMetre;
+using svg::robotColour;
+
 constexpr double kLegendHeight = 40;  // px below it
 constexpr const char* kReachableFill = "#8fd18f";
 constexpr const char* kBlockedFill = "#f08a7e";
-// Distinct colours for robots (Okabe-Ito palette, readable with colour blindness), reused
-// cyclically beyond eight robots.
-constexpr const char* kRobotColours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7",
-                                         "#56b4e9", "#d55e00", "#f0e442", "#000000"};
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", x);
-  return buf;
-}
-
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// Workspace metres to SVG pixels; SVG's y axis points down.
-struct Canvas {
-  double height;
-  double x(double mx) const { return kMargin + mx * kPixelsPerMetre; }
-  double y(double my) const { return kMargin + (height - my) * kPixelsPerMetre; }
-  std::string point(const Vec2& p) const { return fmt(x(p.x())) + "," + fmt(y(p.y())); }
-};
 
 // Adds "x,y" to an SVG points list.
 void appendPoint(std::string& points, const std::string& xy) {
   if (!points.empty()) points += ' ';
   points += xy;
-}
-
-const char* robotColour(int robot) { return kRobotColours[static_cast<std::size_t>(robot) % std::size(kRobotColours)]; }
-
-// One wall as segments along [0, length], interrupted by the exit gaps on it.
-void drawWall(std::string& svg, const Canvas& c, const Instance& in, Side side) {
-  const bool horizontal = side == Side::South || side == Side::North;
-  const double length = horizontal ? in.width : in.height;
-  std::vector<std::pair<double, double>> gaps;
-  for (const Exit& e : in.exits)
-    if (e.side == side) gaps.emplace_back(e.offset - e.width / 2, e.offset + e.width / 2);
-  std::sort(gaps.begin(), gaps.end());
-  const auto at = [&](double s) -> Vec2 {
-    switch (side) {
-      case Side::South: return {s, 0.0};
-      case Side::North: return {s, in.height};
-      case Side::West: return {0.0, s};
-      case Side::East: return {in.width, s};
-    }
-    return {s, 0.0};
-  };
-  double from = 0;
-  gaps.emplace_back(length, length);
-  for (const auto& [lo, hi] : gaps) {
-    if (lo > from)
-      svg += "  <line x1=\"" + fmt(c.x(at(from).x())) + "\" y1=\"" + fmt(c.y(at(from).y())) + "\" x2=\"" +
-             fmt(c.x(at(lo).x())) + "\" y2=\"" + fmt(c.y(at(lo).y())) +
-             "\" stroke=\"#333\" stroke-width=\"4\" stroke-linecap=\"square\"/>\n";
-    from = std::max(from, hi);
-  }
 }
 
 void drawExitsAndHome(std::string& svg, const Canvas& c, const Instance& in) {
@@ -166,7 +111,7 @@ void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widt
 }  // namespace
 
 std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, const Plan* plan) {
-  const Canvas c{in.height};
+  const Canvas c{in.height, kPixelsPerMetre, kMargin};
   const double widthPx = 2 * kMargin + in.width * kPixelsPerMetre;
   // Room for the swatch rows (about six robots per row) and the plan's caption line.
   const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0);
@@ -178,7 +123,7 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
   svg += "  <rect x=\"0\" y=\"0\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) + "\" fill=\"#ffffff\"/>\n";
   svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(kMargin - 10) + "\" font-size=\"13\">" + escapeXml(in.name) +
          " (" + fmt(in.width) + " m x " + fmt(in.height) + " m, " + std::to_string(in.size()) + " objects)</text>\n";
-  for (Side side : {Side::South, Side::North, Side::West, Side::East}) drawWall(svg, c, in, side);
+  for (Side side : {Side::South, Side::North, Side::West, Side::East}) svg::drawWall(svg, c, in, side);
   drawExitsAndHome(svg, c, in);
   std::vector<int> ranks;
   if (plan) {

@@ -1,4 +1,4 @@
-// SvgRender: the picture of `mrcr render` (issue #2 item 7): the workspace, its walls with the
+// SvgRender: the picture of `mrcr render` (without --time): the workspace, its walls with the
 // exit gap, the home, the objects coloured by reachability at the start and labelled with their
 // ids; with a plan, each robot's paths in its own colour and the objects numbered in removal
 // order (by lift time).

@@ -1,6 +1,9 @@
-// `mrcr render INSTANCE [PLAN] -o FILE.svg` (issue #2 item 7): an SVG picture of an instance, its
-// objects coloured by reachability at the start (motion oracle), optionally with a plan's paths.
+// `mrcr render INSTANCE [PLAN] [--time T] -o FILE.svg`: an SVG picture of an instance, its objects
+// coloured by reachability at the start (motion oracle), optionally with a plan's paths; with
+// --time, the plan's state at time T instead (instances/render/SnapshotSvg.hpp).
+#include <cmath>
 #include <memory>
+#include <optional>
 
 #include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
@@ -8,6 +11,8 @@
 #include "instances/generator/Blocking.hpp"
 #include "instances/io/AtomicFile.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "instances/render/PlanOfInstance.hpp"
+#include "instances/render/SnapshotSvg.hpp"
 #include "instances/render/SvgRender.hpp"
 #include "tools/cli/Command.hpp"
 
@@ -15,32 +20,37 @@ namespace {
 
 struct RenderArgs {
   std::string instance, plan, output;
+  std::optional<double> time;  // --time: draw the state at this instant (s) instead of all paths
 };
 
 int runRender(const RenderArgs& a) {
+  if (a.time && (!std::isfinite(*a.time) || *a.time < 0))
+    throw mrcr::InputError("--time must be a time in seconds, at least 0");
+  if (a.time && a.plan.empty()) throw mrcr::InputError("--time needs a plan to draw the state of");
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
-  const mrcr::MotionOracle oracle(instance);
-  std::vector<bool> reachable;
-  for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
   std::unique_ptr<mrcr::Plan> plan;
   if (!a.plan.empty()) {
     plan = std::make_unique<mrcr::Plan>(mrcr::loadPlan(a.plan));
-    // The renderer trusts object ids; a plan of another instance is bad input, not a crash.
-    for (std::size_t t = 0; t < plan->trips.size(); ++t)
-      if (instance.indexOfId(plan->trips[t].object) < 0)
-        throw mrcr::InputError(a.plan + ": trips[" + std::to_string(t) + "].object " +
-                               std::to_string(plan->trips[t].object) + " is not an object of " +
-                               a.instance);
+    // The renderers trust ids and indices; a plan that does not fit is bad input, not a crash.
+    mrcr::requirePlanOfInstance(instance, a.instance, *plan, a.plan, /*requireSameName=*/false);
   }
+  if (a.time) {
+    mrcr::writeFileAtomically(a.output, mrcr::renderSnapshotSvg(instance, *plan, *a.time));
+    return 0;
+  }
+  const mrcr::MotionOracle oracle(instance);
+  std::vector<bool> reachable;
+  for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
   mrcr::writeFileAtomically(a.output, mrcr::renderSvg(instance, reachable, plan.get()));
   return 0;
 }
 
 mrcr::cli::RegisterCommand reg{
-    "render", "Draw an instance (and a plan) as SVG", [](CLI::App& sub) {
+    "render", "Draw an instance (and a plan, or its state at --time T) as SVG", [](CLI::App& sub) {
       auto a = std::make_shared<RenderArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
       sub.add_option("plan", a->plan, "plan file (mrcr-plan/1) to draw over the instance");
+      sub.add_option("--time,-t", a->time, "draw the plan's state at this time in s: robots, present and carried objects");
       sub.add_option("-o,--output", a->output, "SVG file to write")->required();
       return [a] { return runRender(*a); };
     }};

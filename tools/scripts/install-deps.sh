@@ -2,8 +2,9 @@
 # Installs what the engine needs from Debian 12's packages, only if something is missing.
 # Usage: tools/scripts/install-deps.sh [--with-slurm] [--with-plot]
 set -euo pipefail
+# chromium: the plan viewer's test opens `mrcr view` pages in it, headless (tests/browser).
 pkgs=(g++ cmake ninja-build ccache libtbb-dev libeigen3-dev libboost-dev libboost-graph-dev catch2
-      nlohmann-json3-dev libcli11-dev python3)
+      nlohmann-json3-dev libcli11-dev python3 chromium)
 for a in "$@"; do
   case "$a" in
     --with-slurm) pkgs+=(slurm-wlm munge) ;;
