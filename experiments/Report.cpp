@@ -3,42 +3,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <tuple>
 
 namespace mrcr::runner {
 namespace {
 
-// A row of the table; ordered so that a planner's lines for growing n come together.
-struct Cell {
-  std::string kind, exit, planner;
-  bool lookahead;
-  int robots, objects;
-  bool operator<(const Cell& o) const {
-    // lookahead on before off: the paper's solid lines first
-    return std::make_tuple(kind, exit, planner, !lookahead, robots, objects) <
-           std::make_tuple(o.kind, o.exit, o.planner, !o.lookahead, o.robots, o.objects);
-  }
-};
-
-Cell cellOf(const nlohmann::json& line) {
+ReportCell cellOf(const nlohmann::json& line) {
   // A planner setting's label (PlannerSpec::label) names its lines; plain runs have none.
   const std::string planner = line.value("label", line.value("planner", "?"));
   return {line.value("kind", "?"),      line.value("exit", "?"),  planner,
           line.value("lookahead", true), line.value("robots", 0), line.value("objects", 0)};
-}
-
-std::string meanAndSpread(const std::vector<double>& values, const char* format) {
-  if (values.empty()) return "-";
-  double sum = 0;
-  for (double v : values) sum += v;
-  const double mean = sum / static_cast<double>(values.size());
-  double squares = 0;
-  for (double v : values) squares += (v - mean) * (v - mean);
-  const double sd = values.size() > 1 ? std::sqrt(squares / static_cast<double>(values.size() - 1)) : 0;
-  char text[64];
-  std::snprintf(text, sizeof text, format, mean, sd);
-  return text;
 }
 
 std::string otherStatuses(const std::map<std::string, int>& counts) {
@@ -54,6 +28,30 @@ bool solvedWithMakespan(const nlohmann::json& line) {
 
 }  // namespace
 
+bool ReportCell::operator<(const ReportCell& o) const {
+  // lookahead on before off: the paper's solid lines first
+  return std::make_tuple(kind, exit, planner, !lookahead, robots, objects) <
+         std::make_tuple(o.kind, o.exit, o.planner, !o.lookahead, o.robots, o.objects);
+}
+
+int ReportRow::solved() const {
+  const auto it = statuses.find("solved");
+  return it == statuses.end() ? 0 : it->second;
+}
+
+std::string meanAndSpread(const std::vector<double>& values, const char* format) {
+  if (values.empty()) return "-";
+  double sum = 0;
+  for (double v : values) sum += v;
+  const double mean = sum / static_cast<double>(values.size());
+  double squares = 0;
+  for (double v : values) squares += (v - mean) * (v - mean);
+  const double sd = values.size() > 1 ? std::sqrt(squares / static_cast<double>(values.size() - 1)) : 0;
+  char text[64];
+  std::snprintf(text, sizeof text, format, mean, sd);
+  return text;
+}
+
 double computationSeconds(const nlohmann::json& line) {
   const auto stats = line.find("stats");
   if (stats != line.end() && stats->is_object() && stats->contains("wall_s") && (*stats)["wall_s"].is_number())
@@ -61,42 +59,27 @@ double computationSeconds(const nlohmann::json& line) {
   return line.value("wall_s", 0.0);
 }
 
-std::string markdownReport(const std::vector<nlohmann::json>& lines) {
-  struct Stats {
-    std::map<std::string, int> statuses;
-    std::vector<double> ratios, seconds;
-    int runs = 0;
-  };
-  std::map<Cell, Stats> cells;
+ReportTables reportTables(const std::vector<nlohmann::json>& lines) {
+  std::map<ReportCell, ReportRow> cells;
   // makespan of each solved run by (cell without k, seed, rep) and k, for the speed-up table
   std::map<std::tuple<std::string, std::string, std::string, bool, int, int, int>, std::map<int, double>> paired;
   for (const nlohmann::json& line : lines) {
-    Stats& s = cells[cellOf(line)];
+    const ReportCell c = cellOf(line);
+    ReportRow& s = cells[c];
+    s.cell = c;
     ++s.runs;
     ++s.statuses[line.value("status", "?")];
     if (!solvedWithMakespan(line)) continue;
     if (line["ratio"].is_number()) s.ratios.push_back(line["ratio"].get<double>());
     s.seconds.push_back(computationSeconds(line));
-    const Cell c = cellOf(line);
     paired[{c.kind, c.exit, c.planner, c.lookahead, c.objects, line.value("seed", 0), line.value("rep", 1)}]
           [c.robots] = line["makespan"].get<double>();
   }
-
-  std::string out =
-      "| kind | exit | planner | lookahead | k | n | runs | solved | ratio (mean ± sd) | "
-      "time s (mean ± sd) | other statuses |\n"
-      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
-  for (const auto& [c, s] : cells) {
-    const auto solved = s.statuses.count("solved") ? s.statuses.at("solved") : 0;
-    out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") +
-           " | " + std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " +
-           std::to_string(s.runs) + " | " + std::to_string(solved) + " | " +
-           meanAndSpread(s.ratios, "%.3f ± %.3f") + " | " + meanAndSpread(s.seconds, "%.3g ± %.2g") +
-           " | " + otherStatuses(s.statuses) + " |\n";
-  }
+  ReportTables tables;
+  for (auto& [c, row] : cells) tables.rows.push_back(std::move(row));
 
   // Speed-up of k robots over one: mean over instances solved with both k and k = 1.
-  std::map<Cell, std::vector<double>> speedups;
+  std::map<ReportCell, std::vector<double>> speedups;
   for (const auto& [key, by_k] : paired) {
     const auto one = by_k.find(1);
     if (one == by_k.end()) continue;
@@ -106,11 +89,29 @@ std::string markdownReport(const std::vector<nlohmann::json>& lines) {
                   std::get<4>(key)}]
             .push_back(one->second / makespan);
   }
-  if (!speedups.empty()) {
+  for (auto& [c, values] : speedups) tables.speedups.push_back({c, std::move(values)});
+  return tables;
+}
+
+std::string markdownReport(const std::vector<nlohmann::json>& lines) {
+  const ReportTables tables = reportTables(lines);
+  std::string out =
+      "| kind | exit | planner | lookahead | k | n | runs | solved | ratio (mean ± sd) | "
+      "time s (mean ± sd) | other statuses |\n"
+      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const ReportRow& s : tables.rows) {
+    const ReportCell& c = s.cell;
+    out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") +
+           " | " + std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " +
+           std::to_string(s.runs) + " | " + std::to_string(s.solved()) + " | " +
+           meanAndSpread(s.ratios, "%.3f ± %.3f") + " | " + meanAndSpread(s.seconds, "%.3g ± %.2g") +
+           " | " + otherStatuses(s.statuses) + " |\n";
+  }
+  if (!tables.speedups.empty()) {
     out += "\nSpeed-up over one robot (makespan with k = 1 / makespan with k, same instances):\n\n"
            "| kind | exit | planner | lookahead | k | n | pairs | speed-up (mean ± sd) |\n"
            "|---|---|---|---|---:|---:|---:|---:|\n";
-    for (const auto& [c, values] : speedups)
+    for (const auto& [c, values] : tables.speedups)
       out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") +
              " | " + std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " +
              std::to_string(values.size()) + " | " + meanAndSpread(values, "%.2f ± %.2f") + " |\n";
