@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start, command 1: installs what is missing, builds Release and runs the main job on the
-# bundled default instance: reachability, a 2-robot plan, its validation and an SVG picture.
+# bundled default instance: reachability, a 2-robot plan, its validation, an SVG picture and the
+# animated view (out/default.html).
 # Output goes to out/ (override with OUT=dir).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,4 +18,5 @@ echo "== planning with k = 2 robots (dp)"
 "$mrcr" solve "$inst" --robots 2 --planner dp --time-limit 60 -o "$out/default.plan.json"
 "$mrcr" validate "$inst" "$out/default.plan.json"
 "$mrcr" render "$inst" "$out/default.plan.json" -o "$out/default.svg"
-echo "== wrote $out/default.plan.json and $out/default.svg"
+"$mrcr" view "$inst" "$out/default.plan.json" -o "$out/default.html"
+echo "== wrote $out/default.plan.json, $out/default.svg and $out/default.html (open it in a browser: the plan animated)"
