@@ -85,7 +85,7 @@
   function publishLayout() {
     const page = (el) => { const r = el.getBoundingClientRect(); return [r.left + window.scrollX, r.top + window.scrollY]; };
     const out = {
-      background: Colours.background, robots: Colours.robots, phases: Colours.phases, horizon,
+      background: Colours.background, obstacle: Colours.obstacle, robots: Colours.robots, phases: Colours.phases, horizon,
       panels: panels.map((p) => {
         const [rx, ry] = page(p.room), [gx, gy] = page(p.gantt);
         return { planner: p.plan.planner, label: p.plan.label,

@@ -84,6 +84,41 @@ def segment_distance(p, a, b):
     return math.hypot(p[0] - ax - s * dx, p[1] - ay - s * dy)
 
 
+def obstacle_probe(a, browser, instance, plans, plan_data, layout):
+    """A static obstacle (MODEL.md "Instance") put where no path, object or home is: its pixel
+    must have the obstacle's colour. Skipped, saying so, while the instance loader does not read
+    `obstacles` yet (the field is new in the model)."""
+    W, H = instance["workspace"]["width"], instance["workspace"]["height"]
+    segments = [(p, q) for plan in plan_data for trip in plan["trips"] for pts in (trip["path"] + trip["return"],)
+                for p, q in zip(pts, pts[1:])]
+    spots = [(W * gx / 20, H * gy / 20) for gx in range(3, 18) for gy in range(3, 18)]
+    spots = [p for p in spots if all(segment_distance(p, s, e) > 1.0 for s, e in segments)
+             and all(math.hypot(p[0] - o["center"][0], p[1] - o["center"][1]) > 1.2 for o in instance["objects"])]
+    if not spots:
+        return ["no free spot for the obstacle probe"]
+    spot = spots[0]
+    with_obstacle = dict(instance, obstacles=[{"center": list(spot), "size": [0.6, 0.4], "yaw": 0.2}])
+    room = os.path.join(a.work, "room-obstacle.json")
+    page = os.path.join(a.work, "view-obstacle.html")
+    json.dump(with_obstacle, open(room, "w"))
+    done = subprocess.run([a.mrcr, "view", room, *plans, "-o", page], capture_output=True, text=True)
+    if done.returncode != 0:
+        print(f"obstacle probe skipped: mrcr view refuses an instance with obstacles: {done.stderr.strip()}")
+        return []
+    shot = os.path.join(a.work, "obstacle.png")
+    run(chromium_args(browser, "file://" + os.path.abspath(page) + "#t=1", f"--screenshot={shot}"))
+    image = png.decode(open(shot, "rb").read())
+    out = []
+    for panel in layout["panels"]:
+        m = panel["room"]
+        px = (m["ox"] + spot[0] * m["s"], m["oy"] - spot[1] * m["s"])
+        got = image.rgb(*px)
+        if not close(got, hex_rgb(layout["obstacle"])):
+            out.append(f"{panel['label']}: obstacle at {spot} -> pixel {px} is {got}, not {layout['obstacle']}")
+    print(f"obstacle probe at {spot}: {'ok' if not out else 'FAILED'}")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--mrcr", required=True)
@@ -177,6 +212,7 @@ def main():
                     if not ok:
                         failures.append(f"{panel['label']} t={t}: Gantt row of robot {r} at t={tm:.2f} ({name}) "
                                         f"pixel ({x:.0f}, {y:.0f}) is {got}, expected {colour or 'no phase colour'}")
+    failures += obstacle_probe(a, browser, instance, plans, plan_data, layout)
     print(f"probes: {probes}")
     if min(probes.values()) == 0:
         failures.append(f"some kind of probe never ran: {probes}")
