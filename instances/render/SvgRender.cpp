@@ -1,6 +1,7 @@
 // SvgRender: hand-written SVG of an instance and optionally a plan (SvgRender.hpp).
 #include "instances/render/SvgRender.hpp"
 
+#include "instances/render/LabelPlacer.hpp"
 #include "instances/render/SvgPrimitives.hpp"
 
 #include <algorithm>
@@ -67,8 +68,10 @@ void drawPaths(std::string& svg, const Canvas& c, const Plan& plan) {
   }
 }
 
-void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const std::vector<bool>& reachable,
-                 const std::vector<int>* ranks) {
+// Objects, then their labels placed so that none overlaps another (LabelPlacer: a moved label
+// gets a leader line). Returns the labels that found no room, for the legend.
+std::vector<std::string> drawObjects(std::string& svg, const Canvas& c, const Instance& in,
+                                     const std::vector<bool>& reachable, const std::vector<int>* ranks) {
   for (int i = 0; i < in.size(); ++i) {
     const Object& o = in.objects[i];
     std::string points;
@@ -77,15 +80,31 @@ void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const st
     svg += "  <polygon points=\"" + points + "\" fill=\"" + (ok ? kReachableFill : kBlockedFill) +
            "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) +
            (ok ? ", reachable" : ", blocked") + " at the start</title></polygon>\n";
+  }
+  svg::LabelPlacer placer({0, 0, c.x(in.width) + c.margin, c.y(0) + c.margin});
+  std::vector<std::string> unplaced;
+  for (int i = 0; i < in.size(); ++i) {
+    const Object& o = in.objects[i];
     // With a plan the label is "#rank:id" (removal order first, as that is what a plan shows).
     std::string label = std::to_string(o.id);
     if (ranks && (*ranks)[i] > 0) label = std::string("#") + std::to_string((*ranks)[i]) + ":" + label;
-    svg += "  <text x=\"" + fmt(c.x(o.center.x())) + "\" y=\"" + fmt(c.y(o.center.y()) + 4) +
+    const double ax = c.x(o.center.x()), ay = c.y(o.center.y()), w = 7.0 * static_cast<double>(label.size()) + 2;
+    const auto at = placer.place(ax, ay, w, 13);
+    if (!at) {
+      unplaced.push_back(label);
+      continue;
+    }
+    if (at->leader)
+      svg += "  <line x1=\"" + fmt(ax) + "\" y1=\"" + fmt(ay) + "\" x2=\"" + fmt(at->x) + "\" y2=\"" + fmt(at->y) +
+             "\" stroke=\"#666\" stroke-width=\"0.8\"/>\n";
+    svg += "  <text x=\"" + fmt(at->x) + "\" y=\"" + fmt(at->y + 4) +
            "\" font-size=\"11\" text-anchor=\"middle\" font-weight=\"bold\" fill=\"#111\">" + label + "</text>\n";
   }
+  return unplaced;
 }
 
-void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widthPx) {
+void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widthPx,
+                const std::vector<std::string>& unplaced) {
   double y = c.y(0) + kMargin + 10;
   double x = kMargin;
   const auto swatch = [&](const std::string& fill, const std::string& text) {
@@ -101,6 +120,13 @@ void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widt
   };
   swatch(kReachableFill, "reachable at the start");
   swatch(kBlockedFill, "blocked at the start");
+  if (!unplaced.empty()) {
+    std::string list;
+    for (const std::string& label : unplaced) list += (list.empty() ? "" : ", ") + label;
+    svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 16) + "\" font-size=\"11\">too dense to label: " +
+           escapeXml(list) + "</text>\n";
+    y += 16;
+  }
   if (!plan) return;
   for (int r = 0; r < plan->robots; ++r) swatch(robotColour(r), "robot " + std::to_string(r));
   svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 18) + "\" font-size=\"11\">labels #removal order:id; " +
@@ -113,8 +139,18 @@ void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widt
 std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, const Plan* plan) {
   const Canvas c{in.height, kPixelsPerMetre, kMargin};
   const double widthPx = 2 * kMargin + in.width * kPixelsPerMetre;
-  // Room for the swatch rows (about six robots per row) and the plan's caption line.
-  const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0);
+  std::string body;
+  for (Side side : {Side::South, Side::North, Side::West, Side::East}) svg::drawWall(body, c, in, side);
+  drawExitsAndHome(body, c, in);
+  std::vector<int> ranks;
+  if (plan) {
+    drawPaths(body, c, *plan);
+    ranks = removalRanks(in, *plan);
+  }
+  const std::vector<std::string> unplaced = drawObjects(body, c, in, reachable, plan ? &ranks : nullptr);
+  drawLegend(body, c, plan, widthPx, unplaced);
+  // Room for the swatch rows (about six robots per row), the unlabelled line and the caption.
+  const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0) + (unplaced.empty() ? 0 : 16);
   const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + legendPx;
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) +
@@ -123,16 +159,7 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
   svg += "  <rect x=\"0\" y=\"0\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) + "\" fill=\"#ffffff\"/>\n";
   svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(kMargin - 10) + "\" font-size=\"13\">" + escapeXml(in.name) +
          " (" + fmt(in.width) + " m x " + fmt(in.height) + " m, " + std::to_string(in.size()) + " objects)</text>\n";
-  for (Side side : {Side::South, Side::North, Side::West, Side::East}) svg::drawWall(svg, c, in, side);
-  drawExitsAndHome(svg, c, in);
-  std::vector<int> ranks;
-  if (plan) {
-    drawPaths(svg, c, *plan);
-    ranks = removalRanks(in, *plan);
-  }
-  drawObjects(svg, c, in, reachable, plan ? &ranks : nullptr);
-  drawLegend(svg, c, plan, widthPx);
-  return svg + "</svg>\n";
+  return svg + body + "</svg>\n";
 }
 
 }  // namespace mrcr
