@@ -1,7 +1,10 @@
 // app.js: the viewer page. Reads the data `mrcr view` inlined (#mrcr-data), lays out one panel
 // per plan side by side (room above, Gantt chart below, all on one time axis), and drives them
 // from one clock: slider, play/pause, speed, previous/next event. `#t=42.5` opens at 42.5 s;
-// `#bench=N` draws N frames at spread times and writes the mean frame time into #mrcr-bench.
+// `#bench=N` draws N frames at spread times and writes the mean frame time into #mrcr-bench;
+// `#w=1400&h=1000` lays the page out for that size whatever the window is (a headless browser's
+// viewport changes between loading and its screenshot: a fixed size keeps the published mapping
+// true for the picture).
 // #mrcr-layout receives the world-to-pixel mapping of every panel in page pixels, so that a test
 // can compute where a robot must appear without running this code:
 //   room:  X = ox + x * s,  Y = oy - y * s              (x, y in metres)
@@ -53,6 +56,11 @@
   }
 
   let t = 0, playing = false, lastFrame = null;
+  const startHash = new URLSearchParams(location.hash.slice(1));
+  const fixedSize = startHash.has("w") && startHash.has("h") ? [Number(startHash.get("w")), Number(startHash.get("h"))] : null;
+  if (fixedSize) document.body.style.width = fixedSize[0] + "px";
+  const viewWidth = () => (fixedSize ? fixedSize[0] : document.documentElement.clientWidth);
+  const viewHeight = () => (fixedSize ? fixedSize[1] : window.innerHeight);
 
   function sizeCanvas(canvas, w, h) {
     const dpr = window.devicePixelRatio || 1;
@@ -67,10 +75,10 @@
 
   function layout() {
     const gap = 16;
-    const width = Math.max(240, Math.floor((document.documentElement.clientWidth - gap * (panels.length + 1)) / panels.length));
+    const width = Math.max(240, Math.floor((viewWidth() - gap * (panels.length + 1)) / panels.length));
     const header = document.getElementById("controls").getBoundingClientRect().bottom;
-    const ganttHeight = Math.min(16 * maxRobots + 18, Math.max(80, Math.floor(window.innerHeight * 0.3)));
-    const roomHeight = Math.max(200, window.innerHeight - header - ganttHeight - 90);
+    const ganttHeight = Math.min(16 * maxRobots + 18, Math.max(80, Math.floor(viewHeight() * 0.3)));
+    const roomHeight = Math.max(200, viewHeight() - header - ganttHeight - 90);
     for (const p of panels) {
       p.map = Room.makeMapping(instance, maxRobots, width, roomHeight);
       p.roomCtx = sizeCanvas(p.room, p.map.width, p.map.height);
@@ -123,6 +131,10 @@
     render();
   }
 
+  function hashFor(time) {
+    return "#t=" + time.toFixed(3) + (fixedSize ? "&w=" + fixedSize[0] + "&h=" + fixedSize[1] : "");
+  }
+
   function step(direction) {
     const i = Timeline.upperBound(events, t);
     // events[i - 1] <= t < events[i]; "previous" skips the event we stand on
@@ -131,7 +143,7 @@
     playing = false;
     playButton.textContent = "play";
     setTime(target);
-    history.replaceState(null, "", "#t=" + t.toFixed(3));
+    history.replaceState(null, "", hashFor(t));
   }
 
   function frame(now) {
@@ -153,7 +165,7 @@
       lastFrame = null;
       requestAnimationFrame(frame);
     } else {
-      history.replaceState(null, "", "#t=" + t.toFixed(3));
+      history.replaceState(null, "", hashFor(t));
     }
   });
   slider.addEventListener("input", () => setTime(Number(slider.value)));
@@ -185,7 +197,7 @@
     instance.obstacles.length + " obstacles, " + instance.exits.length + " exit(s)";
 
   layout();
-  const hash = new URLSearchParams(location.hash.slice(1));
+  const hash = startHash;
   setTime(hash.has("t") ? Number(hash.get("t")) : 0);
 
   if (hash.has("bench")) {

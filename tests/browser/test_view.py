@@ -25,6 +25,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import png  # noqa: E402
 
 WINDOW = (1400, 1000)
+# The page lays itself out for this size (app.js: the viewport of headless chromium differs
+# between loading, when --dump-dom reads the mapping, and the screenshot).
+FIXED = f"&w={WINDOW[0]}&h={WINDOW[1]}"
 TOLERANCE = 6  # per channel: the centre of a filled disc is exact; allow for colour management
 
 
@@ -35,8 +38,11 @@ def run(cmd):
     return done.stdout
 
 
+PROFILE = None  # a fresh chromium profile inside --work: nothing read from or left in $HOME
+
+
 def chromium_args(browser, url, *extra):
-    return [browser, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+    return [browser, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", f"--user-data-dir={PROFILE}",
             "--force-device-scale-factor=1", f"--window-size={WINDOW[0]},{WINDOW[1]}",
             "--virtual-time-budget=3000", "--force-color-profile=srgb", *extra, url]
 
@@ -106,7 +112,7 @@ def obstacle_probe(a, browser, instance, plans, plan_data, layout):
         print(f"obstacle probe skipped: mrcr view refuses an instance with obstacles: {done.stderr.strip()}")
         return []
     shot = os.path.join(a.work, "obstacle.png")
-    run(chromium_args(browser, "file://" + os.path.abspath(page) + "#t=1", f"--screenshot={shot}"))
+    run(chromium_args(browser, "file://" + os.path.abspath(page) + "#t=1" + FIXED, f"--screenshot={shot}"))
     image = png.decode(open(shot, "rb").read())
     out = []
     for panel in layout["panels"]:
@@ -132,6 +138,8 @@ def main():
         print("SKIPPED: chromium is not installed (run tools/scripts/install-deps.sh)")
         sys.exit(77)
     os.makedirs(a.work, exist_ok=True)
+    global PROFILE
+    PROFILE = os.path.join(os.path.abspath(a.work), "chromium-profile")
     room, page = os.path.join(a.work, "room.json"), os.path.join(a.work, "view.html")
     plans = [os.path.join(a.work, "plan-k3.json"), os.path.join(a.work, "plan-k2.json")]
     run([a.mrcr, "generate", "--kind", "scattered", "--objects", "8", "--seed", "2", "-o", room])
@@ -143,7 +151,7 @@ def main():
     radius = instance["robot"]["radius"]
     url = "file://" + os.path.abspath(page)
 
-    dom = run(chromium_args(browser, url + "#t=0", "--dump-dom"))
+    dom = run(chromium_args(browser, url + "#t=0" + FIXED, "--dump-dom"))
     layout = json.loads(html.unescape(re.search(r'<pre id="mrcr-layout"[^>]*>(.*?)</pre>', dom, re.S).group(1)))
     background = hex_rgb(layout["background"])
     robot_colours = [hex_rgb(c) for c in layout["robots"]]
@@ -155,7 +163,7 @@ def main():
     failures, probes = [], {"robot": 0, "background": 0, "gantt": 0}
     for t in times:
         shot = os.path.join(a.work, f"t{t}.png")
-        run(chromium_args(browser, f"{url}#t={t}", f"--screenshot={shot}"))
+        run(chromium_args(browser, f"{url}#t={t}{FIXED}", f"--screenshot={shot}"))
         image = png.decode(open(shot, "rb").read())
         if (image.width, image.height) != WINDOW:
             failures.append(f"screenshot is {image.width}x{image.height}, not {WINDOW}")
