@@ -23,6 +23,8 @@ using svg::robotColour;
 constexpr double kLegendHeight = 40;  // px below it
 constexpr const char* kReachableFill = "#8fd18f";
 constexpr const char* kBlockedFill = "#f08a7e";
+constexpr const char* kUnknownFill = "#f2e6a0";   // reachability not computed
+constexpr const char* kObstacleFill = "#9a9a9a";  // static obstacles (MODEL.md "Instance")
 
 // Adds "x,y" to an SVG points list.
 void appendPoint(std::string& points, const std::string& xy) {
@@ -76,10 +78,13 @@ std::vector<std::string> drawObjects(std::string& svg, const Canvas& c, const In
     const Object& o = in.objects[i];
     std::string points;
     for (const Vec2& p : o.corners()) appendPoint(points, c.point(p));
+    const bool known = !reachable.empty();
     const bool ok = i < static_cast<int>(reachable.size()) && reachable[i];
-    svg += "  <polygon points=\"" + points + "\" fill=\"" + (ok ? kReachableFill : kBlockedFill) +
-           "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) +
-           (ok ? ", reachable" : ", blocked") + " at the start</title></polygon>\n";
+    const char* fill = !known ? kUnknownFill : ok ? kReachableFill : kBlockedFill;
+    const char* state = !known ? ", reachability not computed" : ok ? ", reachable at the start" : ", blocked at the start";
+    svg += "  <polygon points=\"" + points + "\" fill=\"" + fill +
+           "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) + state +
+           "</title></polygon>\n";
   }
   svg::LabelPlacer placer({0, 0, c.x(in.width) + c.margin, c.y(0) + c.margin});
   std::vector<std::string> unplaced;
@@ -103,8 +108,18 @@ std::vector<std::string> drawObjects(std::string& svg, const Canvas& c, const In
   return unplaced;
 }
 
-void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widthPx,
-                const std::vector<std::string>& unplaced) {
+void drawObstacles(std::string& svg, const Canvas& c, const Instance& in) {
+  for (const Object& o : in.obstacles) {
+    std::string points;
+    for (const Vec2& p : o.corners()) appendPoint(points, c.point(p));
+    svg += "  <polygon points=\"" + points + "\" fill=\"" + kObstacleFill +
+           "\" stroke=\"#444\" stroke-width=\"1\"><title>obstacle " + std::to_string(o.id) +
+           "</title></polygon>\n";
+  }
+}
+
+void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reachability, const Plan* plan,
+                double widthPx, const std::vector<std::string>& unplaced) {
   double y = c.y(0) + kMargin + 10;
   double x = kMargin;
   const auto swatch = [&](const std::string& fill, const std::string& text) {
@@ -118,8 +133,13 @@ void drawLegend(std::string& svg, const Canvas& c, const Plan* plan, double widt
     svg += "  <text x=\"" + fmt(x + 16) + "\" y=\"" + fmt(y) + "\" font-size=\"11\">" + escapeXml(text) + "</text>\n";
     x += advance;
   };
-  swatch(kReachableFill, "reachable at the start");
-  swatch(kBlockedFill, "blocked at the start");
+  if (reachability) {
+    swatch(kReachableFill, "reachable at the start");
+    swatch(kBlockedFill, "blocked at the start");
+  } else {
+    swatch(kUnknownFill, "object (reachability not computed)");
+  }
+  if (!in.obstacles.empty()) swatch(kObstacleFill, "static obstacle");
   if (!unplaced.empty()) {
     std::string list;
     for (const std::string& label : unplaced) list += (list.empty() ? "" : ", ") + label;
@@ -147,8 +167,9 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
     drawPaths(body, c, *plan);
     ranks = removalRanks(in, *plan);
   }
+  drawObstacles(body, c, in);
   const std::vector<std::string> unplaced = drawObjects(body, c, in, reachable, plan ? &ranks : nullptr);
-  drawLegend(body, c, plan, widthPx, unplaced);
+  drawLegend(body, c, in, !reachable.empty(), plan, widthPx, unplaced);
   // Room for the swatch rows (about six robots per row), the unlabelled line and the caption.
   const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0) + (unplaced.empty() ? 0 : 16);
   const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + legendPx;

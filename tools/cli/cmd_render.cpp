@@ -1,6 +1,6 @@
 // `mrcr render INSTANCE [PLAN] [--time T] -o FILE.svg`: an SVG picture of an instance, its objects
-// coloured by reachability at the start (motion oracle), optionally with a plan's paths; with
-// --time, the plan's state at time T instead (instances/render/SnapshotSvg.hpp).
+// coloured by reachability at the start (motion oracle), static obstacles in grey, optionally with
+// a plan's paths; with --time, the plan's state at time T instead (instances/render/SnapshotSvg.hpp).
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -38,9 +38,13 @@ int runRender(const RenderArgs& a) {
     mrcr::writeFileAtomically(a.output, mrcr::renderSnapshotSvg(instance, *plan, *a.time));
     return 0;
   }
-  const mrcr::MotionOracle oracle(instance);
+  // The motion oracle knows one exit and no static obstacles; elsewhere its colours would lie,
+  // so the picture leaves reachability out.
   std::vector<bool> reachable;
-  for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
+  if (instance.obstacles.empty() && instance.exitCount() == 1) {
+    const mrcr::MotionOracle oracle(instance);
+    for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
+  }
   mrcr::writeFileAtomically(a.output, mrcr::renderSvg(instance, reachable, plan.get()));
   return 0;
 }
