@@ -101,12 +101,24 @@ std::string renderSnapshotSvg(const Instance& in, const Plan& plan, double time)
     if (const auto placed = labels.place(x + rPx + textWidth(s) / 2, y - rPx, textWidth(s), 14))
       drawLabel(labelText, x, y, *placed, s);
   }
+  // Ids go beside their objects, never on one: every present object is blocked first, and an id
+  // starts just above its object's box.
+  std::vector<svg::Box> objectBoxes(in.size());
+  for (int i = 0; i < in.size(); ++i) {
+    if (!state.present[i]) continue;
+    svg::Box& b = objectBoxes[i];
+    b = {1e300, 1e300, -1e300, -1e300};
+    for (const Vec2& p : in.objects[i].corners())
+      b = {std::min(b.x0, c.x(p.x())), std::min(b.y0, c.y(p.y())), std::max(b.x1, c.x(p.x())), std::max(b.y1, c.y(p.y()))};
+    labels.block(b);
+  }
   std::vector<int> unlabelled;
   for (int i = 0; i < in.size(); ++i) {
     if (!state.present[i]) continue;
     const std::string s = std::to_string(in.objects[i].id);
-    const double x = c.x(in.objects[i].center.x()), y = c.y(in.objects[i].center.y());
-    if (const auto placed = labels.place(x, y, textWidth(s), 14)) drawLabel(labelText, x, y, *placed, s);
+    const svg::Box& b = objectBoxes[i];
+    const double x = (b.x0 + b.x1) / 2, y = b.y0 - 8;
+    if (const auto placed = labels.place(x, y, textWidth(s), 14)) drawLabel(labelText, x, b.y0, *placed, s);
     else unlabelled.push_back(i);
   }
 
