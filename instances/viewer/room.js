@@ -58,8 +58,9 @@ const Room = (() => {
     ctx.lineWidth = Math.max(2, 0.06 * map.s);
     ctx.lineCap = "butt";
     const W = instance.width, H = instance.height;
-    const walls = { south: [[0, 0], [W, 0]], north: [[0, H], [W, H]], west: [[0, 0], [0, H]], east: [[W, 0], [W, H]] };
-    for (const [side, [a]] of Object.entries(walls)) {
+    // each wall: the fixed coordinate (y for south/north, x for west/east); the gaps are exits
+    const walls = { south: 0, north: H, west: 0, east: W };
+    for (const [side, level] of Object.entries(walls)) {
       const horizontal = side === "south" || side === "north";
       const length = horizontal ? W : H;
       const gaps = instance.exits.filter((e) => e.side === side)
@@ -68,7 +69,7 @@ const Room = (() => {
       let from = 0;
       for (const [lo, hi] of gaps) {
         if (lo > from) {
-          const p = (u) => horizontal ? [u, a[1]] : [a[0], u];
+          const p = (u) => horizontal ? [u, level] : [level, u];
           const [x0, y0] = p(from), [x1, y1] = p(lo);
           ctx.beginPath();
           ctx.moveTo(map.ox + x0 * map.s, map.oy - y0 * map.s);
