@@ -159,6 +159,16 @@ def main():
     assert len(layout["panels"]) == 2, "one panel per plan"
 
     horizon = max(p["makespan"] for p in plan_data)
+    # the clock shows the time asked for in the URL and the longest makespan; each panel its plan's
+    clock = re.search(r'<span id="clock">(.*?)</span>', run(chromium_args(browser, url + "#t=12.5" + FIXED, "--dump-dom")))
+    if not clock or clock.group(1) != f"t = 12.50 s / makespan {horizon:.2f} s":
+        sys.exit(f"FAILED: the clock at #t=12.5 reads {clock.group(1) if clock else None!r}")
+    headings = re.findall(r"<h2>(.*?)</h2>", dom)
+    if len(headings) != len(plan_data):
+        sys.exit(f"FAILED: {len(headings)} panel headings for {len(plan_data)} plans")
+    for plan, heading in zip(plan_data, headings):
+        if not heading.startswith(plan["planner"]) or f"makespan {plan['makespan']:.2f} s" not in heading:
+            sys.exit(f"FAILED: panel heading {heading!r} does not name planner and makespan {plan['makespan']:.2f}")
     times = [round(horizon * f, 3) for f in (0.07, 0.23, 0.41, 0.58, 0.76)]
     failures, probes = [], {"robot": 0, "background": 0, "gantt": 0}
     for t in times:
