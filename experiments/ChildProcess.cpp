@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/syscall.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,7 +28,25 @@ int openPidfd(pid_t pid) { return static_cast<int>(::syscall(SYS_pidfd_open, pid
 
 }  // namespace
 
-SpawnedChild spawnInOwnGroup(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+bool kernelMemoryLimitsWork() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+  return false;
+#else
+  return true;
+#endif
+#else
+  return true;
+#endif
+}
+
+SpawnedChild spawnInOwnGroup(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                             std::optional<std::int64_t> data_limit_bytes) {
+  struct rlimit data {};
+  const bool limit_data = data_limit_bytes && *data_limit_bytes > 0 && kernelMemoryLimitsWork();
+  if (limit_data) data.rlim_cur = data.rlim_max = static_cast<rlim_t>(*data_limit_bytes);
   // Everything the child needs is prepared before fork(): between fork and exec only
   // async-signal-safe calls are allowed.
   std::vector<char*> args;
@@ -52,6 +71,11 @@ SpawnedChild spawnInOwnGroup(const std::vector<std::string>& argv, const std::fi
     ::dup2(null_fd, STDIN_FILENO);
     ::dup2(log_fd, STDOUT_FILENO);
     ::dup2(log_fd, STDERR_FILENO);
+    if (limit_data && ::setrlimit(RLIMIT_DATA, &data) != 0) {
+      const int err = errno;
+      [[maybe_unused]] auto written = ::write(exec_pipe[1], &err, sizeof err);
+      ::_exit(127);
+    }
     ::execv(args[0], args.data());
     const int err = errno;
     [[maybe_unused]] auto written = ::write(exec_pipe[1], &err, sizeof err);

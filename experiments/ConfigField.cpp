@@ -71,19 +71,25 @@ std::string ConfigField::string() const {
   return value_->get<std::string>();
 }
 
-int ConfigField::integer(int min) const {
-  if (!value_->is_number_integer() || value_->get<long long>() < min ||
-      value_->get<long long>() > std::numeric_limits<int>::max())
-    fail("expected an integer >= " + std::to_string(min) + ", got " + shown(*value_));
+int ConfigField::integer(int min, int max) const {
+  const bool fits = value_->is_number_integer() &&
+                    (value_->is_number_unsigned() ? value_->get<unsigned long long>() <= static_cast<unsigned long long>(max)
+                                                  : value_->get<long long>() >= min && value_->get<long long>() <= max);
+  if (!fits || value_->get<long long>() < min)
+    fail("expected an integer " +
+         (max == std::numeric_limits<int>::max() ? ">= " + std::to_string(min)
+                                                 : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]") +
+         ", got " + shown(*value_));
   return value_->get<int>();
 }
 
-double ConfigField::number(double min_exclusive) const {
+double ConfigField::number(double min_exclusive, double max) const {
   if (!value_->is_number() || !std::isfinite(value_->get<double>()) ||
-      value_->get<double>() <= min_exclusive) {
-    char bound[32];
-    std::snprintf(bound, sizeof bound, "%g", min_exclusive);
-    fail(std::string("expected a number > ") + bound + ", got " + shown(*value_));
+      value_->get<double>() <= min_exclusive || value_->get<double>() > max) {
+    char bound[64];
+    if (max == std::numeric_limits<double>::max()) std::snprintf(bound, sizeof bound, "> %g", min_exclusive);
+    else std::snprintf(bound, sizeof bound, "in (%g, %g]", min_exclusive, max);
+    fail(std::string("expected a number ") + bound + ", got " + shown(*value_));
   }
   return value_->get<double>();
 }
@@ -112,15 +118,17 @@ std::vector<std::string> ConfigField::choices(const std::vector<std::string>& ch
   return out;
 }
 
-std::vector<int> ConfigField::integerList(int min) const {
+std::vector<int> ConfigField::integerList(int min, int max) const {
   std::vector<int> out;
   if (value_->is_object()) {
     requireObject({"from", "to", "step"});
-    const int from = (*this)["from"].integer(min);
+    const int from = (*this)["from"].integer(min, max);
     const ConfigField toField = (*this)["to"];
-    const int to = toField.integer(from);
+    const int to = toField.integer(from, max);
     const auto stepField = optional("step");
     const int step = stepField ? stepField->integer(1) : 1;
+    if ((static_cast<long long>(to) - from) / step + 1 > kMaxListLength)
+      fail("more than " + std::to_string(kMaxListLength) + " values");
     for (long long v = from; v <= to; v += step) out.push_back(static_cast<int>(v));
     return out;
   }
@@ -129,7 +137,7 @@ std::vector<int> ConfigField::integerList(int min) const {
          shown(*value_));
   std::set<int> seen;
   for (const ConfigField& element : elements()) {
-    out.push_back(element.integer(min));
+    out.push_back(element.integer(min, max));
     if (!seen.insert(out.back()).second) element.fail("listed twice");
   }
   return out;

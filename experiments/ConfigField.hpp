@@ -4,6 +4,7 @@
 // (issue #5, item 1; the schema itself is in SweepConfig.cpp and docs/experiments.md).
 #pragma once
 #include <initializer_list>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -31,14 +32,16 @@ class ConfigField {
 
   // Scalars, each failing with the expected type and the value found.
   std::string string() const;
-  int integer(int min) const;
-  double number(double min_exclusive) const;
+  int integer(int min, int max = std::numeric_limits<int>::max()) const;
+  double number(double min_exclusive, double max = std::numeric_limits<double>::max()) const;
   // One of `choices`, e.g. "on"|"off".
   std::string choice(const std::vector<std::string>& choices) const;
   // A choice or a non-empty array of distinct choices: "on", or ["on", "off"].
   std::vector<std::string> choices(const std::vector<std::string>& choices) const;
-  // Integers >= min: [5, 10, 15] or {"from": 5, "to": 15, "step": 5} (step defaults to 1).
-  std::vector<int> integerList(int min) const;
+  // Integers in [min, max]: [5, 10, 15] or {"from": 5, "to": 15, "step": 5} (step defaults
+  // to 1), at most kMaxListLength values.
+  std::vector<int> integerList(int min, int max = std::numeric_limits<int>::max()) const;
+  static constexpr long long kMaxListLength = 100'000;
 
   // How a value looks in a message: short JSON, cut after 40 characters.
   static std::string shown(const nlohmann::json& value);

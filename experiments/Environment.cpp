@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/AtomicFile.hpp"
+#include "instances/io/JsonFile.hpp"
 
 #ifndef MRCR_BUILD_TYPE
 #define MRCR_BUILD_TYPE "unknown"
@@ -97,12 +99,10 @@ nlohmann::json currentEnvironment() {
 void recordSidecar(const fs::path& path, const SweepConfig& config, const SidecarInfo& info) {
   nlohmann::json sidecar;
   if (fs::exists(path)) {
-    std::ifstream in(path);
-    try {
-      sidecar = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error&) {
-      throw InputError(path.string() + ": not a sweep sidecar (malformed JSON)");
-    }
+    sidecar = loadJsonFile(path.string());
+    if (!sidecar.is_object() || !sidecar.contains("sweep") || !sidecar["sweep"].is_string() ||
+        !sidecar.contains("sessions") || !sidecar["sessions"].is_array())
+      throw InputError(path.string() + ": not a sweep sidecar (no \"sweep\" id or \"sessions\")");
     if (sidecar.value("sweep", "") != info.sweep_id)
       throw InputError(path.string() + ": belongs to sweep " + sidecar.value("sweep", "?") +
                        ", not to this config's sweep " + info.sweep_id);
@@ -116,13 +116,8 @@ void recordSidecar(const fs::path& path, const SweepConfig& config, const Sideca
   sidecar["runs_total"] = info.runs_total;
   sidecar["runs_in_slice"] = info.runs_in_slice;
   sidecar["sessions"].push_back(currentEnvironment());
-  const fs::path temp = path.string() + "." + std::to_string(::getpid()) + ".tmp";
-  {
-    std::ofstream out(temp);
-    out << sidecar.dump(2) << "\n";
-    if (!out.flush()) throw InputError(temp.string() + ": cannot write");
-  }
-  fs::rename(temp, path);
+  writeFileAtomically(path.string(),
+                      sidecar.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace mrcr::runner

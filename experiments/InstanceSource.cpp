@@ -1,13 +1,12 @@
 // Resolving and generating the instances of a sweep (see InstanceSource.hpp).
 #include "experiments/InstanceSource.hpp"
 
-#include <unistd.h>
-
 #include <set>
 
 #include "engine/model/InputError.hpp"
 #include "experiments/LogExcerpt.hpp"
 #include "experiments/Supervisor.hpp"
+#include "instances/io/AtomicFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
@@ -22,28 +21,27 @@ void prepareInstances(const std::vector<RunSpec>& runs, const InstanceSource& so
   constexpr double kGenerateLimitS = 120;  // generous: generation takes well under a second
   std::set<fs::path> done;
   Supervisor supervisor;
+  // `generate` writes its instance atomically (AtomicFile.hpp): a run killed meanwhile leaves at
+  // most a temporary of a dead process, removed here, and a log that the next attempt truncates.
+  removeStaleTemporaries(source.generated_dir);
   for (const RunSpec& run : runs) {
     const fs::path target = instancePath(run, source);
     if (fs::exists(target) || !done.insert(target).second) continue;
     fs::create_directories(source.generated_dir);
     const std::string stem = instanceStem(run);
-    const std::string tag = "." + std::to_string(::getpid()) + ".tmp";
-    const fs::path temp = source.generated_dir / (stem + tag + ".json");
-    const fs::path log = source.generated_dir / (stem + tag + ".log");
+    const fs::path log = source.generated_dir / (stem + ".generate.log");
     supervisor.start({source.solver, "generate", "--kind", run.kind, "--objects",
                       std::to_string(run.objects), "--seed", std::to_string(run.seed), "--exit",
-                      run.exit, "-o", temp.string()},
+                      run.exit, "-o", target.string()},
                      log, ChildLimits{kGenerateLimitS, 1, std::nullopt});
     std::vector<std::pair<Supervisor::Ticket, ChildResult>> ended;
     while (ended.empty()) ended = supervisor.wait(std::chrono::milliseconds(1000));
     const ChildResult& result = ended.front().second;
-    if (result.exit_code != 0 || !fs::exists(temp)) {
+    if (result.exit_code != 0 || !fs::exists(target)) {
       const std::string why = logExcerpt(log);
-      fs::remove(temp);
       throw InputError("generating " + stem + ": " + source.solver + " generate failed" +
                        (why.empty() ? "" : ": " + why) + " (log: " + log.string() + ")");
     }
-    fs::rename(temp, target);
     fs::remove(log);
   }
 }

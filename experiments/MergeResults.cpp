@@ -1,13 +1,12 @@
 // Merging shard results and their sidecars (see MergeResults.hpp).
 #include "experiments/MergeResults.hpp"
 
-#include <unistd.h>
-
-#include <fstream>
 #include <map>
 
 #include "engine/model/InputError.hpp"
 #include "experiments/ResultStore.hpp"
+#include "instances/io/AtomicFile.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
@@ -15,13 +14,7 @@ namespace {
 
 void writeAtomically(const fs::path& path, const std::string& text) {
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
-  const fs::path temp = path.string() + "." + std::to_string(::getpid()) + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(temp.string() + ": cannot write");
-  }
-  fs::rename(temp, path);
+  writeFileAtomically(path.string(), text);
 }
 
 // The shards' sidecars as one: the first one's config, every shard's sessions.
@@ -31,13 +24,9 @@ std::optional<nlohmann::json> mergeSidecars(const std::vector<fs::path>& inputs,
   for (const fs::path& input : inputs) {
     const fs::path path = sidecarOf(input);
     if (!fs::exists(path)) continue;
-    std::ifstream in(path);
-    nlohmann::json sidecar;
-    try {
-      sidecar = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error&) {
-      throw InputError(path.string() + ": malformed JSON");
-    }
+    const nlohmann::json sidecar = loadJsonFile(path.string());
+    if (!sidecar.is_object() || !sidecar.contains("sweep") || !sidecar["sweep"].is_string())
+      throw InputError(path.string() + ": not a sweep sidecar (no \"sweep\" id)");
     if (sidecar.value("sweep", "") != sweep_id)
       throw InputError(path.string() + ": belongs to sweep " + sidecar.value("sweep", "?") +
                        ", the results to sweep " + sweep_id);

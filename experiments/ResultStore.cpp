@@ -6,12 +6,11 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <system_error>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
@@ -34,11 +33,7 @@ void writeAll(int fd, const std::string& bytes, const fs::path& path) {
 }  // namespace
 
 ResultFile readResultFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = readInputFile(path.string());
 
   ResultFile file;
   std::map<std::string, std::size_t> line_of_run;
@@ -52,13 +47,15 @@ ResultFile readResultFile(const fs::path& path) {
     bool parsed = end != std::string::npos;
     if (parsed) {
       try {
-        line = nlohmann::json::parse(text.substr(start, end - start));
-      } catch (const nlohmann::json::parse_error&) {
+        line = parseJson(text.substr(start, end - start), "");
+      } catch (const InputError& e) {
+        // what() is ": <position>: <problem>" for the empty source name.
+        if (!last)
+          throw InputError(where + ": not a JSON line" + e.what() + " (the file is damaged: remove that line)");
         parsed = false;
       }
     }
     if (!parsed) {
-      if (!last) throw InputError(where + ": not a JSON line (the file is damaged: remove that line)");
       file.torn_bytes = text.size() - start;
       break;
     }

@@ -6,6 +6,7 @@
 
 #include "experiments/Environment.hpp"
 #include "experiments/LogExcerpt.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
@@ -25,13 +26,12 @@ std::string describeEnd(const ChildResult& r, const std::string& what, const fs:
 // The summary fields of a plan file. Read with nlohmann directly, not the full plan parser:
 // the runner needs only these few fields, and judging the rest is the validator's job.
 std::optional<nlohmann::json> readPlanSummary(const fs::path& plan, std::string& why) {
-  std::ifstream in(plan);
-  if (!in) {
+  if (!fs::exists(plan)) {
     why = "solver exited 0 but wrote no plan";
     return std::nullopt;
   }
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = loadJsonFile(plan.string());
     nlohmann::json summary = {{"status", j.at("status").get<std::string>()},
                               {"makespan", j.value("makespan", nlohmann::json())},
                               {"lower_bound", j.value("lower_bound", nlohmann::json())},
@@ -39,7 +39,7 @@ std::optional<nlohmann::json> readPlanSummary(const fs::path& plan, std::string&
                               {"stats", j.value("stats", nlohmann::json::object())},
                               {"trips", j.contains("trips") ? j["trips"].size() : 0}};
     return summary;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {  // InputError from the loader, nlohmann's from at()
     why = std::string("plan unreadable: ") + e.what();
     return std::nullopt;
   }
@@ -105,8 +105,16 @@ ChildLimits validateLimits(const RunSpec& run) {
   return limits;
 }
 
-RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files) {
+RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files, std::optional<std::int64_t> memory_bytes) {
   RunVerdict verdict;
+  // The kernel's peak resident size (wait4) sees what 50 ms polls can miss: a run that went over
+  // its budget is out_of_memory even when it finished before the next poll.
+  if (memory_bytes && solve.peak_rss_bytes > *memory_bytes && solve.stopped_by != StopReason::WallTime) {
+    verdict.status = RunStatus::OutOfMemory;
+    verdict.error = "peak resident size " + std::to_string(solve.peak_rss_bytes >> 20) +
+                    " MiB over the budget of " + std::to_string(*memory_bytes >> 20) + " MiB";
+    return verdict;
+  }
   if (solve.stopped_by == StopReason::WallTime) {
     verdict.status = RunStatus::Timeout;
     return verdict;

@@ -45,7 +45,9 @@ struct RunVerdict {
   std::optional<std::string> error;    // why it crashed / is invalid
   nlohmann::json plan;                 // the plan's summary fields (no trips); null if none
 };
-RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files);
+// `memory_bytes`: the run's budget; a solve whose peak resident size passed it is out_of_memory.
+RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files,
+                      std::optional<std::int64_t> memory_bytes = std::nullopt);
 void applyValidation(RunVerdict& verdict, const ChildResult& validate, const RunFiles& files);
 
 // The JSON Lines record of a finished run (docs/experiments.md "Results").

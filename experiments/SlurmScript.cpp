@@ -2,9 +2,9 @@
 #include "experiments/SlurmScript.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/AtomicFile.hpp"
 #include "experiments/RunGrid.hpp"
 #include "experiments/Sweep.hpp"
 
@@ -22,15 +22,7 @@ std::string shellQuote(const std::string& s) {
 }
 
 void writeScript(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp);
-    out << text;
-    if (!out.flush()) throw InputError(path.string() + ": cannot write");
-  }
-  fs::permissions(temp, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                            fs::perms::others_read | fs::perms::others_exec);
-  fs::rename(temp, path);
+  writeFileAtomically(path.string(), text, 0755);  // scripts: executable
 }
 
 }  // namespace

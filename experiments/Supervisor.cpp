@@ -35,7 +35,14 @@ Supervisor::~Supervisor() {
 
 Supervisor::Ticket Supervisor::start(const std::vector<std::string>& argv,
                                      const std::filesystem::path& log, const ChildLimits& limits) {
-  const SpawnedChild spawned = spawnInOwnGroup(argv, log);
+  // The kernel's limit sits kKernelHeadroom above the budget: the process image, the thread
+  // stacks and the allocator's slack count towards RLIMIT_DATA but not all towards the resident
+  // size that the budget is about; past the budget the polling (and judgeSolve's check of the
+  // kernel's peak resident size) decide, the kernel only stops what runs away between polls.
+  constexpr std::int64_t kKernelHeadroom = std::int64_t{256} << 20;
+  std::optional<std::int64_t> data_limit;
+  if (limits.memory_bytes) data_limit = *limits.memory_bytes + kKernelHeadroom;
+  const SpawnedChild spawned = spawnInOwnGroup(argv, log, data_limit);
   Child child{spawned.pid, spawned.pidfd, limits, Clock::now(), {}, {}, StopReason::None, 0};
   if (limits.wall_s) child.term_at = child.started + seconds(*limits.wall_s);
   const Ticket ticket = next_ticket_++;

@@ -76,6 +76,10 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
   summary.sweep_id = sweepId(grid);
   summary.results = layout.results;
   summary.runs = slice.size();
+  // Instances first: a generation that fails (too many objects for the room) stops the sweep
+  // before it has written a results file or a sidecar. Existing instances are not regenerated.
+  const InstanceSource source{config.instances_dir, layout.instances_dir, options.solver};
+  prepareInstances(slice, source);
   ResultStore store(layout.results, summary.sweep_id);
   summary.torn_bytes_cut = store.cutTornBytes();
   recordSidecar(layout.sidecar, config,
@@ -86,8 +90,6 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
     if (!store.recorded(run.id)) pending.push_back(run);
   summary.recorded_before = slice.size() - pending.size();
 
-  const InstanceSource source{config.instances_dir, layout.instances_dir, options.solver};
-  prepareInstances(pending, source);
 
   StopSignals stop;
   Supervisor supervisor;
@@ -126,7 +128,7 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
       if (result.stopped_by == StopReason::Shutdown) continue;  // not recorded: the resume reruns it
       if (!a.validating) {
         a.solve = result;
-        a.verdict = judgeSolve(result, a.files);
+        a.verdict = judgeSolve(result, a.files, solveLimits(a.run, config.grace_s).memory_bytes);
         if (a.verdict.needs_validation) {
           if (stopping) continue;
           a.validating = true;

@@ -1,11 +1,14 @@
 // Parsing of the sweep config schema (docs/experiments.md "Config"); issue #5, item 1.
 #include "experiments/SweepConfig.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "engine/model/InputError.hpp"
+#include <algorithm>
+#include <cctype>
+
+#include "engine/model/ObjectSet.hpp"
+#include "engine/planner/Solve.hpp"
 #include "experiments/ConfigField.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
@@ -15,14 +18,28 @@ FamilySpec parseFamily(const ConfigField& f) {
   f.requireObject({"kind", "objects", "seeds", "exit"});
   FamilySpec family;
   family.kind = f["kind"].choice({"cluttered", "scattered"});
-  family.objects = f["objects"].integerList(1);
+  family.objects = f["objects"].integerList(1, kMaxObjects);  // as `mrcr generate --objects`
   family.seeds = f["seeds"].integerList(0);
   family.exits = f.has("exit") ? f["exit"].choices({"narrow", "wide"})
                                : std::vector<std::string>{"narrow"};
   return family;
 }
 
-PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanner) {
+// A sweep's name becomes a folder under results/ and part of Slurm job names: one path
+// component of plain characters, so it can neither leave the output folder nor break a script.
+std::string parseName(const ConfigField& f) {
+  const std::string name = f.string();
+  const bool plain = name.size() <= 100 && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+                     });
+  if (!plain) f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
+                     ConfigField::shown(f.json()));
+  return name;
+}
+
+PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanner,
+                         const PlannerOptionsCheck& checkOptions) {
   PlannerSpec planner;
   std::optional<ConfigField> nameField;
   if (f.json().is_string()) {
@@ -52,7 +69,14 @@ PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanne
   planner.name = nameField->string();
   if (planner.label.empty()) planner.label = planner.name;
   if (isKnownPlanner && !isKnownPlanner(planner.name))
-    nameField->fail("unknown planner \"" + planner.name + "\"");
+    nameField->fail("unknown planner \"" + shownText(planner.name) + "\"");
+  if (checkOptions) {
+    try {
+      checkOptions(planner.name, planner.options);
+    } catch (const InputError& e) {
+      (f.has("options") ? f["options"] : *nameField).fail(e.what());
+    }
+  }
   return planner;
 }
 
@@ -60,30 +84,41 @@ PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanne
 
 SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& source,
                              const std::filesystem::path& base_dir,
-                             const PlannerCheck& isKnownPlanner) {
+                             const PlannerCheck& isKnownPlanner,
+                             const PlannerOptionsCheck& checkOptions) {
   const ConfigField root(document, source);
   root.requireObject({"name", "description", "families", "robots", "planners", "time_limit_s",
                       "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir"});
   SweepConfig config;
   config.source = source;
   config.document = document;
-  config.name = root.has("name") ? root["name"].string()
+  config.name = root.has("name") ? parseName(root["name"])
                                  : std::filesystem::path(source).stem().string();
   if (auto d = root.optional("description")) d->string();
   for (const ConfigField& f : root["families"].elements()) config.families.push_back(parseFamily(f));
-  config.robots = root["robots"].integerList(1);
+  config.robots = root["robots"].integerList(1, kMaxRobots);  // as `mrcr solve --robots`
   for (const ConfigField& f : root["planners"].elements()) {
-    config.planners.push_back(parsePlanner(f, isKnownPlanner));
+    config.planners.push_back(parsePlanner(f, isKnownPlanner, checkOptions));
     for (std::size_t i = 0; i + 1 < config.planners.size(); ++i)
       if (config.planners[i].label == config.planners.back().label)
         f.fail("planner label \"" + config.planners.back().label + "\" is also planners[" +
                std::to_string(i) + "]: give each setting its own \"label\"");
   }
-  if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->number(0);
-  if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->integer(1);
-  if (auto t = root.optional("threads")) config.threads = t->integer(1);
-  if (auto r = root.optional("repetitions")) config.repetitions = r->integer(1);
-  if (auto g = root.optional("grace_s")) config.grace_s = g->number(0);
+  // The same bounds as `mrcr solve` (tools/cli/cmd_solve.cpp), so that no run is refused.
+  if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->number(0, 3.2e7);
+  if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->integer(1, 1'000'000'000);
+  if (auto t = root.optional("threads")) config.threads = t->integer(1, 1024);
+  if (auto r = root.optional("repetitions")) config.repetitions = r->integer(1, 100'000);
+  if (auto g = root.optional("grace_s")) config.grace_s = g->number(0, 86'400);
+  // The grid is expanded in memory; a config whose lists multiply past this is a typo.
+  constexpr double kMaxRuns = 10'000'000;
+  double instances = 0, settings = 0;
+  for (const FamilySpec& f : config.families)
+    instances += double(f.objects.size()) * double(f.seeds.size()) * double(f.exits.size());
+  for (const PlannerSpec& p : config.planners) settings += double(p.lookahead.size());
+  if (const double runs = instances * settings * double(config.robots.size()) * config.repetitions; runs > kMaxRuns)
+    root.fail("the grid has " + std::to_string(static_cast<long long>(runs)) + " runs, more than " +
+              std::to_string(static_cast<long long>(kMaxRuns)));
   if (auto dir = root.optional("instances_dir")) {
     config.instances_dir = fs::absolute(base_dir / dir->string()).lexically_normal();
     if (!std::filesystem::is_directory(*config.instances_dir))
@@ -92,25 +127,10 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   return config;
 }
 
-SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnownPlanner) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann reports a byte offset; people need a line and column.
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i, ++column)
-      if (text[i] == '\n') ++line, column = 0;
-    throw InputError(path + ": line " + std::to_string(line) + ", column " +
-                     std::to_string(column) + ": malformed JSON");
-  }
+SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnownPlanner,
+                            const PlannerOptionsCheck& checkOptions) {
   const auto base_dir = std::filesystem::path(path).parent_path();
-  return parseSweepConfig(document, path, base_dir, isKnownPlanner);
+  return parseSweepConfig(loadJsonFile(path), path, base_dir, isKnownPlanner, checkOptions);
 }
 
 }  // namespace mrcr::runner

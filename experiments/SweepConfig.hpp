@@ -45,11 +45,18 @@ struct SweepConfig {
 // `isKnownPlanner` decides which planner names are accepted (nullptr: any name, used when the
 // solver is overridden by MRCR_SWEEP_SOLVER and defines its own names).
 using PlannerCheck = std::function<bool(const std::string&)>;
+// Checks a planner's options as `mrcr solve` would (checkPlannerOptions), throwing InputError;
+// nullptr: not checked (the test double's planners).
+using PlannerOptionsCheck = std::function<void(const std::string& planner, const nlohmann::json& options)>;
 
+// The whole config is checked here, before a sweep creates anything: a value that would make
+// every run fail (robots: [65], a planner option the planner refuses) is a config error.
 SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& source,
                              const std::filesystem::path& base_dir,
-                             const PlannerCheck& isKnownPlanner);
+                             const PlannerCheck& isKnownPlanner,
+                             const PlannerOptionsCheck& checkOptions = nullptr);
 // Reads `path`; malformed JSON is reported with its line and column.
-SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnownPlanner);
+SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnownPlanner,
+                            const PlannerOptionsCheck& checkOptions = nullptr);
 
 }  // namespace mrcr::runner

@@ -111,12 +111,13 @@ TEST_CASE("astar under a stopped clock returns its incumbent with status timeout
   CHECK(r.makespan <= greedy.makespan);
 }
 
-TEST_CASE("astar under a small memory budget stops with its incumbent, or out_of_memory without one", "[astar]") {
+TEST_CASE("astar under a small memory budget says out_of_memory, with or without an incumbent", "[astar]") {
   const Instance in = generated(LayoutKind::Cluttered, 10, 4);
   const Plan seeded = test::solveValidated(in, {.planner = "astar", .memory_mb = 0.01});
-  CHECK(seeded.status == PlanStatus::Timeout);
+  CHECK(seeded.status == PlanStatus::OutOfMemory);
   CHECK(seeded.stats.at("stopped_by") == "memory");
-  CHECK_FALSE(seeded.trips.empty());
+  CHECK(seeded.stats.at("best_makespan").get<double>() > 0);
+  CHECK(seeded.trips.empty());
   const Plan bare = test::solveValidated(
       in, {.planner = "astar", .memory_mb = 0.01, .options = {{"incumbent", "none"}}});
   CHECK(bare.status == PlanStatus::OutOfMemory);

@@ -40,12 +40,12 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
   }
 }
 
-TEST_CASE("hda*: a memory stop under two threads keeps a valid incumbent", "[parallel][astar]") {
+TEST_CASE("hda*: a memory stop under two threads says out_of_memory and keeps its bounds", "[parallel][astar]") {
   const Instance in = generateInstance({LayoutKind::Cluttered, 9, 6, ExitWidth::Narrow}).instance;
   const Plan p = test::solveValidated(
       in, {.planner = "astar", .threads = 2, .memory_mb = 0.05, .options = {{"warmup", 0}}});
-  CHECK(p.status == PlanStatus::Timeout);
+  CHECK(p.status == PlanStatus::OutOfMemory);
   CHECK(p.stats.at("stopped_by") == "memory");
-  CHECK_FALSE(p.trips.empty());
-  CHECK(p.lower_bound <= p.makespan);
+  CHECK(p.trips.empty());
+  CHECK(p.lower_bound <= p.stats.at("best_makespan").get<double>());
 }

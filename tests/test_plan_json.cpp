@@ -177,5 +177,5 @@ TEST_CASE("plan loading reports unreadable and malformed files", "[plan_json]") 
   CHECK_THROWS_WITH(loadPlan(file.string()), Catch::Contains("bad.json: cannot open"));
   std::ofstream(file) << "{\n  \"format\": \"mrcr-plan/1\",\n  \"robots\": ,\n}";
   CHECK_THROWS_WITH(loadPlan(file.string()),
-                    Catch::Contains("bad.json: malformed JSON") && Catch::Contains("line 3"));
+                    Catch::Contains("bad.json: line 3, column") && Catch::Contains("malformed JSON"));
 }

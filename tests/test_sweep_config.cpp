@@ -97,7 +97,7 @@ TEST_CASE("config mistakes name the file and the key", "[sweep]") {
 
   j = validConfig();
   j["robots"] = {1, 0};
-  CHECK(errorOf(j) == "t.json: robots[1]: expected an integer >= 1, got 0");
+  CHECK(errorOf(j) == "t.json: robots[1]: expected an integer in [1, 64], got 0");
 
   j = validConfig();
   j["planners"][0] = "dijkstra";
@@ -109,7 +109,7 @@ TEST_CASE("config mistakes name the file and the key", "[sweep]") {
 
   j = validConfig();
   j["time_limit_s"] = -1;
-  CHECK(errorOf(j) == "t.json: time_limit_s: expected a number > 0, got -1");
+  CHECK(errorOf(j) == "t.json: time_limit_s: expected a number in (0, 3.2e+07], got -1");
 
   j = validConfig();
   j["planners"].push_back("greedy");
@@ -129,7 +129,7 @@ TEST_CASE("mrcr sweep with a bad config prints one line naming the key and exits
   const auto r = h.mrcr({"sweep", "bad.json", "-o", "out"});
   CHECK(r.exit_code == 2);
   REQUIRE(r.errLines().size() == 1);
-  CHECK(r.errLines()[0] == "mrcr: error: bad.json: families[0].objects[1]: expected an integer >= 1, got \"ten\"");
+  CHECK(r.errLines()[0] == "mrcr: error: bad.json: families[0].objects[1]: expected an integer in [1, 256], got \"ten\"");
   CHECK(r.out.empty());
   CHECK_FALSE(std::filesystem::exists(h.dir() / "out"));  // nothing half-written
 

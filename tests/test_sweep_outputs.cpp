@@ -35,7 +35,8 @@ TEST_CASE("a results file: torn last line cut, damage elsewhere refused", "[swee
   CHECK_THROWS_WITH(ResultStore(path, "s2"), Catch::Contains("holds results of sweep s1"));
 
   h.write("bad.jsonl", "{\"sweep\":\"s\",\"run\":\"a\"}\nnot json\n{\"sweep\":\"s\",\"run\":\"b\"}\n");
-  CHECK_THROWS_WITH(readResultFile(h.dir() / "bad.jsonl"), Catch::EndsWith("bad.jsonl:2: not a JSON line (the file is damaged: remove that line)"));
+  CHECK_THROWS_WITH(readResultFile(h.dir() / "bad.jsonl"), Catch::Contains("bad.jsonl:2: not a JSON line: line 1, column 2: malformed JSON") &&
+                                                           Catch::EndsWith("(the file is damaged: remove that line)"));
 }
 
 TEST_CASE("the report gives mean and spread per cell and the speed-up over one robot", "[sweep]") {

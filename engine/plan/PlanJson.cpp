@@ -2,17 +2,15 @@
 // MODEL.md shows, one trip per line, with every double in full (shortest round-trip) precision.
 #include "engine/plan/PlanJson.hpp"
 
-#include <unistd.h>
-
 #include <array>
-#include <atomic>
-#include <filesystem>
-#include <fstream>
+#include <cmath>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/AtomicFile.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr {
 namespace {
@@ -205,43 +203,26 @@ Plan planFromJson(const nlohmann::json& j, const std::string& source) {
   return PlanReader(source).plan(j);
 }
 
-Plan loadPlan(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    // what() is "[json.exception.parse_error.101] parse error at line L, column C: ..."
-    const std::string what = e.what();
-    const auto start = what.find("] ");
-    throw InputError(path + ": malformed JSON: " + (start == std::string::npos ? what : what.substr(start + 2)));
-  }
-  return planFromJson(j, path);
-}
+Plan loadPlan(const std::string& path) { return planFromJson(loadJsonFile(path), path); }
 
 void savePlan(const Plan& plan, const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  const std::string text = planToText(plan);
-  const std::string tmp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw InputError(path + ": cannot write");
-    }
+  // A plan with a non-finite number would be written as `null` and refused by the validator:
+  // refuse it here instead, naming the field (the instance's ranges keep this from happening).
+  const auto finite = [&](double x, const std::string& field) {
+    if (!std::isfinite(x)) throw InputError(path + ": refusing to write a plan whose " + field + " is not finite");
+  };
+  finite(plan.makespan, "makespan");
+  finite(plan.lower_bound, "lower_bound");
+  if (plan.single_robot_optimum) finite(*plan.single_robot_optimum, "single_robot_optimum");
+  for (std::size_t i = 0; i < plan.trips.size(); ++i) {
+    const Trip& t = plan.trips[i];
+    const std::string where = "trips[" + std::to_string(i) + "]";
+    for (double x : {t.grasp.x(), t.grasp.y(), t.lift, t.drop_start, t.drop_end}) finite(x, where);
+    for (const auto* leg : {&t.path, &t.ret})
+      for (const Waypoint& w : *leg)
+        for (double x : {w.p.x(), w.p.y(), w.t}) finite(x, where);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot write (" + why + ")");
-  }
+  writeFileAtomically(path, planToText(plan));
 }
 
 }  // namespace mrcr

@@ -46,10 +46,15 @@ class Planner {
                             const Termination& termination) = 0;
 };
 
+// Options are checked without solving (`mrcr solve` before it starts, the sweep config check
+// before anything is created): `checkOptions` throws the InputError the planner's solve() would.
+using OptionCheck = std::function<void(const nlohmann::json& options)>;
+
 struct PlannerInfo {
   std::string name;
   std::string description;
   std::function<std::unique_ptr<Planner>()> make;
+  OptionCheck checkOptions;
 };
 
 // For planners without options: throws InputError naming the first key given, so that a typo
@@ -60,5 +65,9 @@ void requireNoOptions(const nlohmann::json& options, const std::string& planner)
 const std::vector<PlannerInfo>& plannerRegistry();
 // The planner called `name`; throws InputError naming the known planners.
 std::unique_ptr<Planner> makePlanner(const std::string& name);
+// Throws InputError when `name` is unknown ("--planner: ...") or `options` are not what it takes.
+void checkPlannerOptions(const std::string& name, const nlohmann::json& options);
+// "greedy, crp-dp, ...": for messages naming the known planners.
+std::string knownPlanners();
 
 }  // namespace mrcr

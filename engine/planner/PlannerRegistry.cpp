@@ -1,6 +1,4 @@
 // The planner registry: one line per planner. Each factory lives in its planner's own file.
-#include <sstream>
-
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
 
@@ -13,15 +11,22 @@ std::unique_ptr<Planner> makeMctsPlanner();
 std::unique_ptr<Planner> makeSubsetDpPlanner();
 std::unique_ptr<Planner> makeSubsetDpParetoPlanner();
 std::unique_ptr<Planner> makeAStarPlanner();
+// Option checks (in the same files).
+void checkMctsOptions(const nlohmann::json& options);
+void checkSubsetDpOptions(const nlohmann::json& options);
+void checkSubsetDpParetoOptions(const nlohmann::json& options);
+void checkAStarOptions(const nlohmann::json& options);
 
 const std::vector<PlannerInfo>& plannerRegistry() {
   static const std::vector<PlannerInfo> registry = {
-      {"greedy", "paper Sec. IV-C: each idle robot takes the closest available object", makeGreedyPlanner},
-      {"crp-dp", "exact single-robot optimum by subset DP; its order dealt to the first free robot", makeCrpDpPlanner},
-      {"mcts", "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts", makeMctsPlanner},
-      {"dp", "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model", makeSubsetDpPlanner},
-      {"dp-pareto", "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)", makeSubsetDpParetoPlanner},
-      {"astar", "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy", makeAStarPlanner},
+      {"greedy", "paper Sec. IV-C: each idle robot takes the closest available object", makeGreedyPlanner,
+       [](const nlohmann::json& o) { requireNoOptions(o, "greedy"); }},
+      {"crp-dp", "exact single-robot optimum by subset DP; its order dealt to the first free robot", makeCrpDpPlanner,
+       [](const nlohmann::json& o) { requireNoOptions(o, "crp-dp"); }},
+      {"mcts", "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts", makeMctsPlanner, checkMctsOptions},
+      {"dp", "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model", makeSubsetDpPlanner, checkSubsetDpOptions},
+      {"dp-pareto", "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)", makeSubsetDpParetoPlanner, checkSubsetDpParetoOptions},
+      {"astar", "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy", makeAStarPlanner, checkAStarOptions},
   };
   return registry;
 }
@@ -31,13 +36,22 @@ void requireNoOptions(const nlohmann::json& options, const std::string& planner)
     throw InputError("--option " + options.begin().key() + ": planner " + planner + " takes no options");
 }
 
-std::unique_ptr<Planner> makePlanner(const std::string& name) {
-  std::ostringstream known;
-  for (const auto& p : plannerRegistry()) {
-    if (p.name == name) return p.make();
-    known << (known.tellp() > 0 ? ", " : "") << p.name;
-  }
-  throw InputError("--planner: unknown planner '" + name + "' (known: " + known.str() + ")");
+std::string knownPlanners() {
+  std::string known;
+  for (const auto& p : plannerRegistry()) known += (known.empty() ? "" : ", ") + p.name;
+  return known;
+}
+
+const PlannerInfo& plannerInfo(const std::string& name) {
+  for (const auto& p : plannerRegistry())
+    if (p.name == name) return p;
+  throw InputError("--planner: unknown planner '" + name + "' (known: " + knownPlanners() + ")");
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name) { return plannerInfo(name).make(); }
+
+void checkPlannerOptions(const std::string& name, const nlohmann::json& options) {
+  plannerInfo(name).checkOptions(options);
 }
 
 }  // namespace mrcr

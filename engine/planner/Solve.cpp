@@ -22,10 +22,11 @@ std::string fmt(double x, int digits = 2) {
 
 void checkRequest(const Instance& in, const SolveSettings& st) {
   const auto& r = st.request;
-  if (r.robots < 1 || r.robots > 64) throw InputError("--robots: must be between 1 and 64, got " + std::to_string(r.robots));
+  if (r.robots < 1 || r.robots > kMaxRobots)
+    throw InputError("--robots: must be between 1 and " + std::to_string(kMaxRobots) + ", got " + std::to_string(r.robots));
   if (r.limits.threads < 1) throw InputError("--threads: must be at least 1");
   if (!(r.limits.time_s > 0)) throw InputError("--time-limit: must be positive");
-  if (r.limits.memory_mb < 0) throw InputError("--memory-limit: must not be negative");
+  if (!(r.limits.memory_mb >= 0)) throw InputError("--memory-limit: must not be negative");
   if (in.exits.size() != 1) throw InputError(in.name + ": exits: the planners support exactly one exit for now");
 }
 
@@ -33,6 +34,7 @@ void checkRequest(const Instance& in, const SolveSettings& st) {
 
 SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   checkRequest(instance, st);
+  checkPlannerOptions(st.planner, st.request.options);  // before T1, which may take minutes
   auto planner = makePlanner(st.planner);
   const SolveRequest& req = st.request;
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, req.limits.threads);
@@ -59,6 +61,7 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
       msg << " " << instance.objects[o].id;
     }
     plan.stats["unreachable"] = ids;
+    msg << describeHomeCovers(instance);
     plan.stats["wall_s"] = total.elapsed();
     out.message = msg.str();
     out.summary = st.planner + ": infeasible (" + std::to_string(stuck.size()) + " objects never reachable)";

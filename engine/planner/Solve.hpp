@@ -9,6 +9,10 @@
 
 namespace mrcr {
 
+// The most robots a solve takes (`--robots`, a sweep config's `robots`): the limit the
+// engine has always enforced, one place for both.
+inline constexpr int kMaxRobots = 64;
+
 struct SolveSettings {
   std::string planner = "greedy";
   SolveRequest request;

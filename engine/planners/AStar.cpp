@@ -13,8 +13,8 @@
 // the time limit is reached the incumbent is returned with status `timeout` and `lower_bound` =
 // the least f left unexplored. When the memory budget (--memory-limit: state tables, open lists
 // and message buffers, counted in bytes) would be exceeded the search stops the same way: the
-// incumbent with status `timeout` and stats.stopped_by = "memory", or status `out_of_memory`
-// when there is no incumbent.
+// status `out_of_memory`, stats.stopped_by = "memory" and the incumbent's makespan in
+// stats.best_makespan (its trips are dropped: an out_of_memory plan's trips are never checked).
 //
 // Options (SolveRequest::options, `--option KEY=VALUE`):
 //   heuristic  bounds (default) | machines | paper | blind: heuristics/SearchHeuristic.hpp.
@@ -29,6 +29,7 @@
 //   batch      integer >= 1, default 32: states per message between HDA* workers.
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -66,7 +67,9 @@ AStarOptions parseOptions(const nlohmann::json& options) {
       for (std::string name; std::getline(names, name, ',');) {
         if (name == "none" || name.empty()) continue;
         if (name == "astar") throw InputError("--option incumbent: astar cannot seed itself");
-        makePlanner(name);  // throws InputError naming the known planners
+        const auto& registry = plannerRegistry();
+        if (std::none_of(registry.begin(), registry.end(), [&](const PlannerInfo& p) { return p.name == name; }))
+          throw InputError("--option incumbent: unknown planner '" + name + "' (known: " + knownPlanners() + ")");
         o.incumbent.push_back(name);
       }
     } else if (key == "batch") {
@@ -156,11 +159,24 @@ class AStarPlanner final : public Planner {
       case SearchOutcome::End::Timeout:
       case SearchOutcome::End::OutOfMemory: {
         const bool memory = out.end == SearchOutcome::End::OutOfMemory;
-        result.status = memory && !havePlan ? PlanStatus::OutOfMemory : PlanStatus::Timeout;
         result.lower_bound = std::max(out.rootBound, havePlan ? std::min(result.makespan, out.openBound) : out.openBound);
         if (!std::isfinite(result.lower_bound)) result.lower_bound = out.rootBound;
-        result.message = std::string(memory ? "memory budget" : "time limit") + " reached; " +
-                         (havePlan ? "returning the best plan so far (from " + source + ")" : "no plan found");
+        if (memory) {
+          // The status says what stopped the search (MODEL.md "Plan file": out_of_memory carries
+          // no checked trips). The best plan's makespan stays in the stats.
+          result.status = PlanStatus::OutOfMemory;
+          if (havePlan) result.stats["best_makespan"] = result.makespan;
+          result.message = "memory budget reached; " +
+                           (havePlan ? "the best plan so far (from " + source + ", makespan " +
+                                           std::to_string(result.makespan) + ") is not returned"
+                                     : std::string("no plan found"));
+          result.trips.clear();
+          result.makespan = 0;
+        } else {
+          result.status = PlanStatus::Timeout;
+          result.message = "time limit reached; " +
+                           (havePlan ? "returning the best plan so far (from " + source + ")" : "no plan found");
+        }
         break;
       }
     }
@@ -206,6 +222,8 @@ class AStarPlanner final : public Planner {
 };
 
 }  // namespace
+
+void checkAStarOptions(const nlohmann::json& options) { parseOptions(options); }
 
 std::unique_ptr<Planner> makeAStarPlanner() { return std::make_unique<AStarPlanner>(); }
 

@@ -116,6 +116,9 @@ class MctsPlanner final : public Planner {
       ++commits;
     }
 
+    // The clock, not the search, decided the rest of the plan: say so (the greedy completion
+    // below is the best plan so far). A memory-limited tree still plans every decision.
+    if (!tree.rootState().done() && term.expired()) result.status = PlanStatus::Timeout;
     DecisionState state = tree.rootState();
     std::uint64_t greedy = 0;
     for (; !state.done(); ++greedy)
@@ -161,6 +164,8 @@ class MctsPlanner final : public Planner {
 };
 
 }  // namespace
+
+void checkMctsOptions(const nlohmann::json& options) { parseOptions(options); }
 
 std::unique_ptr<Planner> makeMctsPlanner() { return std::make_unique<MctsPlanner>(); }
 

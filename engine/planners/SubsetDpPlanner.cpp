@@ -161,6 +161,9 @@ class SubsetDpPlanner final : public Planner {
 
 }  // namespace
 
+void checkSubsetDpOptions(const nlohmann::json& options) { parseOptions(options, false, 1); }
+void checkSubsetDpParetoOptions(const nlohmann::json& options) { parseOptions(options, true, 1); }
+
 std::unique_ptr<Planner> makeSubsetDpPlanner() { return std::make_unique<SubsetDpPlanner>(false); }
 std::unique_ptr<Planner> makeSubsetDpParetoPlanner() { return std::make_unique<SubsetDpPlanner>(true); }
 

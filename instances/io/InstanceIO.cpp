@@ -4,17 +4,14 @@
 #include "instances/io/InstanceIO.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <climits>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "engine/model/InputError.hpp"
 #include "engine/model/ObjectSet.hpp"
 #include "instances/io/AtomicFile.hpp"
 #include "instances/io/InstanceChecks.hpp"
+#include "instances/io/JsonFile.hpp"
 #include "instances/io/JsonFields.hpp"
 
 namespace mrcr {
@@ -23,25 +20,35 @@ namespace {
 
 constexpr const char* kFormat = "mrcr-instance/1";
 
+// Ranges of the numbers (metres, m/s, seconds). They keep every derived time finite with a wide
+// margin: a leg is at most a few thousand visibility-graph edges of at most kMaxLength, so at
+// most ~1e10 m, taking at most 1e10 / kMinSpeed = 1e16 s, and a plan of kMaxObjects trips of
+// two legs plus pick and drop ends before ~1e19 s, far below the largest double (1.8e308).
+// Lengths and speed have a floor so that ratios (capacity = width / 2r) stay representable.
+constexpr double kMinLength = 1e-6, kMaxLength = 1e6;     // workspace, sizes, radius, reach, exit
+constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e6;
+constexpr double kMaxActionTime = 1e9;                    // pick and drop, in (0, 1e9]
+constexpr int kMaxCapacity = 1'000'000;                   // robots at an exit at once
+
 Side parseSide(const JsonFields& f) {
   const std::string s = f.string("side");
   for (Side side : {Side::South, Side::North, Side::West, Side::East})
     if (s == toString(side)) return side;
-  f.fail("side", "expected one of south, north, west, east, got \"" + s + "\"");
+  f.fail("side", "expected one of south, north, west, east, got \"" + shownText(s) + "\"");
 }
 
 RobotSpec parseRobot(const JsonFields& f, double workspaceWidth) {
   f.rejectUnknown({"radius", "max_speed", "pick_time", "drop_time", "reach"});
   RobotSpec robot;
-  robot.radius = f.positiveNumber("radius");
-  robot.max_speed = f.positiveNumber("max_speed");
+  robot.radius = f.numberIn("radius", kMinLength, kMaxLength);
+  robot.max_speed = f.numberIn("max_speed", kMinSpeed, kMaxSpeed);
   // Default: the time to travel half the workspace side at top speed (paper Sec. V).
   const double halfSideTime = workspaceWidth / (2 * robot.max_speed);
-  robot.pick_time = f.has("pick_time") ? f.positiveNumber("pick_time") : halfSideTime;
-  robot.drop_time = f.has("drop_time") ? f.positiveNumber("drop_time") : halfSideTime;
+  robot.pick_time = f.has("pick_time") ? f.numberIn("pick_time", 0, kMaxActionTime) : halfSideTime;
+  robot.drop_time = f.has("drop_time") ? f.numberIn("drop_time", 0, kMaxActionTime) : halfSideTime;
   // Positive, not merely non-negative: a zero reach leaves grasp points only at distance exactly
   // r, which a motion planner keeping a safety margin can never use.
-  robot.reach = f.has("reach") ? f.positiveNumber("reach") : 0.1;
+  robot.reach = f.has("reach") ? f.numberIn("reach", kMinLength, kMaxLength) : 0.1;
   return robot;
 }
 
@@ -50,14 +57,15 @@ Exit parseExit(const JsonFields& f, double robotRadius) {
   Exit x;
   x.side = parseSide(f);
   x.offset = f.number("offset");
-  x.width = f.positiveNumber("width");
+  x.width = f.numberIn("width", kMinLength, kMaxLength);
   if (f.has("capacity")) {
     const long long c = f.integer("capacity");
     if (c < 1) f.fail("capacity", "must be at least 1, got " + std::to_string(c));
-    if (c > INT_MAX) f.fail("capacity", "out of range");
+    if (c > kMaxCapacity) f.fail("capacity", "must be at most " + std::to_string(kMaxCapacity));
     x.capacity = static_cast<int>(c);
   } else {
-    x.capacity = std::max(1, static_cast<int>(std::floor(x.width / (2 * robotRadius))));
+    // Clamped in double before the conversion: width / 2r may exceed any int.
+    x.capacity = static_cast<int>(std::clamp(std::floor(x.width / (2 * robotRadius)), 1.0, double(kMaxCapacity)));
   }
   return x;
 }
@@ -72,32 +80,12 @@ Object parseObject(const JsonFields& f) {
   o.center = Vec2(c[0], c[1]);
   const auto s = f.numberPair("size");
   if (!(s[0] > 0) || !(s[1] > 0)) f.fail("size", "length and width must be positive");
+  if (!(s[0] >= kMinLength && s[0] <= kMaxLength && s[1] >= kMinLength && s[1] <= kMaxLength))
+    f.fail("size", "length and width must be in [1e-06, 1e+06]");
   o.length = s[0];
   o.width = s[1];
   o.yaw = f.number("yaw");
   return o;
-}
-
-// nlohmann reports where parsing stopped as `byte`: the count of characters read, the offending
-// one included. Line and column (1-based, columns in bytes) are what an editor shows.
-std::string lineAndColumn(const std::string& text, std::size_t byte) {
-  const std::size_t end = std::min(std::max<std::size_t>(byte, 1), text.size() + 1);
-  std::size_t line = 1, lineStart = 0;
-  for (std::size_t i = 0; i + 1 < end; ++i)
-    if (text[i] == '\n') {
-      ++line;
-      lineStart = i + 1;
-    }
-  return "line " + std::to_string(line) + ", column " + std::to_string(end - lineStart);
-}
-
-// nlohmann's what() reads "[json.exception.parse_error.101] parse error at line 1, column 5:
-// syntax error ..."; keep only the description after the position.
-std::string parseErrorDescription(const nlohmann::json::parse_error& e) {
-  const std::string what = e.what();
-  const std::size_t at = what.find("parse error");
-  const std::size_t colon = at == std::string::npos ? at : what.find(": ", at);
-  return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
 nlohmann::ordered_json toOrderedJson(const Instance& in) {
@@ -128,14 +116,15 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
   const JsonFields top(j, source, "");
   top.rejectUnknown({"format", "name", "workspace", "exits", "robot", "objects"});
   const std::string format = top.string("format");
-  if (format != kFormat) top.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  if (format != kFormat)
+    top.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + shownText(format) + "\"");
 
   Instance in;
   in.name = top.string("name");
   const JsonFields ws = top.object("workspace");
   ws.rejectUnknown({"width", "height"});
-  in.width = ws.positiveNumber("width");
-  in.height = ws.positiveNumber("height");
+  in.width = ws.numberIn("width", kMinLength, kMaxLength);
+  in.height = ws.numberIn("height", kMinLength, kMaxLength);
   in.robot = parseRobot(top.object("robot"), in.width);
 
   const nlohmann::json& exits = top.array("exits");
@@ -157,21 +146,7 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
   return in;
 }
 
-Instance loadInstance(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  const std::string text = buffer.str();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": " + lineAndColumn(text, e.byte) + ": malformed JSON: " +
-                     parseErrorDescription(e));
-  }
-  return parseInstance(j, path);
-}
+Instance loadInstance(const std::string& path) { return parseInstance(loadJsonFile(path), path); }
 
 nlohmann::json instanceToJson(const Instance& instance) { return nlohmann::json(toOrderedJson(instance)); }
 

@@ -3,9 +3,11 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr {
 
@@ -50,6 +52,15 @@ double JsonFields::positiveNumber(const char* key) const {
   return x;
 }
 
+double JsonFields::numberIn(const char* key, double lo, double hi) const {
+  const double x = lo >= 0 ? positiveNumber(key) : number(key);
+  char text[96] = {};
+  if (!(x > lo)) std::snprintf(text, sizeof text, "must be greater than %g, got %.17g", lo, x);
+  else if (!(x <= hi)) std::snprintf(text, sizeof text, "must be at most %g, got %.17g", hi, x);
+  if (text[0]) fail(key, text);
+  return x;
+}
+
 long long JsonFields::integer(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_number_integer())
@@ -63,6 +74,8 @@ long long JsonFields::integer(const char* key) const {
 std::string JsonFields::string(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_string()) fail(key, std::string("expected a string, got ") + jsonTypeName(v));
+  if (v.get_ref<const std::string&>().size() > kMaxStringBytes)
+    fail(key, "longer than " + std::to_string(kMaxStringBytes) + " bytes");
   return v.get<std::string>();
 }
 
@@ -89,7 +102,7 @@ void JsonFields::rejectUnknown(std::initializer_list<const char*> allowed) const
   for (const auto& item : j_.items()) {
     bool known = false;
     for (const char* a : allowed) known = known || item.key() == a;
-    if (!known) fail(item.key().c_str(), "unknown field");
+    if (!known) fail(shownText(item.key()).c_str(), "unknown field");
   }
 }
 

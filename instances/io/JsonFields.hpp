@@ -9,6 +9,9 @@
 
 namespace mrcr {
 
+// The longest string field accepted (names, formats): a name is printed in every summary line.
+inline constexpr std::size_t kMaxStringBytes = 4096;
+
 class JsonFields {
  public:
   // `path` names this object inside the file ("" for the top level, "exits[0]", ...).
@@ -19,6 +22,9 @@ class JsonFields {
   // Required fields; wrong types are errors. Numbers must be finite.
   double number(const char* key) const;
   double positiveNumber(const char* key) const;
+  // A number in (lo, hi] (lo exclusive: lengths and times must be positive); lo >= 0 says
+  // "must be positive" for a value <= 0, as positiveNumber.
+  double numberIn(const char* key, double lo, double hi) const;
   long long integer(const char* key) const;
   std::string string(const char* key) const;
   std::array<double, 2> numberPair(const char* key) const;  // [a, b]

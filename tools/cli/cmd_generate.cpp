@@ -7,7 +7,9 @@
 #include "instances/generator/Blocking.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "engine/model/ObjectSet.hpp"
 #include "tools/cli/Command.hpp"
+#include "tools/cli/NumberOption.hpp"
 
 namespace {
 
@@ -43,14 +45,15 @@ mrcr::cli::RegisterCommand reg{
       sub.add_option("--kind", a->kind, "scattered | cluttered")
           ->check(CLI::IsMember({"scattered", "cluttered"}))
           ->capture_default_str();
-      sub.add_option("--objects,-n", a->objects, "number of objects")->capture_default_str();
+      sub.add_option("--objects,-n", a->objects, "number of objects")
+          ->check(mrcr::cli::integerIn(1, mrcr::kMaxObjects))->capture_default_str();
       sub.add_option("--seed,-s", a->seed, "random seed (same seed, same file on every machine)")
-          ->capture_default_str();
+          ->check(mrcr::cli::seedValue())->capture_default_str();
       sub.add_option("--exit", a->exit, "narrow (width 1, capacity 1) | wide (width 2, capacity 2)")
           ->check(CLI::IsMember({"narrow", "wide"}))
           ->capture_default_str();
       sub.add_option("--size", a->size, "side of the square room in m (more room for large n)")
-          ->capture_default_str();
+          ->check(mrcr::cli::realIn(4, 1000))->capture_default_str();
       sub.add_option("-o,--output", a->output, "instance file to write")->required();
       return [a] { return runGenerate(*a); };
     }};

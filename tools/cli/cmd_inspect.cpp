@@ -18,6 +18,7 @@
 #include <string>
 
 #include "engine/motion/MotionOracle.hpp"
+#include "engine/planner/Feasibility.hpp"
 #include "instances/generator/Blocking.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "tools/cli/Command.hpp"
@@ -75,6 +76,8 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
   for (const ObjectReport& r : reports) reachable += r.reachable;
   std::printf("%s: %d objects, %d reachable at the start, %d unreachable\n", instance.name.c_str(),
               instance.size(), reachable, instance.size() - reachable);
+  // An object over an exit's home blocks every start: say that, not "the walls".
+  const std::string covers = mrcr::describeHomeCovers(instance);
   for (const ObjectReport& r : reports) {
     if (r.reachable) {
       std::printf("  id %3d  reachable    d = %.3f m\n", r.id, r.distance);
@@ -82,8 +85,8 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
     }
     std::string ids;
     for (int b : r.blocked_by) ids += (ids.empty() ? "" : ", ") + std::to_string(b);
-    std::printf("  id %3d  unreachable  blocked by %s\n", r.id,
-                ids.empty() ? "the walls (never reachable)" : ("ids " + ids).c_str());
+    const std::string walls = covers.empty() ? "the walls (never reachable)" : "no free home" + covers;
+    std::printf("  id %3d  unreachable  blocked by %s\n", r.id, ids.empty() ? walls.c_str() : ("ids " + ids).c_str());
   }
 }
 

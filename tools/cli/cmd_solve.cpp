@@ -6,9 +6,15 @@
 #include "engine/plan/PlanJson.hpp"
 #include "engine/planner/Solve.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "instances/io/JsonFile.hpp"
 #include "tools/cli/Command.hpp"
+#include "tools/cli/NumberOption.hpp"
 
 namespace {
+
+using mrcr::cli::integerIn;
+using mrcr::cli::realIn;
+using mrcr::cli::seedValue;
 
 struct SolveArgs {
   std::string instance, output, planner = "greedy", lookahead = "on", t1 = "auto";
@@ -22,11 +28,19 @@ nlohmann::json parseOptions(const std::vector<std::string>& kvs) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& kv : kvs) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw mrcr::InputError("--option: expected KEY=VALUE, got '" + kv + "'");
+    if (eq == std::string::npos || eq == 0)
+      throw mrcr::InputError("--option: expected KEY=VALUE, got '" + mrcr::shownText(kv) + "'");
     const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    // Numbers and booleans keep their type; anything else is a string.
-    const auto parsed = nlohmann::json::parse(value, nullptr, false);
-    j[key] = parsed.is_discarded() || parsed.is_object() || parsed.is_array() ? nlohmann::json(value) : parsed;
+    if (j.contains(key)) throw mrcr::InputError("--option " + mrcr::shownText(key) + ": given twice");
+    // Numbers and booleans keep their type; anything else is a string (parsed with the engine's
+    // bounded JSON reader: a value is never a deep document).
+    nlohmann::json parsed;
+    try {
+      parsed = mrcr::parseJson(value, "--option " + key);
+    } catch (const mrcr::InputError&) {
+      parsed = value;
+    }
+    j[key] = parsed.is_primitive() && !parsed.is_null() && !parsed.is_string() ? parsed : nlohmann::json(value);
   }
   return j;
 }
@@ -37,14 +51,19 @@ mrcr::cli::RegisterCommand reg{
       auto a = std::make_shared<SolveArgs>();
       sub.add_option("instance", a->instance, "Instance file (mrcr-instance/1)")->required();
       sub.add_option("-o,--output", a->output, "Plan file to write")->required();
-      sub.add_option("-k,--robots", a->robots, "Number of robots k")->capture_default_str();
+      sub.add_option("-k,--robots", a->robots, "Number of robots k")
+          ->check(integerIn(1, mrcr::kMaxRobots))->capture_default_str();
       sub.add_option("-p,--planner", a->planner, "Planner (see `mrcr planners`)")->capture_default_str();
       sub.add_option("--lookahead", a->lookahead, "Lookahead (paper Sec. IV): on|off")
           ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-      sub.add_option("--time-limit", a->time_limit, "Wall-time limit in seconds (T1 included)")->capture_default_str();
-      sub.add_option("--memory-limit", a->memory_mb, "Memory budget in MB for planner tables (0: none)")->capture_default_str();
-      sub.add_option("--threads", a->threads, "Worker threads")->capture_default_str();
-      sub.add_option("--seed", a->seed, "Seed of randomised planners")->capture_default_str();
+      // Bounds: a year of wall time, a petabyte of memory, a thousand threads; beyond them a
+      // value is a typo, not a wish.
+      sub.add_option("--time-limit", a->time_limit, "Wall-time limit in seconds (T1 included)")
+          ->check(realIn(0, 3.2e7, true))->capture_default_str();
+      sub.add_option("--memory-limit", a->memory_mb, "Memory budget in MB for planner tables (0: none)")
+          ->check(realIn(0, 1e9))->capture_default_str();
+      sub.add_option("--threads", a->threads, "Worker threads")->check(integerIn(1, 1024))->capture_default_str();
+      sub.add_option("--seed", a->seed, "Seed of randomised planners")->check(seedValue())->capture_default_str();
       sub.add_option("--option", a->options, "Planner option KEY=VALUE (repeatable)");
       sub.add_option("--t1", a->t1, "Single-robot optimum: auto (compute if affordable), off, or a known value in s")
           ->capture_default_str();
@@ -60,11 +79,10 @@ mrcr::cli::RegisterCommand reg{
         if (a->t1 == "off") {
           st.t1_time_share = 0;
         } else if (a->t1 != "auto") {
-          try {
-            st.t1_given = std::stod(a->t1);
-          } catch (const std::exception&) {
-            throw mrcr::InputError("--t1: expected auto, off or seconds, got '" + a->t1 + "'");
-          }
+          std::string text = a->t1;
+          if (const std::string why = realIn(0, 1e18, true)(text); !why.empty())
+            throw mrcr::InputError("--t1: expected auto, off or seconds: " + why);
+          st.t1_given = std::stod(a->t1);
         }
         const mrcr::SolveOutcome out = mrcr::solveInstance(instance, st);
         mrcr::savePlan(out.plan, a->output);

@@ -15,6 +15,7 @@
 #include "experiments/SlurmScript.hpp"
 #include "experiments/Sweep.hpp"
 #include "tools/cli/Command.hpp"
+#include "tools/cli/NumberOption.hpp"
 
 namespace {
 
@@ -77,7 +78,9 @@ int emitSlurmScripts(const SweepConfig& config, const std::vector<RunSpec>& grid
 }
 
 int runSweepCommand(const SweepArgs& args) {
-  const SweepConfig config = loadSweepConfig(args.config, plannerCheck());
+  const bool real = plannerCheck() != nullptr;
+  const SweepConfig config =
+      loadSweepConfig(args.config, plannerCheck(), real ? PlannerOptionsCheck(mrcr::checkPlannerOptions) : nullptr);
   const std::vector<RunSpec> grid = expandGrid(config);
   const Shard shard = args.shard.empty() ? Shard{} : parseShard(args.shard);
   if (args.list) return listRuns(shardSlice(grid, shard));
@@ -116,11 +119,11 @@ mrcr::cli::RegisterCommand reg{
       sub.add_option("config", args->config, "sweep config (JSON, docs/experiments.md)")->required();
       sub.add_option("-o,--output", args->out, "output folder (default: results/<config name>)");
       sub.add_option("-j,--jobs", args->jobs, "runs at once (default: cores / threads per run)")
-          ->check(CLI::PositiveNumber);
+          ->check(mrcr::cli::integerIn(1, 4096));
       sub.add_option("--shard", args->shard, "run only shard I of N (0 <= I < N)");
       sub.add_option("--emit-slurm", args->emit_slurm, "write sbatch array + merge scripts to DIR, run nothing");
       sub.add_option("--max-array", args->max_array, "largest Slurm array (runs are grouped per task)")
-          ->check(CLI::PositiveNumber);
+          ->check(mrcr::cli::integerIn(1, 1'000'000));
       sub.add_option("--sbatch-arg", args->sbatch_args, "extra #SBATCH line for the scripts (repeatable)");
       sub.add_flag("--list", args->list, "print the runs (JSON Lines) instead of running them");
       return [args] { return runSweepCommand(*args); };

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <system_error>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/JsonFile.hpp"
 #include "tools/cli/Command.hpp"
 
 namespace mrcr::cli {
@@ -12,6 +14,11 @@ std::vector<CommandInfo>& commands() {
   static std::vector<CommandInfo> all;
   return all;
 }
+
+// Every message is one line of bounded length, whatever the input put into it: control
+// characters (a newline in a field value could forge a second "mrcr: error:" line) are escaped
+// and the text is cut, so a 50 MB string in a file is not echoed back.
+std::string oneLine(const std::string& message) { return mrcr::shownText(message, 400); }
 }  // namespace mrcr::cli
 
 int main(int argc, char** argv) {
@@ -20,7 +27,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // Usage errors get the one line bad input always gets (COMMON rule), not CLI11's two.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "mrcr: error: " + std::string(e.what()) + " (see --help)\n";
+    return "mrcr: error: " + oneLine(e.what()) + " (see --help)\n";
   });
   auto& cmds = commands();
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.name < b.name; });
@@ -41,13 +48,18 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < subs.size(); ++i)
       if (subs[i]->parsed()) return actions[i]();
   } catch (const mrcr::InputError& e) {
-    std::cerr << "mrcr: error: " << e.what() << "\n";
+    std::cerr << "mrcr: error: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "mrcr: error: out of memory\n";
     return 3;
+  } catch (const std::system_error& e) {
+    // Files and processes of the environment (a folder that is a file, a full disk): the user's
+    // to fix, as bad input is; filesystem_error is a system_error and names the paths.
+    std::cerr << "mrcr: error: " << oneLine(e.what()) << "\n";
+    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "mrcr: internal error: " << e.what() << "\n";
+    std::cerr << "mrcr: internal error: " << oneLine(e.what()) << "\n";
     return 4;
   }
   return 0;
