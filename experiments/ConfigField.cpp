@@ -7,6 +7,7 @@
 #include <set>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/JsonFields.hpp"
 
 namespace mrcr::runner {
 namespace {
@@ -68,6 +69,7 @@ std::vector<ConfigField> ConfigField::elements() const {
 std::string ConfigField::string() const {
   if (!value_->is_string() || value_->get<std::string>().empty())
     fail("expected a non-empty string, got " + shown(*value_));
+  if (const std::string why = stringFieldProblem(value_->get_ref<const std::string&>()); !why.empty()) fail(why);
   return value_->get<std::string>();
 }
 

@@ -10,6 +10,7 @@
 
 #include "engine/model/InputError.hpp"
 #include "instances/io/AtomicFile.hpp"
+#include "instances/io/JsonFields.hpp"
 #include "instances/io/JsonFile.hpp"
 
 namespace mrcr {
@@ -79,6 +80,7 @@ class PlanReader {
 
   std::string string(const json& j, const std::string& where) const {
     if (!j.is_string()) fail(where, "expected a string");
+    if (const std::string why = stringFieldProblem(j.get_ref<const std::string&>()); !why.empty()) fail(where, why);
     return j.get<std::string>();
   }
 

@@ -11,6 +11,13 @@
 
 namespace mrcr {
 
+std::string stringFieldProblem(const std::string& text) {
+  if (text.size() > kMaxStringBytes) return "longer than " + std::to_string(kMaxStringBytes) + " bytes";
+  for (const unsigned char c : text)
+    if (c < 0x20 || c == 0x7f) return "control characters are not allowed, got \"" + shownText(text) + "\"";
+  return "";
+}
+
 const char* jsonTypeName(const nlohmann::json& j) {
   if (j.is_boolean()) return "boolean";
   if (j.is_number()) return "number";
@@ -74,8 +81,7 @@ long long JsonFields::integer(const char* key) const {
 std::string JsonFields::string(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_string()) fail(key, std::string("expected a string, got ") + jsonTypeName(v));
-  if (v.get_ref<const std::string&>().size() > kMaxStringBytes)
-    fail(key, "longer than " + std::to_string(kMaxStringBytes) + " bytes");
+  if (const std::string why = stringFieldProblem(v.get_ref<const std::string&>()); !why.empty()) fail(key, why);
   return v.get<std::string>();
 }
 

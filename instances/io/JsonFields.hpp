@@ -9,8 +9,14 @@
 
 namespace mrcr {
 
-// The longest string field accepted (names, formats): a name is printed in every summary line.
+// The longest string field accepted (names, formats): a name is printed in every summary line,
+// which is also why string fields may hold no control characters (a newline or an escape
+// sequence in a name would forge or garble terminal output).
 inline constexpr std::size_t kMaxStringBytes = 4096;
+
+// Why `text` may not be a string field's value ("" when it may): too long or control characters.
+// Shared by every strict reader (instances, plans, sweep configs).
+std::string stringFieldProblem(const std::string& text);
 
 class JsonFields {
  public:
