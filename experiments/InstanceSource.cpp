@@ -24,6 +24,13 @@ void prepareInstances(const std::vector<RunSpec>& runs, const InstanceSource& so
   // `generate` writes its instance atomically (AtomicFile.hpp): a run killed meanwhile leaves at
   // most a temporary of a dead process, removed here, and a log that the next attempt truncates.
   removeStaleTemporaries(source.generated_dir);
+  // The folders this call creates, innermost first: removed again if generation fails, so that a
+  // config whose instances cannot be generated leaves no output folder behind.
+  std::vector<fs::path> created;
+  for (fs::path dir = source.generated_dir; !dir.empty() && !fs::exists(dir); dir = dir.parent_path()) {
+    created.push_back(dir);
+    if (dir == dir.parent_path()) break;
+  }
   for (const RunSpec& run : runs) {
     const fs::path target = instancePath(run, source);
     if (fs::exists(target) || !done.insert(target).second) continue;
@@ -39,8 +46,11 @@ void prepareInstances(const std::vector<RunSpec>& runs, const InstanceSource& so
     const ChildResult& result = ended.front().second;
     if (result.exit_code != 0 || !fs::exists(target)) {
       const std::string why = logExcerpt(log);
+      std::error_code ignored;
+      fs::remove(log, ignored);
+      for (const fs::path& dir : created) fs::remove(dir, ignored);  // only if empty
       throw InputError("generating " + stem + ": " + source.solver + " generate failed" +
-                       (why.empty() ? "" : ": " + why) + " (log: " + log.string() + ")");
+                       (why.empty() ? "" : ": " + why));
     }
     fs::remove(log);
   }

@@ -285,6 +285,12 @@ TEST_CASE("hostile sweep configs are refused before anything is created", "[host
     CHECK_FALSE(fs::exists(h.dir() / "results"));
     CHECK_FALSE(fs::exists(h.dir().parent_path().parent_path() / "x"));
   }
+  SECTION("instances that cannot be generated leave no output folder") {
+    json j = base;
+    j["families"][0]["objects"] = {256};  // no feasible layout fits a 10 m room
+    h.writeJson("c.json", j);
+    refused("c.json", {"generating cluttered-n256-s1", "no feasible layout"});
+  }
   SECTION("deep nesting and duplicate keys") {
     h.write("deep.json", deepArray(100000));
     refused("deep.json", {"deep.json", "nested deeper"});
