@@ -85,8 +85,10 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
     }
     std::string ids;
     for (int b : r.blocked_by) ids += (ids.empty() ? "" : ", ") + std::to_string(b);
-    const std::string walls = covers.empty() ? "the walls (never reachable)" : "no free home" + covers;
-    std::printf("  id %3d  unreachable  blocked by %s\n", r.id, ids.empty() ? walls.c_str() : ("ids " + ids).c_str());
+    const std::string why = !ids.empty()      ? "blocked by ids " + ids
+                            : covers.empty() ? std::string("blocked by the walls (never reachable)")
+                                             : "no robot can leave home" + covers;
+    std::printf("  id %3d  unreachable  %s\n", r.id, why.c_str());
   }
 }
 

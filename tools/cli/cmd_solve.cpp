@@ -86,7 +86,7 @@ mrcr::cli::RegisterCommand reg{
         }
         const mrcr::SolveOutcome out = mrcr::solveInstance(instance, st);
         mrcr::savePlan(out.plan, a->output);
-        if (!out.message.empty()) std::cerr << "mrcr solve: " << out.message << "\n";
+        if (!out.message.empty()) std::cerr << "mrcr solve: " << mrcr::shownText(out.message, 400) << "\n";
         std::cout << out.summary << "\n";
         return 0;
       };
