@@ -80,11 +80,19 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
   // before it has written a results file or a sidecar. Existing instances are not regenerated.
   const InstanceSource source{config.instances_dir, layout.instances_dir, options.solver};
   prepareInstances(slice, source);
+  const bool fresh = !fs::exists(layout.results);
   ResultStore store(layout.results, summary.sweep_id);
   summary.torn_bytes_cut = store.cutTornBytes();
-  recordSidecar(layout.sidecar, config,
-                {summary.sweep_id, options.shard.whole() ? "" : options.shard.label(), grid.size(),
-                 slice.size()});
+  try {
+    recordSidecar(layout.sidecar, config,
+                  {summary.sweep_id, options.shard.whole() ? "" : options.shard.label(), grid.size(),
+                   slice.size()});
+  } catch (...) {
+    // A sidecar that is not this sweep's (or not a sidecar): leave no empty results file beside it.
+    std::error_code ignored;
+    if (fresh) fs::remove(layout.results, ignored);
+    throw;
+  }
   std::vector<RunSpec> pending;
   for (const RunSpec& run : slice)
     if (!store.recorded(run.id)) pending.push_back(run);

@@ -79,7 +79,7 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
     const auto at = text.find("\"max_speed\":") + 12;
     text.replace(at, text.find_first_of(",}", at) - at, "1e309");
     writeText(in, text);
-    expectRefused(solve(), {in, "line 1", "number out of range", "1e309"});
+    expectRefused(solve(), {in, "line 1", "robot.max_speed: number out of range", "1e309"});
   }
   SECTION("a finite time that would make every makespan infinite") {
     json j = validInstance();
@@ -111,8 +111,11 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
 TEST_CASE("a tiny radius with the default exit capacity loads, plans and validates", "[hostile]") {
   test::TempDir dir;
   json j = validInstance();
-  j["robot"]["radius"] = 2e-6;  // width / 2r = 250 000 robots at once: clamped, not overflowed
-  j["exits"][0].erase("capacity");
+  // The default capacity width / 2r is 2.5e10 robots at once: clamped, not overflowed into an int.
+  j["workspace"] = {{"width", 1e6}, {"height", 1e6}};
+  j["robot"]["radius"] = 2e-6;
+  j["robot"]["pick_time"] = j["robot"]["drop_time"] = 1.0;
+  j["exits"][0] = {{"side", "south"}, {"offset", 5e5}, {"width", 1e5}};
   j["objects"] = json::array();
   writeText(dir / "in.json", j.dump());
   const auto solved = test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"});
@@ -296,6 +299,20 @@ TEST_CASE("hostile sweep configs are refused before anything is created", "[host
     refused("deep.json", {"deep.json", "nested deeper"});
     h.write("dup.json", R"({"robots": [2], "robots": [3]})");
     refused("dup.json", {"dup.json", "duplicate key \"robots\""});
+  }
+}
+
+TEST_CASE("a hostile sidecar stops the sweep and leaves no results file", "[hostile]") {
+  test::SweepHarness h("hostile-sidecar");
+  h.writeJson("c.json", json::parse(R"({
+    "families": [{"kind": "cluttered", "objects": [3], "seeds": [1]}], "robots": [1], "planners": ["greedy"]
+  })"));
+  fs::create_directories(h.dir() / "out");
+  for (const std::string& text : {deepArray(100000), std::string(R"({"sweep": "a", "sweep": "b"})")}) {
+    h.write("out/results.sweep.json", text);
+    const auto r = h.mrcr({"sweep", "c.json", "-o", "out"});
+    expectRefused({r.exit_code, r.out, r.err}, {"results.sweep.json"});
+    CHECK_FALSE(fs::exists(h.dir() / "out/results.jsonl"));
   }
 }
 

@@ -90,7 +90,8 @@ class Checker : public nlohmann::json_sax<nlohmann::json> {
   }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
     position_ = position;
-    problem_ = ex.id == 406 ? "number out of range: " + description(ex) : "malformed JSON: " + description(ex);
+    // An overflowing number is a value of some field: name it ("robot.max_speed: ...").
+    problem_ = ex.id == 406 ? path(true) + ": number out of range: " + description(ex) : "malformed JSON: " + description(ex);
     return false;
   }
 
@@ -98,11 +99,12 @@ class Checker : public nlohmann::json_sax<nlohmann::json> {
   bool duplicate() const { return duplicate_; }
   const std::string& problem() const { return problem_; }
   std::size_t position() const { return position_; }
-  // "objects[3].center": where the parser is, for key errors.
-  std::string path() const {
+  // "objects[3].center": where the parser is; without the last key for key errors, which name
+  // the key themselves.
+  std::string path(bool withLastKey = false) const {
     std::string out;
     for (const Frame& f : frames_) {
-      if (&f == &frames_.back() && f.object) break;  // the key itself is named in the problem
+      if (&f == &frames_.back() && f.object && !withLastKey) break;
       if (f.object) out += (out.empty() ? "" : ".") + f.key;
       else out += "[" + std::to_string(f.index == 0 ? 0 : f.index - 1) + "]";
     }
