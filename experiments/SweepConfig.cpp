@@ -27,13 +27,16 @@ FamilySpec parseFamily(const ConfigField& f) {
 
 // A sweep's name becomes a folder under results/ and part of Slurm job names: one path
 // component of plain characters, so it can neither leave the output folder nor break a script.
+bool plainName(const std::string& name) {
+  return !name.empty() && name.size() <= 100 && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), [](unsigned char c) {
+           return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+         });
+}
+
 std::string parseName(const ConfigField& f) {
   const std::string name = f.string();
-  const bool plain = name.size() <= 100 && name != "." && name != ".." &&
-                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
-                       return std::isalnum(c) || c == '-' || c == '_' || c == '.';
-                     });
-  if (!plain) f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
+  if (!plainName(name)) f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
                      ConfigField::shown(f.json()));
   return name;
 }
@@ -94,6 +97,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   config.document = document;
   config.name = root.has("name") ? parseName(root["name"])
                                  : std::filesystem::path(source).stem().string();
+  if (!root.has("name") && !plainName(config.name))
+    root.fail("the file's name is not a plain sweep name (letters, digits, '-', '_', '.'): give a \"name\"");
   if (auto d = root.optional("description")) d->string();
   for (const ConfigField& f : root["families"].elements()) config.families.push_back(parseFamily(f));
   config.robots = root["robots"].integerList(1, kMaxRobots);  // as `mrcr solve --robots`
