@@ -83,10 +83,15 @@ void writeAll(int fd, const std::string& contents, const std::string& path) {
 }
 
 // A character device is written in place: replacing /dev/null with a file would break the
-// machine, and writing to a terminal is what the user asked for.
-void writeThrough(const std::string& path, const fs::path& device, const std::string& contents) {
-  const int fd = ::open(device.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+// machine, and writing to a terminal is what the user asked for. So is a pipe that has a reader
+// (`-o /dev/stdout | jq`); a FIFO without one is refused rather than waited on (O_NONBLOCK
+// gives ENXIO instead of blocking).
+void writeThrough(const std::string& path, const std::string& contents, bool fifo) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY | (fifo ? O_NONBLOCK : 0));
+  if (fd < 0 && fifo && errno == ENXIO)
+    throw InputError(path + ": cannot write: is a FIFO with no reader, not a regular file (refusing to replace it)");
   if (fd < 0) fail(path, "open", errno);
+  if (fifo) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   try {
     writeAll(fd, contents, path);
   } catch (const std::system_error& e) {
@@ -119,11 +124,15 @@ void removeStaleTemporaries(const fs::path& dir) {
 
 void writeFileAtomically(const std::string& path, const std::string& contents, std::optional<mode_t> mode) {
   if (path.empty()) throw InputError("output file: empty path");
+  // What the path names, links followed by the kernel (which also knows /proc's magic links,
+  // such as /dev/stdout on a pipe).
+  struct stat named {};
+  if (::stat(path.c_str(), &named) == 0 && (S_ISCHR(named.st_mode) || S_ISFIFO(named.st_mode)))
+    return writeThrough(path, contents, S_ISFIFO(named.st_mode));
   const fs::path target = resolveLinks(path);
   struct stat old {};
   const bool exists = ::stat(target.c_str(), &old) == 0;
   if (!exists && errno != ENOENT) fail(path, "stat", errno);
-  if (exists && S_ISCHR(old.st_mode)) return writeThrough(path, target, contents);
   if (exists && !S_ISREG(old.st_mode))
     throw InputError(path + ": cannot write: is " + std::string(kindOf(old.st_mode)) +
                      ", not a regular file (refusing to replace it)");

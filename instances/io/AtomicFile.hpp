@@ -6,8 +6,10 @@
 //    permissions (new files: 0666 less the umask, or `mode` when given), and is renamed over the
 //    target. A reader sees the old file or the complete new one; a failure leaves no file behind.
 //  - A symbolic link is followed: its final target is replaced atomically, the link stays.
-//  - A character device (/dev/null, a terminal) is written through, never replaced.
-//  - A directory, FIFO, socket or block device is refused with a message saying what it is.
+//  - A character device (/dev/null, a terminal) and a pipe or FIFO that has a reader
+//    (`-o /dev/stdout | jq`) are written through, never replaced.
+//  - A directory, a FIFO without a reader, a socket or a block device is refused with a message
+//    saying what it is.
 // Every failure is an InputError "<path>: cannot write: <step>: <strerror>".
 //
 // Temporary files are named ".<name>.tmp-<pid>-<n>". One left by a killed writer is removed by
