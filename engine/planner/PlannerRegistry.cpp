@@ -51,7 +51,9 @@ const PlannerInfo& plannerInfo(const std::string& name) {
 std::unique_ptr<Planner> makePlanner(const std::string& name) { return plannerInfo(name).make(); }
 
 void checkPlannerOptions(const std::string& name, const nlohmann::json& options) {
-  plannerInfo(name).checkOptions(options);
+  const PlannerInfo& info = plannerInfo(name);
+  if (info.checkOptions) info.checkOptions(options);
+  else requireNoOptions(options, name);  // a planner that declares no check takes no options
 }
 
 }  // namespace mrcr

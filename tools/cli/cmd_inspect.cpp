@@ -1,4 +1,4 @@
-// `mrcr inspect INSTANCE [--json]` (issue #2 item 7): the state at time 0 as the motion oracle
+// `mrcr inspect INSTANCE [--json]` (MODEL.md "Reachable"): the state at time 0 as the motion oracle
 // sees it. For every object: reachable or not with every object present, d(o, S) for the
 // reachable ones, and for the unreachable ones the objects that block it.
 //
@@ -9,6 +9,8 @@
 // and for an object that is unreachable even alone (walled in by the room itself; such an
 // instance is infeasible and `mrcr solve` says so).
 //
+// Statistics over rooms (blocked share, chain depth, trip cost): `mrcr stats` (cmd_stats.cpp).
+//
 // --json prints exactly one line:
 //   {"objects": [{"id": 0, "reachable": true, "distance": 4.21, "blocked_by": []}, ...]}
 // in file order, with the file's ids (also inside blocked_by); distance is null when unreachable.
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "engine/planner/Feasibility.hpp"
 #include "instances/generator/Blocking.hpp"
@@ -54,7 +57,7 @@ std::vector<ObjectReport> inspect(const mrcr::Instance& instance) {
   return reports;
 }
 
-// The spacing of the issue's example ("key": value, ", " between items) rather than nlohmann's
+// The spacing of the documented format above ("key": value, ", " between items) rather than nlohmann's
 // compact dump; numbers still go through nlohmann so they print the shortest exact decimal.
 std::string toJsonLine(const std::vector<ObjectReport>& reports) {
   std::string out = "{\"objects\": [";
@@ -94,6 +97,13 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
 
 int runInspect(const InspectArgs& a) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
+  // The motion oracle plans from the home of exit 0 among the objects only; on an instance with
+  // static obstacles or several exits its reachability and d(o, S) would be wrong, not merely
+  // rough (MODEL.md "Reachable": from the nearest home, in the free space of S and obstacles).
+  if (!instance.obstacles.empty())
+    throw mrcr::InputError(a.instance + ": obstacles: inspect does not support static obstacles yet");
+  if (instance.exitCount() != 1)
+    throw mrcr::InputError(a.instance + ": exits: inspect supports exactly one exit for now");
   const std::vector<ObjectReport> reports = inspect(instance);
   if (a.json)
     std::printf("%s\n", toJsonLine(reports).c_str());
