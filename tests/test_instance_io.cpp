@@ -283,10 +283,13 @@ TEST_CASE("two exits meeting at a corner are an error naming both", "[instance_i
 
 TEST_CASE("a default capacity of a huge exit does not overflow", "[instance_io]") {
   nlohmann::json j = validInstance();
-  j["workspace"]["width"] = 1e300;
-  j["exits"][0] = {{"side", "south"}, {"offset", 5e299}, {"width", 1e300}};
+  j["workspace"]["width"] = 1e6;  // the largest length the loader takes (InstanceIO.cpp ranges)
+  j["robot"]["radius"] = 1e-5;
+  j["exits"][0] = {{"side", "south"}, {"offset", 5e5}, {"width", 1e6}};
   TempDir tmp;
-  CHECK(loadInstance(writeText(tmp, j.dump())).exits[0].capacity == INT_MAX);
+  CHECK(loadInstance(writeText(tmp, j.dump())).exits[0].capacity == 1'000'000);  // 5e10 clamped
+  j["workspace"]["width"] = 1e300;
+  CHECK_THROWS_WITH(loadInstance(writeText(tmp, j.dump())), Contains("workspace.width: must be at most"));
 }
 
 namespace {
