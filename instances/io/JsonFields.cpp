@@ -3,11 +3,20 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "engine/model/InputError.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr {
+
+std::string stringFieldProblem(const std::string& text) {
+  if (text.size() > kMaxStringBytes) return "longer than " + std::to_string(kMaxStringBytes) + " bytes";
+  for (const unsigned char c : text)
+    if (c < 0x20 || c == 0x7f) return "control characters are not allowed, got \"" + shownText(text) + "\"";
+  return "";
+}
 
 const char* jsonTypeName(const nlohmann::json& j) {
   if (j.is_boolean()) return "boolean";
@@ -50,6 +59,15 @@ double JsonFields::positiveNumber(const char* key) const {
   return x;
 }
 
+double JsonFields::numberIn(const char* key, double lo, double hi) const {
+  const double x = lo >= 0 ? positiveNumber(key) : number(key);
+  char text[96] = {};
+  if (!(x > lo)) std::snprintf(text, sizeof text, "must be greater than %g, got %.17g", lo, x);
+  else if (!(x <= hi)) std::snprintf(text, sizeof text, "must be at most %g, got %.17g", hi, x);
+  if (text[0]) fail(key, text);
+  return x;
+}
+
 long long JsonFields::integer(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_number_integer())
@@ -63,6 +81,7 @@ long long JsonFields::integer(const char* key) const {
 std::string JsonFields::string(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_string()) fail(key, std::string("expected a string, got ") + jsonTypeName(v));
+  if (const std::string why = stringFieldProblem(v.get_ref<const std::string&>()); !why.empty()) fail(key, why);
   return v.get<std::string>();
 }
 
@@ -89,7 +108,7 @@ void JsonFields::rejectUnknown(std::initializer_list<const char*> allowed) const
   for (const auto& item : j_.items()) {
     bool known = false;
     for (const char* a : allowed) known = known || item.key() == a;
-    if (!known) fail(item.key().c_str(), "unknown field");
+    if (!known) fail(shownText(item.key()).c_str(), "unknown field");
   }
 }
 
