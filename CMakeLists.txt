@@ -63,6 +63,14 @@ endfunction()
 mrcr_glob(MODEL_SRC engine/model/*.cpp engine/plan/*.cpp instances/io/*.cpp)
 mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::boost)
 
+# MRCR_FUZZ (the `fuzz` preset; clang only): the libFuzzer targets of tests/fuzz and the sources
+# they read with, and nothing else. The normal builds never see them.
+option(MRCR_FUZZ "Build only the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(MRCR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
 mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
 

@@ -34,7 +34,10 @@ std::string ConfigField::shown(const nlohmann::json& value) {
 
 void ConfigField::requireObject(std::initializer_list<const char*> known) const {
   if (!value_->is_object()) fail("expected an object, got " + shown(*value_));
-  for (const auto& [key, unused] : value_->items()) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda.
+  for (const auto& item : value_->items()) {
+    const std::string& key = item.key();
+    const nlohmann::json& unused = item.value();
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
       std::string list;
       for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);

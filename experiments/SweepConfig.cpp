@@ -108,6 +108,9 @@ SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnown
       if (text[i] == '\n') ++line, column = 0;
     throw InputError(path + ": line " + std::to_string(line) + ", column " +
                      std::to_string(column) + ": malformed JSON");
+  } catch (const nlohmann::json::out_of_range& e) {  // a number beyond a double: 406
+    const std::string what = e.what();
+    throw InputError(path + ": malformed JSON: " + what.substr(what.find("] ") + 2));
   }
   const auto base_dir = std::filesystem::path(path).parent_path();
   return parseSweepConfig(document, path, base_dir, isKnownPlanner);

@@ -223,6 +223,9 @@ Plan loadPlan(const std::string& path) {
     const std::string what = e.what();
     const auto start = what.find("] ");
     throw InputError(path + ": malformed JSON: " + (start == std::string::npos ? what : what.substr(start + 2)));
+  } catch (const json::out_of_range& e) {  // a number beyond a double: 406
+    const std::string what = e.what();
+    throw InputError(path + ": malformed JSON: " + what.substr(what.find("] ") + 2));
   }
   return planFromJson(j, path);
 }

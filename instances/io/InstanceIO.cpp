@@ -207,6 +207,9 @@ Instance loadInstance(const std::string& path) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path + ": " + lineAndColumn(text, e.byte) + ": malformed JSON: " +
                      parseErrorDescription(e));
+  } catch (const nlohmann::json::out_of_range& e) {  // a number beyond a double: 406
+    const std::string what = e.what();
+    throw InputError(path + ": malformed JSON: " + what.substr(what.find("] ") + 2));
   }
   return parseInstance(j, path);
 }
