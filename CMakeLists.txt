@@ -103,6 +103,7 @@ if(BUILD_TESTING)
   find_package(Catch2 2.13 REQUIRED)
   include(Catch)
   mrcr_glob(TEST_SRC tests/*.cpp)
+  list(FILTER TEST_SRC EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: MRCR_FUZZ only
   add_executable(mrcr_tests ${TEST_SRC})
   target_link_libraries(mrcr_tests PRIVATE mrcr_runner mrcr_engine mrcr_validate Catch2::Catch2)
   target_compile_definitions(mrcr_tests PRIVATE

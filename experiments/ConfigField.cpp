@@ -124,6 +124,10 @@ std::vector<int> ConfigField::integerList(int min) const {
     const int to = toField.integer(from);
     const auto stepField = optional("step");
     const int step = stepField ? stepField->integer(1) : 1;
+    // A range is expanded in memory: {"from": 0, "to": 2147483647} is a typo, not 8 GB of seeds.
+    constexpr long long kMaxListLength = 100'000;
+    if ((static_cast<long long>(to) - from) / step + 1 > kMaxListLength)
+      fail("more than " + std::to_string(kMaxListLength) + " values");
     for (long long v = from; v <= to; v += step) out.push_back(static_cast<int>(v));
     return out;
   }

@@ -2,10 +2,11 @@
 # Quick start, command 2 (and CI's .ci/run): installs what is missing, builds Release, ASan+UBSan
 # and TSan, and runs the whole test suite in Release and under ASan+UBSan, the parallel code's
 # tests under TSan, and the Slurm end-to-end test on a single-node cluster it starts itself.
+# After ASan it fuzzes the loaders of every input file for 60 s each (tools/scripts/fuzz.sh).
 # MRCR_SKIP_SLURM=1 skips the Slurm test (e.g. on a laptop without root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-extra=(--with-plot)
+extra=(--with-plot --with-fuzz)
 [ "${MRCR_SKIP_SLURM:-0}" = 1 ] || extra+=(--with-slurm)
 tools/scripts/install-deps.sh "${extra[@]}"
 jobs=$(nproc)
@@ -23,6 +24,9 @@ cmake --preset asan >/dev/null
 cmake --build --preset asan -j"$jobs" --target mrcr mrcr_tests  # benches are built (and kept compiling) by Release
 stage "ASan + UBSan tests"
 ctest --preset asan -j"$jobs"
+
+stage "Fuzzing (libFuzzer + ASan + UBSan, 60 s per loader: instance, plan, sweep config)"
+tools/scripts/fuzz.sh 60
 
 stage "TSan build (parallel code)"
 cmake --preset tsan >/dev/null

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what the engine needs from Debian 12's packages, only if something is missing.
-# Usage: tools/scripts/install-deps.sh [--with-slurm] [--with-plot]
+# Usage: tools/scripts/install-deps.sh [--with-slurm] [--with-plot] [--with-fuzz]
 set -euo pipefail
 pkgs=(g++ cmake ninja-build ccache libtbb-dev libeigen3-dev libboost-dev libboost-graph-dev catch2
       nlohmann-json3-dev libcli11-dev python3)
@@ -8,6 +8,7 @@ for a in "$@"; do
   case "$a" in
     --with-slurm) pkgs+=(slurm-wlm munge) ;;
     --with-plot) pkgs+=(python3-matplotlib python3-pandas) ;;
+    --with-fuzz) pkgs+=(clang-14 libclang-rt-14-dev) ;;  # libFuzzer + sanitizers: tools/scripts/fuzz.sh
     *) echo "install-deps.sh: unknown option $a" >&2; exit 2 ;;
   esac
 done
