@@ -15,11 +15,12 @@ case "$secs" in ''|*[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number, got 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j"$(nproc)"
 
-# -max_len: nlohmann-json parses nested arrays and objects recursively, so a long enough run of
-# '[' overflows the stack (under ASan, whose frames are large, after some tens of thousands of
-# levels). Bounding the input's nesting is the loaders' job, not this harness's; until every loader
-# refuses deep nesting up front, inputs stay below the length at which that can happen, so that the
-# fuzzers report other faults. 16 KiB is eight times the largest seed.
+# -max_len: nlohmann-json's parser is iterative, but copying and dump()ing a value recurse, so a
+# deeply nested value overflows the stack (measured under ASan: a sweep config whose "name" is
+# 16000 nested arrays overflows in ConfigField::shown's dump(); 8180 levels, the most 16 KiB of
+# balanced brackets can hold, do not). Refusing deep nesting up front is the loaders' job (a depth
+# limit before the DOM parse); this bound keeps the fuzzers on other faults meanwhile. 16 KiB is
+# eight times the largest seed.
 max_len=16384
 # -timeout: one input, seconds; the loaders read a file of this size in well under a millisecond.
 # -rss_limit_mb: a loader that allocates far beyond its input is a finding too.
@@ -47,7 +48,7 @@ for target in fuzz_instance fuzz_plan fuzz_sweep_config; do
   "$bin" "${limits[@]}" -max_total_time="$secs" -print_final_stats=1 \
          -dict="tests/fuzz/dict/${target#fuzz_}.dict" -artifact_prefix="$dir/findings/" \
          "$dir/corpus" >"$dir/log" 2>&1 || rc=$?
-  grep -E '^#[0-9]+ +DONE|stat::number_of_executed_units|stat::average_exec_per_sec' "$dir/log" || true
+  grep -E '^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::average_exec_per_sec' "$dir/log" || true
   findings=("$dir"/findings/*)
   if [ "$rc" -ne 0 ] || [ -e "${findings[0]}" ]; then
     failed=1
