@@ -9,6 +9,7 @@
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Feasibility.hpp"
 #include "engine/planners/SingleRobotOptimum.hpp"
+#include "engine/timing/SeparatedReplay.hpp"
 #include "heuristics/LowerBounds.hpp"
 
 namespace mrcr {
@@ -97,6 +98,21 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   plan.status = r.status;
   plan.trips = std::move(r.trips);
   plan.makespan = plan.trips.empty() ? 0 : r.makespan;
+  const bool checkable = r.status == PlanStatus::Solved || r.status == PlanStatus::Timeout;
+  if (st.separation && checkable && !plan.trips.empty()) {
+    std::string why;
+    if (auto sep = separateTrips(cache, req.lookahead, req.robots, plan.trips, why)) {
+      sep->stats["planner_makespan"] = plan.makespan;
+      plan.trips = std::move(sep->trips);
+      plan.makespan = sep->makespan;
+      plan.separated = true;
+      plan.stats["separation"] = std::move(sep->stats);
+    } else {
+      // A planner bug, not bad input: keep its plan, without the claim, and say why.
+      plan.stats["separation"] = {{"error", why}};
+      r.message += (r.message.empty() ? "" : "; ") + ("separation: " + why);
+    }
+  }
   plan.lower_bound = std::max(instanceLowerBound(bounds, req.robots, instance.size(), t1), r.lower_bound);
   if (t1 > 0) plan.single_robot_optimum = t1;
   for (auto& [key, value] : r.stats.items()) plan.stats[key] = value;
@@ -109,7 +125,7 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   out.message = r.message;
 
   std::ostringstream s;
-  s << st.planner << ": " << toString(plan.status);
+  s << st.planner << ": " << toString(plan.status) << (plan.separated ? " (separated)" : "");
   if (!plan.trips.empty()) {
     s << ", makespan " << fmt(plan.makespan);
     if (t1 > 0) s << ", ratio " << fmt(plan.makespan / t1, 3) << " to T1 " << fmt(t1);

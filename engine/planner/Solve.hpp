@@ -1,6 +1,7 @@
 // Solve: one complete `mrcr solve` run as a library call (used by the CLI, the tests and the
 // benchmarks): feasibility check, the single-robot optimum T1 when affordable, the planner under
-// its limits, the best lower bound, and the resulting mrcr-plan/1.
+// its limits, the best lower bound, the separated re-timing when asked, and the resulting
+// mrcr-plan/1.
 #pragma once
 #include <string>
 
@@ -17,6 +18,10 @@ struct SolveSettings {
   double t1_time_share = 0.25;
   double t1_max_s = 60;
   double t1_given = 0;
+  // MODEL.md "Robot-robot separation": the planner searches the paper's model as always, then
+  // its trip sequence is re-timed so that robots inside stay 2 r apart (SeparatedReplay.hpp);
+  // the plan says "separated": true and stats.separation what it cost.
+  bool separation = false;
 };
 
 struct SolveOutcome {

@@ -16,62 +16,10 @@ constexpr double kDropGap = 1e-6;
 // that a checker's recomputed speed suffers from rounding.
 constexpr double kWaitSetback = 1e-4;
 
-// The time after `t` at which a robot at speed v has covered `len`: t + len/v, rounded up so
-// that (t' - t) * v >= len holds in floating point.
-double advance(double t, double len, double v) {
-  double t2 = t + len / v * (1.0 + 1e-9);
-  while ((t2 - t) * v < len) t2 = std::nextafter(t2, INFINITY);
-  return t2;
-}
-
-// Walks `path` at top speed from `depart`, stopping for `waits` (sorted by arc); calls
-// emit(point, time) for every waypoint (a wait emits its point twice). Returns the arrival time.
-template <class Emit>
-double walkOut(const std::vector<Vec2>& path, double depart, double v,
-               const std::vector<PathWait>& waits, Emit&& emit) {
-  double t = depart, arc = 0;
-  std::size_t w = 0;
-  emit(path[0], t);
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Vec2 a = path[i - 1], b = path[i];
-    const double len = (b - a).norm();
-    Vec2 cur = a;
-    for (; w < waits.size() && waits[w].arc < arc + len; ++w) {
-      const double s = waits[w].arc - arc;
-      if (s > 0) {
-        const Vec2 p = a + (b - a) * (s / len);
-        t = advance(t, (p - cur).norm(), v);
-        cur = p;
-        emit(cur, t);
-      }
-      if (waits[w].until > t) {
-        t = waits[w].until;
-        emit(cur, t);
-      }
-    }
-    t = advance(t, (b - cur).norm(), v);
-    emit(b, t);
-    arc += len;
-  }
-  return t;
-}
-
-// The return leg: the outbound waypoints' distinct points in reverse order, at top speed.
-template <class Emit>
-double walkBack(const std::vector<Vec2>& points, double lift, double v, Emit&& emit) {
-  double t = lift;
-  emit(points.back(), t);
-  for (std::size_t i = points.size() - 1; i-- > 0;) {
-    t = advance(t, (points[i + 1] - points[i]).norm(), v);
-    emit(points[i], t);
-  }
-  return t;
-}
-
 }  // namespace
 
-TimingModel::TimingModel(MotionCostCache& motion, bool lookahead)
-    : instance_(motion.instance()), motion_(motion), lookahead_(lookahead) {}
+TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, SeparationBooking* separation)
+    : instance_(motion.instance()), motion_(motion), lookahead_(lookahead), separation_(separation) {}
 
 double TimingModel::earliestDropStart(const DecisionState& state, double t) const {
   const int capacity = instance_.exits.at(0).capacity;
@@ -101,7 +49,6 @@ std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robo
                                             const std::vector<PendingLift>& crossed) const {
   const MotionResult& m = motion_.query(object, obstacles);
   if (!m.reachable) return std::nullopt;
-  const double v = instance_.robot.max_speed;
   TripPlan tp;
   tp.robot = robot;
   tp.object = object;
@@ -124,18 +71,27 @@ std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robo
     }
     std::sort(tp.waits.begin(), tp.waits.end(), [](auto& a, auto& b) { return a.arc < b.arc; });
   }
+  finishTiming(state, tp, outboundGeometry(m.path, tp.waits));
+  return tp;
+}
+
+void TimingModel::finishTiming(const DecisionState& state, TripPlan& tp, const OutboundGeometry& g) const {
   // The return retraces exactly the points materialize() will write (wait points included), so
   // the arrival home computed here is the one in the file, to the last bit.
-  thread_local std::vector<Vec2> points;
-  points.clear();
-  tp.arrive = walkOut(m.path, depart, v, tp.waits, [](const Vec2& p, double) {
-    if (points.empty() || points.back() != p) points.push_back(p);
-  });
-  tp.lift = tp.arrive + instance_.robot.pick_time;
-  tp.home = walkBack(points, tp.lift, v, [](const Vec2&, double) {});
+  const double v = instance_.robot.max_speed;
+  tp.arrive = walkOut(g, tp.depart, v, tp.waits, [](const Vec2&, double) {});
+  tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
+  tp.home = walkBack(g.points, tp.lift, v, [](const Vec2&, double) {});
   tp.drop_start = earliestDropStart(state, tp.home);
   tp.drop_end = tp.drop_start + instance_.robot.drop_time;
-  return tp;
+}
+
+void TimingModel::separate(const DecisionState& state, TripPlan& tp) const {
+  const SeparatedTiming timing = separation_->retime(tp.motion->path, tp.waits, tp.depart);
+  tp.depart = timing.depart;
+  tp.waits = timing.waits;
+  tp.lift = timing.lift;
+  finishTiming(state, tp, outboundGeometry(tp.motion->path, tp.waits));
 }
 
 std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot, int object) const {
@@ -150,7 +106,10 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
     std::vector<double> times{t0};
     for (const auto& p : standing) times.push_back(p.lift);
     for (double t : times) {
-      if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {})) return tp;
+      if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {})) {
+        if (separation_) separate(state, *tp);
+        return tp;
+      }
     }
     return std::nullopt;
   }
@@ -163,6 +122,8 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
     auto tp = planAt(state, robot, object, t0, obstacles, crossed);
     if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);
   }
+  // The separated trip keeps the path of the best unseparated choice; only its timing changes.
+  if (best && separation_) separate(state, *best);
   return best;
 }
 
@@ -183,6 +144,7 @@ void TimingModel::apply(DecisionState& state, const TripPlan& trip) const {
   state.drops.push_back({trip.drop_start, trip.drop_end});
   state.makespan = std::max(state.makespan, trip.drop_end);
   prune(state);
+  if (separation_) separation_->book(materialize(trip));
 }
 
 bool TimingModel::idleUntilNextLift(DecisionState& state, int robot) const {
@@ -203,13 +165,10 @@ Trip TimingModel::materialize(const TripPlan& tp) const {
   trip.object = instance_.objects[tp.object].id;
   trip.exit = 0;
   trip.grasp = tp.motion->grasp;
-  std::vector<Vec2> points;  // distinct points of the outbound leg, for the retraced return
-  walkOut(tp.motion->path, tp.depart, v, tp.waits, [&](const Vec2& p, double t) {
-    trip.path.push_back({p, t});
-    if (points.empty() || points.back() != p) points.push_back(p);
-  });
+  const OutboundGeometry g = outboundGeometry(tp.motion->path, tp.waits);
+  walkOut(g, tp.depart, v, tp.waits, [&](const Vec2& p, double t) { trip.path.push_back({p, t}); });
   trip.lift = tp.lift;
-  walkBack(points, tp.lift, v, [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); });
+  walkBack(g.points, tp.lift, v, [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); });
   trip.drop_start = tp.drop_start;
   trip.drop_end = tp.drop_end;
   return trip;

@@ -10,6 +10,10 @@
 //  - pick, retraced return at full speed, and a drop slot at the exit: at most `capacity` robots
 //    drop at once, the others queue at home.
 // plan() has no side effects; apply() commits; materialize() writes the timed waypoints.
+// With a SeparationBooking (MODEL.md "Robot-robot separation"), plan() re-times the trip it
+// would make against the trips booked so far (same path, later departure or longer waits) and
+// apply() books it: the model then follows one sequence of decisions (replay), not a search
+// tree, because the booked trajectories are history that DecisionState does not hold.
 #pragma once
 #include <optional>
 #include <vector>
@@ -17,15 +21,11 @@
 #include "engine/motion/MotionResult.hpp"
 #include "engine/plan/Plan.hpp"
 #include "engine/timing/DecisionState.hpp"
+#include "engine/timing/SeparationBooking.hpp"
+#include "engine/timing/TripWalk.hpp"
 #include "parallel/MotionCostCache.hpp"
 
 namespace mrcr {
-
-// A wait on the way out: stop at arc length `arc` along the path until `until`.
-struct PathWait {
-  double arc;
-  double until;
-};
 
 struct TripPlan {
   int robot = 0, object = 0;
@@ -36,16 +36,19 @@ struct TripPlan {
 
 class TimingModel {
  public:
-  TimingModel(MotionCostCache& motion, bool lookahead);
+  // `separation`: nullptr for the paper's model (robots ignore each other); otherwise the
+  // booking that plan() times against and apply() adds to (not owned).
+  TimingModel(MotionCostCache& motion, bool lookahead, SeparationBooking* separation = nullptr);
 
   const Instance& instance() const { return instance_; }
   MotionCostCache& motion() const { return motion_; }
   bool lookahead() const { return lookahead_; }
+  bool separated() const { return separation_ != nullptr; }
 
   // The trip of `robot` for `object` from `state`, or nullopt if the object cannot be reached
   // (never, given the unassigned objects; or, with lookahead off, never before they move).
   std::optional<TripPlan> plan(const DecisionState& state, int robot, int object) const;
-  // Commits the trip and prunes what no later trip can see.
+  // Commits the trip and prunes what no later trip can see (and books it, with separation).
   void apply(DecisionState& state, const TripPlan& trip) const;
   // With lookahead off a robot with nothing reachable waits for the next lift: returns false if
   // no pending lift is later than its release (nothing will ever change).
@@ -64,12 +67,18 @@ class TimingModel {
                                  const ObjectSet& obstacles,
                                  const std::vector<PendingLift>& crossed) const;
 
+  // Arrival, lift, home and drop of a trip whose departure and waits are set.
+  void finishTiming(const DecisionState& state, TripPlan& tp, const OutboundGeometry& g) const;
+  void separate(const DecisionState& state, TripPlan& tp) const;
+
   const Instance& instance_;
   MotionCostCache& motion_;
   bool lookahead_;
+  SeparationBooking* separation_;
 };
 
-// Replays a removal order (object, robot) through the timing model. The order must be a valid
+// Replays a removal order (object, robot) through the timing model (separated, if the model
+// has a booking: then each trip is booked in this order). The order must be a valid
 // removal order: each object reachable once the objects before it are gone (lookahead on), or
 // reachable after waiting for their lifts (lookahead off). Returns the trips in that order, or
 // nullopt if some object cannot be reached.

@@ -1,4 +1,4 @@
-// mrcr solve: plan one instance with one planner and write a mrcr-plan/1 file (issue #3 item 8).
+// mrcr solve: plan one instance with one planner and write a mrcr-plan/1 file (README "Using it").
 #include <iostream>
 #include <memory>
 
@@ -11,7 +11,7 @@
 namespace {
 
 struct SolveArgs {
-  std::string instance, output, planner = "greedy", lookahead = "on", t1 = "auto";
+  std::string instance, output, planner = "greedy", lookahead = "on", separation = "off", t1 = "auto";
   int robots = 2, threads = 1;
   double time_limit = 300, memory_mb = 0;
   std::uint64_t seed = 1;
@@ -41,6 +41,10 @@ mrcr::cli::RegisterCommand reg{
       sub.add_option("-p,--planner", a->planner, "Planner (see `mrcr planners`)")->capture_default_str();
       sub.add_option("--lookahead", a->lookahead, "Lookahead (paper Sec. IV): on|off")
           ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+      sub.add_option("--separation", a->separation,
+                     "Robot-robot separation (MODEL.md): on re-times the planner's trips so that robots "
+                     "inside stay 2r apart; the plan then says separated: true")
+          ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
       sub.add_option("--time-limit", a->time_limit, "Wall-time limit in seconds (T1 included)")->capture_default_str();
       sub.add_option("--memory-limit", a->memory_mb, "Memory budget in MB for planner tables (0: none)")->capture_default_str();
       sub.add_option("--threads", a->threads, "Worker threads")->capture_default_str();
@@ -54,6 +58,7 @@ mrcr::cli::RegisterCommand reg{
         st.planner = a->planner;
         st.request.robots = a->robots;
         st.request.lookahead = a->lookahead == "on";
+        st.separation = a->separation == "on";
         st.request.seed = a->seed;
         st.request.limits = {a->time_limit, a->memory_mb, a->threads};
         st.request.options = parseOptions(a->options);
