@@ -131,8 +131,8 @@ class SubsetDpPlanner final : public Planner {
       result.message += "; the timing model found no complete plan";
       return result;
     }
-    std::stable_sort(best->plan.trips.begin(), best->plan.trips.end(),
-                     [](const Trip& a, const Trip& b) { return a.path.front().t < b.path.front().t; });
+    // In dispatch order (Planner.hpp), as the timing model built them: a replay of this order
+    // (mrcr solve --separation on) reproduces the plan.
     result.trips = std::move(best->plan.trips);
     result.makespan = best->makespan;
     result.stats["rebuild"] = best->how;

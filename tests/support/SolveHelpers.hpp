@@ -15,6 +15,7 @@ struct SolveCall {
   std::string planner = "greedy";
   int robots = 2;
   bool lookahead = true;
+  bool separation = false;  // MODEL.md "Robot-robot separation" (SolveSettings::separation)
   int threads = 1;
   double time_s = 600;
   double memory_mb = 0;
@@ -26,6 +27,7 @@ inline Plan solveValidated(const Instance& in, const SolveCall& c) {
   st.planner = c.planner;
   st.request.robots = c.robots;
   st.request.lookahead = c.lookahead;
+  st.separation = c.separation;
   st.request.limits = {c.time_s, c.memory_mb, c.threads};
   st.request.options = c.options;
   st.t1_time_share = 0;  // T1 is not what these tests look at
