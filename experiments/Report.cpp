@@ -21,9 +21,19 @@ struct Cell {
   }
 };
 
+// How a run's plans were made and used, as a suffix of its planner's name: "" for the paper's
+// model, " +sep" for separated planning, " +orca" for executed plans (RunSpec::separation,
+// RunSpec::execute; results from before these dimensions have neither key).
+std::string settingSuffix(const nlohmann::json& line) {
+  std::string suffix;
+  if (line.value("separation", "off") == "on") suffix += " +sep";
+  if (const std::string e = line.value("execute", "none"); e != "none") suffix += " +" + e;
+  return suffix;
+}
+
 Cell cellOf(const nlohmann::json& line) {
   // A planner setting's label (PlannerSpec::label) names its lines; plain runs have none.
-  const std::string planner = line.value("label", line.value("planner", "?"));
+  const std::string planner = line.value("label", line.value("planner", "?")) + settingSuffix(line);
   return {line.value("kind", "?"),      line.value("exit", "?"),  planner,
           line.value("lookahead", true), line.value("robots", 0), line.value("objects", 0)};
 }
@@ -52,7 +62,47 @@ bool solvedWithMakespan(const nlohmann::json& line) {
   return line.value("status", "") == "solved" && line["makespan"].is_number();
 }
 
+bool isNumber(const nlohmann::json& line, const char* key) {
+  return line.contains(key) && line[key].is_number();
+}
+
 }  // namespace
+
+std::string executionTable(const std::vector<nlohmann::json>& lines) {
+  struct Stats {
+    std::vector<double> planned, executed, slowdown, separation, stalls;
+  };
+  std::map<Cell, Stats> cells;
+  bool any = false;
+  for (const nlohmann::json& line : lines) {
+    if (line.value("separation", "off") != "on" && line.value("execute", "none") == "none") continue;
+    if (!solvedWithMakespan(line)) continue;
+    any = true;
+    Stats& s = cells[cellOf(line)];
+    const double planned = line["makespan"].get<double>();
+    s.planned.push_back(planned);
+    if (isNumber(line, "executed_makespan")) {
+      s.executed.push_back(line["executed_makespan"].get<double>());
+      if (planned > 0) s.slowdown.push_back(s.executed.back() / planned);
+    }
+    if (isNumber(line, "min_separation")) s.separation.push_back(line["min_separation"].get<double>());
+    if (isNumber(line, "stalls")) s.stalls.push_back(line["stalls"].get<double>());
+  }
+  if (!any) return "";
+  std::string out =
+      "\nPlanned and executed makespans (solved runs; separation: smallest centre distance of two "
+      "robots inside, executed plan's when executed):\n\n"
+      "| kind | exit | planner | lookahead | k | n | runs | planned makespan | executed makespan | "
+      "executed / planned | min separation m | stalls |\n"
+      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [c, s] : cells)
+    out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") + " | " +
+           std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " + std::to_string(s.planned.size()) +
+           " | " + meanAndSpread(s.planned, "%.1f ± %.1f") + " | " + meanAndSpread(s.executed, "%.1f ± %.1f") +
+           " | " + meanAndSpread(s.slowdown, "%.3f ± %.3f") + " | " + meanAndSpread(s.separation, "%.3f ± %.3f") +
+           " | " + meanAndSpread(s.stalls, "%.1f ± %.1f") + " |\n";
+  return out;
+}
 
 double computationSeconds(const nlohmann::json& line) {
   const auto stats = line.find("stats");
@@ -106,6 +156,7 @@ std::string markdownReport(const std::vector<nlohmann::json>& lines) {
                   std::get<4>(key)}]
             .push_back(one->second / makespan);
   }
+  out += executionTable(lines);
   if (!speedups.empty()) {
     out += "\nSpeed-up over one robot (makespan with k = 1 / makespan with k, same instances):\n\n"
            "| kind | exit | planner | lookahead | k | n | pairs | speed-up (mean ± sd) |\n"

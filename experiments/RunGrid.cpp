@@ -17,45 +17,54 @@ nlohmann::json runParameters(const RunSpec& run) {
                       {"rep", run.rep}};
   p["time_limit_s"] = run.time_limit_s ? nlohmann::json(*run.time_limit_s) : nlohmann::json();
   p["memory_limit_mb"] = run.memory_limit_mb ? nlohmann::json(*run.memory_limit_mb) : nlohmann::json();
-  // Only when used, so that adding these keys did not change the ids of plain runs.
+  // Only when used, so that adding these keys did not change the ids of plain runs (a resumed
+  // sweep of an older config finds its results).
   if (!run.options.empty()) p["options"] = run.options;
   if (run.label != run.planner) p["label"] = run.label;
+  if (run.separation) p["separation"] = "on";
+  if (run.execute != "none") p["execute"] = run.execute;
   return p;
 }
 
 std::vector<RunSpec> expandGrid(const SweepConfig& config) {
   std::vector<RunSpec> grid;
   std::map<std::string, std::size_t> seen;
+  auto add = [&](RunSpec run) {
+    run.time_limit_s = config.time_limit_s;
+    run.memory_limit_mb = config.memory_limit_mb;
+    run.threads = config.threads;
+    run.index = grid.size();
+    run.id = canonicalId(runParameters(run));
+    if (!seen.emplace(run.id, run.index).second)
+      throw InputError(config.source + ": the grid holds the same run twice (" + runParameters(run).dump() +
+                       "): a family or planner is listed twice");
+    grid.push_back(std::move(run));
+  };
   for (const FamilySpec& family : config.families)
     for (const std::string& exit : family.exits)
       for (int n : family.objects)
         for (int k : config.robots)
           for (const PlannerSpec& planner : config.planners)
             for (bool lookahead : planner.lookahead)
-              for (int seed : family.seeds)
-                for (int rep = 1; rep <= config.repetitions; ++rep) {
-                  RunSpec run;
-                  run.kind = family.kind;
-                  run.objects = n;
-                  run.seed = seed;
-                  run.exit = exit;
-                  run.robots = k;
-                  run.planner = planner.name;
-                  run.label = planner.label;
-                  run.options = planner.options;
-                  run.lookahead = lookahead;
-                  run.time_limit_s = config.time_limit_s;
-                  run.memory_limit_mb = config.memory_limit_mb;
-                  run.threads = config.threads;
-                  run.rep = rep;
-                  run.index = grid.size();
-                  run.id = canonicalId(runParameters(run));
-                  if (!seen.emplace(run.id, run.index).second)
-                    throw InputError(config.source + ": the grid holds the same run twice (" +
-                                     runParameters(run).dump() +
-                                     "): a family or planner is listed twice");
-                  grid.push_back(std::move(run));
-                }
+              for (bool separation : config.separation)
+                for (const std::string& execute : config.execute)
+                  for (int seed : family.seeds)
+                    for (int rep = 1; rep <= config.repetitions; ++rep) {
+                      RunSpec run;
+                      run.kind = family.kind;
+                      run.objects = n;
+                      run.seed = seed;
+                      run.exit = exit;
+                      run.robots = k;
+                      run.planner = planner.name;
+                      run.label = planner.label;
+                      run.options = planner.options;
+                      run.lookahead = lookahead;
+                      run.separation = separation;
+                      run.execute = execute;
+                      run.rep = rep;
+                      add(std::move(run));
+                    }
   return grid;
 }
 

@@ -21,6 +21,8 @@ struct RunSpec {
   std::string label;                // PlannerSpec::label
   nlohmann::json options = nlohmann::json::object();
   bool lookahead = true;
+  bool separation = false;          // SweepConfig::separation
+  std::string execute = "none";     // SweepConfig::execute
   std::optional<double> time_limit_s;
   std::optional<int> memory_limit_mb;
   int threads = 1;
@@ -33,8 +35,8 @@ struct RunSpec {
 // is what the run id hashes, so nothing machine-specific (paths, hosts) belongs here.
 nlohmann::json runParameters(const RunSpec& run);
 
-// Expands families x exits x n x k x planners x lookahead x seeds x repetitions, in that nesting
-// order. Throws InputError when two grid points are the same run.
+// Expands families x exits x n x k x planners x lookahead x separation x execute x seeds x
+// repetitions, in that nesting order. Throws InputError when two grid points are the same run.
 std::vector<RunSpec> expandGrid(const SweepConfig& config);
 
 // Hash of the grid's run ids: two configs that expand to the same runs are the same sweep.

@@ -63,7 +63,8 @@ bool isFailure(RunStatus status) { return status == RunStatus::Crash || status =
 
 RunFiles runFiles(const fs::path& runs_dir, const RunSpec& run) {
   const fs::path dir = runs_dir / run.id;
-  return {dir, dir / "plan.json", dir / "solve.log", dir / "validate.log"};
+  return {dir,          dir / "plan.json",   dir / "solve.log",           dir / "validate.log",
+          dir / "executed.json", dir / "execute.log", dir / "validate-executed.log"};
 }
 
 std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& run,
@@ -74,6 +75,8 @@ std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& 
                                    "--lookahead", run.lookahead ? "on" : "off",
                                    "--threads", std::to_string(run.threads),
                                    "--seed", std::to_string(run.rep)};
+  // Only when on, so that a solver without the option still runs the paper's model.
+  if (run.separation) argv.insert(argv.end(), {"--separation", "on"});
   if (run.time_limit_s) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%.17g", *run.time_limit_s);
@@ -104,6 +107,20 @@ ChildLimits validateLimits(const RunSpec& run) {
   if (run.memory_limit_mb) limits.memory_bytes = std::int64_t{*run.memory_limit_mb} << 20;
   return limits;
 }
+
+std::vector<std::string> executeCommand(const std::string& solver, const RunSpec& run, const fs::path& instance,
+                                        const RunFiles& files) {
+  return {solver, "execute", instance.string(), files.plan.string(), "-o", files.executed.string(),
+          "--method", run.execute};
+}
+
+std::vector<std::string> validateExecutedCommand(const std::string& solver, const fs::path& instance,
+                                                 const RunFiles& files) {
+  return {solver, "sweep-validate", instance.string(), files.executed.string()};
+}
+
+// An execution simulates the robots: give it the planner's limits.
+ChildLimits executeLimits(const RunSpec& run, double grace_s) { return solveLimits(run, grace_s); }
 
 RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files) {
   RunVerdict verdict;
@@ -153,6 +170,46 @@ void applyValidation(RunVerdict& verdict, const ChildResult& validate, const Run
                       : std::string("validator stopped at its limits");
 }
 
+void planExecution(RunVerdict& verdict, const RunSpec& run) {
+  const bool checked = verdict.status == RunStatus::Solved || verdict.status == RunStatus::Timeout;
+  verdict.needs_execution = run.execute != "none" && checked && verdict.plan.is_object() &&
+                            verdict.plan["trips"].get<std::size_t>() > 0;
+}
+
+void applyExecution(RunVerdict& verdict, const ChildResult& execute, const RunFiles& files) {
+  verdict.needs_execution = false;
+  if (execute.stopped_by != StopReason::None || execute.signal != 0 || execute.exit_code != 0) {
+    verdict.status = RunStatus::Crash;
+    verdict.error = execute.stopped_by != StopReason::None
+                        ? std::string("execute stopped at its limits")
+                        : describeEnd(execute, "execute", files.execute_log);
+    return;
+  }
+  std::string why;
+  const auto executed = readPlanSummary(files.executed, why);
+  if (!executed) {
+    verdict.status = RunStatus::Crash;
+    verdict.error = "execute: " + why;
+    return;
+  }
+  verdict.executed = *executed;
+  verdict.needs_executed_validation = true;
+}
+
+void applyExecutedValidation(RunVerdict& verdict, const ChildResult& validate, const RunFiles& files) {
+  verdict.needs_executed_validation = false;
+  if (validate.exit_code == 0 && validate.stopped_by == StopReason::None) return;
+  if (validate.stopped_by == StopReason::None && (validate.exit_code == 1 || validate.exit_code == 2)) {
+    verdict.status = RunStatus::Invalid;
+    verdict.error = "executed plan: " + logExcerpt(files.validate_executed_log);
+    return;
+  }
+  verdict.status = RunStatus::Crash;
+  verdict.error = validate.stopped_by == StopReason::None
+                      ? describeEnd(validate, "validator of the executed plan", files.validate_executed_log)
+                      : std::string("validator of the executed plan stopped at its limits");
+}
+
 nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const fs::path& instance,
                           const RunVerdict& verdict, const ChildResult& solve) {
   nlohmann::json line = {{"sweep", sweep_id}, {"run", run.id}};
@@ -173,6 +230,22 @@ nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const
   if (has_makespan && line["T1"].is_number() && line["T1"].get<double>() > 0 &&
       line["makespan"].is_number())
     line["ratio"] = line["makespan"].get<double>() / line["T1"].get<double>();
+  // Planned beside executed (docs/experiments.md "Results"): the plan's makespan, the executed
+  // plan's, the smallest centre distance of two robots inside (the execution's when there is
+  // one, else the separated plan's) and the execution's stalls.
+  const auto field = [](const nlohmann::json& summary, const char* group, const char* key) {
+    if (!summary.is_object()) return nlohmann::json();
+    const nlohmann::json& stats = summary["stats"];
+    if (!stats.is_object() || !stats.contains(group) || !stats[group].is_object()) return nlohmann::json();
+    return stats[group].value(key, nlohmann::json());
+  };
+  const bool executed = has_makespan && verdict.executed.is_object();
+  line["planned_makespan"] = line["makespan"];
+  line["executed_makespan"] = executed ? verdict.executed["makespan"] : nlohmann::json();
+  line["min_separation"] = executed ? field(verdict.executed, "execution", "min_separation")
+                                    : has_makespan ? field(plan, "separation", "min_separation")
+                                                   : nlohmann::json();
+  line["stalls"] = executed ? field(verdict.executed, "execution", "stalls") : nlohmann::json();
   line["wall_s"] = solve.wall_s;
   line["peak_rss_mb"] = static_cast<double>(solve.peak_rss_bytes) / (1024.0 * 1024.0);
   line["exit_code"] = solve.signal ? nlohmann::json() : nlohmann::json(solve.exit_code);

@@ -1,4 +1,5 @@
-// The local sweep loop (see Sweep.hpp): pending runs -> supervised solve -> validate -> record.
+// The local sweep loop (see Sweep.hpp): pending runs -> supervised solve -> validate ->
+// (execute -> validate the executed plan) -> record.
 #include "experiments/Sweep.hpp"
 
 #include <signal.h>
@@ -49,7 +50,8 @@ struct ActiveRun {
   RunSpec run;
   fs::path instance;
   RunFiles files;
-  bool validating = false;
+  // solve -> validate -> (execute != "none") execute -> validate the executed plan
+  enum class Stage { Solve, Validate, Execute, ValidateExecuted } stage = Stage::Solve;
   ChildResult solve;
   RunVerdict verdict;
 };
@@ -124,19 +126,48 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
       auto node = active.extract(ticket);
       ActiveRun& a = node.mapped();
       if (result.stopped_by == StopReason::Shutdown) continue;  // not recorded: the resume reruns it
-      if (!a.validating) {
-        a.solve = result;
-        a.verdict = judgeSolve(result, a.files);
-        if (a.verdict.needs_validation) {
-          if (stopping) continue;
-          a.validating = true;
-          const auto validate = supervisor.start(validateCommand(options.solver, a.instance, a.files),
-                                                 a.files.validate_log, validateLimits(a.run));
-          active.emplace(validate, std::move(a));
-          continue;
-        }
-      } else {
-        applyValidation(a.verdict, result, a.files);
+      // Each stage either starts the next process of the run (and goes on waiting) or falls
+      // through to recording the run.
+      auto next_stage = [&](ActiveRun::Stage stage, std::vector<std::string> argv, const fs::path& log,
+                            const ChildLimits& limits) {
+        a.stage = stage;
+        const auto ticket = supervisor.start(argv, log, limits);
+        active.emplace(ticket, std::move(a));
+      };
+      switch (a.stage) {
+        case ActiveRun::Stage::Solve:
+          a.solve = result;
+          a.verdict = judgeSolve(result, a.files);
+          if (a.verdict.needs_validation) {
+            if (stopping) continue;
+            next_stage(ActiveRun::Stage::Validate, validateCommand(options.solver, a.instance, a.files),
+                       a.files.validate_log, validateLimits(a.run));
+            continue;
+          }
+          break;
+        case ActiveRun::Stage::Validate:
+          applyValidation(a.verdict, result, a.files);
+          planExecution(a.verdict, a.run);
+          if (a.verdict.needs_execution) {
+            if (stopping) continue;
+            next_stage(ActiveRun::Stage::Execute, executeCommand(options.solver, a.run, a.instance, a.files),
+                       a.files.execute_log, executeLimits(a.run, config.grace_s));
+            continue;
+          }
+          break;
+        case ActiveRun::Stage::Execute:
+          applyExecution(a.verdict, result, a.files);
+          if (a.verdict.needs_executed_validation) {
+            if (stopping) continue;
+            next_stage(ActiveRun::Stage::ValidateExecuted,
+                       validateExecutedCommand(options.solver, a.instance, a.files),
+                       a.files.validate_executed_log, validateLimits(a.run));
+            continue;
+          }
+          break;
+        case ActiveRun::Stage::ValidateExecuted:
+          applyExecutedValidation(a.verdict, result, a.files);
+          break;
       }
       record(a);
     }

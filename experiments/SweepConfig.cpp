@@ -63,7 +63,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
                              const PlannerCheck& isKnownPlanner) {
   const ConfigField root(document, source);
   root.requireObject({"name", "description", "families", "robots", "planners", "time_limit_s",
-                      "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir"});
+                      "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir",
+                      "separation", "execute"});
   SweepConfig config;
   config.source = source;
   config.document = document;
@@ -79,6 +80,11 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
         f.fail("planner label \"" + config.planners.back().label + "\" is also planners[" +
                std::to_string(i) + "]: give each setting its own \"label\"");
   }
+  if (auto s = root.optional("separation")) {
+    config.separation.clear();
+    for (const std::string& v : s->choices({"off", "on"})) config.separation.push_back(v == "on");
+  }
+  if (auto e = root.optional("execute")) config.execute = e->choices({"none", "orca"});
   if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->number(0);
   if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->integer(1);
   if (auto t = root.optional("threads")) config.threads = t->integer(1);

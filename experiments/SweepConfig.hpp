@@ -34,6 +34,13 @@ struct SweepConfig {
   std::vector<FamilySpec> families;
   std::vector<int> robots;          // k values
   std::vector<PlannerSpec> planners;
+  // Grid axes of how plans are made and used (docs/experiments.md "Config"):
+  // `separation`: "off" plans in the paper's model, "on" re-times each plan so that robots inside
+  // stay 2 r apart (MODEL.md "Robot-robot separation"; mrcr solve --separation).
+  std::vector<bool> separation = {false};
+  // `execute`: "none" records the plan; "orca" also runs it as a robot team would (mrcr execute
+  // --method orca: visibility-graph paths with reciprocal collision avoidance) and validates that.
+  std::vector<std::string> execute = {"none"};
   std::optional<double> time_limit_s;
   std::optional<int> memory_limit_mb;
   int threads = 1;                  // per run
