@@ -1,4 +1,4 @@
-// `mrcr report RESULTS` (issue #5, item 6): the results of a sweep as markdown tables. One row
+// `mrcr report RESULTS`: the results of a sweep as markdown tables. One row
 // per cell (instance kind and exit, k, planner, lookahead, n): how many runs, how many solved,
 // the optimality ratio makespan / T1 (paper Sec. V) and the computation time, each as mean and
 // standard deviation over the solved runs. When k = 1 was run too, a second table gives the

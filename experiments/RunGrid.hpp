@@ -1,4 +1,4 @@
-// The run grid of a sweep (issue #5, items 1, 2 and 5): the config expanded into runs in a fixed
+// The run grid of a sweep: the config expanded into runs in a fixed
 // order, each with an id that hashes its parameters, the sweep's id, and deterministic shards.
 #pragma once
 #include <nlohmann/json.hpp>

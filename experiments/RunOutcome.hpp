@@ -1,4 +1,4 @@
-// How one run's processes become its recorded status and result line (issue #5, items 1-2).
+// How one run's processes become its recorded status and result line.
 // A run is `mrcr solve` and then, for a plan with trips to check, `mrcr sweep-validate` (the
 // independent validator, tools/validate):
 //   runner stopped it at the wall-time limit            -> timeout

@@ -1,4 +1,4 @@
-// Parsing of the sweep config schema (docs/experiments.md "Config"); issue #5, item 1.
+// Parsing of the sweep config schema (docs/experiments.md "Config").
 #include "experiments/SweepConfig.hpp"
 
 #include <fstream>

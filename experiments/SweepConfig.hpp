@@ -1,4 +1,4 @@
-// SweepConfig: what `mrcr sweep CONFIG` runs (issue #5, item 1). The file is JSON; its schema is
+// SweepConfig: what `mrcr sweep CONFIG` runs. The file is JSON; its schema is
 // documented in docs/experiments.md ("Config") and enforced in SweepConfig.cpp: unknown keys and wrong
 // values are errors naming the key path.
 #pragma once

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""Plots the results of an `mrcr sweep` as the paper's figures (issue #5, item 6).
+"""Plots the results of an `mrcr sweep` as the paper's figures.
 
 One row of panels per instance family (kind and exit), as in the paper's Fig. 8: on the left the
 optimality ratio against n, on the right the computation time against n; one line per planner
 setting (label), number of robots k and lookahead (dashed: lookahead off, as in Fig. 10). Each
 point is the mean over the solved runs of that cell, the error bar one standard deviation.
+Runs with separation on (docs/experiments.md "Config") are labelled "+sep", executed ones "+orca";
+where runs were executed, the executed makespan's ratio (same denominator) is drawn beside the
+planned one in the same colour, dotted with x markers.
 
 The ratio is, by default (--ratio auto), makespan / T1 (the single-robot optimum, paper Sec. V)
 when the runs have T1; where they do not (large n) and the sweep has k = 1 runs, it is makespan /
@@ -42,6 +45,13 @@ def load(paths):
     if "label" not in frame:
         frame["label"] = frame["planner"]
     frame["label"] = frame["label"].fillna(frame["planner"])
+    # Separated and executed runs are their own settings (as in `mrcr report`); results from
+    # before these dimensions have neither column.
+    if "separation" in frame:
+        frame["label"] = frame["label"] + frame["separation"].map(lambda s: " +sep" if s == "on" else "")
+    if "execute" in frame:
+        frame["label"] = frame["label"] + frame["execute"].map(
+            lambda e: f" +{e}" if isinstance(e, str) and e != "none" else "")
     # The planner's own computation time when it reported one (as `mrcr report` does).
     frame["seconds"] = [
         s.get("wall_s", w) if isinstance(s, dict) else w for s, w in zip(frame["stats"], frame["wall_s"])
@@ -64,6 +74,11 @@ def with_ratio(frame, mode):
             solved["plot_ratio"] = ratio_t1.where(solved["T1"].notna(), ratio_k1)
     else:
         solved["plot_ratio"] = ratio_t1
+    if "executed_makespan" in solved:
+        executed = pd.to_numeric(solved["executed_makespan"], errors="coerce")
+        solved["executed_ratio"] = solved["plot_ratio"] * executed / solved["makespan"]
+    else:
+        solved["executed_ratio"] = float("nan")
     return solved
 
 
@@ -80,8 +95,15 @@ def plot(frame, solved, out, ratio_label, log_time, title):
             name = f"{label}, k={k}" + ("" if lookahead else " - LH")
             line = "-" if lookahead else "--"
             stats = runs.groupby("objects").agg(ratio=("plot_ratio", "mean"), ratio_sd=("plot_ratio", "std"),
+                                                executed=("executed_ratio", "mean"),
+                                                executed_sd=("executed_ratio", "std"),
                                                 time=("seconds", "mean"), time_sd=("seconds", "std"))
-            stats = stats.fillna({"ratio_sd": 0, "time_sd": 0})
+            stats = stats.fillna({"ratio_sd": 0, "executed_sd": 0, "time_sd": 0})
+            has_executed = stats["executed"].notna()
+            if has_executed.any():
+                s = stats[has_executed]
+                left.errorbar(s.index, s["executed"], yerr=s["executed_sd"], fmt="x:", color=colour,
+                              capsize=3, markersize=5, label=name + " executed")
             has_ratio = stats["ratio"].notna()
             if has_ratio.any():
                 s = stats[has_ratio]
