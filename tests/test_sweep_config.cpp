@@ -1,6 +1,8 @@
 // Sweep configs (issue #5, items 1 and 7): the grid a config expands to, stable run ids, shards
 // that partition the grid, and config mistakes reported as one line naming the key.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <set>
 
 #include "engine/model/InputError.hpp"
@@ -174,4 +176,53 @@ TEST_CASE("the paper's sweep configs parse and expand", "[sweep]") {
     CHECK(config.name == name);
     CHECK(expandGrid(config).size() == count);
   }
+}
+
+TEST_CASE("separation and execute are grid axes; runs at their defaults keep their old ids", "[sweep]") {
+  const json plain = json::parse(R"({"name": "t", "families": [{"kind": "cluttered", "objects": [5], "seeds": [1]}],
+                                     "robots": [2], "planners": ["greedy"], "time_limit_s": 2.5})");
+  const auto grid = expandGrid(parse(plain));
+  REQUIRE(grid.size() == 1);
+  // The id this run had before the two axes existed (mrcr sweep --list of that build).
+  CHECK(grid[0].id == "d05339c0349e56dc");
+  CHECK_FALSE(grid[0].separation);
+  CHECK(grid[0].execute == "none");
+  CHECK_FALSE(runParameters(grid[0]).contains("separation"));
+  CHECK_FALSE(runParameters(grid[0]).contains("execute"));
+
+  json defaults = plain;
+  defaults["separation"] = "off";
+  defaults["execute"] = "none";
+  CHECK(expandGrid(parse(defaults))[0].id == grid[0].id);
+
+  json both = plain;
+  both["separation"] = json::array({"off", "on"});
+  both["execute"] = json::array({"none", "orca"});
+  const auto four = expandGrid(parse(both));
+  REQUIRE(four.size() == 4);
+  std::set<std::string> ids;
+  for (const RunSpec& run : four) ids.insert(run.id);
+  CHECK(ids.size() == 4);
+  CHECK(four[0].id == grid[0].id);  // separation off, execute none: the old run
+  CHECK(four[1].execute == "orca");
+  CHECK(four[2].separation);
+  CHECK(runParameters(four[3])["separation"] == "on");
+  CHECK(runParameters(four[3])["execute"] == "orca");
+
+  // The solve command asks for separation only when on; an executed run runs `mrcr execute`.
+  const RunFiles files = runFiles("runs", four[3]);
+  const auto solve = solveCommand("mrcr", four[3], "i.json", files);
+  CHECK(std::find(solve.begin(), solve.end(), "--separation") != solve.end());
+  const auto plainSolve = solveCommand("mrcr", four[0], "i.json", runFiles("runs", four[0]));
+  CHECK(std::find(plainSolve.begin(), plainSolve.end(), "--separation") == plainSolve.end());
+  CHECK(executeCommand("mrcr", four[3], "i.json", files) ==
+        std::vector<std::string>{"mrcr", "execute", "i.json", files.plan.string(), "-o", files.executed.string(),
+                                 "--method", "orca"});
+
+  json bad = plain;
+  bad["separation"] = "maybe";
+  CHECK_THAT(errorOf(bad), Catch::Contains("separation"));
+  bad = plain;
+  bad["execute"] = json::array({"orca", "rvo"});
+  CHECK_THAT(errorOf(bad), Catch::Contains("execute"));
 }

@@ -1,0 +1,49 @@
+// A sweep over the separation axis (docs/experiments.md "Config"), end to end with the real
+// solver: separated runs are validated as separated plans (MODEL.md "Robot-robot separation"),
+// their result lines carry the planned makespan and the smallest separation, and the report
+// gives them their own rows and the planned-beside-executed table. The `execute` axis is tested
+// here only through its config (test_sweep_config.cpp): `mrcr execute` is not in this build.
+#include <catch2/catch.hpp>
+
+#include "tests/support/SweepHarness.hpp"
+
+using nlohmann::json;
+
+TEST_CASE("a sweep with separation off and on validates separated plans and reports them", "[sweep]") {
+  mrcr::test::SweepHarness h("sweep-separation");
+  h.writeJson("sep.json", json::parse(R"({
+    "families": [{"kind": "scattered", "objects": [6], "seeds": [1, 2]}],
+    "robots": [3], "planners": ["greedy", "dp"], "separation": ["off", "on"], "time_limit_s": 60
+  })"));
+  const auto r = h.mrcr({"sweep", "sep.json", "-o", "out", "--jobs", "2"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto lines = mrcr::test::resultLines(h.dir() / "out" / "results.jsonl");
+  REQUIRE(lines.size() == 8);
+  int separated = 0;
+  for (const json& line : lines) {
+    INFO(line.dump());
+    CHECK(line["status"] == "solved");
+    CHECK(line["planned_makespan"] == line["makespan"]);
+    CHECK(line["executed_makespan"].is_null());
+    CHECK(line["stalls"].is_null());
+    if (line.value("separation", "off") != "on") {
+      CHECK(line["min_separation"].is_null());
+      continue;
+    }
+    ++separated;
+    const json plan = json::parse(mrcr::test::readText(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "plan.json"));
+    CHECK(plan["separated"] == true);
+    CHECK(line["stats"]["separation"]["unseparated_makespan"].is_number());
+    REQUIRE(line["min_separation"].is_number());
+    CHECK(line["min_separation"].get<double>() >= 0.6);
+    CHECK(mrcr::test::readText(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "validate.log")
+              .find("separated") != std::string::npos);
+  }
+  CHECK(separated == 4);
+  const auto report = h.mrcr({"report", "out/results.jsonl"});
+  REQUIRE(report.exit_code == 0);
+  CHECK(report.out.find("| greedy +sep |") != std::string::npos);
+  CHECK(report.out.find("| dp +sep |") != std::string::npos);
+  CHECK(report.out.find("Planned and executed makespans") != std::string::npos);
+}
