@@ -75,6 +75,13 @@ class SweepHarness {
     std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
     env_["MRCR_SWEEP_SOLVER"] = wrapper.string();
   }
+  // Makes later runs drive the shell script `body` (given the runner's argv as "$@") instead of
+  // mrcr, e.g. to stand in for a subcommand; "$MRCR" in it is the binary under test.
+  void useSolverScript(const std::string& body) {
+    const auto wrapper = write("solver.sh", "#!/bin/sh\nMRCR=" + shellQuoted(MRCR_CLI) + "\n" + body);
+    std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+    env_["MRCR_SWEEP_SOLVER"] = wrapper.string();
+  }
   const std::map<std::string, std::string>& env() const { return env_; }
 
   // `mrcr ARGS...` run to completion in the scratch folder.
