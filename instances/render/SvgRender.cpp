@@ -1,6 +1,9 @@
 // SvgRender: hand-written SVG of an instance and optionally a plan (SvgRender.hpp).
 #include "instances/render/SvgRender.hpp"
 
+#include "instances/render/LabelPlacer.hpp"
+#include "instances/render/SvgPrimitives.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -10,80 +13,23 @@ namespace mrcr {
 
 namespace {
 
-constexpr double kPixelsPerMetre = 60;
-constexpr double kMargin = 30;        // px around the workspace
+using svg::Canvas;
+using svg::escapeXml;
+using svg::fmt;
+using svg::kMargin;
+using svg::kPixelsPerMetre;
+using svg::robotColour;
+
 constexpr double kLegendHeight = 40;  // px below it
 constexpr const char* kReachableFill = "#8fd18f";
 constexpr const char* kBlockedFill = "#f08a7e";
 constexpr const char* kUnknownFill = "#f2e6a0";   // reachability not computed
 constexpr const char* kObstacleFill = "#9a9a9a";  // static obstacles (MODEL.md "Instance")
-// Distinct colours for robots (Okabe-Ito palette, readable with colour blindness), reused
-// cyclically beyond eight robots.
-constexpr const char* kRobotColours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7",
-                                         "#56b4e9", "#d55e00", "#f0e442", "#000000"};
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", x);
-  return buf;
-}
-
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// Workspace metres to SVG pixels; SVG's y axis points down.
-struct Canvas {
-  double height;
-  double x(double mx) const { return kMargin + mx * kPixelsPerMetre; }
-  double y(double my) const { return kMargin + (height - my) * kPixelsPerMetre; }
-  std::string point(const Vec2& p) const { return fmt(x(p.x())) + "," + fmt(y(p.y())); }
-};
 
 // Adds "x,y" to an SVG points list.
 void appendPoint(std::string& points, const std::string& xy) {
   if (!points.empty()) points += ' ';
   points += xy;
-}
-
-const char* robotColour(int robot) { return kRobotColours[static_cast<std::size_t>(robot) % std::size(kRobotColours)]; }
-
-// One wall as segments along [0, length], interrupted by the exit gaps on it.
-void drawWall(std::string& svg, const Canvas& c, const Instance& in, Side side) {
-  const bool horizontal = side == Side::South || side == Side::North;
-  const double length = horizontal ? in.width : in.height;
-  std::vector<std::pair<double, double>> gaps;
-  for (const Exit& e : in.exits)
-    if (e.side == side) gaps.emplace_back(e.offset - e.width / 2, e.offset + e.width / 2);
-  std::sort(gaps.begin(), gaps.end());
-  const auto at = [&](double s) -> Vec2 {
-    switch (side) {
-      case Side::South: return {s, 0.0};
-      case Side::North: return {s, in.height};
-      case Side::West: return {0.0, s};
-      case Side::East: return {in.width, s};
-    }
-    return {s, 0.0};
-  };
-  double from = 0;
-  gaps.emplace_back(length, length);
-  for (const auto& [lo, hi] : gaps) {
-    if (lo > from)
-      svg += "  <line x1=\"" + fmt(c.x(at(from).x())) + "\" y1=\"" + fmt(c.y(at(from).y())) + "\" x2=\"" +
-             fmt(c.x(at(lo).x())) + "\" y2=\"" + fmt(c.y(at(lo).y())) +
-             "\" stroke=\"#333\" stroke-width=\"4\" stroke-linecap=\"square\"/>\n";
-    from = std::max(from, hi);
-  }
 }
 
 void drawExitsAndHome(std::string& svg, const Canvas& c, const Instance& in) {
@@ -124,8 +70,10 @@ void drawPaths(std::string& svg, const Canvas& c, const Plan& plan) {
   }
 }
 
-void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const std::vector<bool>& reachable,
-                 const std::vector<int>* ranks) {
+// Objects, then their labels placed so that none overlaps another (LabelPlacer: a moved label
+// gets a leader line). Returns the labels that found no room, for the legend.
+std::vector<std::string> drawObjects(std::string& svg, const Canvas& c, const Instance& in,
+                                     const std::vector<bool>& reachable, const std::vector<int>* ranks) {
   for (int i = 0; i < in.size(); ++i) {
     const Object& o = in.objects[i];
     std::string points;
@@ -137,12 +85,27 @@ void drawObjects(std::string& svg, const Canvas& c, const Instance& in, const st
     svg += "  <polygon points=\"" + points + "\" fill=\"" + fill +
            "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) + state +
            "</title></polygon>\n";
+  }
+  svg::LabelPlacer placer({0, 0, c.x(in.width) + c.margin, c.y(0) + c.margin});
+  std::vector<std::string> unplaced;
+  for (int i = 0; i < in.size(); ++i) {
+    const Object& o = in.objects[i];
     // With a plan the label is "#rank:id" (removal order first, as that is what a plan shows).
     std::string label = std::to_string(o.id);
     if (ranks && (*ranks)[i] > 0) label = std::string("#") + std::to_string((*ranks)[i]) + ":" + label;
-    svg += "  <text x=\"" + fmt(c.x(o.center.x())) + "\" y=\"" + fmt(c.y(o.center.y()) + 4) +
+    const double ax = c.x(o.center.x()), ay = c.y(o.center.y()), w = 7.0 * static_cast<double>(label.size()) + 2;
+    const auto at = placer.place(ax, ay, w, 13);
+    if (!at) {
+      unplaced.push_back(label);
+      continue;
+    }
+    if (at->leader)
+      svg += "  <line x1=\"" + fmt(ax) + "\" y1=\"" + fmt(ay) + "\" x2=\"" + fmt(at->x) + "\" y2=\"" + fmt(at->y) +
+             "\" stroke=\"#666\" stroke-width=\"0.8\"/>\n";
+    svg += "  <text x=\"" + fmt(at->x) + "\" y=\"" + fmt(at->y + 4) +
            "\" font-size=\"11\" text-anchor=\"middle\" font-weight=\"bold\" fill=\"#111\">" + label + "</text>\n";
   }
+  return unplaced;
 }
 
 void drawObstacles(std::string& svg, const Canvas& c, const Instance& in) {
@@ -155,8 +118,8 @@ void drawObstacles(std::string& svg, const Canvas& c, const Instance& in) {
   }
 }
 
-void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reachability,
-                const Plan* plan, double widthPx) {
+void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reachability, const Plan* plan,
+                double widthPx, const std::vector<std::string>& unplaced) {
   double y = c.y(0) + kMargin + 10;
   double x = kMargin;
   const auto swatch = [&](const std::string& fill, const std::string& text) {
@@ -177,6 +140,13 @@ void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reac
     swatch(kUnknownFill, "object (reachability not computed)");
   }
   if (!in.obstacles.empty()) swatch(kObstacleFill, "static obstacle");
+  if (!unplaced.empty()) {
+    std::string list;
+    for (const std::string& label : unplaced) list += (list.empty() ? "" : ", ") + label;
+    svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 16) + "\" font-size=\"11\">too dense to label: " +
+           escapeXml(list) + "</text>\n";
+    y += 16;
+  }
   if (!plan) return;
   for (int r = 0; r < plan->robots; ++r) swatch(robotColour(r), "robot " + std::to_string(r));
   svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 18) + "\" font-size=\"11\">labels #removal order:id; " +
@@ -187,10 +157,21 @@ void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reac
 }  // namespace
 
 std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, const Plan* plan) {
-  const Canvas c{in.height};
+  const Canvas c{in.height, kPixelsPerMetre, kMargin};
   const double widthPx = 2 * kMargin + in.width * kPixelsPerMetre;
-  // Room for the swatch rows (about six robots per row) and the plan's caption line.
-  const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0);
+  std::string body;
+  for (Side side : {Side::South, Side::North, Side::West, Side::East}) svg::drawWall(body, c, in, side);
+  drawExitsAndHome(body, c, in);
+  std::vector<int> ranks;
+  if (plan) {
+    drawPaths(body, c, *plan);
+    ranks = removalRanks(in, *plan);
+  }
+  drawObstacles(body, c, in);
+  const std::vector<std::string> unplaced = drawObjects(body, c, in, reachable, plan ? &ranks : nullptr);
+  drawLegend(body, c, in, !reachable.empty(), plan, widthPx, unplaced);
+  // Room for the swatch rows (about six robots per row), the unlabelled line and the caption.
+  const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0) + (unplaced.empty() ? 0 : 16);
   const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + legendPx;
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) +
@@ -199,17 +180,7 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
   svg += "  <rect x=\"0\" y=\"0\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) + "\" fill=\"#ffffff\"/>\n";
   svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(kMargin - 10) + "\" font-size=\"13\">" + escapeXml(in.name) +
          " (" + fmt(in.width) + " m x " + fmt(in.height) + " m, " + std::to_string(in.size()) + " objects)</text>\n";
-  for (Side side : {Side::South, Side::North, Side::West, Side::East}) drawWall(svg, c, in, side);
-  drawExitsAndHome(svg, c, in);
-  std::vector<int> ranks;
-  if (plan) {
-    drawPaths(svg, c, *plan);
-    ranks = removalRanks(in, *plan);
-  }
-  drawObstacles(svg, c, in);
-  drawObjects(svg, c, in, reachable, plan ? &ranks : nullptr);
-  drawLegend(svg, c, in, !reachable.empty(), plan, widthPx);
-  return svg + "</svg>\n";
+  return svg + body + "</svg>\n";
 }
 
 }  // namespace mrcr
