@@ -3,7 +3,9 @@
 // makespan / T1 (paper Sec. V) and the computation time, each as mean and standard deviation over
 // the solved runs. When k = 1 was run too, a second table gives the speed-up of k robots over one
 // on the same instances (the paper's Fig. 9 claim). reportTables() is the computation, shared by
-// the markdown (markdownReport) and the HTML report (ReportHtml.hpp).
+// the markdown (markdownReport) and the HTML report (ReportHtml.hpp). Runs with separation or
+// execution (docs/experiments.md) are their own cells (planner "greedy +sep", "greedy +orca"),
+// and executionTable() sets their planned makespans beside the executed ones.
 #pragma once
 #include <map>
 #include <nlohmann/json.hpp>
@@ -48,5 +50,10 @@ ReportTables reportTables(const std::vector<nlohmann::json>& lines);
 
 // "mean ± sd" with a printf format taking the two (sample sd; 0 for one value); "-" when empty.
 std::string meanAndSpread(const std::vector<double>& values, const char* format);
+
+// The markdown table of separated and executed runs (planned beside executed makespan, smallest
+// separation, stalls); empty when no line has separation on or an execution. markdownReport
+// includes it.
+std::string executionTable(const std::vector<nlohmann::json>& lines);
 
 }  // namespace mrcr::runner

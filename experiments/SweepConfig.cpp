@@ -1,4 +1,4 @@
-// Parsing of the sweep config schema (docs/experiments.md "Config"); issue #5, item 1.
+// Parsing of the sweep config schema (docs/experiments.md "Config").
 #include "experiments/SweepConfig.hpp"
 
 #include "engine/model/InputError.hpp"
@@ -91,7 +91,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
                              const PlannerOptionsCheck& checkOptions) {
   const ConfigField root(document, source);
   root.requireObject({"name", "description", "families", "robots", "planners", "time_limit_s",
-                      "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir"});
+                      "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir",
+                      "separation", "execute"});
   SweepConfig config;
   config.source = source;
   config.document = document;
@@ -109,6 +110,11 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
         f.fail("planner label \"" + config.planners.back().label + "\" is also planners[" +
                std::to_string(i) + "]: give each setting its own \"label\"");
   }
+  if (auto s = root.optional("separation")) {
+    config.separation.clear();
+    for (const std::string& v : s->choices({"off", "on"})) config.separation.push_back(v == "on");
+  }
+  if (auto e = root.optional("execute")) config.execute = e->choices({"none", "orca"});
   // The same bounds as `mrcr solve` (tools/cli/cmd_solve.cpp), so that no run is refused.
   if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->number(0, 3.2e7);
   if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->integer(1, 1'000'000'000);
@@ -121,7 +127,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   for (const FamilySpec& f : config.families)
     instances += double(f.objects.size()) * double(f.seeds.size()) * double(f.exits.size());
   for (const PlannerSpec& p : config.planners) settings += double(p.lookahead.size());
-  if (const double runs = instances * settings * double(config.robots.size()) * config.repetitions; runs > kMaxRuns)
+  if (const double runs = instances * settings * double(config.robots.size()) *
+                           double(config.separation.size() * config.execute.size()) * config.repetitions; runs > kMaxRuns)
     root.fail("the grid has " + std::to_string(static_cast<long long>(runs)) + " runs, more than " +
               std::to_string(static_cast<long long>(kMaxRuns)));
   if (auto dir = root.optional("instances_dir")) {
