@@ -3,12 +3,26 @@
 // trip costs and in how deep the blocking goes; that spread is what lets the experiments of the
 // paper's Sec. VI tell planners apart (rooms that are all alike make every trip cost the same).
 //
-// The drawing rules, in the order of the draws:
+// Small rooms (n < 10) follow rule 0 only; larger rooms rules 1-5 (whose draws rule 0 leaves
+// untouched: rooms of n >= 10 are the same bytes as before rule 0).
+//  0. Small rooms: piles of under ten objects have hardly an inside (little to block), and with
+//     two robots an odd count of trips that all cost alike cannot be split evenly (n = 5: three
+//     trips against two), which made the means of Fig. 8 saw-tooth with n. So a small room is
+//     spread in depth: one object stands alone by one of the two far corners (drawn; within
+//     2.5 m of it and a robot's diameter + 0.1 m from every wall and object, so it blocks nothing),
+//     and the other n - 1 form two piles of at least 2 objects each (one pile when n - 1 < 4),
+//     the objects beyond 2 + 2 split by a uniform draw, each pile with its gap and compactness
+//     as in rule 3; a drawn one of the two takes its centre in the near half of the reachable
+//     depths (from its estimated radius + 1.2 m to the farthest centre 0.5 m from the walls) and
+//     the other in the far half. Trips then cost about 15 s near and 25-30 s far.
+//     Measured (10 seeds, A*, k = 2, narrow exit): the Fig. 8 means of n = 5..10 step by less
+//     than 0.015 (they stepped by up to 0.042 with piles only).
+// The drawing rules of rooms with n >= 10, in the order of the draws:
 //  1. Pile count: 1 with probability 1/2, 2 with 1/3, 3 with 1/6 (a pile needs many objects to
 //     have an inside, so few large piles are what gives long blocking chains), clamped to
 //     [lo, hi]: lo = ceil(n / 20) (no pile holds more than about 20 objects), hi = max(lo,
-//     min(3, floor(n / 5))) (a pile has at least 5 objects). So n = 5..9 gives one pile, 10..14
-//     one or two, 15 and more one to three (and more than three only beyond n = 60).
+//     min(3, floor(n / 5))) (a pile has at least 5 objects). So n = 10..14 gives one or two
+//     piles, 15 and more one to three (and more than three only beyond n = 60).
 //  2. Objects per pile: each pile gets min(5, n / piles), every further object joins a pile drawn
 //     uniformly, so the piles of one room differ in size.
 //  3. Per pile, its gap between neighbours, uniform in [0.03, 0.12] m (far below a robot's
@@ -51,6 +65,10 @@ constexpr double kPileFill = 0.5;
 constexpr double kPileSpread = 1.2;
 constexpr double kWidening = 1.25;
 constexpr int kMaxWidenings = 8;
+// Small rooms (rule 0 of the header).
+constexpr int kSmallRoom = 10;             // n below this is a small room
+constexpr int kMinInSmallPile = 2;
+constexpr double kCornerReach = 2.5;       // m: how close to its far corner the loose object is
 
 struct PileSpec {
   int objects = 0;
@@ -112,31 +130,109 @@ bool placeCentres(const Instance& room, std::vector<PileSpec>& piles, Xoshiro256
   return true;
 }
 
+bool growPile(const Instance& room, const PileSpec& pile, std::vector<Object>& placed, Xoshiro256& rng) {
+  for (int k = 0; k < pile.objects; ++k) {
+    std::optional<Object> best;
+    double radius = kPileSpread * pileRadius(k + 1, pile.gap);
+    for (int widening = 0; widening < kMaxWidenings && !best; ++widening, radius *= kWidening) {
+      int found = 0;
+      for (int t = 0; t < kTriesPerObject && found < pile.candidates; ++t) {
+        const Vec2 at = pile.centre + radius * uniformInUnitDisc(rng);
+        const Object c = sampleObject(rng, kRoomShapes, static_cast<int>(placed.size()), at.x(), at.y());
+        if (!fitsLayout(room, placed, c, kMinGap, pile.gap)) continue;
+        ++found;
+        if (!best || (c.center - pile.centre).squaredNorm() < (best->center - pile.centre).squaredNorm()) best = c;
+      }
+    }
+    if (!best) return false;
+    placed.push_back(*best);
+  }
+  return true;
+}
+
+// The room's four corners, the two farthest from the home last.
+std::array<Vec2, 4> cornersByDistance(const Instance& room) {
+  std::array<Vec2, 4> c{Vec2(0, 0), Vec2(room.width, 0), Vec2(0, room.height), Vec2(room.width, room.height)};
+  const Vec2 home = room.home(0);
+  std::stable_sort(c.begin(), c.end(), [&](const Vec2& a, const Vec2& b) { return (a - home).norm() < (b - home).norm(); });
+  return c;
+}
+
+// Rule 0: a near and a far pile (a random one of the two takes the near half of the depths) and
+// one loose object by a far corner.
+std::optional<std::vector<Object>> sampleSmallRoom(const Instance& room, int n, Xoshiro256& rng) {
+  const int inPiles = n - 1;
+  std::vector<PileSpec> piles(inPiles >= 2 * kMinInSmallPile ? 2 : 1);
+  const int count = static_cast<int>(piles.size());
+  int extra = inPiles - kMinInSmallPile * count;
+  for (PileSpec& p : piles) p.objects = kMinInSmallPile;
+  if (count == 1) {
+    piles[0].objects = inPiles;
+    extra = 0;
+  }
+  const int take = static_cast<int>(rng.below(static_cast<std::uint64_t>(extra + 1)));
+  piles[0].objects += take;
+  piles[count - 1].objects += extra - take;
+  for (PileSpec& p : piles) {
+    p.gap = quantize(rng.uniform(kMinGap, kMaxGap), 1e3);
+    p.candidates = uniformInt(rng, kMinCandidates, kMaxCandidates);
+  }
+  const int nearPile = static_cast<int>(rng.below(static_cast<std::uint64_t>(count)));
+
+  const double passage = 2 * room.robot.radius + 0.1;
+  const Vec2 home = room.home(0);
+  double farthest = 0;
+  for (const Vec2& c : cornersByDistance(room)) {
+    const Vec2 inset(std::clamp(c.x(), kCentreWallMargin, room.width - kCentreWallMargin),
+                     std::clamp(c.y(), kCentreWallMargin, room.height - kCentreWallMargin));
+    farthest = std::max(farthest, (inset - home).norm());
+  }
+  for (int p = 0; p < count; ++p) {
+    const double radius = pileRadius(piles[p].objects, piles[p].gap);
+    const double nearest = radius + kExitLane;
+    const double middle = 0.5 * (nearest + farthest);
+    const bool near = p == nearPile;
+    bool done = false;
+    for (int t = 0; t < kTriesPerObject && !done; ++t) {
+      const double x = rng.uniform(kCentreWallMargin, room.width - kCentreWallMargin);
+      const double y = rng.uniform(kCentreWallMargin, room.height - kCentreWallMargin);
+      const Vec2 c(x, y);
+      const double fromHome = (c - home).norm();
+      done = near ? fromHome >= nearest && fromHome <= middle : fromHome > middle;
+      for (int q = 0; q < p && done; ++q)
+        done = (c - piles[q].centre).norm() >= radius + pileRadius(piles[q].objects, piles[q].gap) + passage;
+      if (done) piles[p].centre = c;
+    }
+    if (!done) return std::nullopt;
+  }
+  std::vector<Object> placed;
+  for (const PileSpec& pile : piles)
+    if (!growPile(room, pile, placed, rng)) return std::nullopt;
+
+  const double clearance = 2 * room.robot.radius + 0.1;
+  const Vec2 corner = cornersByDistance(room)[2 + rng.below(2)];
+  for (int t = 0; t < kTriesPerObject; ++t) {
+    const Vec2 at = corner + kCornerReach * uniformInUnitDisc(rng);
+    if (at.x() < 0 || at.x() > room.width || at.y() < 0 || at.y() > room.height) continue;
+    const Object c = sampleObject(rng, kRoomShapes, static_cast<int>(placed.size()), at.x(), at.y());
+    if (fitsLayout(room, placed, c, clearance, clearance)) {
+      placed.push_back(c);
+      return placed;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::vector<Object>> sampleClutteredLayout(const Instance& room, int n, Xoshiro256& rng) {
+  if (n < kSmallRoom) return sampleSmallRoom(room, n, rng);
   std::vector<PileSpec> piles = drawPiles(n, rng);
   if (!placeCentres(room, piles, rng)) return std::nullopt;
 
   std::vector<Object> placed;
-  for (const PileSpec& pile : piles) {
-    for (int k = 0; k < pile.objects; ++k) {
-      std::optional<Object> best;
-      double radius = kPileSpread * pileRadius(k + 1, pile.gap);
-      for (int widening = 0; widening < kMaxWidenings && !best; ++widening, radius *= kWidening) {
-        int found = 0;
-        for (int t = 0; t < kTriesPerObject && found < pile.candidates; ++t) {
-          const Vec2 at = pile.centre + radius * uniformInUnitDisc(rng);
-          const Object c = sampleObject(rng, kRoomShapes, static_cast<int>(placed.size()), at.x(), at.y());
-          if (!fitsLayout(room, placed, c, kMinGap, pile.gap)) continue;
-          ++found;
-          if (!best || (c.center - pile.centre).squaredNorm() < (best->center - pile.centre).squaredNorm()) best = c;
-        }
-      }
-      if (!best) return std::nullopt;
-      placed.push_back(*best);
-    }
-  }
+  for (const PileSpec& pile : piles)
+    if (!growPile(room, pile, placed, rng)) return std::nullopt;
   return placed;
 }
 
