@@ -222,6 +222,28 @@ TEST_CASE("cluttered rooms differ from seed to seed; pile rooms do not", "[gener
   CHECK(spreadOf(pileTrips).cv < 0.05);
 }
 
+TEST_CASE("small cluttered rooms hold a near pile, a far pile and a loose object", "[generator]") {
+  // ClutteredLayout.cpp rule 0: with n < 10, trips cost differently inside one room, so two
+  // robots can split an odd count of them evenly (n = 5 needs a factor 1.5 between trips).
+  for (int n = 5; n <= 9; ++n)
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      INFO("n = " << n << ", seed = " << seed);
+      const Instance in = generated(LayoutKind::Cluttered, n, seed).instance;
+      CHECK(in.size() == n);
+      CHECK(clusterCount(in) >= 2);
+      CHECK(clearableOneByOne(in));
+      double nearest = 1e9, farthest = 0;
+      for (const Object& o : in.objects) {
+        nearest = std::min(nearest, o.distanceTo(in.home(0)));
+        farthest = std::max(farthest, o.distanceTo(in.home(0)));
+      }
+      // The trip 2 d / v + 10 s: the loose object by a far corner (about 9 m or more away) against
+      // the near pile's nearest object (its centre at most halfway, about 6 m): a factor of at
+      // least 1.2 by the rule, about 1.4 in most rooms.
+      CHECK(2 * farthest + 10 >= 1.2 * (2 * nearest + 10));
+    }
+}
+
 TEST_CASE("cluttered rooms block a fifth of the objects on average, scattered ones almost none", "[generator]") {
   for (int n : {10, 15, 20}) {
     INFO("n = " << n);
