@@ -6,7 +6,8 @@
 //    paper Sec. II-A). Shapes: kRoomShapes (LayoutSampling.hpp).
 //  - cluttered: one to three piles per room, each with its own object count, gap between
 //    neighbours and place (near the exit or far, against a wall, in a corner or in the middle);
-//    inner objects cannot be reached until outer ones go. Shapes: kRoomShapes, bars included.
+//    inner objects cannot be reached until outer ones go; below 10 objects a near pile, a far
+//    pile and one loose object by a far corner. Shapes: kRoomShapes, bars included.
 //    The drawing rules are documented in ClutteredLayout.cpp.
 //  - pile: the cluttered layout of earlier releases, kept byte for byte so earlier results can
 //    be reproduced: piles of about 15 objects (one per 15, rounded up) grown tight (gap 0.03 m)
