@@ -18,7 +18,7 @@ endif()
 
 
 # ccache (Debian's package, installed by tools/scripts/install-deps.sh) when present: rebuilds of
-# unchanged translation units, and the second and third build of the gate, come from its cache.
+# unchanged translation units (and of a fresh clone of a tree built before) come from its cache.
 find_program(MRCR_CCACHE ccache)
 if(MRCR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${MRCR_CCACHE})

@@ -89,9 +89,11 @@ class SweepHarness {
     std::string command = "cd " + shellQuoted(dir_.string()) + " && ";
     for (const auto& [key, value] : env_) command += key + "=" + shellQuoted(value) + " ";
     command += shellQuoted(MRCR_CLI);
-    for (const std::string& a : args) command += " " + shellQuoted(a);
+    // Appended piece by piece: `"literal" + std::string&&` trips GCC 12's false -Wrestrict
+    // (GCC bug 105651) once inlined.
+    for (const std::string& a : args) (command += ' ') += shellQuoted(a);
     const auto out = dir_ / ".stdout", err = dir_ / ".stderr";
-    command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
+    ((((command += " >") += shellQuoted(out.string())) += " 2>") += shellQuoted(err.string())) += " </dev/null";
     const int status = std::system(command.c_str());
     CommandOutput result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
