@@ -150,6 +150,20 @@ TEST_CASE("hostile plan files are refused by the validator with one line", "[hos
   }
 }
 
+TEST_CASE("a plan that breaks a rule thousands of times gets a bounded report", "[hostile]") {
+  test::TempDir dir;
+  writeText(dir / "in.json", validInstance().dump());
+  REQUIRE(test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"}).exit_code == 0);
+  json plan = json::parse(test::readWhole(dir / "plan.json"));
+  const json trip = plan["trips"][0];
+  for (int i = 0; i < 3000; ++i) plan["trips"].push_back(trip);
+  writeText(dir / "bad.json", plan.dump());
+  const test::CliResult r = test::runCli({"validate", dir / "in.json", dir / "bad.json"});
+  CHECK(r.exit_code == 1);
+  CHECK(test::lineCount(r.out) <= 101);
+  CHECK_THAT(r.out, Contains("the first 100 shown"));
+}
+
 TEST_CASE("output paths that are not regular files are never replaced", "[hostile]") {
   test::TempDir dir;
   const std::string in = dir / "in.json";

@@ -2,7 +2,8 @@
 // independent validator (tools/validate), which shares no geometry with the planners.
 // Prints `valid makespan X, smallest robot distance D m (...)` (scripts and tests parse the
 // `valid makespan X` prefix; MODEL.md "Motion": checkers always report the smallest distance)
-// or one line per violation; exit 0 when valid, 1 when not.
+// or one line per violation (at most 100) and a count; exit 0 when valid, 1 when not.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -33,8 +34,14 @@ int runValidate(const ValidateArgs& a) {
     }
     return 0;
   }
-  for (const mrcr::Violation& v : report.violations) std::cout << mrcr::describe(v) << '\n';
-  std::cout << "invalid: " << report.violations.size() << " violation(s)\n";
+  // A hostile plan (thousands of copies of one trip) can break a rule millions of times; the
+  // first violations say what is wrong, the count says how much.
+  constexpr std::size_t kShown = 100;
+  const std::size_t shown = std::min(report.violations.size(), kShown);
+  for (std::size_t i = 0; i < shown; ++i) std::cout << mrcr::describe(report.violations[i]) << '\n';
+  std::cout << "invalid: " << report.violations.size() << " violation(s)";
+  if (shown < report.violations.size()) std::cout << ", the first " << shown << " shown";
+  std::cout << '\n';
   return 1;
 }
 
