@@ -10,6 +10,7 @@
 #include "engine/execution/PairSeparation.hpp"
 #include "engine/execution/WaypointMerge.hpp"
 #include "engine/plan/PlanJson.hpp"
+#include "instances/io/InstanceIO.hpp"
 #include "tests/support/ExecuteHelpers.hpp"
 #include "tests/support/PlanBuilders.hpp"
 #include "tests/support/RandomRooms.hpp"
@@ -114,6 +115,31 @@ TEST_CASE("execute: greedy plans of random rooms pass the validator once execute
       INFO("k " << k << " seed " << seed);
       executeValidated(in, plan);
     }
+}
+
+// Rooms of the paper's Fig. 9 grid (instances/paper) where ORCA with yielding alone livelocked
+// by an exit home: a returning robot and a departing one head-on (n10-s4, n20-s8, n20-s9), three
+// robots crowding the home (n10-s6). The completion fallback (SimulationFallback.cpp) must settle
+// them; the plans come from the real planners.
+TEST_CASE("execute: livelocks by an exit home of the Fig. 9 rooms complete by the fallback, >= 2r apart", "[execute]") {
+  struct Case {
+    const char* room;
+    int robots;
+    const char* planner;
+  };
+  const Case cases[] = {{"scattered-n10-s4-wide", 2, "mcts"},  {"scattered-n10-s6-wide", 5, "greedy"},
+                        {"scattered-n10-s6-wide", 5, "mcts"},  {"scattered-n20-s9-wide", 2, "mcts"},
+                        {"scattered-n20-s8-wide", 2, "mcts"}};
+  for (const Case& c : cases) {
+    const Instance in = loadInstance(std::string(MRCR_SOURCE_DIR) + "/instances/paper/" + c.room + ".json");
+    SolveCall call;
+    call.planner = c.planner;
+    call.robots = c.robots;
+    const Plan plan = solveValidated(in, call);
+    INFO(c.room << " k = " << c.robots << " " << c.planner);
+    const Plan e = executeValidated(in, plan);
+    CHECK_FALSE(e.stats.at("execution").at("stalls").empty());
+  }
 }
 
 TEST_CASE("execute: the same input and seed give the same executed plan", "[execute]") {

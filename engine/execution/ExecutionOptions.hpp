@@ -48,6 +48,12 @@ struct ExecutionOptions {
   // ...and then holds still this long (s) before it follows its path again. One that backs off
   // all the way to its home leaves the room and departs again after hold_seconds.
   double hold_seconds = 3.0;
+  // Completion fallback (SimulationFallback.cpp), for stalls that yielding does not settle: when
+  // no robot has arrived anywhere (grasp point or home) for fallback_seconds (s) since the first
+  // stall after the last arrival, one robot gets priority and every other robot inside that is
+  // not picking retraces its own leg (a departing one leaves the room); departures wait until the
+  // priority robot arrives.
+  double fallback_seconds = 12.0;
   // A robot whose grasp point or home another robot stands within 2 r of waits while within
   // 2 r + goal_standoff (m) of it, so that the other can leave.
   double goal_standoff = 0.3;

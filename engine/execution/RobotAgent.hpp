@@ -13,7 +13,8 @@ namespace mrcr {
 enum class Phase { Outside, Path, Pick, Return, Done };
 
 // A robot that yields (StallResolver) first backs off along its own trajectory, then holds still.
-enum class YieldMode { None, BackOff, Hold };
+// Retreat is the completion fallback (SimulationFallback.cpp): it retraces its current leg exactly.
+enum class YieldMode { None, BackOff, Hold, Retreat };
 
 // A point the robot passed on its current leg, with the waypoint it was then heading for.
 struct Breadcrumb {
@@ -51,6 +52,7 @@ struct RobotAgent {
   bool backoff_failed = false;  // its last back-off was blocked: the other one yields next time
   double hold_until = 0;
   int stall_record = -1;    // the stall this robot is resolving (index into the records)
+  int retreat_to = 0;       // retreating: the index in `leg` of the position it heads for
 
   bool inside() const { return phase == Phase::Path || phase == Phase::Pick || phase == Phase::Return; }
   bool moving() const { return phase == Phase::Path || phase == Phase::Return; }

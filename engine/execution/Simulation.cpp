@@ -79,6 +79,10 @@ void Simulation::liftFinishedPicks(double t) {
     a.crumbs = {{a.p, 1}};
     a.planned_event = plan_.trips[a.trips[a.current]].ret.back().t;
     a.yield = YieldMode::None;
+    if (priority_ >= 0) {  // the completion fallback: it holds until the priority robot arrives
+      a.yield = YieldMode::Hold;
+      a.hold_until = t + opt_.hold_seconds;
+    }
     a.resetProgress(t);
   }
 }
@@ -105,6 +109,9 @@ void Simulation::enterRoom(RobotAgent& a, double t) {
 }
 
 void Simulation::departures(double t) {
+  // The completion fallback empties the room first, unless the priority robot waits before a
+  // lookahead crossing whose object a robot still outside is to lift.
+  if (priority_ >= 0 && !robots_[priority_].waiting_for_object) return;
   for (RobotAgent& a : robots_) {
     if (a.phase != Phase::Outside || t < a.ready_at - kTimeSlack) continue;
     if (homeClear(a.exit, t, a.id) && pathOpen(a)) enterRoom(a, t);
@@ -122,7 +129,14 @@ void Simulation::chooseMotions(long step, double t) {
     exact_[a.id] = false;
     pref_[a.id] = Preference{};
     if (!a.moving()) continue;
-    if (a.yield == YieldMode::Hold && t >= a.hold_until - kTimeSlack) {
+    if (a.yield == YieldMode::Retreat) {  // the completion fallback: exactly along its trajectory
+      pref_[a.id] = retreat(a, t);
+      if (!a.moving()) continue;
+      move_[a.id] = pref_[a.id].velocity * dt_;
+      exact_[a.id] = pref_[a.id].lands;
+      continue;
+    }
+    if (a.yield == YieldMode::Hold && t >= a.hold_until - kTimeSlack && priority_ < 0) {
       a.yield = YieldMode::None;
       a.resetProgress(t);
     }
@@ -177,8 +191,9 @@ void Simulation::chooseMotions(long step, double t) {
     const std::size_t hard = lines.size();
     for (const auto& [dist, j] : near) {
       const RobotAgent& b = robots_[j];
-      // A picking robot does not move: it leaves all the avoidance to this one.
-      addRobotLine(self, {b.p, b.velocity, orca_radius, b.moving() ? 0.5 : 1.0}, opt_.time_horizon, dt_, lines);
+      // A picking or retreating robot does not avoid: it leaves all the avoidance to this one.
+      const bool avoids = b.moving() && b.yield != YieldMode::Retreat;
+      addRobotLine(self, {b.p, b.velocity, orca_radius, avoids ? 0.5 : 1.0}, opt_.time_horizon, dt_, lines);
     }
     // The obstacle lines only stand in for the exact check, conservatively (their horizon slows
     // every approach to an object, and grasp points and waypoints lie next to objects): a
@@ -218,6 +233,10 @@ void Simulation::fixMotions() {
     if (a.moving() && move_[a.id].squaredNorm() > 0) order.push_back(a.id);
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
     const RobotAgent &a = robots_[x], &b = robots_[y];
+    // Retreating robots first, the one with least left to retrace first (the completion fallback).
+    const bool ra = a.yield == YieldMode::Retreat, rb = b.yield == YieldMode::Retreat;
+    if (ra != rb) return ra;
+    if (ra) return a.retreat_to < b.retreat_to;
     const bool ya = a.yield != YieldMode::None, yb = b.yield != YieldMode::None;
     if (ya != yb) return !ya;
     return a.planned_event < b.planned_event;
@@ -261,6 +280,9 @@ void Simulation::fixMotions() {
 }
 
 void Simulation::arrive(RobotAgent& a, double t_end) {
+  if (a.id == priority_) endFallback(a, t_end, "arrived");
+  last_arrival_ = t_end;
+  stalls_at_arrival_ = stalls_.records().size();
   Trip& trip = out_[a.trips[a.current]];
   if (a.phase == Phase::Path) {
     trip.path = mergeCollinear(a.leg);
@@ -298,13 +320,14 @@ void Simulation::advance(double t_end) {
     const double moved = (a.p - before).norm();
     if (a.yield == YieldMode::BackOff)
       a.backed += moved;
-    else if (moved > 1e-9 && !a.waiting_for_goal)
+    else if (moved > 1e-9 && !a.waiting_for_goal && a.yield != YieldMode::Retreat)
       a.crumbs.push_back({a.p, a.follower.next()});
     if (a.yield == YieldMode::None && a.p == a.follower.goal()) {
       arrive(a, t_end);
       continue;
     }
-    if (a.yield == YieldMode::None) stalls_.check(robots_, a.id, t_end);
+    if (a.yield == YieldMode::None && priority_ < 0) stalls_.check(robots_, a.id, t_end);
+    if (a.id == priority_ && a.yield == YieldMode::None) priorityProgress(a, t_end);
   }
 }
 
@@ -332,6 +355,10 @@ SimulationResult Simulation::run() {
     const double t = static_cast<double>(step) * dt_;
     liftFinishedPicks(t);
     departures(t);
+    // The completion fallback (SimulationFallback.cpp): a stall that yielding has not settled.
+    if (priority_ < 0 && stalls_.records().size() > stalls_at_arrival_ &&
+        t - stalls_.records()[stalls_at_arrival_].time >= opt_.fallback_seconds - kTimeSlack)
+      startFallback(t);
     if (std::all_of(robots_.begin(), robots_.end(), [](const RobotAgent& a) { return a.phase == Phase::Done; })) break;
     if (t > t_max) {
       char buf[200];

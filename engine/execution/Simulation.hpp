@@ -55,6 +55,11 @@ class Simulation {
   void advance(double t_end);
   void arrive(RobotAgent& a, double t_end);
   std::string unfinished() const;
+  // The completion fallback (SimulationFallback.cpp).
+  void startFallback(double t);
+  Preference retreat(RobotAgent& a, double t);
+  void priorityProgress(RobotAgent& a, double t);
+  void endFallback(const RobotAgent& robot, double t, const char* what);
 
   const Instance& in_;
   const Plan& plan_;
@@ -71,6 +76,13 @@ class Simulation {
   std::vector<Preference> pref_;
   std::vector<bool> exact_;   // lands exactly on pref_.landing
   double min_separation_;
+
+  // Completion fallback: the robot with priority (-1: none), its record, the last arrival and
+  // how many stall records existed then.
+  int priority_ = -1;
+  int fallback_record_ = -1;
+  double last_arrival_ = 0;
+  std::size_t stalls_at_arrival_ = 0;
 };
 
 }  // namespace mrcr

@@ -1,6 +1,7 @@
 #include "engine/execution/StallResolver.hpp"
 
 #include <cstdio>
+#include <utility>
 
 namespace mrcr {
 
@@ -77,6 +78,11 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   y.backoff_until = now + options_.backoff_distance / speed_ + options_.stall_seconds;
   y.stall_record = static_cast<int>(records_.size());
   records_.push_back(record);
+}
+
+int StallResolver::add(StallRecord record) {
+  records_.push_back(std::move(record));
+  return static_cast<int>(records_.size()) - 1;
 }
 
 void StallResolver::leftRoom(const RobotAgent& robot) {

@@ -35,6 +35,11 @@ class StallResolver {
   // The yielder backed off to its home and left the room.
   void leftRoom(const RobotAgent& robot);
 
+  // Appends a record made elsewhere (the completion fallback); returns its index.
+  int add(StallRecord record);
+  // Appends text to a record's resolution.
+  void note(int record, const std::string& text) { records_[record].resolution += text; }
+
   const std::vector<StallRecord>& records() const { return records_; }
 
  private:

@@ -40,6 +40,7 @@ class TripFollower {
   // The route length still ahead of p: the measure of progress for stall detection.
   double remaining(const Vec2& p) const;
   const Vec2& goal() const { return route_.back(); }
+  const std::vector<Vec2>& route() const { return route_; }
   int own() const { return own_; }
   double ownClearance() const { return own_clearance_; }
   // The waypoint being approached, so that backing off can restore an earlier one.
