@@ -318,6 +318,7 @@ void Simulation::advance(double t_end) {
     a.velocity = (a.p - before) / dt_;
     a.leg.push_back({a.p, t_end});
     const double moved = (a.p - before).norm();
+    if (a.yield == YieldMode::Retreat && moved > 1e-9) a.progress_at = t_end;
     if (a.yield == YieldMode::BackOff)
       a.backed += moved;
     else if (moved > 1e-9 && !a.waiting_for_goal && a.yield != YieldMode::Retreat)

@@ -21,6 +21,8 @@
 //   - the priority robot follows its route with ORCA and takes all the avoidance on itself; if it
 //     makes no progress for stall_seconds (pushed behind an object, where its route is out of
 //     sight), it too retraces its leg, until a waypoint of its route is in sight again;
+//   - a retreating robot blocked for stall_seconds (trajectories that cross) stops retreating and
+//     holds (the priority robot: the fallback ends), so that the stall rules start afresh;
 //   - no robot departs (unless the priority robot waits before a lookahead crossing: the robot
 //     that lifts the object may have to come in), no stall is checked, and robots that lift an object hold, until the
 //     priority robot arrives; then the rules of SimulationWaits.cpp apply again.
@@ -65,6 +67,7 @@ void Simulation::startFallback(double t) {
     a.yield = YieldMode::Retreat;
     a.retreat_to = static_cast<int>(a.leg.size()) - 2;
     a.waiting_for_goal = false;
+    a.progress_at = t;
     retreating += (retreating.empty() ? "" : ", ") + std::to_string(a.id) +
                   (a.phase == Phase::Path ? " (to its home, leaving the room)" : " (to its grasp point)");
   }
@@ -82,6 +85,26 @@ Preference Simulation::retreat(RobotAgent& a, double t) {
   // Skip what the robot wandered while stalled: head for the earliest recorded position in plain
   // sight (a bounded number of checks per step keeps the cost of long legs down).
   const double clearance = r_ + opt_.obstacle_margin;
+  if (t - a.progress_at >= opt_.stall_seconds) {
+    // Blocked for stall_seconds (retreating robots whose trajectories cross): it stops
+    // retreating, so that the stall rules, and the fallback itself, can start afresh.
+    const std::vector<Vec2>& route = a.follower.route();
+    for (int j = a.follower.next(); j >= 1; --j)
+      if (map_.segmentClear(a.p, route[j], clearance, a.follower.own(), a.follower.ownClearance())) {
+        a.follower.setNext(j);
+        break;
+      }
+    a.crumbs = {{a.p, a.follower.next()}};
+    if (a.id == priority_) {
+      endFallback(a, t, "was blocked");
+      a.yield = YieldMode::None;
+      a.resetProgress(t);
+    } else {
+      a.yield = YieldMode::Hold;
+      a.hold_until = t + opt_.hold_seconds;
+    }
+    return {};
+  }
   if (a.id == priority_) {
     // The priority robot stuck behind an object (pushed off its route): it retraces its leg only
     // until a waypoint of its route up to the one it was heading for is in plain sight.
@@ -141,6 +164,7 @@ void Simulation::priorityProgress(RobotAgent& a, double t) {
   if (t - a.progress_at < opt_.stall_seconds) return;
   a.yield = YieldMode::Retreat;
   a.retreat_to = static_cast<int>(a.leg.size()) - 2;
+  a.progress_at = t;
   stalls_.note(fallback_record_, "; the priority robot retraced its leg until its route was in sight");
 }
 
