@@ -7,9 +7,13 @@
 
 #include "experiments/Report.hpp"
 #include "experiments/SvgChart.hpp"
+#include "instances/render/SvgPrimitives.hpp"
 
 namespace mrcr::runner {
 namespace {
+
+// Text and attribute values in the page: the same escaping as the SVG pictures.
+using svg::escapeXml;
 
 // The page's whole style; short enough to stay here rather than in a template file.
 constexpr const char* kStyle = R"css(
@@ -21,22 +25,9 @@ th { background: #f2f2f2; } pre { background: #f6f6f6; padding: 8px; font-size: 
 .figures { display: flex; flex-wrap: wrap; gap: 12px; } figure { margin: 0; }
 )css";
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string cellText(const std::string& s, bool numeric = false) {
-  return std::string(numeric ? "<td class=\"n\">" : "<td>") + escape(s) + "</td>";
+  return std::string(numeric ? "<td class=\"n\">" : "<td>") + escapeXml(s) + "</td>";
 }
 
 struct MeanSd {
@@ -58,12 +49,12 @@ MeanSd meanSd(const std::vector<double>& v) {
 std::string sourcesSection(const std::vector<ReportSource>& sources) {
   std::string out;
   for (const ReportSource& s : sources) {
-    out += "<h2>Results file " + escape(s.results_path) + "</h2>\n";
+    out += "<h2>Results file " + escapeXml(s.results_path) + "</h2>\n";
     if (s.sidecar.is_null()) {
       out += "<p>No sidecar (results.sweep.json) beside it: config and environment unknown.</p>\n";
       continue;
     }
-    out += "<p>sweep " + escape(s.sidecar.value("sweep", "?")) + ", " +
+    out += "<p>sweep " + escapeXml(s.sidecar.value("sweep", "?")) + ", " +
            std::to_string(s.sidecar.value("runs_total", 0)) + " runs in the grid</p>\n";
     const auto sessions = s.sidecar.find("sessions");
     if (sessions != s.sidecar.end() && sessions->is_array() && !sessions->empty()) {
@@ -73,7 +64,7 @@ std::string sourcesSection(const std::vector<ReportSource>& sources) {
         if (session.is_object())
           for (const auto& [k, v] : session.items()) keys[k] = 0;
       out += "<table><tr>";
-      for (const auto& [k, unused] : keys) out += "<th>" + escape(k) + "</th>";
+      for (const auto& [k, unused] : keys) out += "<th>" + escapeXml(k) + "</th>";
       out += "</tr>\n";
       for (const auto& session : *sessions) {
         out += "<tr>";
@@ -86,8 +77,8 @@ std::string sourcesSection(const std::vector<ReportSource>& sources) {
       out += "</table>\n";
     }
     if (s.sidecar.contains("config"))
-      out += "<details><summary>config (" + escape(s.sidecar.value("config_file", "")) + ")</summary><pre>" +
-             escape(s.sidecar["config"].dump(2)) + "</pre></details>\n";
+      out += "<details><summary>config (" + escapeXml(s.sidecar.value("config_file", "")) + ")</summary><pre>" +
+             escapeXml(s.sidecar["config"].dump(2)) + "</pre></details>\n";
   }
   return out;
 }
@@ -203,8 +194,8 @@ std::string htmlReport(const std::vector<nlohmann::json>& lines, const std::vect
   if (!sources.empty() && sources.front().sidecar.is_object() && sources.front().sidecar.contains("name"))
     title += ": " + sources.front().sidecar.value("name", "");
   const ReportTables tables = reportTables(lines);
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escape(title) +
-         "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" + escape(title) + "</h1>\n<p>" +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escapeXml(title) +
+         "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" + escapeXml(title) + "</h1>\n<p>" +
          std::to_string(lines.size()) +
          " runs. Ratio = makespan / T1, the single-robot optimum (paper Sec. V); mean ± sample sd over the solved "
          "runs.</p>\n" + sourcesSection(sources) + figuresSection(tables) + executedSection(lines) +

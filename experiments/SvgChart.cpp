@@ -7,6 +7,8 @@
 #include <iterator>
 #include <limits>
 
+#include "instances/render/SvgPrimitives.hpp"
+
 namespace mrcr::runner {
 namespace {
 
@@ -18,11 +20,8 @@ std::string num(double v, const char* format = "%.2f") {
   return text;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
+// Titles and series names: the same escaping as the engine's other SVG pictures.
+using svg::escapeXml;
 
 // About six ticks at 1, 2 or 5 times a power of ten.
 std::vector<double> linearTicks(double lo, double hi) {
@@ -61,7 +60,7 @@ std::string svgChart(const Chart& chart, double width, double height) {
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
                     num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
                     "\" font-family=\"sans-serif\" font-size=\"11\">\n<text x=\"" + num(kLeft) +
-                    "\" y=\"15\" font-size=\"12\" font-weight=\"bold\">" + escape(chart.title) + "</text>\n";
+                    "\" y=\"15\" font-size=\"12\" font-weight=\"bold\">" + escapeXml(chart.title) + "</text>\n";
   if (!(x0 <= x1)) return svg + "<text x=\"" + num(kLeft) + "\" y=\"60\">no data</text>\n</svg>\n";
   if (chart.scatter) x0 = y0 = std::min(x0, y0), x1 = y1 = std::max(x1, y1);
   if (chart.log_y) y0 = std::log10(y0), y1 = std::log10(y1);
@@ -93,8 +92,8 @@ std::string svgChart(const Chart& chart, double width, double height) {
            num(Y(t)) + "\" stroke=\"#e4e4e4\"/><text x=\"" + num(kLeft - 6) + "\" y=\"" + num(Y(t) + 4) +
            "\" text-anchor=\"end\">" + tickText(t) + "</text>\n";
   svg += "<text x=\"" + num(kLeft + pw / 2) + "\" y=\"" + num(height - 6) + "\" text-anchor=\"middle\">" +
-         escape(chart.x_label) + "</text>\n<text transform=\"translate(12 " + num(kTop + ph / 2) +
-         ") rotate(-90)\" text-anchor=\"middle\">" + escape(chart.y_label) + "</text>\n";
+         escapeXml(chart.x_label) + "</text>\n<text transform=\"translate(12 " + num(kTop + ph / 2) +
+         ") rotate(-90)\" text-anchor=\"middle\">" + escapeXml(chart.y_label) + "</text>\n";
   if (chart.scatter)
     svg += "<line x1=\"" + num(X(x0)) + "\" y1=\"" + num(Y(x0)) + "\" x2=\"" + num(X(x1)) + "\" y2=\"" + num(Y(x1)) +
            "\" stroke=\"#999\" stroke-dasharray=\"4 3\"><title>y = x</title></line>\n";
@@ -117,14 +116,14 @@ std::string svgChart(const Chart& chart, double width, double height) {
                num(Y(p.y + p.sd)) + "\" stroke=\"" + s.colour + "\"/>\n";
       }
       svg += "<circle cx=\"" + num(X(p.x)) + "\" cy=\"" + num(Y(p.y)) + "\" r=\"3\" fill=\"" + s.colour +
-             "\"><title>" + escape(s.name) + ": " + tickText(p.x) + ", " + num(p.y, "%.4g") +
+             "\"><title>" + escapeXml(s.name) + ": " + tickText(p.x) + ", " + num(p.y, "%.4g") +
              (p.sd > 0 ? " ± " + num(p.sd, "%.2g") : std::string()) + "</title></circle>\n";
     }
     const double ly = kTop + 8 + 16 * static_cast<double>(i);
     svg += "<line x1=\"" + num(width - kRight + 10) + "\" x2=\"" + num(width - kRight + 28) + "\" y1=\"" + num(ly) +
            "\" y2=\"" + num(ly) + "\" stroke=\"" + s.colour + "\" stroke-width=\"2\"" +
            (s.dashed ? " stroke-dasharray=\"5 3\"" : "") + "/><text x=\"" + num(width - kRight + 32) + "\" y=\"" +
-           num(ly + 4) + "\">" + escape(s.name) + "</text>\n";
+           num(ly + 4) + "\">" + escapeXml(s.name) + "</text>\n";
   }
   return svg + "</svg>\n";
 }
