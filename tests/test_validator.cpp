@@ -5,25 +5,17 @@
 #include <set>
 
 #include "tests/support/PlanBuilders.hpp"
+#include "tests/support/ViolationHelpers.hpp"
 #include "tools/validate/Validator.hpp"
 
 using namespace mrcr;
+using test::kindsOf;
+using test::lines;
 using mrcr::test::box;
 using mrcr::test::makeTrip;
 
 namespace {
 
-std::set<ViolationKind> kindsOf(const ValidationReport& report) {
-  std::set<ViolationKind> kinds;
-  for (const Violation& v : report.violations) kinds.insert(v.kind);
-  return kinds;
-}
-
-std::string lines(const ValidationReport& report) {
-  std::string out;
-  for (const Violation& v : report.violations) out += describe(v) + "\n";
-  return out;
-}
 
 // Object A (id 10) stands in the way of B (id 20) behind it; C (id 30) is off to the side.
 // Robot 0 takes A straight, then C; robot 1 takes B around A (with a wait) while A is still

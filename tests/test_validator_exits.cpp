@@ -6,25 +6,17 @@
 #include <set>
 
 #include "tests/support/PlanBuilders.hpp"
+#include "tests/support/ViolationHelpers.hpp"
 #include "tools/validate/Validator.hpp"
 
 using namespace mrcr;
+using test::kindsOf;
+using test::lines;
 using test::box;
 using test::makeTrip;
 
 namespace {
 
-std::set<ViolationKind> kindsOf(const ValidationReport& report) {
-  std::set<ViolationKind> kinds;
-  for (const Violation& v : report.violations) kinds.insert(v.kind);
-  return kinds;
-}
-
-std::string lines(const ValidationReport& report) {
-  std::string out;
-  for (const Violation& v : report.violations) out += describe(v) + "\n";
-  return out;
-}
 
 // A south exit (0, home S) and a north exit (1, home N); A, B, C in a row across the middle.
 // Robot 0 starts at S, carries A straight on to N (through A's own place) and then takes C from

@@ -7,10 +7,13 @@
 #include <set>
 
 #include "tests/support/PlanBuilders.hpp"
+#include "tests/support/ViolationHelpers.hpp"
 #include "tools/validate/Separation.hpp"
 #include "tools/validate/Validator.hpp"
 
 using namespace mrcr;
+using test::kindsOf;
+using test::lines;
 
 namespace {
 
@@ -59,17 +62,6 @@ double sampledMinimum(const Plan& p, double until, int samples) {
   return best;
 }
 
-std::set<ViolationKind> kindsOf(const ValidationReport& report) {
-  std::set<ViolationKind> kinds;
-  for (const Violation& v : report.violations) kinds.insert(v.kind);
-  return kinds;
-}
-
-std::string lines(const ValidationReport& report) {
-  std::string out;
-  for (const Violation& v : report.violations) out += describe(v) + "\n";
-  return out;
-}
 
 }  // namespace
 
