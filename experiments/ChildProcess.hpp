@@ -1,4 +1,4 @@
-// Starting one run's process (issue #5, item 1: "each run in its own child process"): fork + exec
+// Starting one run's process ("each run in its own child process"): fork + exec
 // into a fresh process group that the runner can signal as a whole, with output captured in a
 // log file and a pidfd so the runner can wait on many children at once with poll().
 #pragma once

@@ -1,7 +1,7 @@
 // ConfigField: a JSON value together with its key path, so that every mistake in a sweep config
 // is reported as one line naming the file and the key, e.g.
 //   fig8.json: planners[2].lookahead: expected "on"|"off"|["on","off"], got 3
-// (issue #5, item 1; the schema itself is in SweepConfig.cpp and docs/experiments.md).
+// (the schema itself is in SweepConfig.cpp and docs/experiments.md).
 #pragma once
 #include <initializer_list>
 #include <limits>

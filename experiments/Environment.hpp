@@ -1,4 +1,4 @@
-// The sidecar of a sweep (issue #5, item 2): the environment the results came from (git
+// The sidecar of a sweep: the environment the results came from (git
 // revision, compiler, build type, CPU model, core count, date, host) and the config. One file
 // per results file, <results>.json beside <results>.jsonl; each invocation (a first run or a
 // resume, perhaps on another machine) adds its environment to "sessions".

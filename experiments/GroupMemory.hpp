@@ -1,4 +1,4 @@
-// Resident memory of whole process groups, read from /proc (issue #5, item 1: "memory limit
+// Resident memory of whole process groups, read from /proc ("memory limit
 // enforced on the whole group"). A planner that forks helpers is charged for all of them.
 #pragma once
 #include <sys/types.h>

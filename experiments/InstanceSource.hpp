@@ -1,4 +1,4 @@
-// Where a run's instance file comes from (issue #5, item 1): the bundled set
+// Where a run's instance file comes from: the bundled set
 // (instances/paper/<kind>-n<N>-s<S>[-wide].json) when it holds the file, otherwise a file made
 // by `mrcr generate` in the sweep's output folder, once, before the runs that need it.
 #pragma once

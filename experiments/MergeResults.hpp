@@ -1,4 +1,4 @@
-// `mrcr merge` (issue #5, item 5): joins the results files of a sweep's shards into one. All
+// `mrcr merge`: joins the results files of a sweep's shards into one. All
 // lines must carry the same sweep id and no run may appear twice, so shards of different sweeps
 // (or of a changed config) cannot be mixed. The merged file lists runs sorted by run id, so the
 // same shards always merge to the same bytes; the shards' sidecars merge into one sidecar.

@@ -1,4 +1,4 @@
-// The progress line of `mrcr sweep` (issue #5, item 4): done/total, failures, elapsed time and
+// The progress line of `mrcr sweep`: done/total, failures, elapsed time and
 // an estimate of the time left, redrawn in place on stderr -- only when stderr is a terminal,
 // so logs and pipes get nothing and stdout stays machine-readable.
 #pragma once

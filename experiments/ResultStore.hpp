@@ -1,4 +1,4 @@
-// The results of a sweep: a JSON Lines file, one line per finished run (issue #5, items 2-3).
+// The results of a sweep: a JSON Lines file, one line per finished run.
 // A line is appended in one write(2) and fsync'ed before the next run's result is, so a sweep
 // killed at any moment (even kill -9, even a power cut) leaves every finished run recorded and
 // at worst a torn last line, which the next open detects and cuts off. Resuming skips the runs

@@ -1,4 +1,4 @@
-// Stable identifiers for runs and sweeps (issue #5, item 2: "run id = a hash of its parameters").
+// Stable identifiers for runs and sweeps ("run id = a hash of its parameters").
 // An id is the 64-bit FNV-1a hash of a canonical JSON text, printed as 16 hex digits: the same
 // parameters give the same id on every machine, so results from a laptop, a resumed sweep and
 // the shards of a cluster job can be matched and merged.

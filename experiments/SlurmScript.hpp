@@ -1,4 +1,4 @@
-// `mrcr sweep CONFIG --emit-slurm DIR` (issue #5, item 5): an sbatch array script whose task I
+// `mrcr sweep CONFIG --emit-slurm DIR`: an sbatch array script whose task I
 // runs shard I of the sweep, a merge job that depends on the array (afterok), and submit.sh that
 // submits both. Runs are grouped into at most `max_array` tasks (Slurm's MaxArraySize), and since
 // each task is a resumable shard, a requeued or resubmitted task never reruns a finished run.

@@ -1,5 +1,5 @@
-// Supervisor: runs many child processes at once and holds each to its limits (issue #5,
-// item 1): at the wall-time limit the child's whole process group gets SIGTERM and, one grace
+// Supervisor: runs many child processes at once and holds each to its limits: at
+// the wall-time limit the child's whole process group gets SIGTERM and, one grace
 // later, SIGKILL; a group whose resident memory exceeds its budget gets SIGKILL at once. It is
 // single-threaded: one poll() on the children's pidfds wakes it when any child ends, and one
 // /proc pass per tick measures every group.

@@ -1,4 +1,4 @@
-// Running a sweep locally (issue #5, items 1-5): the grid (or one shard of it) minus the runs
+// Running a sweep locally: the grid (or one shard of it) minus the runs
 // already recorded, `jobs` runs at a time, each in its own supervised process group, every
 // finished run appended to the results file. SIGINT/SIGTERM/SIGHUP stop it cleanly: the runs
 // in flight are killed and not recorded, so the same command resumes where it stopped.

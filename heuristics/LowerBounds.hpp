@@ -1,4 +1,4 @@
-// Lower bounds on the makespan (issue #3 item 7; paper Prop. III.1 for T1/k). They need no
+// Lower bounds on the makespan (paper Prop. III.1 for T1/k). They need no
 // search: each remaining object costs at least its minimal trip time p_o = 2 d(o,{o})/v + pick +
 // drop (no obstacle can shorten a path, no wait is negative), so the classic parallel-machine
 // bounds with robot release times apply, and the exit adds a single-resource bound on the drops.

@@ -1,6 +1,6 @@
 // PartitionBound: for two robots, the exact two-machine partition of the remaining objects'
-// minimal trip times, given the robots' release times and the exit's drop spacing (issue #4
-// item 3, "a stronger admissible heuristic"). TripTimeBounds::remaining() shares the remaining
+// minimal trip times, given the robots' release times and the exit's drop spacing (a
+// stronger admissible heuristic for A*). TripTimeBounds::remaining() shares the remaining
 // work out evenly; here it must be shared as whole trips: over every split A | B of the
 // unassigned objects U between robots a and b,
 //   M >= min_{A} value(A),   x = r_a + sum_A p,  y = r_b + sum_B p,

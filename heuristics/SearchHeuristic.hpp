@@ -1,4 +1,4 @@
-// SearchHeuristic: admissible estimates, for A* (issue #4 item 3), of the least makespan of any
+// SearchHeuristic: admissible estimates, for A*, of the least makespan of any
 // completion of a DecisionState, its committed trips included. They are registered by name, as
 // Fast Downward registers its heuristics, so that `astar` picks one with `heuristic=NAME`:
 //   bounds    (default, the strongest) TripTimeBounds::remaining when a state is generated, then,

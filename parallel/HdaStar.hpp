@@ -1,6 +1,6 @@
 // HdaStar: hash-distributed A* (Kishimoto, Fukunaga, Botea, "Evaluation of a simple, scalable,
 // parallel best-first search strategy", AIJ 2013) over the model's decision epochs, with an
-// incumbent (issue #4 items 3, 4 and 6). With one thread it is plain A* in the calling thread.
+// incumbent. With one thread it is plain A* in the calling thread.
 //  - Each worker thread owns the states whose hash maps to it: its own open list (binary heap)
 //    and its own StateTable. A generated state is sent to its owner in batches through that
 //    owner's mailbox, so the threads share no search structure and synchronise once per batch.

@@ -1,4 +1,4 @@
-// MotionCostCache: lazy shared cache of d(o, S) keyed by care masks (issue #2 design item 5).
+// MotionCostCache: lazy shared cache of d(o, S) keyed by care masks.
 // An answer is valid for every S' with (S' & care) == (S & care) (engine/motion/CareMask.hpp).
 // Per object, two lock-free singly linked lists (newest first, so readers never wait for a
 // writer; writers add under a per-object mutex):

@@ -1,4 +1,4 @@
-// MotionCostCache: the lazy, shared motion-cost cache every planner queries (issue #2 item 6).
+// MotionCostCache: the lazy, shared motion-cost cache every planner queries.
 // Filled on first request; safe under concurrent use from TBB tasks; one entry answers every
 // present set S' that agrees with the computed S on the entry's `care` mask, so a search that
 // visits millions of sets computes only the few geometrically distinct answers.

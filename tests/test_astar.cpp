@@ -1,4 +1,4 @@
-// The A* planner (engine/planners/AStar.cpp; issue #4 items 3 and 6): its plans validate, no
+// The A* planner (engine/planners/AStar.cpp): its plans validate, no
 // other planner beats it on small instances, it equals brute force over the decision graph on
 // tiny ones, and it is anytime under a stopped clock and a small memory budget.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // MotionCostCache: cached answers equal fresh oracle answers under concurrent use, and repeated
-// or care-equivalent queries hit (parallel/MotionCostCache; issue #2 item 6).
+// or care-equivalent queries hit (parallel/MotionCostCache).
 #include <catch2/catch.hpp>
 #include <random>
 #include <thread>

@@ -1,4 +1,4 @@
-// The `mrcr` command as a user runs it (the built binary, MRCR_CLI; issue #2 items 3, 4 and 7):
+// The `mrcr` command as a user runs it (the built binary, MRCR_CLI):
 // bad input exits with code 2, one line on stderr and no output file; `generate` writes the same
 // bytes for the same seed and prints the unreachable share; `inspect --json` prints the issue's
 // format with the file's ids.
@@ -69,7 +69,7 @@ const char* kValid = R"({"format": "mrcr-instance/1", "name": "cli",
   "objects": [{"id": 4, "center": [4.2, 6.1], "size": [0.5, 0.2], "yaw": 0.7},
               {"id": 8, "center": [2.0, 2.0], "size": [1.0, 0.4], "yaw": 0.0}]})";
 
-// One bad file per kind of error of issue #2 item 3, with a word its message must contain.
+// One bad file per kind of error of the loader, with a word its message must contain.
 std::vector<std::pair<std::string, std::string>> badFiles() {
   const auto edit = [](const std::string& pointer, const nlohmann::json& value) {
     nlohmann::json j = nlohmann::json::parse(kValid);

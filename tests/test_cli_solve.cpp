@@ -1,4 +1,4 @@
-// The `mrcr solve` / `mrcr validate` / `mrcr render` contract (issue #3 items 3, 8, 9): the plan
+// The `mrcr solve` / `mrcr validate` / `mrcr render` contract: the plan
 // file and the one summary line, "valid makespan X", exit 1 with one line per violation for a
 // broken plan, exit 2 with one line and no file for bad input.
 #include <catch2/catch.hpp>

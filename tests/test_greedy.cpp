@@ -1,4 +1,4 @@
-// Greedy best-first (paper Sec. IV-C) with and without lookahead (paper Fig. 3; issue #3 item 10).
+// Greedy best-first (paper Sec. IV-C) with and without lookahead (paper Fig. 3).
 // Every plan is checked by the independent validator.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Hash-distributed A* (parallel/HdaStar; issue #4 item 4): the same makespan as serial A* for 1,
+// Hash-distributed A* (parallel/HdaStar): the same makespan as serial A* for 1,
 // 2 and 3 worker threads, valid plans, and the anytime stops under several threads. Run under
 // TSan in CI (tag [parallel]).
 #include <catch2/catch.hpp>

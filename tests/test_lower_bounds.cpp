@@ -1,4 +1,4 @@
-// Lower bounds (heuristics/LowerBounds; issue #3 item 7): the parallel-machine and exit bounds
+// Lower bounds (heuristics/LowerBounds): the parallel-machine and exit bounds
 // on hand-made cases, and admissibility against brute force over every (object, robot) sequence
 // of the timing model on small generated rooms, together with T1 / k (paper Prop. III.1).
 #include <catch2/catch.hpp>

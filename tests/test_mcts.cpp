@@ -1,4 +1,4 @@
-// mcts (paper Sec. IV-D; issue #4 item 5): valid plans, reproducible for a seed whatever the
+// mcts (paper Sec. IV-D): valid plans, reproducible for a seed whatever the
 // thread count, never worse than its greedy incumbent, and honest about which plan it returned.
 #include <catch2/catch.hpp>
 

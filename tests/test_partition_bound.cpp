@@ -1,4 +1,4 @@
-// The two-robot partition bound (heuristics/PartitionBound; issue #4 item 3): equal to the least
+// The two-robot partition bound (heuristics/PartitionBound): equal to the least
 // split value over every split, by brute force, for both of its algorithms (every split up to 12
 // objects, meet in the middle above), and never above the makespan of a plan.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Issue #2 "Done when": reachability and d(o, S) of the motion oracle agree with an independent
+// Reachability and d(o, S) of the motion oracle agree with an independent
 // implementation (tests/support/ReferenceMotion.hpp: Boost.Geometry buffers, dense goal points,
 // plain Dijkstra) on instances this project has not seen: the same reachable sets and lengths
 // within 1%.

@@ -1,5 +1,5 @@
-// The subset DP planners dp and dp-pareto (engine/planners/SubsetDp*; paper Sec. IV-B, Alg. 1;
-// issue #4 items 1, 2, 6): the combinatorial numbering, the DP against brute force over its own
+// The subset DP planners dp and dp-pareto (engine/planners/SubsetDp*; paper Sec. IV-B, Alg. 1):
+// the combinatorial numbering, the DP against brute force over its own
 // cost model, validity of the rebuilt plans, k = 1 against T1, dp-pareto against dp, the memory
 // refusal and the timeout fallback. Every plan made here goes through the validator.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Sweep configs (issue #5, items 1 and 7): the grid a config expands to, stable run ids, shards
+// Sweep configs: the grid a config expands to, stable run ids, shards
 // that partition the grid, and config mistakes reported as one line naming the key.
 #include <catch2/catch.hpp>
 

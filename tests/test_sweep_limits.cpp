@@ -1,4 +1,4 @@
-// The statuses of sweep runs (issue #5, items 1 and 7): a run past its wall time is `timeout`,
+// The statuses of sweep runs: a run past its wall time is `timeout`,
 // past its memory budget `out_of_memory`, a crash `crash`, a plan the validator rejects
 // `invalid`, an infeasible plan `infeasible`, a good plan `solved` -- each run in its own process
 // group, which the runner stops as a whole. Misbehaving planners come from `sweep-test-solve`.

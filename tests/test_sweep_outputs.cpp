@@ -1,4 +1,4 @@
-// What a sweep leaves for people and clusters (issue #5, items 2, 5 and 6): the results file's
+// What a sweep leaves for people and clusters: the results file's
 // torn-line handling, the markdown report's cells, and the Slurm array grouping.
 #include <catch2/catch.hpp>
 

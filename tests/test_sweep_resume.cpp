@@ -1,4 +1,4 @@
-// Resume (issue #5, items 2, 3 and 7): a sweep killed with kill -9 in the middle of a run, with a
+// Resume: a sweep killed with kill -9 in the middle of a run, with a
 // torn line at the end of its results file, finishes on the next start with every run of the
 // grid recorded exactly once; a finished sweep started again runs nothing.
 #include <signal.h>

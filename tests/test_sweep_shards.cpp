@@ -1,4 +1,4 @@
-// Shards and merging (issue #5, items 5 and 7): the shards of a sweep, merged, hold exactly the
+// Shards and merging: the shards of a sweep, merged, hold exactly the
 // runs of the unsharded sweep with the same statuses and (deterministic planners) the same
 // makespans; merging refuses shards of different sweeps and runs recorded twice.
 #include <catch2/catch.hpp>

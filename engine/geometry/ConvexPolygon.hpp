@@ -2,7 +2,7 @@
 // (paper Sec. V: the visibility graph runs among the robot-inflated objects).
 // "Interior" always means the open interior shrunk by a tolerance `tol`, so that a segment
 // sliding along an edge or touching a vertex is free while one that really cuts the polygon is
-// blocked (issue #2 design, item 2).
+// blocked.
 #pragma once
 #include <vector>
 

@@ -1,5 +1,5 @@
 // ApproachSearch: the shortest path from home to an object's grasp band for one present set
-// (paper Sec. V shortest path on the visibility graph; issue #2 design items 2-3).
+// (paper Sec. V shortest path on the visibility graph).
 #pragma once
 #include <vector>
 

@@ -1,5 +1,5 @@
 // CareMask: the objects an answer d(o, S) depends on (MotionResult::care), which lets one cached
-// answer serve every present set that agrees with S on them (issue #2 design item 4).
+// answer serve every present set that agrees with S on them.
 //
 // Reachable answers (length L). Every path of length <= L from home to a grasp point x stays in
 // the ellipse E = {y : |y - home| + |y - c_o| <= L + R_o}, c_o the centre of o and

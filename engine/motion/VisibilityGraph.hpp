@@ -1,5 +1,5 @@
-// VisibilityGraph: the reduced visibility graph among all inflated objects (paper Sec. V;
-// issue #2 design item 2), built once per instance and shared by every query d(o, S).
+// VisibilityGraph: the reduced visibility graph among all inflated objects (paper Sec. V),
+// built once per instance and shared by every query d(o, S).
 // Vertices are the inflated-polygon vertices of every object plus home. Whether a vertex or an
 // edge exists in a present set S depends on S only through fixed masks computed once:
 //  - a vertex is usable iff its object is present, it lies in the free box and no present polygon

@@ -1,4 +1,4 @@
-// astar: the paper's near-optimal A* (Sec. IV-A; issue #4 items 3, 4 and 6) over the model's
+// astar: the paper's near-optimal A* (Sec. IV-A) over the model's
 // decision epochs (engine/search/DecisionSuccessors.hpp: the robot released first takes any
 // object the timing model can plan), run by parallel/HdaStar. It is exact for those epochs: when
 // it ends with status `solved`, no plan in that graph has a smaller makespan, and every plan

@@ -1,4 +1,4 @@
-// mcts: the paper's Monte Carlo tree search (Sec. IV-D; issue #4 items 5 and 6). The tree
+// mcts: the paper's Monte Carlo tree search (Sec. IV-D). The tree
 // (MctsTree) runs over decision states with UCB selection on normalised rollout makespans,
 // expands all children of a leaf at once and estimates each by an interaction-free greedy
 // rollout. A decision ends, and the root's most visited child becomes the next trip, when

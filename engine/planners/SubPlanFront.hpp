@@ -1,5 +1,5 @@
-// The sub-plan summaries of the subset DP (SubsetDp.hpp, paper Sec. IV-B, Alg. 1; issue #4
-// items 1 and 2) and the front of them kept per subset.
+// The sub-plan summaries of the subset DP (SubsetDp.hpp, paper Sec. IV-B, Alg. 1) and the
+// front of them kept per subset.
 //  - SubPlanModel: a sub-plan is a vector of floats: the k robot release times in increasing
 //    order, then (only when the exit admits 2 <= c < k robots at once) the ends of the last c
 //    drops in increasing order. extend() is the DP's estimate of one more trip (the paper's

@@ -1,5 +1,5 @@
-// SubsetDp: the paper's approximate dynamic programme over object subsets (Sec. IV-B, Alg. 1;
-// issue #4 items 1 and 2), shared by the planners `dp` (one sub-plan per subset, as in the
+// SubsetDp: the paper's approximate dynamic programme over object subsets (Sec. IV-B, Alg. 1),
+// shared by the planners `dp` (one sub-plan per subset, as in the
 // paper) and `dp-pareto` (a front of sub-plans per subset, beyond the paper).
 //
 // C(M), for a set M of objects, is the best sub-plan that removes exactly the objects of M

@@ -1,5 +1,5 @@
 // SubsetDpLayer: one popcount layer of the subset DP's table (SubsetDp.hpp; paper Sec. IV-B,
-// Alg. 1; issue #4 item 1 "dense arrays indexed by combinatorial rank, not hash maps").
+// Alg. 1; "dense arrays indexed by combinatorial rank, not hash maps").
 // Subsets are addressed by their colex rank within the layer (SubsetNumbering). The layer is cut
 // into chunks of 2^chunkBits consecutive ranks, each filled by exactly one TBB task, so no two
 // threads ever write the same memory and the result does not depend on the thread count.

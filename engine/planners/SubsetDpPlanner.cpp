@@ -1,5 +1,5 @@
-// dp and dp-pareto: the subset DP (SubsetDp.hpp; paper Sec. IV-B, Alg. 1; issue #4 items 1, 2
-// and 6) as planners. Both rebuild the DP's chosen removal order through the TimingModel
+// dp and dp-pareto: the subset DP (SubsetDp.hpp; paper Sec. IV-B, Alg. 1) as
+// planners. Both rebuild the DP's chosen removal order through the TimingModel
 // (SubsetDpRebuild), so the plan is valid under MODEL.md with lookahead on or off, and report
 // that plan's makespan; the DP's own estimate is in stats.dp_estimate.
 //  - dp: one sub-plan per subset (the paper's C(M)).

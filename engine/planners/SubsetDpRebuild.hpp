@@ -1,6 +1,6 @@
 // SubsetDpRebuild: turns a subset-DP sub-plan (SubsetDp.hpp; paper Sec. IV-B "with proper
 // bookkeeping ... the task and motion plan") into a timed plan that satisfies MODEL.md, through
-// the TimingModel (issue #4 item 1: "rebuild the chosen sequence through the timing model and
+// the TimingModel ("rebuild the chosen sequence through the timing model and
 // report that plan's makespan"). The DP's steps name a robot slot (the slot-th earliest released
 // robot of the sub-plan it extends), not a robot, so there are two faithful readings:
 //  - SlotRank: at replay, the robot whose real release is the slot-th earliest (ties: lower index);

@@ -1,5 +1,5 @@
 // DecisionSuccessors: the model's decision epochs as a search graph (paper Sec. IV: the state
-// tree every planner explores; issue #4 item 3). At a state the robot with the earliest release
+// tree every planner explores). At a state the robot with the earliest release
 // (DecisionState::nextRobot) decides, so every plan greedy, crp-dp and A* build lies in this
 // graph, built through the same TimingModel:
 //  - lookahead on: it takes any unassigned object the timing model can plan (plan() already

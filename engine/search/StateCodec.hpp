@@ -1,5 +1,5 @@
 // StateCodec: the compact, canonical encoding of a DecisionState (engine/timing/DecisionState.hpp)
-// that A* stores and compares for duplicate detection (issue #4 item 3).
+// that A* stores and compares for duplicate detection.
 // Robots are identical (MODEL.md "Instance": k identical discs), so two states whose release
 // times are permutations of each other have the same futures: the encoding sorts the release
 // times, which removes the k! robot symmetry. No permutation has to be kept for plan recovery:

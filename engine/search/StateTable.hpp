@@ -1,5 +1,5 @@
 // StateTable: the states one A* worker has generated (its open and closed states alike), for
-// duplicate detection and plan recovery (issue #4 item 3, "duplicate detection on a compact
+// duplicate detection and plan recovery ("duplicate detection on a compact
 // state encoding"). Encodings (engine/search/StateCodec.hpp) live back to back in a word arena
 // and the index is an open-addressing table of (hash tag, node) words, so storing a state costs
 // no allocation of its own and a lookup touches the arena only on a tag match.

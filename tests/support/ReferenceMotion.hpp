@@ -1,5 +1,5 @@
 // ReferenceMotion: an independent implementation of reachability and d(o, S) (MODEL.md
-// "Reachable"), for the "Done when" check of issue #2: it shares no code with engine/geometry or
+// "Reachable"), for checking the motion oracle: it shares no code with engine/geometry or
 // engine/motion, and is built differently wherever that is cheap:
 //  - obstacles are Boost.Geometry buffers of the rectangles (join_round with many points per
 //    circle, radius r / cos(pi / N) so every chord stays >= r from the rectangle), not the

@@ -1,4 +1,4 @@
-// SweepHarness: running the real `mrcr` binary from tests of the sweep runner (issue #5, item 7):
+// SweepHarness: running the real `mrcr` binary from tests of the sweep runner:
 // a scratch folder per test, config files written into it, `mrcr sweep/merge/report` run with
 // their exit code and output captured, and results files read back. MRCR_CLI is the binary
 // under test (CMakeLists.txt); `useTestSolver` routes `solve` to the hidden `sweep-test-solve`.

@@ -1,4 +1,4 @@
-// bench_astar: issue #4 item 7 and its A* figures ("astar, k = 2: n = 14 within 60 s; two
+// bench_astar: the A* figures ("astar, k = 2: n = 14 within 60 s; two
 // threads at least 1.6 times faster than one on the same instances"). Generates instances with
 // the generator (`mrcr generate --kind K --objects N --seed S`), solves each with astar under
 // each thread count, alternating the thread counts run by run so that a shared machine's noise

@@ -1,4 +1,4 @@
-// bench_dp: issue #4 items 2 and 7 for the subset DP: DP states per second, 1 versus 2 threads in
+// bench_dp: the subset DP's figures: DP states per second, 1 versus 2 threads in
 // the same run, and what dp-pareto costs and gains over dp, on generated instances (the
 // generator's deterministic instances, so nothing has to be on disk). Prints a markdown table.
 // Short by default (n = 12, 14, 16: a few seconds); the issue's figures need e.g.

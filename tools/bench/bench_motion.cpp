@@ -1,4 +1,4 @@
-// bench_motion: issue #2 item 9. Time per motion-cost query d(o, S) and the cache's hit rate
+// bench_motion: time per motion-cost query d(o, S) and the cache's hit rate
 // over the sets a subset DP visits. Prints two markdown tables:
 //  1. generated cluttered rooms, n = 10, 25, 50: DP-like walks (start with every object present,
 //     query d(o, S) for every o in S, remove a random reachable object, repeat until empty), as
@@ -174,7 +174,7 @@ void dpTable(const std::vector<int>& ns, int seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Benchmark the motion-cost oracle and its cache (issue #2 item 9)"};
+  CLI::App app{"Benchmark the motion-cost oracle and its cache"};
   std::string ns = "10,25,50", seeds = "1-3", dp_ns = "10-14";
   int walks = 40, dp_seed = 1;
   app.add_option("--n", ns, "object counts of the walk table")->capture_default_str();

@@ -1,4 +1,4 @@
-// bench_planners: issue #4 item 7. Runs planners on the bundled paper instances and prints one
+// bench_planners: runs planners on the bundled paper instances and prints one
 // markdown table row per (planner, kind, n, threads): solved count, mean wall time, mean makespan,
 // mean optimality ratio (makespan / T1, paper Fig. 8) and the planner's own throughput figure
 // (DP states/s, A* expansions/s) when it reports one. Thread counts are measured in the same run

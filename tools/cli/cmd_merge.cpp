@@ -1,4 +1,4 @@
-// `mrcr merge -o OUT SHARD...`: joins the results files of a sweep's shards (issue #5, item 5).
+// `mrcr merge -o OUT SHARD...`: joins the results files of a sweep's shards.
 // Exit 0 merged, 1 incomplete with --require-complete, 2 files that cannot be merged.
 #include <iostream>
 #include <memory>

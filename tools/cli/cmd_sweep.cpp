@@ -1,5 +1,5 @@
 // `mrcr sweep CONFIG`: runs an experiment sweep locally, one shard of it, or writes Slurm
-// scripts for it (issue #5, items 1-5; docs/experiments.md). stdout gets one JSON summary line;
+// scripts for it (docs/experiments.md). stdout gets one JSON summary line;
 // the progress line goes to stderr, and only on a terminal.
 #include <algorithm>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // `mrcr sweep-test-solve` (hidden): a stand-in for `mrcr solve` that misbehaves on purpose, so the
 // sweep runner's limits and statuses can be tested without a planner that really runs out of time
-// or memory (issue #5, item 7). It takes the options of `mrcr solve`; planners named test-*
+// or memory. It takes the options of `mrcr solve`; planners named test-*
 // misbehave as below, any other planner is solved for real. Tests point MRCR_SWEEP_SOLVER at a
 // wrapper that turns `solve` into `sweep-test-solve` (docs/experiments.md "Testing the runner").
 //   test-sleep       forks a helper into its group, writes the helper's pid to PLAN.helper, then

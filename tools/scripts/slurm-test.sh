@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Slurm end-to-end test of the experiment runner (issue #5, item 5): starts a single-node
+# The Slurm end-to-end test of the experiment runner: starts a single-node
 # Slurm cluster on this machine (munge, slurmctld, slurmd on localhost), writes a small sweep's
 # sbatch array + merge scripts with `mrcr sweep --emit-slurm`, submits them, waits for the merge
 # job, and checks the merged results against the same sweep run locally: the same run ids, the
