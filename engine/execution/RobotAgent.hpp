@@ -60,6 +60,18 @@ struct RobotAgent {
     best_remaining = follower.remaining(p);
     progress_at = now;
   }
+  // Records progress at `now` (a shorter remaining route by `min_progress` metres, or waiting for
+  // a lift or a taken goal, which is not a stall) and says whether the robot has made none for
+  // `seconds` (ExecutionOptions::stall_progress, stall_seconds).
+  bool stalledFor(double now, double seconds, double min_progress) {
+    if (waiting_for_object || waiting_for_goal) progress_at = now;
+    const double remaining = follower.remaining(p);
+    if (remaining < best_remaining - min_progress) {
+      best_remaining = remaining;
+      progress_at = now;
+    }
+    return now - progress_at >= seconds;
+  }
 };
 
 }  // namespace mrcr

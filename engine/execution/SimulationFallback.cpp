@@ -155,13 +155,7 @@ void Simulation::endFallback(const RobotAgent& robot, double t, const char* what
 }
 
 void Simulation::priorityProgress(RobotAgent& a, double t) {
-  if (a.waiting_for_object || a.waiting_for_goal) a.progress_at = t;
-  const double remaining = a.follower.remaining(a.p);
-  if (remaining < a.best_remaining - opt_.stall_progress) {
-    a.best_remaining = remaining;
-    a.progress_at = t;
-  }
-  if (t - a.progress_at < opt_.stall_seconds) return;
+  if (!a.stalledFor(t, opt_.stall_seconds, opt_.stall_progress)) return;
   a.yield = YieldMode::Retreat;
   a.retreat_to = static_cast<int>(a.leg.size()) - 2;
   a.progress_at = t;

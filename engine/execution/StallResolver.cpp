@@ -12,14 +12,7 @@ nlohmann::json StallRecord::toJson() const {
 
 void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
   RobotAgent& a = robots[i];
-  // Waiting for a lift or for a taken goal is not a stall.
-  if (a.waiting_for_object || a.waiting_for_goal) a.progress_at = now;
-  const double remaining = a.follower.remaining(a.p);
-  if (remaining < a.best_remaining - options_.stall_progress) {
-    a.best_remaining = remaining;
-    a.progress_at = now;
-  }
-  if (now - a.progress_at < options_.stall_seconds) return;
+  if (!a.stalledFor(now, options_.stall_seconds, options_.stall_progress)) return;
 
   // The nearest robot inside that can be in its way.
   int other = -1;
