@@ -2,7 +2,8 @@
 # Layout (one library per layer; a layer may only use the layers listed before it):
 #   mrcr_model     engine/model, engine/plan, instances/io     data types and file formats
 #   mrcr_validate  tools/validate                              independent plan checker (own geometry)
-#   mrcr_engine    engine/*, heuristics, parallel, instances   oracle, timing model, planners
+#   mrcr_engine    engine/*, heuristics, parallel, instances   oracle, timing model, execution
+#   mrcr_planners  engine/planner, engine/planners             the planners, their registry, solve
 #   mrcr_runner    experiments                                 sweeps, results, Slurm
 #   mrcr           tools/cli                                   the command line
 cmake_minimum_required(VERSION 3.25)
@@ -75,7 +76,7 @@ mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
 mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
 
 mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.cpp
-          engine/planner/*.cpp engine/planners/*.cpp heuristics/*.cpp parallel/*.cpp
+          heuristics/*.cpp parallel/*.cpp
           engine/execution/*.cpp instances/generator/*.cpp instances/render/*.cpp)
 mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boost Threads::Threads)
 # The plan viewer's page template (instances/viewer: real .html/.js/.css files) embedded into the
@@ -89,8 +90,15 @@ add_custom_command(OUTPUT ${VIEWER_HEADER}
 target_sources(mrcr_engine PRIVATE ${VIEWER_HEADER})
 target_include_directories(mrcr_engine PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
+# Each planner registers itself from its own file (engine/planner/Planner.hpp) and nothing refers
+# to that file, so a plain static link would drop it: every binary gets the planners' library
+# whole, through mrcr_runner (the CLI, the tests and the benchmarks all link it).
+mrcr_glob(PLANNERS_SRC engine/planner/*.cpp engine/planners/*.cpp)
+mrcr_layer(mrcr_planners SOURCES ${PLANNERS_SRC} DEPS mrcr_engine)
+
 mrcr_glob(RUNNER_SRC experiments/*.cpp)
-mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC} DEPS mrcr_engine mrcr_validate)
+mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC}
+           DEPS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mrcr_planners>" mrcr_engine mrcr_validate)
 # A sweep's sidecar records the build type and asks git for the revision of this source tree.
 target_compile_definitions(mrcr_runner PRIVATE MRCR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            MRCR_GIT_DIR="${PROJECT_SOURCE_DIR}")

@@ -83,7 +83,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
   }
 }
 
-TEST_CASE("astar under a stopped clock returns its incumbent with status timeout", "[astar]") {
+TEST_CASE("a stop of astar reaches its incumbent seeding", "[astar][termination]") {
   const Instance in = generated(LayoutKind::Pile, 10, 3);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
@@ -92,23 +92,15 @@ TEST_CASE("astar under a stopped clock returns its incumbent with status timeout
   request.robots = 2;
   const Termination stopped(request.limits);
   stopped.requestStop();
-  const SolveResult r = makePlanner("astar")->solve(problem, request, stopped);
+  const SolveResult r = runPlanner("astar", problem, request, stopped);
+  // The greedy seed ran under a child of the stopped termination: it stopped before its first
+  // decision (a greedy that ignored the stop would have planned all ten objects).
+  REQUIRE(r.stats["seeds"].contains("greedy"));
+  CHECK(r.stats["seeds"]["greedy"].is_null());
+  CHECK(r.stats["incumbent_source"] == "none");
   REQUIRE(r.status == PlanStatus::Timeout);
-  REQUIRE_FALSE(r.trips.empty());
-  CHECK(r.lower_bound <= r.makespan);
-  CHECK(r.lower_bound > 0);
-  Plan plan;
-  plan.instance = in.name;
-  plan.robots = 2;
-  plan.planner = "astar";
-  plan.status = r.status;
-  plan.makespan = r.makespan;
-  plan.trips = r.trips;
-  const ValidationReport report = validatePlan(in, plan);
-  REQUIRE(report.trips_checked);
-  CHECK(report.valid());
-  const Plan greedy = test::solveValidated(in, {.planner = "greedy"});
-  CHECK(r.makespan <= greedy.makespan);
+  CHECK(r.trips.empty());
+  CHECK(r.lower_bound > 0);  // the root's bound still holds
 }
 
 TEST_CASE("astar under a small memory budget says out_of_memory, with or without an incumbent", "[astar]") {

@@ -4,17 +4,14 @@
 // format with the file's ids.
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/Rooms.hpp"
+#include "tests/support/RunCli.hpp"
 
 using namespace mrcr;
 namespace fs = std::filesystem;
@@ -22,44 +19,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("mrcr_cli_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-  int errLines() const { return static_cast<int>(std::count(err.begin(), err.end(), '\n')); }
-};
-
-// Runs `mrcr ARGS` (arguments are single words without quotes) and collects its output.
-Run runMrcr(const TempDir& tmp, const std::string& args) {
-  const fs::path out = tmp.dir / "stdout.txt", err = tmp.dir / "stderr.txt";
-  const std::string command = std::string("'") + MRCR_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "'";
-  const int status = std::system(command.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::string write(const TempDir& tmp, const std::string& name, const std::string& text) {
-  const fs::path p = tmp.dir / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+std::string write(const test::TempDir& tmp, const std::string& name, const std::string& text) {
+  return test::writeWhole(tmp.path / name, text);
 }
 
 const char* kValid = R"({"format": "mrcr-instance/1", "name": "cli",
@@ -98,17 +59,17 @@ std::vector<std::pair<std::string, std::string>> badFiles() {
 }  // namespace
 
 TEST_CASE("every bad instance gives exit code 2, one line naming file and field, no output", "[cli]") {
-  TempDir tmp;
+  test::TempDir tmp;
   for (const auto& [text, expected] : badFiles()) {
     const std::string file = write(tmp, "bad.json", text);
     INFO(expected);
     for (const std::string command : {"inspect", "render"}) {
-      const fs::path output = tmp.dir / "picture.svg";
-      const Run r = runMrcr(tmp, command + " '" + file + "'" +
-                                  (command == "render" ? " -o '" + output.string() + "'" : " --json"));
+      const fs::path output = tmp.path / "picture.svg";
+      const auto r = command == "render" ? test::runCli({command, file, "-o", output.string()})
+                                         : test::runCli({command, file, "--json"});
       INFO(command << ": " << r.err);
-      CHECK(r.code == 2);
-      CHECK(r.errLines() == 1);
+      CHECK(r.exit_code == 2);
+      CHECK(test::lineCount(r.err) == 1);
       CHECK_THAT(r.err, Contains(file + ": "));
       CHECK_THAT(r.err, Contains(expected));
       CHECK_FALSE(fs::exists(output));
@@ -117,48 +78,52 @@ TEST_CASE("every bad instance gives exit code 2, one line naming file and field,
 }
 
 TEST_CASE("bad options give exit code 2 and one line, and generate writes nothing", "[cli]") {
-  TempDir tmp;
-  const fs::path output = tmp.dir / "gen.json";
-  for (const std::string args : {"--kind cluttered --objects 0", "--kind heaps --objects 5",
-                                 "--objects 5 --exit huge", "--objects many"}) {
-    const Run r = runMrcr(tmp, "generate " + args + " -o '" + output.string() + "'");
-    INFO(args << ": " << r.err);
-    CHECK(r.code == 2);
-    CHECK(r.errLines() == 1);
+  test::TempDir tmp;
+  const fs::path output = tmp.path / "gen.json";
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"--kind", "cluttered", "--objects", "0"}, {"--kind", "heaps", "--objects", "5"},
+           {"--objects", "5", "--exit", "huge"}, {"--objects", "many"}}) {
+    std::vector<std::string> command{"generate"};
+    command.insert(command.end(), args.begin(), args.end());
+    command.insert(command.end(), {"-o", output.string()});
+    const auto r = test::runCli(command);
+    INFO(args.back() << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(test::lineCount(r.err) == 1);
     CHECK_FALSE(fs::exists(output));
   }
   // A directory that does not exist: the write fails cleanly.
-  const Run r = runMrcr(tmp, "generate --objects 5 -o '" + (tmp.dir / "no" / "gen.json").string() + "'");
-  CHECK(r.code == 2);
-  CHECK(r.errLines() == 1);
+  const auto r = test::runCli({"generate", "--objects", "5", "-o", (tmp.path / "no" / "gen.json").string()});
+  CHECK(r.exit_code == 2);
+  CHECK(test::lineCount(r.err) == 1);
   CHECK_THAT(r.err, Contains("gen.json"));
 }
 
 TEST_CASE("generate is deterministic and prints the unreachable share", "[cli]") {
-  TempDir tmp;
-  const fs::path a = tmp.dir / "a.json", b = tmp.dir / "b.json";
-  const Run first = runMrcr(tmp, "generate --kind cluttered --objects 12 --seed 5 -o '" + a.string() + "'");
-  const Run second = runMrcr(tmp, "generate --kind cluttered --objects 12 --seed 5 -o '" + b.string() + "'");
-  REQUIRE(first.code == 0);
-  REQUIRE(second.code == 0);
-  CHECK(slurp(a) == slurp(b));
+  test::TempDir tmp;
+  const fs::path a = tmp.path / "a.json", b = tmp.path / "b.json";
+  const auto first = test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "5", "-o", a.string()});
+  const auto second = test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "5", "-o", b.string()});
+  REQUIRE(first.exit_code == 0);
+  REQUIRE(second.exit_code == 0);
+  CHECK(test::readWhole(a) == test::readWhole(b));
   CHECK_THAT(first.out, Contains("unreachable at the start ("));
   CHECK_THAT(first.out, Contains("%)"));
   // A different seed gives a different room; the file loads.
-  const Run other = runMrcr(tmp, "generate --kind cluttered --objects 12 --seed 6 -o '" + b.string() + "'");
-  REQUIRE(other.code == 0);
-  CHECK(slurp(a) != slurp(b));
+  const auto other = test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "6", "-o", b.string()});
+  REQUIRE(other.exit_code == 0);
+  CHECK(test::readWhole(a) != test::readWhole(b));
   CHECK(loadInstance(b.string()).size() == 12);
 }
 
 TEST_CASE("inspect --json prints reachability, distance and blockers with the file's ids", "[cli]") {
-  TempDir tmp;
+  test::TempDir tmp;
   Instance pocket = test::pocketRoom();
   for (Object& o : pocket.objects) o.id = 10 + o.id;  // file ids differ from indices
-  const std::string file = (tmp.dir / "pocket.json").string();
+  const std::string file = (tmp.path / "pocket.json").string();
   saveInstance(pocket, file);
-  const Run r = runMrcr(tmp, "inspect '" + file + "' --json");
-  REQUIRE(r.code == 0);
+  const auto r = test::runCli({"inspect", file, "--json"});
+  REQUIRE(r.exit_code == 0);
   CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
   CHECK(r.out.rfind("{\"objects\": [{\"id\": 10, \"reachable\": ", 0) == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -187,8 +152,8 @@ TEST_CASE("inspect --json prints reachability, distance and blockers with the fi
   }
   CHECK(j["objects"][3]["reachable"] == false);  // the prize in the pocket
 
-  const Run table = runMrcr(tmp, "inspect '" + file + "'");
-  REQUIRE(table.code == 0);
+  const auto table = test::runCli({"inspect", file});
+  REQUIRE(table.exit_code == 0);
   CHECK_THAT(table.out, Contains("1 unreachable"));
   CHECK_THAT(table.out, Contains("id  13  unreachable  blocked by ids "));
 }

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "engine/model/InputError.hpp"
+#include "tests/support/TempFiles.hpp"
 #include "instances/io/InstanceIO.hpp"
 
 using namespace mrcr;
@@ -19,12 +20,6 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("mrcr_instance_io_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-};
 
 // A valid instance: MODEL.md's example with three objects (ids 3, 7, 9) and every field given.
 nlohmann::json validInstance() {
@@ -38,15 +33,13 @@ nlohmann::json validInstance() {
                 {"id": 9, "center": [8.0, 4.0], "size": [0.6, 0.3], "yaw": 1.2}]})");
 }
 
-std::string writeText(const TempDir& tmp, const std::string& text, const std::string& name = "inst.json") {
-  const std::string path = (tmp.dir / name).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+std::string writeText(const test::TempDir& tmp, const std::string& text, const std::string& name = "inst.json") {
+  return test::writeWhole(tmp.path / name, text);
 }
 
 // The message loadInstance raises for `text`; fails the test if it loads.
 std::string loadError(const std::string& text) {
-  TempDir tmp;
+  test::TempDir tmp;
   const std::string path = writeText(tmp, text);
   try {
     loadInstance(path);
@@ -66,7 +59,7 @@ std::string loadError(const nlohmann::json& j) { return loadError(j.dump(2)); }
 }  // namespace
 
 TEST_CASE("a valid instance file loads with its values and defaults", "[instance_io]") {
-  TempDir tmp;
+  test::TempDir tmp;
   const Instance full = loadInstance(writeText(tmp, validInstance().dump()));
   CHECK(full.name == "io-test");
   CHECK(full.width == 10);
@@ -94,9 +87,9 @@ TEST_CASE("a valid instance file loads with its values and defaults", "[instance
 }
 
 TEST_CASE("save and load round-trip an instance bit for bit", "[instance_io]") {
-  TempDir tmp;
+  test::TempDir tmp;
   const Instance a = loadInstance(writeText(tmp, validInstance().dump()));
-  const std::string path = (tmp.dir / "saved.json").string();
+  const std::string path = (tmp.path / "saved.json").string();
   saveInstance(a, path);
   const Instance b = loadInstance(path);
   CHECK(formatInstance(a) == formatInstance(b));
@@ -106,7 +99,7 @@ TEST_CASE("save and load round-trip an instance bit for bit", "[instance_io]") {
     CHECK(b.objects[i].yaw == a.objects[i].yaw);
   }
   // Nothing else is left in the directory (no temporary file of the atomic write).
-  CHECK(std::distance(fs::directory_iterator(tmp.dir), fs::directory_iterator()) == 2);
+  CHECK(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()) == 2);
 }
 
 TEST_CASE("malformed JSON is reported with its line and column", "[instance_io]") {
@@ -223,7 +216,7 @@ TEST_CASE("overlapping objects are an error naming both", "[instance_io]") {
   // Touching along an edge is not an overlap.
   nlohmann::json touching = validInstance();
   touching["objects"][2] = {{"id", 9}, {"center", {3.0, 2.0}}, {"size", {1.0, 0.4}}, {"yaw", 0.0}};
-  TempDir tmp;
+  test::TempDir tmp;
   CHECK(loadInstance(writeText(tmp, touching.dump())).size() == 3);
 }
 
@@ -240,8 +233,8 @@ TEST_CASE("an exit narrower than a robot or off its wall is an error naming it",
 }
 
 TEST_CASE("a missing file is an error naming it", "[instance_io]") {
-  TempDir tmp;
-  const std::string path = (tmp.dir / "nowhere.json").string();
+  test::TempDir tmp;
+  const std::string path = (tmp.path / "nowhere.json").string();
   CHECK_THROWS_WITH(loadInstance(path), Contains(path + ": cannot open"));
 }
 
@@ -250,7 +243,7 @@ TEST_CASE("several exits load in file order with their own capacities", "[instan
   j["exits"].push_back({{"side", "south"}, {"offset", 8.0}, {"width", 2.0}});  // touches no one
   j["exits"].push_back({{"side", "west"}, {"offset", 4.0}, {"width", 1.2}, {"capacity", 3}});
   j["exits"].push_back({{"side", "south"}, {"offset", 6.5}, {"width", 1.0}});  // [6, 7] meets [7, 9]
-  TempDir tmp;
+  test::TempDir tmp;
   const Instance in = loadInstance(writeText(tmp, j.dump()));
   REQUIRE(in.exitCount() == 4);
   CHECK(in.exits[1].capacity == 3);  // default floor(2.0 / 0.6)
@@ -277,7 +270,7 @@ TEST_CASE("two exits meeting at a corner are an error naming both", "[instance_i
                                     "on the east wall at their common corner"));
   // The same two gaps at corners they do not share are fine.
   j["exits"][1]["offset"] = 0.4;  // [0, 0.8] on the south wall reaches (0, 0), not (10, 0)
-  TempDir tmp;
+  test::TempDir tmp;
   CHECK(loadInstance(writeText(tmp, j.dump())).exitCount() == 2);
 }
 
@@ -286,7 +279,7 @@ TEST_CASE("a default capacity of a huge exit does not overflow", "[instance_io]"
   j["workspace"]["width"] = 1e6;  // the largest length the loader takes (InstanceIO.cpp ranges)
   j["robot"]["radius"] = 1e-5;
   j["exits"][0] = {{"side", "south"}, {"offset", 5e5}, {"width", 1e6}};
-  TempDir tmp;
+  test::TempDir tmp;
   CHECK(loadInstance(writeText(tmp, j.dump())).exits[0].capacity == 1'000'000);  // 5e10 clamped
   j["workspace"]["width"] = 1e300;
   CHECK_THROWS_WITH(loadInstance(writeText(tmp, j.dump())), Contains("workspace.width: must be at most"));
@@ -304,7 +297,7 @@ nlohmann::json withObstacles() {
 }  // namespace
 
 TEST_CASE("static obstacles load, round-trip and are written only when present", "[instance_io]") {
-  TempDir tmp;
+  test::TempDir tmp;
   const Instance in = loadInstance(writeText(tmp, withObstacles().dump()));
   REQUIRE(in.obstacles.size() == 2);
   CHECK(in.obstacles[1].id == 1);  // its index in the file

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "engine/model/InputError.hpp"
+#include "tests/support/TempFiles.hpp"
 #include "engine/plan/PlanJson.hpp"
 #include "tests/support/PlanBuilders.hpp"
 
@@ -63,19 +64,6 @@ void requireSamePlan(const Plan& a, const Plan& b) {
   }
 }
 
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("mrcr_plan_json_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The message of the InputError that parsing `text` as plan.json raises.
 std::string parseError(const std::string& text) {
   try {
@@ -92,8 +80,8 @@ TEST_CASE("plan JSON round trip keeps every field bit-exact", "[plan_json]") {
   const Plan p = samplePlan();
   requireSamePlan(p, planFromJson(planToJson(p), "mem"));
 
-  TempDir tmp;
-  const std::string file = (tmp.dir / "plan.json").string();
+  test::TempDir tmp;
+  const std::string file = (tmp.path / "plan.json").string();
   savePlan(p, file);
   requireSamePlan(p, loadPlan(file));
 
@@ -101,15 +89,15 @@ TEST_CASE("plan JSON round trip keeps every field bit-exact", "[plan_json]") {
   unknown.single_robot_optimum.reset();
   unknown.trips.clear();
   savePlan(unknown, file);
-  CHECK(slurp(file).find("\"single_robot_optimum\": null") != std::string::npos);
+  CHECK(test::readWhole(file).find("\"single_robot_optimum\": null") != std::string::npos);
   requireSamePlan(unknown, loadPlan(file));
 }
 
 TEST_CASE("plan file fields come in MODEL.md order, one trip per line", "[plan_json]") {
-  TempDir tmp;
-  const fs::path file = tmp.dir / "plan.json";
+  test::TempDir tmp;
+  const fs::path file = tmp.path / "plan.json";
   savePlan(samplePlan(), file.string());
-  const std::string text = slurp(file);
+  const std::string text = test::readWhole(file);
   std::size_t at = 0;
   for (const char* key : {"format", "instance", "robots", "planner", "status", "makespan", "lower_bound",
                           "single_robot_optimum", "stats", "trips", "robot", "object", "exit", "grasp",
@@ -127,15 +115,15 @@ TEST_CASE("plan file fields come in MODEL.md order, one trip per line", "[plan_j
 TEST_CASE("plan JSON: the separated claim round-trips beside status; absent reads as false",
           "[plan_json]") {
   Plan p = samplePlan();
-  TempDir tmp;
-  const std::string file = (tmp.dir / "plan.json").string();
+  test::TempDir tmp;
+  const std::string file = (tmp.path / "plan.json").string();
   savePlan(p, file);
-  CHECK(slurp(file).find("separated") == std::string::npos);  // false is the default, unwritten
+  CHECK(test::readWhole(file).find("separated") == std::string::npos);  // false is the default, unwritten
   CHECK_FALSE(loadPlan(file).separated);
 
   p.separated = true;
   savePlan(p, file);
-  const std::string text = slurp(file);
+  const std::string text = test::readWhole(file);
   const std::size_t status = text.find("\"status\""), claim = text.find("\"separated\": true");
   REQUIRE(claim != std::string::npos);
   CHECK(status < claim);
@@ -150,16 +138,16 @@ TEST_CASE("plan JSON: the separated claim round-trips beside status; absent read
 }
 
 TEST_CASE("plan save is atomic and leaves no temporary file", "[plan_json]") {
-  TempDir tmp;
-  const fs::path file = tmp.dir / "plan.json";
+  test::TempDir tmp;
+  const fs::path file = tmp.path / "plan.json";
   savePlan(samplePlan(), file.string());
   Plan other = samplePlan();
   other.planner = "greedy";
   savePlan(other, file.string());  // replaces the old file
   CHECK(loadPlan(file.string()).planner == "greedy");
-  CHECK(std::distance(fs::directory_iterator(tmp.dir), fs::directory_iterator()) == 1);
+  CHECK(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()) == 1);
 
-  const fs::path nowhere = tmp.dir / "missing" / "plan.json";
+  const fs::path nowhere = tmp.path / "missing" / "plan.json";
   CHECK_THROWS_AS(savePlan(other, nowhere.string()), InputError);
   CHECK_FALSE(fs::exists(nowhere.parent_path()));
 }
@@ -198,8 +186,8 @@ TEST_CASE("plan structural errors name the file and the field", "[plan_json]") {
 }
 
 TEST_CASE("plan loading reports unreadable and malformed files", "[plan_json]") {
-  TempDir tmp;
-  const fs::path file = tmp.dir / "bad.json";
+  test::TempDir tmp;
+  const fs::path file = tmp.path / "bad.json";
   CHECK_THROWS_WITH(loadPlan(file.string()), Catch::Contains("bad.json: cannot open"));
   std::ofstream(file) << "{\n  \"format\": \"mrcr-plan/1\",\n  \"robots\": ,\n}";
   CHECK_THROWS_WITH(loadPlan(file.string()),

@@ -236,7 +236,7 @@ TEST_CASE("dp on timeout returns a valid plan", "[subset_dp]") {
     req.robots = 2;
     Limits l;
     l.time_s = 0;  // expired before the first layer: the greedy fallback
-    const SolveResult r = makePlanner(planner)->solve(problem, req, Termination(l));
+    const SolveResult r = runPlanner(planner, problem, req, Termination(l));
     REQUIRE(r.status == PlanStatus::Timeout);
     Plan plan;
     plan.instance = in.name;

@@ -14,7 +14,7 @@ namespace {
 
 // A process that is gone or a zombie waiting for init to reap it.
 bool processGone(pid_t pid) {
-  const std::string stat = mrcr::test::readText("/proc/" + std::to_string(pid) + "/stat");
+  const std::string stat = mrcr::test::readWhole("/proc/" + std::to_string(pid) + "/stat");
   if (stat.empty()) return true;
   const auto close = stat.rfind(')');
   return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
@@ -56,7 +56,7 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
   CHECK(slept["makespan"].is_null());
   // The helper it forked into its group was stopped with it.
   const auto helper_file = h.dir() / "out/runs" / slept["run"].get<std::string>() / "plan.json.helper";
-  const pid_t helper = std::stoi(mrcr::test::readText(helper_file));
+  const pid_t helper = std::stoi(mrcr::test::readWhole(helper_file));
   CHECK(processGone(helper));
 
   CHECK(by_planner["test-crash"]["status"] == "crash");

@@ -77,14 +77,14 @@ TEST_CASE("the Slurm scripts group runs into at most max-array tasks", "[sweep]"
   const SlurmScripts s = emitSlurm(config, 10, options);
   CHECK(s.tasks == 4);
   CHECK(s.runs_per_task == 3);
-  const std::string array = mrcr::test::readText(s.array_script);
+  const std::string array = mrcr::test::readWhole(s.array_script);
   CHECK_THAT(array, Catch::Contains("#SBATCH --array=0-3\n"));
   CHECK_THAT(array, Catch::Contains("--shard \"${SLURM_ARRAY_TASK_ID}/4\""));
   CHECK_THAT(array, Catch::Contains("#SBATCH --mem=1512M\n"));
-  const std::string merge = mrcr::test::readText(s.merge_script);
+  const std::string merge = mrcr::test::readWhole(s.merge_script);
   CHECK_THAT(merge, Catch::Contains("merge --require-complete -o '/abs/out/results.jsonl'"));
   CHECK_THAT(merge, Catch::Contains("'/abs/out/results.shard-3-of-4.jsonl'"));
-  CHECK_THAT(mrcr::test::readText(s.submit_script), Catch::Contains("--dependency=afterok:"));
+  CHECK_THAT(mrcr::test::readWhole(s.submit_script), Catch::Contains("--dependency=afterok:"));
   // Fewer runs than max-array: one run per task.
   CHECK(emitSlurm(config, 3, options).tasks == 3);
 }
@@ -107,10 +107,10 @@ TEST_CASE("tools/plot_results.py turns results into PNG and PDF figures", "[swee
                               (h.dir() / "r.jsonl").string() + " -o " + (h.dir() / "fig").string() +
                               " > " + (h.dir() / "plot.log").string() + " 2>&1";
   const int status = std::system(command.c_str());
-  INFO(mrcr::test::readText(h.dir() / "plot.log"));
+  INFO(mrcr::test::readWhole(h.dir() / "plot.log"));
   REQUIRE(status == 0);
-  CHECK(mrcr::test::readText(h.dir() / "fig.png").substr(1, 3) == "PNG");
-  CHECK(mrcr::test::readText(h.dir() / "fig.pdf").substr(0, 5) == "%PDF-");
+  CHECK(mrcr::test::readWhole(h.dir() / "fig.png").substr(1, 3) == "PNG");
+  CHECK(mrcr::test::readWhole(h.dir() / "fig.pdf").substr(0, 5) == "%PDF-");
   // No T1 in these runs: the ratio falls back to makespan / the k = 1 makespan of each instance.
-  CHECK_THAT(mrcr::test::readText(h.dir() / "plot.log"), Catch::Contains("8 solved runs of 8"));
+  CHECK_THAT(mrcr::test::readWhole(h.dir() / "plot.log"), Catch::Contains("8 solved runs of 8"));
 }

@@ -16,7 +16,7 @@ using nlohmann::json;
 namespace {
 
 std::size_t completeLines(const std::filesystem::path& path) {
-  const std::string text = mrcr::test::readText(path);
+  const std::string text = mrcr::test::readWhole(path);
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 

@@ -33,12 +33,12 @@ TEST_CASE("a sweep with separation off and on validates separated plans and repo
       continue;
     }
     ++separated;
-    const json plan = json::parse(mrcr::test::readText(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "plan.json"));
+    const json plan = json::parse(mrcr::test::readWhole(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "plan.json"));
     CHECK(plan["separated"] == true);
     CHECK(line["stats"]["separation"]["unseparated_makespan"].is_number());
     REQUIRE(line["min_separation"].is_number());
     CHECK(line["min_separation"].get<double>() >= 0.6);
-    CHECK(mrcr::test::readText(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "validate.log")
+    CHECK(mrcr::test::readWhole(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "validate.log")
               .find("separated") != std::string::npos);
   }
   CHECK(separated == 4);

@@ -61,7 +61,7 @@ TEST_CASE("shards merged equal the unsharded sweep", "[sweep]") {
     CHECK(outcome(b.at(run)) == outcome(line));
   }
   // The merged sidecar keeps the config and every shard's session.
-  const json sidecar = json::parse(mrcr::test::readText(h.dir() / "merged.sweep.json"));
+  const json sidecar = json::parse(mrcr::test::readWhole(h.dir() / "merged.sweep.json"));
   CHECK(sidecar["sweep"] == json::parse(whole.out)["sweep"]);
   CHECK(sidecar["sessions"].size() == 3);
   CHECK(sidecar["config"]["name"] == "shards");

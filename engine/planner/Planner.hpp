@@ -1,8 +1,13 @@
 // Planner: the one interface every MRCR planner implements (OMPL's Planner + termination
-// condition; Fast Downward's search engines registered by name). A planner gets the problem
-// (instance + shared motion-cost cache), a request (k, lookahead, seed, options, limits) and a
-// Termination; it returns trips that satisfy MODEL.md and its own statistics.
-// Adding a planner: one file in engine/planners/ and one line in PlannerRegistry.cpp.
+// condition; Fast Downward's plugins registered by name). A planner gets the problem (instance +
+// shared motion-cost cache), a request (k, lookahead, seed, limits), its options checked against
+// the schema it declares, and a Termination; it returns trips that satisfy MODEL.md and its own
+// statistics (a typed struct written by statsJson, PlannerStats.hpp).
+//
+// Adding a planner is one file in engine/planners/: the Planner subclass and, at namespace scope,
+//   const RegisterPlanner registration{{"name", "description", capabilities, options, make}};
+// The planners' library is linked whole-archive (CMakeLists.txt), so the linker keeps the
+// registration of a file nothing else refers to.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -12,6 +17,7 @@
 #include <vector>
 
 #include "engine/plan/Plan.hpp"
+#include "engine/planner/PlannerOptions.hpp"
 #include "engine/planner/Termination.hpp"
 #include "parallel/MotionCostCache.hpp"
 
@@ -27,7 +33,7 @@ struct SolveRequest {
   bool lookahead = true;          // paper Sec. IV "With Lookahead"
   std::uint64_t seed = 1;         // for randomised planners (mcts)
   Limits limits;
-  nlohmann::json options = nlohmann::json::object();  // planner-specific, documented per planner
+  nlohmann::json options = nlohmann::json::object();  // as given; checked against the planner's schema
 };
 
 struct SolveResult {
@@ -35,39 +41,51 @@ struct SolveResult {
   std::vector<Trip> trips;        // in dispatch order; object fields are file ids
   double makespan = 0;            // largest drop_end of `trips`
   double lower_bound = 0;         // the planner's own proven bound, 0 if none
-  nlohmann::json stats = nlohmann::json::object();
+  nlohmann::json stats = nlohmann::json::object();  // statsJson of the planner's typed stats
   std::string message;            // why infeasible / out of memory / timed out
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
+  // `options` holds every declared option, given or defaulted (runPlanner checks them).
   virtual SolveResult solve(const Problem& problem, const SolveRequest& request,
-                            const Termination& termination) = 0;
+                            const PlannerOptions& options, const Termination& termination) = 0;
 };
 
-// Options are checked without solving (`mrcr solve` before it starts, the sweep config check
-// before anything is created): `checkOptions` throws the InputError the planner's solve() would.
-using OptionCheck = std::function<void(const nlohmann::json& options)>;
+// What a planner guarantees and supports, for `mrcr planners` and for solveInstance's checks.
+struct PlannerCapabilities {
+  bool exact = false;       // status solved means no plan of the model's decision epochs is shorter
+  bool threads = false;     // uses --threads > 1 (TBB or its own workers)
+  bool seeded = false;      // randomised: the plan depends on --seed
+  int max_exits = 1;        // exits an instance may have (MODEL.md "Exits")
+  bool separation = true;   // its trips may be re-timed by --separation on (MODEL.md "Robot-robot separation")
+};
 
 struct PlannerInfo {
   std::string name;
   std::string description;
+  PlannerCapabilities capabilities;
+  OptionSchema options;
   std::function<std::unique_ptr<Planner>()> make;
-  OptionCheck checkOptions;
 };
 
-// For planners without options: throws InputError naming the first key given, so that a typo
-// in `--option` is never silently ignored. Planners with options check their own keys.
-void requireNoOptions(const nlohmann::json& options, const std::string& planner);
+// One at namespace scope in each planner's file: adds it to the registry during static
+// initialisation. Two planners of one name are a programming error (std::logic_error).
+struct RegisterPlanner {
+  explicit RegisterPlanner(PlannerInfo info);
+};
 
-// All registered planners, in registration order.
+// All registered planners, by name.
 const std::vector<PlannerInfo>& plannerRegistry();
-// The planner called `name`; throws InputError naming the known planners.
-std::unique_ptr<Planner> makePlanner(const std::string& name);
-// Throws InputError when `name` is unknown ("--planner: ...") or `options` are not what it takes.
+// The planner called `name`; throws InputError "--planner: unknown planner ..." naming the known ones.
+const PlannerInfo& plannerInfo(const std::string& name);
+// Throws InputError when `name` is unknown or `options` are not what it declares.
 void checkPlannerOptions(const std::string& name, const nlohmann::json& options);
-// "greedy, crp-dp, ...": for messages naming the known planners.
+// The planner called `name` on `request` (its options checked first: InputError).
+SolveResult runPlanner(const std::string& name, const Problem& problem, const SolveRequest& request,
+                       const Termination& termination);
+// "astar, crp-dp, ...": for messages naming the known planners.
 std::string knownPlanners();
 
 }  // namespace mrcr

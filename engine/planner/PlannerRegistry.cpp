@@ -1,40 +1,32 @@
-// The planner registry: one line per planner. Each factory lives in its planner's own file.
+// The planner registry: filled by the RegisterPlanner object in each planner's file (Planner.hpp).
+#include <algorithm>
+#include <stdexcept>
+
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr {
+namespace {
 
-// Factories (one per file in engine/planners/ or parallel/).
-std::unique_ptr<Planner> makeGreedyPlanner();
-std::unique_ptr<Planner> makeCrpDpPlanner();
-std::unique_ptr<Planner> makeMctsPlanner();
-std::unique_ptr<Planner> makeSubsetDpPlanner();
-std::unique_ptr<Planner> makeSubsetDpParetoPlanner();
-std::unique_ptr<Planner> makeAStarPlanner();
-// Option checks (in the same files).
-void checkMctsOptions(const nlohmann::json& options);
-void checkSubsetDpOptions(const nlohmann::json& options);
-void checkSubsetDpParetoOptions(const nlohmann::json& options);
-void checkAStarOptions(const nlohmann::json& options);
-
-const std::vector<PlannerInfo>& plannerRegistry() {
-  static const std::vector<PlannerInfo> registry = {
-      {"greedy", "paper Sec. IV-C: each idle robot takes the closest available object", makeGreedyPlanner,
-       [](const nlohmann::json& o) { requireNoOptions(o, "greedy"); }},
-      {"crp-dp", "exact single-robot optimum by subset DP; its order dealt to the first free robot", makeCrpDpPlanner,
-       [](const nlohmann::json& o) { requireNoOptions(o, "crp-dp"); }},
-      {"mcts", "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts", makeMctsPlanner, checkMctsOptions},
-      {"dp", "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model", makeSubsetDpPlanner, checkSubsetDpOptions},
-      {"dp-pareto", "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)", makeSubsetDpParetoPlanner, checkSubsetDpParetoOptions},
-      {"astar", "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy", makeAStarPlanner, checkAStarOptions},
-  };
-  return registry;
+// A function-local static: registrations run during static initialisation, in any order of
+// translation units, and this is built on the first of them.
+std::vector<PlannerInfo>& registry() {
+  static std::vector<PlannerInfo> planners;
+  return planners;
 }
 
-void requireNoOptions(const nlohmann::json& options, const std::string& planner) {
-  if (options.is_object() && !options.empty())
-    throw InputError("--option " + options.begin().key() + ": planner " + planner + " takes no options");
+}  // namespace
+
+RegisterPlanner::RegisterPlanner(PlannerInfo info) {
+  auto& all = registry();
+  const auto at = std::lower_bound(all.begin(), all.end(), info.name,
+                                   [](const PlannerInfo& p, const std::string& name) { return p.name < name; });
+  if (at != all.end() && at->name == info.name) throw std::logic_error("planner '" + info.name + "' registered twice");
+  all.insert(at, std::move(info));
 }
+
+const std::vector<PlannerInfo>& plannerRegistry() { return registry(); }
 
 std::string knownPlanners() {
   std::string known;
@@ -45,15 +37,19 @@ std::string knownPlanners() {
 const PlannerInfo& plannerInfo(const std::string& name) {
   for (const auto& p : plannerRegistry())
     if (p.name == name) return p;
-  throw InputError("--planner: unknown planner '" + name + "' (known: " + knownPlanners() + ")");
+  throw InputError("--planner: unknown planner '" + shownText(name, 60) + "' (known: " + knownPlanners() + ")");
 }
-
-std::unique_ptr<Planner> makePlanner(const std::string& name) { return plannerInfo(name).make(); }
 
 void checkPlannerOptions(const std::string& name, const nlohmann::json& options) {
   const PlannerInfo& info = plannerInfo(name);
-  if (info.checkOptions) info.checkOptions(options);
-  else requireNoOptions(options, name);  // a planner that declares no check takes no options
+  parsePlannerOptions(info.name, info.options, options);
+}
+
+SolveResult runPlanner(const std::string& name, const Problem& problem, const SolveRequest& request,
+                       const Termination& termination) {
+  const PlannerInfo& info = plannerInfo(name);
+  const PlannerOptions options = parsePlannerOptions(info.name, info.options, request.options);
+  return info.make()->solve(problem, request, options, termination);
 }
 
 }  // namespace mrcr

@@ -21,14 +21,19 @@ std::string fmt(double x, int digits = 2) {
   return buf;
 }
 
-void checkRequest(const Instance& in, const SolveSettings& st) {
+void checkRequest(const Instance& in, const SolveSettings& st, const PlannerCapabilities& can) {
   const auto& r = st.request;
   if (r.robots < 1 || r.robots > kMaxRobots)
     throw InputError("--robots: must be between 1 and " + std::to_string(kMaxRobots) + ", got " + std::to_string(r.robots));
   if (r.limits.threads < 1) throw InputError("--threads: must be at least 1");
   if (!(r.limits.time_s > 0)) throw InputError("--time-limit: must be positive");
   if (!(r.limits.memory_mb >= 0)) throw InputError("--memory-limit: must not be negative");
-  if (in.exits.size() != 1) throw InputError(in.name + ": exits: the planners support exactly one exit for now");
+  if (in.exits.empty() || in.exits.size() > static_cast<std::size_t>(can.max_exits))
+    throw InputError(in.name + ": exits: planner " + st.planner + " supports " +
+                     (can.max_exits == 1 ? std::string("exactly one exit") : "1 to " + std::to_string(can.max_exits) + " exits") +
+                     " for now");
+  if (st.separation && !can.separation)
+    throw InputError("--separation: planner " + st.planner + " does not support separated re-timing");
   // MODEL.md "Static obstacles": the motion oracle does not know them yet, so a planner would
   // plan straight through them; refuse rather than write a plan that ignores them.
   if (!in.obstacles.empty())
@@ -38,12 +43,12 @@ void checkRequest(const Instance& in, const SolveSettings& st) {
 }  // namespace
 
 SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
-  checkRequest(instance, st);
+  const PlannerInfo& info = plannerInfo(st.planner);
+  checkRequest(instance, st, info.capabilities);
   checkPlannerOptions(st.planner, st.request.options);  // before T1, which may take minutes
-  auto planner = makePlanner(st.planner);
   const SolveRequest& req = st.request;
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, req.limits.threads);
-  const Termination total(req.limits);
+  const Termination total(req.limits, st.stop);
 
   MotionOracle oracle(instance);
   MotionCostCache cache(oracle);
@@ -76,9 +81,7 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   const TripTimeBounds bounds(cache);
   double t1 = st.t1_given;
   if (t1 <= 0 && st.t1_time_share > 0) {
-    Limits l = req.limits;
-    l.time_s = std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s);
-    const Termination t1term(l);
+    const Termination t1term = total.child(std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s));
     const T1Outcome r = solveSingleRobot(cache, t1term);
     plan.stats["t1_wall_s"] = t1term.elapsed();
     if (r.solution) {
@@ -89,13 +92,11 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
     }
   }
 
-  Limits pl = req.limits;
-  pl.time_s = std::max(1e-3, req.limits.time_s - total.elapsed());
-  const Termination term(pl);
+  const Termination term = total.child(std::max(1e-3, req.limits.time_s - total.elapsed()));
   const Problem problem{instance, cache};
   SolveResult r;
   try {
-    r = planner->solve(problem, req, term);
+    r = runPlanner(st.planner, problem, req, term);
   } catch (const std::bad_alloc&) {
     r = SolveResult{};
     r.status = PlanStatus::OutOfMemory;

@@ -26,6 +26,10 @@ struct SolveSettings {
   // its trip sequence is re-timed so that robots inside stay 2 r apart (SeparatedReplay.hpp);
   // the plan says "separated": true and stats.separation what it cost.
   bool separation = false;
+  // A stop from outside (another thread, a signal handler's flag): requestStop() on it ends
+  // every phase of the solve (T1, the planner and its sub-phases) as their time limits would.
+  // Not owned; nullptr: none.
+  const Termination* stop = nullptr;
 };
 
 struct SolveOutcome {

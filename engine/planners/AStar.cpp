@@ -31,11 +31,13 @@
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/model/InputError.hpp"
+#include "instances/io/JsonFile.hpp"
 #include "engine/planner/Planner.hpp"
+#include "engine/planner/PlannerStats.hpp"
 #include "engine/search/DecisionSuccessors.hpp"
 #include "engine/search/StateCodec.hpp"
 #include "heuristics/LowerBounds.hpp"
@@ -47,45 +49,48 @@ namespace {
 
 constexpr double kSeedTimeShare = 0.2;
 
+// The `incumbent` option's check: every name a registered planner other than astar.
+std::string incumbentProblem(const std::string& names) {
+  std::stringstream list(names);
+  for (std::string name; std::getline(list, name, ',');) {
+    if (name == "none" || name.empty()) continue;
+    if (name == "astar") return "--option incumbent: astar cannot seed itself";
+    const auto& registry = plannerRegistry();
+    if (std::none_of(registry.begin(), registry.end(), [&](const PlannerInfo& p) { return p.name == name; }))
+      return "--option incumbent: unknown planner '" + shownText(name, 60) + "' (known: " + knownPlanners() + ")";
+  }
+  return "";
+}
+
+std::vector<std::string> heuristicNames() {
+  std::vector<std::string> names;
+  for (const auto& h : heuristicRegistry()) names.push_back(h.name);
+  return names;
+}
+
+// The options, declared once (documented in this file's header) and read back typed.
 struct AStarOptions {
-  std::string heuristic = "bounds";
-  std::vector<std::string> incumbent{"greedy"};
+  std::string heuristic;
+  std::vector<std::string> incumbent;
   int batch = 32;
   long long warmup = 2000;
-};
 
-AStarOptions parseOptions(const nlohmann::json& options) {
-  AStarOptions o;
-  for (const auto& [key, value] : options.items()) {
-    if (key == "heuristic") {
-      if (!value.is_string()) throw InputError("--option heuristic: planner astar expects a name");
-      o.heuristic = value.get<std::string>();
-    } else if (key == "incumbent") {
-      if (!value.is_string()) throw InputError("--option incumbent: planner astar expects planner names or none");
-      o.incumbent.clear();
-      std::stringstream names(value.get<std::string>());
-      for (std::string name; std::getline(names, name, ',');) {
-        if (name == "none" || name.empty()) continue;
-        if (name == "astar") throw InputError("--option incumbent: astar cannot seed itself");
-        const auto& registry = plannerRegistry();
-        if (std::none_of(registry.begin(), registry.end(), [&](const PlannerInfo& p) { return p.name == name; }))
-          throw InputError("--option incumbent: unknown planner '" + name + "' (known: " + knownPlanners() + ")");
-        o.incumbent.push_back(name);
-      }
-    } else if (key == "batch") {
-      if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 1'000'000)
-        throw InputError("--option batch: planner astar expects an integer between 1 and 1000000");
-      o.batch = value.get<int>();
-    } else if (key == "warmup") {
-      if (!value.is_number_integer() || value.get<long long>() < 0)
-        throw InputError("--option warmup: planner astar expects an integer >= 0");
-      o.warmup = value.get<long long>();
-    } else {
-      throw InputError("--option " + key + ": unknown option of planner astar (known: heuristic, incumbent, batch, warmup)");
-    }
+  static OptionSchema schema() {
+    return {
+        OptionSpec::oneOf("heuristic", "bounds", heuristicNames(), "admissible estimate (heuristics/SearchHeuristic.hpp)"),
+        OptionSpec::text("incumbent", "greedy", "comma-separated planners whose best plan seeds the search, or none",
+                         incumbentProblem),
+        OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
+        OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
+    };
   }
-  return o;
-}
+  explicit AStarOptions(const PlannerOptions& o)
+      : heuristic(o.text("heuristic")), batch(static_cast<int>(o.integer("batch"))), warmup(o.integer("warmup")) {
+    std::stringstream names(o.text("incumbent"));
+    for (std::string name; std::getline(names, name, ',');)
+      if (name != "none" && !name.empty()) incumbent.push_back(name);
+  }
+};
 
 const char* endName(SearchOutcome::End e) {
   switch (e) {
@@ -96,10 +101,43 @@ const char* endName(SearchOutcome::End e) {
   return "?";
 }
 
+struct AStarStats {
+  std::string heuristic;
+  std::string stopped_by;        // exhausted | time | memory
+  std::string incumbent_source;  // the seeding planner whose plan is returned, "search" or "none"
+  nlohmann::json seeds;          // each seeding planner's makespan (null: no plan)
+  SearchOutcome search;
+  int search_threads = 1;
+  std::optional<double> best_makespan;  // out_of_memory: the best plan's makespan (its trips are dropped)
+  template <class F>
+  void fields(F&& f) const {
+    f("best_makespan", best_makespan);
+    f("heuristic", heuristic);
+    f("stopped_by", stopped_by);
+    f("incumbent_source", incumbent_source);
+    f("seeds", seeds);
+    f("root_bound", search.rootBound);
+    f("expanded", search.expanded);
+    f("generated", search.generated);
+    f("duplicates", search.duplicates);
+    f("pruned", search.pruned);
+    f("stored", search.stored);
+    f("batches", search.batches);
+    f("refined", search.refined);
+    f("expanded_per_thread", search.expandedPerThread);
+    if (search_threads > 1) f("cpu_s_per_thread", search.cpuPerThread);
+    f("search_s", search.seconds);
+    f("expansions_per_s", search.seconds > 0 ? static_cast<double>(search.expanded) / search.seconds : 0.0);
+    f("peak_state_bytes", search.peakBytes);
+    f("search_threads", search_threads);
+  }
+};
+
 class AStarPlanner final : public Planner {
  public:
-  SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
-    const AStarOptions opt = parseOptions(request.options);
+  SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
+                    const Termination& term) override {
+    const AStarOptions opt(options);
     const TripTimeBounds bounds(problem.motion);
     const SearchHeuristic heuristic = makeHeuristic(opt.heuristic, bounds);
     const TimingModel model(problem.motion, request.lookahead);
@@ -118,9 +156,10 @@ class AStarPlanner final : public Planner {
     for (const auto& name : opt.incumbent) {
       SolveRequest seedRequest = request;
       seedRequest.options = nlohmann::json::object();
+      // A child: a stop of this search (its clock, or one from outside) also ends the seeding.
       seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
-      const Termination seedTerm(seedRequest.limits);
-      SolveResult r = makePlanner(name)->solve(problem, seedRequest, seedTerm);
+      const Termination seedTerm = term.child(seedRequest.limits.time_s);
+      SolveResult r = runPlanner(name, problem, seedRequest, seedTerm);
       seeds[name] = r.trips.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.makespan);
       if (!r.trips.empty() && (incumbent.trips.empty() || r.makespan < incumbent.makespan)) {
         incumbent = std::move(r);
@@ -145,6 +184,7 @@ class AStarPlanner final : public Planner {
       result.makespan = incumbent.makespan;
     }
     const bool havePlan = !result.trips.empty();
+    std::optional<double> bestMakespan;  // out_of_memory: the plan not returned
 
     switch (out.end) {
       case SearchOutcome::End::Exhausted:
@@ -165,7 +205,7 @@ class AStarPlanner final : public Planner {
           // The status says what stopped the search (MODEL.md "Plan file": out_of_memory carries
           // no checked trips). The best plan's makespan stays in the stats.
           result.status = PlanStatus::OutOfMemory;
-          if (havePlan) result.stats["best_makespan"] = result.makespan;
+          if (havePlan) bestMakespan = result.makespan;
           result.message = "memory budget reached; " +
                            (havePlan ? "the best plan so far (from " + source + ", makespan " +
                                            std::to_string(result.makespan) + ") is not returned"
@@ -181,25 +221,15 @@ class AStarPlanner final : public Planner {
       }
     }
 
-    auto& st = result.stats;
-    st["heuristic"] = opt.heuristic;
-    st["stopped_by"] = endName(out.end);
-    st["incumbent_source"] = source;
-    st["seeds"] = seeds;
-    st["root_bound"] = out.rootBound;
-    st["expanded"] = out.expanded;
-    st["generated"] = out.generated;
-    st["duplicates"] = out.duplicates;
-    st["pruned"] = out.pruned;
-    st["stored"] = out.stored;
-    st["batches"] = out.batches;
-    st["refined"] = out.refined;
-    st["expanded_per_thread"] = out.expandedPerThread;
-    if (settings.threads > 1) st["cpu_s_per_thread"] = out.cpuPerThread;
-    st["search_s"] = out.seconds;
-    st["expansions_per_s"] = out.seconds > 0 ? static_cast<double>(out.expanded) / out.seconds : 0.0;
-    st["peak_state_bytes"] = out.peakBytes;
-    st["search_threads"] = settings.threads;
+    AStarStats st;
+    st.heuristic = opt.heuristic;
+    st.stopped_by = endName(out.end);
+    st.incumbent_source = source;
+    st.seeds = seeds;
+    st.search = out;
+    st.search_threads = settings.threads;
+    st.best_makespan = bestMakespan;
+    result.stats = statsJson(st);
     return result;
   }
 
@@ -221,10 +251,13 @@ class AStarPlanner final : public Planner {
   }
 };
 
+const RegisterPlanner registration{{
+    "astar",
+    "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy",
+    {.exact = true, .threads = true, .seeded = false},
+    AStarOptions::schema(),
+    [] { return std::make_unique<AStarPlanner>(); },
+}};
+
 }  // namespace
-
-void checkAStarOptions(const nlohmann::json& options) { parseOptions(options); }
-
-std::unique_ptr<Planner> makeAStarPlanner() { return std::make_unique<AStarPlanner>(); }
-
 }  // namespace mrcr

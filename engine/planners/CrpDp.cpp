@@ -2,16 +2,27 @@
 // is optimal; with k > 1 the optimal single-robot order is dealt to whichever robot is free
 // first, a baseline that shows what a good order alone is worth without multi-robot reasoning.
 #include "engine/planner/Planner.hpp"
+#include "engine/planner/PlannerStats.hpp"
 #include "engine/planners/SingleRobotOptimum.hpp"
 #include "engine/timing/TimingModel.hpp"
 
 namespace mrcr {
 namespace {
 
+struct CrpDpStats {
+  double t1 = 0;                // the single-robot optimum the order achieves
+  std::uint64_t dp_states = 0;  // subsets the single-robot DP evaluated
+  template <class F>
+  void fields(F&& f) const {
+    f("t1", t1);
+    f("dp_states", dp_states);
+  }
+};
+
 class CrpDpPlanner final : public Planner {
  public:
-  SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
-    requireNoOptions(request.options, "crp-dp");
+  SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions&,
+                    const Termination& term) override {
     SolveResult result;
     const T1Outcome t1 = solveSingleRobot(problem.motion, term);
     if (!t1.solution) {
@@ -24,8 +35,7 @@ class CrpDpPlanner final : public Planner {
       return result;
     }
     const auto& s = *t1.solution;
-    result.stats["t1"] = s.t1;
-    result.stats["dp_states"] = s.states;
+    result.stats = statsJson(CrpDpStats{s.t1, s.states});
     result.lower_bound = s.t1 / request.robots;
     const TimingModel model(problem.motion, request.lookahead);
     DecisionState state = DecisionState::initial(request.robots, problem.instance.size());
@@ -50,8 +60,14 @@ class CrpDpPlanner final : public Planner {
   }
 };
 
-}  // namespace
+const RegisterPlanner registration{{
+    "crp-dp",
+    "exact single-robot optimum by subset DP; its order dealt to the first free robot",
+    {.exact = false, .threads = false, .seeded = false},
+    {},
+    [] { return std::make_unique<CrpDpPlanner>(); },
+}};
 
-std::unique_ptr<Planner> makeCrpDpPlanner() { return std::make_unique<CrpDpPlanner>(); }
+}  // namespace
 
 }  // namespace mrcr

@@ -1,26 +1,50 @@
+// GreedyRule: one decision of the paper's greedy policy, Sec. IV-C (GreedyRule.hpp).
 #include "engine/planners/GreedyRule.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <optional>
 
 namespace mrcr {
 
-bool greedyDecision(const TimingModel& model, DecisionState& state, std::vector<Trip>& trips) {
+GreedyRule::GreedyRule(const TimingModel& model) : model_(model) {
+  const int n = model.instance().size();
+  approach_.resize(n);
+  for (int o = 0; o < n; ++o) approach_[o] = model.travelTime(model.motion().oracle().minimalLength(o));
+  byApproach_.resize(n);
+  std::iota(byApproach_.begin(), byApproach_.end(), 0);
+  std::stable_sort(byApproach_.begin(), byApproach_.end(), [&](int a, int b) { return approach_[a] < approach_[b]; });
+}
+
+bool GreedyRule::decide(DecisionState& state, std::vector<Trip>& trips) {
   for (;;) {
     const int robot = state.nextRobot();
     const double t0 = state.release[robot];
     std::optional<TripPlan> best;
-    state.unassigned.forEach([&](int o) {
-      auto tp = model.plan(state, robot, o);
-      if (!tp || (!model.lookahead() && tp->depart > t0)) return;
-      if (!best || tp->arrive < best->arrive) best = std::move(tp);
-    });
+    for (int o : byApproach_) {
+      if (!state.unassigned.test(o)) continue;
+      // Strictly slower even at best: cannot win, nor tie (a tie may go to a lower index).
+      if (best && t0 + approach_[o] > best->arrive) break;
+      auto tp = model_.plan(state, robot, o);
+      ++evaluated_;
+      if (!tp || (!model_.lookahead() && tp->depart > t0)) continue;
+      if (!best || tp->arrive < best->arrive || (tp->arrive == best->arrive && o < best->object))
+        best = std::move(tp);
+    }
     if (best) {
-      trips.push_back(model.materialize(*best));
-      model.apply(state, *best);
+      trips.push_back(model_.materialize(*best));
+      model_.apply(state, *best);
       return true;
     }
-    if (model.lookahead() || !model.idleUntilNextLift(state, robot)) return false;
+    if (model_.lookahead() || !model_.idleUntilNextLift(state, robot)) return false;
   }
+}
+
+bool completeGreedily(const TimingModel& model, DecisionState& state, std::vector<Trip>& trips) {
+  GreedyRule rule(model);
+  while (!state.done())
+    if (!rule.decide(state, trips)) return false;
+  return true;
 }
 
 }  // namespace mrcr

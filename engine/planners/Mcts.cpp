@@ -8,7 +8,7 @@
 // share is spent, or the memory budget would be exceeded. Committed trips are the tree's edges,
 // which TimingModel timed exactly from the committed state: the plan is valid as written.
 //
-// Anytime (item 6): each decision may use 2 / (m + 1) of the remaining time, m being the objects
+// Anytime: each decision may use 2 / (m + 1) of the remaining time, m being the objects
 // still unassigned (decision i weighs m_i, the branching it faces, out of the m(m+1)/2 all
 // remaining decisions weigh together). When the time limit is reached, the remaining decisions
 // are made by the greedy rule (engine/planners/Greedy.cpp), which costs milliseconds, so a
@@ -35,10 +35,11 @@
 //   levels       integer >= 1, default 3: the paper's "after we expanded three levels".
 //   incumbent    boolean, default true: return the greedy plan when it is shorter (see above).
 #include <cmath>
+#include <limits>
 #include <optional>
 
-#include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
+#include "engine/planner/PlannerStats.hpp"
 #include "engine/planners/GreedyRule.hpp"
 #include "engine/planners/MctsTree.hpp"
 #include "engine/timing/TimingModel.hpp"
@@ -46,43 +47,59 @@
 namespace mrcr {
 namespace {
 
+// The options, declared once (documented in this file's header) and read back typed.
 struct MctsOptions {
   int iterations = 32;
   double exploration = 1.0;
   int levels = 3;
   bool incumbent = true;
+
+  static OptionSchema schema() {
+    return {
+        OptionSpec::integer("iterations", 32, 0, 1'000'000'000, "least select/expand/rollout rounds per decision"),
+        OptionSpec::number("exploration", 1.0, 0, std::numeric_limits<double>::infinity(), "UCB constant c of UCB = q + c sqrt(ln N / n)"),
+        OptionSpec::integer("levels", 3, 1, 1'000'000'000, "tree levels below the root before a commit"),
+        OptionSpec::flag("incumbent", true, "return the greedy plan when it is shorter"),
+    };
+  }
+  explicit MctsOptions(const PlannerOptions& o)
+      : iterations(static_cast<int>(o.integer("iterations"))),
+        exploration(o.number("exploration")),
+        levels(static_cast<int>(o.integer("levels"))),
+        incumbent(o.flag("incumbent")) {}
 };
 
-MctsOptions parseOptions(const nlohmann::json& options) {
-  MctsOptions o;
-  auto integer = [](const std::string& key, const nlohmann::json& v, int least) {
-    if (!v.is_number_integer() || v.get<long long>() < least || v.get<long long>() > 1'000'000'000)
-      throw InputError("--option " + key + ": planner mcts expects an integer >= " + std::to_string(least));
-    return v.get<int>();
-  };
-  for (const auto& [key, value] : options.items()) {
-    if (key == "iterations") {
-      o.iterations = integer(key, value, 0);
-    } else if (key == "levels") {
-      o.levels = integer(key, value, 1);
-    } else if (key == "incumbent") {
-      if (!value.is_boolean()) throw InputError("--option incumbent: planner mcts expects true or false");
-      o.incumbent = value.get<bool>();
-    } else if (key == "exploration") {
-      if (!value.is_number() || !(value.get<double>() >= 0) || !std::isfinite(value.get<double>()))
-        throw InputError("--option exploration: planner mcts expects a finite number >= 0");
-      o.exploration = value.get<double>();
-    } else {
-      throw InputError("--option " + key + ": unknown option of planner mcts (known: iterations, exploration, levels, incumbent)");
-    }
+struct MctsStats {
+  double mcts_makespan = 0;              // the committed tree plan, greedy completion included
+  std::string returned = "mcts";         // "mcts" | "greedy": the plan returned
+  std::optional<double> greedy_makespan;  // the incumbent's, when it is on and complete
+  std::uint64_t iterations = 0, rollouts = 0, nodes = 0, peak_nodes = 0, commits = 0;
+  std::uint64_t greedy_decisions = 0;        // decisions made by the greedy rule after the tree
+  std::uint64_t time_limited_decisions = 0;  // decisions the clock cut short
+  std::optional<bool> memory_limited;        // true when the budget cut a decision's tree
+  nlohmann::json options;
+  template <class F>
+  void fields(F&& f) const {
+    f("mcts_makespan", mcts_makespan);
+    f("returned", returned);
+    f("greedy_makespan", greedy_makespan);
+    f("iterations", iterations);
+    f("rollouts", rollouts);
+    f("nodes", nodes);
+    f("peak_nodes", peak_nodes);
+    f("commits", commits);
+    f("greedy_decisions", greedy_decisions);
+    f("time_limited_decisions", time_limited_decisions);
+    f("memory_limited", memory_limited);
+    f("options", options);
   }
-  return o;
-}
+};
 
 class MctsPlanner final : public Planner {
  public:
-  SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
-    const MctsOptions opt = parseOptions(request.options);
+  SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
+                    const Termination& term) override {
+    const MctsOptions opt(options);
     const TimingModel model(problem.motion, request.lookahead);
     const InteractionFreeRollout rollout(problem.motion);
     MctsTree tree(model, rollout, DecisionState::initial(request.robots, problem.instance.size()),
@@ -120,37 +137,34 @@ class MctsPlanner final : public Planner {
     // below is the best plan so far). A memory-limited tree still plans every decision.
     if (!tree.rootState().done() && term.expired()) result.status = PlanStatus::Timeout;
     DecisionState state = tree.rootState();
-    std::uint64_t greedy = 0;
-    for (; !state.done(); ++greedy)
-      if (!greedyDecision(model, state, result.trips)) return deadEnd(result);
+    GreedyRule rule(model);
+    MctsStats stats;
+    for (; !state.done(); ++stats.greedy_decisions)
+      if (!rule.decide(state, result.trips)) return deadEnd(result);
 
     result.makespan = state.makespan;
-    result.stats["mcts_makespan"] = state.makespan;
-    result.stats["returned"] = "mcts";
+    stats.mcts_makespan = state.makespan;
     if (opt.incumbent) {
       DecisionState g = DecisionState::initial(request.robots, problem.instance.size());
       std::vector<Trip> greedyTrips;
-      bool complete = true;
-      while (complete && !g.done()) complete = greedyDecision(model, g, greedyTrips);
-      if (complete) {
-        result.stats["greedy_makespan"] = g.makespan;
+      if (completeGreedily(model, g, greedyTrips)) {
+        stats.greedy_makespan = g.makespan;
         if (g.makespan < result.makespan) {
           result.trips = std::move(greedyTrips);
           result.makespan = g.makespan;
-          result.stats["returned"] = "greedy";
+          stats.returned = "greedy";
         }
       }
     }
-    result.stats["iterations"] = tree.iterations();
-    result.stats["rollouts"] = tree.rollouts();
-    result.stats["nodes"] = tree.nodesCreated();
-    result.stats["peak_nodes"] = peakNodes;
-    result.stats["commits"] = commits;
-    result.stats["greedy_decisions"] = greedy;
-    result.stats["time_limited_decisions"] = timeLimited;
-    if (memoryLimited) result.stats["memory_limited"] = true;
-    result.stats["options"] = {{"iterations", opt.iterations}, {"exploration", opt.exploration},
-                               {"levels", opt.levels}, {"incumbent", opt.incumbent}};
+    stats.iterations = tree.iterations();
+    stats.rollouts = tree.rollouts();
+    stats.nodes = tree.nodesCreated();
+    stats.peak_nodes = peakNodes;
+    stats.commits = commits;
+    stats.time_limited_decisions = timeLimited;
+    if (memoryLimited) stats.memory_limited = true;
+    stats.options = options.values();
+    result.stats = statsJson(stats);
     return result;
   }
 
@@ -163,10 +177,14 @@ class MctsPlanner final : public Planner {
   }
 };
 
+const RegisterPlanner registration{{
+    "mcts",
+    "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts",
+    {.exact = false, .threads = true, .seeded = true},
+    MctsOptions::schema(),
+    [] { return std::make_unique<MctsPlanner>(); },
+}};
+
 }  // namespace
-
-void checkMctsOptions(const nlohmann::json& options) { parseOptions(options); }
-
-std::unique_ptr<Planner> makeMctsPlanner() { return std::make_unique<MctsPlanner>(); }
 
 }  // namespace mrcr

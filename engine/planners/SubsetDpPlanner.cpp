@@ -23,36 +23,58 @@
 //   both       motion     tree (default) or exact: how the DP gets d(o, S) (SubsetDpMotion.hpp;
 //                         exact asks the cache for every query: exact, slow beyond ~14 objects).
 #include <algorithm>
+#include <optional>
 
-#include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
+#include "engine/planner/PlannerStats.hpp"
 #include "engine/planners/SubsetDp.hpp"
 #include "engine/planners/SubsetDpRebuild.hpp"
 
 namespace mrcr {
 namespace {
 
-SubsetDpSettings parseOptions(const nlohmann::json& options, bool pareto, int robots) {
-  const std::string planner = pareto ? "dp-pareto" : "dp";
+OptionSpec motionOption() {
+  return OptionSpec::oneOf("motion", "tree", {"tree", "exact"}, "how the DP gets d(o, S): blocker tree or the cache");
+}
+
+SubsetDpSettings settingsOf(const PlannerOptions& options, bool pareto, int robots) {
   SubsetDpSettings s;
   s.robots = robots;
-  s.front_cap = pareto ? 8 : 1;
-  for (const auto& [key, value] : options.items()) {
-    if (pareto && key == "front_cap") {
-      if (!value.is_number_integer() || value.get<long long>() < 2 || value.get<long long>() > 255)
-        throw InputError("--option front_cap: planner dp-pareto expects an integer from 2 to 255");
-      s.front_cap = value.get<int>();
-    } else if (key == "motion") {
-      if (!value.is_string() || (value != "tree" && value != "exact"))
-        throw InputError("--option motion: planner " + planner + " expects tree or exact");
-      s.motion = value == "exact" ? DpMotionMode::Exact : DpMotionMode::BlockerTree;
-    } else {
-      throw InputError("--option " + key + ": unknown option of planner " + planner + " (known: " +
-                       (pareto ? "front_cap, motion)" : "motion)"));
-    }
-  }
+  s.front_cap = pareto ? static_cast<int>(options.integer("front_cap")) : 1;
+  s.motion = options.text("motion") == "exact" ? DpMotionMode::Exact : DpMotionMode::BlockerTree;
   return s;
 }
+
+// Both planners' statistics; the DP's own counters (SubsetDpStats) plus what the rebuild chose.
+struct DpPlannerStats {
+  int front_cap = 1;
+  std::string motion;
+  SubsetDpStats dp;
+  std::optional<double> dp_estimate;             // solved: the DP's own makespan (best of the front)
+  std::optional<std::size_t> full_set_front;     // solved: sub-plans of the full set rebuilt
+  std::optional<std::size_t> dp_prefix;          // timeout: steps of the deepest layer's best sub-plan
+  std::optional<std::string> rebuild;            // which sub-plan and robot choice became the plan
+  template <class F>
+  void fields(F&& f) const {
+    f("front_cap", front_cap);
+    f("motion", motion);
+    f("states", dp.states);
+    f("feasible_states", dp.feasible_states);
+    f("sub_plans", dp.sub_plans);
+    f("capped_fronts", dp.capped_fronts);
+    f("max_front", dp.max_front);
+    f("layers", dp.layers);
+    f("memory_bytes", dp.memory_bytes);
+    f("memory_need", dp.memory_need);
+    f("motion_answers", dp.motion_answers);
+    f("dp_s", dp.seconds);
+    if (dp.seconds > 0) f("states_per_s", double(dp.states) / dp.seconds);
+    f("dp_estimate", dp_estimate);
+    f("full_set_front", full_set_front);
+    f("dp_prefix", dp_prefix);
+    f("rebuild", rebuild);
+  }
+};
 
 const char* toString(RobotChoice c) { return c == RobotChoice::SlotRank ? "slot_rank" : "dp_robot"; }
 
@@ -71,13 +93,22 @@ class SubsetDpPlanner final : public Planner {
  public:
   explicit SubsetDpPlanner(bool pareto) : pareto_(pareto) {}
 
-  SolveResult solve(const Problem& problem, const SolveRequest& request, const Termination& term) override {
-    const SubsetDpSettings settings = parseOptions(request.options, pareto_, request.robots);
+  SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
+                    const Termination& term) override {
+    const SubsetDpSettings settings = settingsOf(options, pareto_, request.robots);
     const SubsetDpRun run = runSubsetDp(problem.motion, settings, term);
     const TimingModel model(problem.motion, request.lookahead);
 
     SolveResult result;
-    writeStats(result.stats, run.stats, settings);
+    DpPlannerStats stats;
+    stats.front_cap = settings.front_cap;
+    stats.motion = settings.motion == DpMotionMode::Exact ? "exact" : "tree";
+    stats.dp = run.stats;
+    // Every return below carries the statistics gathered so far.
+    auto finish = [&]() -> SolveResult& {
+      result.stats = statsJson(stats);
+      return result;
+    };
     result.message = run.message;
     std::optional<Chosen> best;
     // A DP sub-plan through the timing model; where the model finds an object the DP's
@@ -98,14 +129,14 @@ class SubsetDpPlanner final : public Planner {
     switch (run.status) {
       case SubsetDpStatus::OutOfMemory:
         result.status = PlanStatus::OutOfMemory;
-        return result;
+        return finish();
       case SubsetDpStatus::Infeasible:
         // solveInstance has checked that every object can be reached: the DP's approximate d
         // must have cut the last valid order. Say so and return the greedy plan.
         offerGreedy();
         if (!best) {
           result.status = PlanStatus::Infeasible;
-          return result;
+          return finish();
         }
         result.message += "; returning the greedy plan";
         break;
@@ -113,14 +144,14 @@ class SubsetDpPlanner final : public Planner {
         for (std::size_t c = 0; c < run.candidates.size(); ++c)
           offer(run.candidates[c].steps, "front entry " + std::to_string(c));
         // The DP's own makespan: the least over the full set's front (entry 0 for dp).
-        result.stats["dp_estimate"] = std::min_element(run.candidates.begin(), run.candidates.end(),
+        stats.dp_estimate = std::min_element(run.candidates.begin(), run.candidates.end(),
                                                        [](auto& a, auto& b) { return a.estimate < b.estimate; })->estimate;
-        result.stats["full_set_front"] = run.candidates.size();
+        stats.full_set_front = run.candidates.size();
         break;
       case SubsetDpStatus::Timeout:
         result.status = PlanStatus::Timeout;
         if (!run.candidates.empty()) {
-          result.stats["dp_prefix"] = run.candidates.front().steps.size();
+          stats.dp_prefix = run.candidates.front().steps.size();
           offer(run.candidates.front().steps, "dp prefix + greedy completion");
         }
         offerGreedy();
@@ -129,42 +160,35 @@ class SubsetDpPlanner final : public Planner {
     if (!best) {
       result.status = PlanStatus::Infeasible;
       result.message += "; the timing model found no complete plan";
-      return result;
+      return finish();
     }
     // In dispatch order (Planner.hpp), as the timing model built them: a replay of this order
     // (mrcr solve --separation on) reproduces the plan.
     result.trips = std::move(best->plan.trips);
     result.makespan = best->makespan;
-    result.stats["rebuild"] = best->how;
-    return result;
+    stats.rebuild = best->how;
+    return finish();
   }
 
  private:
-  static void writeStats(nlohmann::json& j, const SubsetDpStats& s, const SubsetDpSettings& settings) {
-    j["front_cap"] = settings.front_cap;
-    j["motion"] = settings.motion == DpMotionMode::Exact ? "exact" : "tree";
-    j["states"] = s.states;
-    j["feasible_states"] = s.feasible_states;
-    j["sub_plans"] = s.sub_plans;
-    j["capped_fronts"] = s.capped_fronts;
-    j["max_front"] = s.max_front;
-    j["layers"] = s.layers;
-    j["memory_bytes"] = s.memory_bytes;
-    j["memory_need"] = s.memory_need;
-    j["motion_answers"] = s.motion_answers;
-    j["dp_s"] = s.seconds;
-    if (s.seconds > 0) j["states_per_s"] = double(s.states) / s.seconds;
-  }
-
   bool pareto_;
 };
 
+const RegisterPlanner dp{{
+    "dp",
+    "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model",
+    {.exact = false, .threads = true, .seeded = false},
+    {motionOption()},
+    [] { return std::make_unique<SubsetDpPlanner>(false); },
+}};
+
+const RegisterPlanner dpPareto{{
+    "dp-pareto",
+    "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)",
+    {.exact = false, .threads = true, .seeded = false},
+    {OptionSpec::integer("front_cap", 8, 2, 255, "sub-plans kept per subset"), motionOption()},
+    [] { return std::make_unique<SubsetDpPlanner>(true); },
+}};
+
 }  // namespace
-
-void checkSubsetDpOptions(const nlohmann::json& options) { parseOptions(options, false, 1); }
-void checkSubsetDpParetoOptions(const nlohmann::json& options) { parseOptions(options, true, 1); }
-
-std::unique_ptr<Planner> makeSubsetDpPlanner() { return std::make_unique<SubsetDpPlanner>(false); }
-std::unique_ptr<Planner> makeSubsetDpParetoPlanner() { return std::make_unique<SubsetDpPlanner>(true); }
-
 }  // namespace mrcr

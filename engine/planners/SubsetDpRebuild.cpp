@@ -60,9 +60,7 @@ RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vect
 }
 
 bool completeGreedily(const TimingModel& model, RebuiltPlan& plan) {
-  while (!plan.state.done())
-    if (!greedyDecision(model, plan.state, plan.trips)) return false;
-  return true;
+  return completeGreedily(model, plan.state, plan.trips);
 }
 
 }  // namespace mrcr

@@ -6,11 +6,12 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "tests/support/TempFiles.hpp"
 
 namespace mrcr::test {
 
@@ -19,36 +20,26 @@ struct CliResult {
   std::string out, err;
 };
 
-inline std::string readWhole(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A fresh, empty directory under the system temp dir, removed by the destructor.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string templ = (std::filesystem::temp_directory_path() / "mrcr-test-XXXXXX").string();
-    path = ::mkdtemp(templ.data());
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
+// Where and how the child runs: environment variables added to the test's own, the working
+// directory (empty: the test's). stdin is always /dev/null.
+struct CliEnvironment {
+  std::map<std::string, std::string> env;
+  std::filesystem::path cwd;
 };
 
 // `args` excludes the program name. stdout and stderr go to files (no pipes: no deadlock on
-// large output), then are read back.
-inline CliResult runCli(const std::vector<std::string>& args) {
+// large output), then are read back. The one way tests run the `mrcr` binary.
+inline CliResult runCli(const std::vector<std::string>& args, const CliEnvironment& where = {}) {
   TempDir dir;
   const std::string outPath = dir / "stdout", errPath = dir / "stderr";
+  std::fflush(nullptr);  // else the child's freopen writes the test's buffered output once more
   const pid_t pid = ::fork();
   if (pid == 0) {
+    std::freopen("/dev/null", "r", stdin);
     std::freopen(outPath.c_str(), "w", stdout);
     std::freopen(errPath.c_str(), "w", stderr);
+    for (const auto& [key, value] : where.env) ::setenv(key.c_str(), value.c_str(), 1);
+    if (!where.cwd.empty() && ::chdir(where.cwd.c_str()) != 0) std::_Exit(126);
     std::vector<char*> argv;
     std::string program = MRCR_CLI;
     argv.push_back(program.data());

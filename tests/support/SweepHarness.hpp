@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/RunCli.hpp"
+#include "tests/support/TempFiles.hpp"
+
 namespace mrcr::test {
 
 struct CommandOutput {
@@ -29,13 +32,7 @@ struct CommandOutput {
   }
 };
 
-inline std::string readText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// Files: TempFiles.hpp (readWhole); running mrcr: RunCli.hpp (runCli).
 inline std::string shellQuoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -86,20 +83,8 @@ class SweepHarness {
 
   // `mrcr ARGS...` run to completion in the scratch folder.
   CommandOutput mrcr(const std::vector<std::string>& args) const {
-    std::string command = "cd " + shellQuoted(dir_.string()) + " && ";
-    for (const auto& [key, value] : env_) command += key + "=" + shellQuoted(value) + " ";
-    command += shellQuoted(MRCR_CLI);
-    // Appended piece by piece: `"literal" + std::string&&` trips GCC 12's false -Wrestrict
-    // (GCC bug 105651) once inlined.
-    for (const std::string& a : args) (command += ' ') += shellQuoted(a);
-    const auto out = dir_ / ".stdout", err = dir_ / ".stderr";
-    ((((command += " >") += shellQuoted(out.string())) += " 2>") += shellQuoted(err.string())) += " </dev/null";
-    const int status = std::system(command.c_str());
-    CommandOutput result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = readText(out);
-    result.err = readText(err);
-    return result;
+    const CliResult r = runCli(args, {env_, dir_});
+    return CommandOutput{r.exit_code, r.out, r.err};
   }
 
  private:
@@ -110,7 +95,7 @@ class SweepHarness {
 // The lines of a results file (each one parsed; a torn last line would throw here on purpose).
 inline std::vector<nlohmann::json> resultLines(const std::filesystem::path& path) {
   std::vector<nlohmann::json> lines;
-  std::istringstream in(readText(path));
+  std::istringstream in(readWhole(path));
   for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
   return lines;
 }

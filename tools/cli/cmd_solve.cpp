@@ -1,4 +1,6 @@
 // mrcr solve: plan one instance with one planner and write a mrcr-plan/1 file (README "Using it").
+#include <algorithm>
+#include <array>
 #include <iostream>
 #include <memory>
 
@@ -97,12 +99,61 @@ mrcr::cli::RegisterCommand reg{
       };
     }};
 
+// `mrcr planners`: one line per planner (name, capabilities, description); `mrcr planners NAME`:
+// its capabilities and options table, printed from the registry, so it cannot drift from the code.
+std::string capabilityText(const mrcr::PlannerCapabilities& c) {
+  std::string s = c.exact ? "exact" : "heuristic";
+  if (c.threads) s += ",threads";
+  if (c.seeded) s += ",seeded";
+  s += ",exits=" + std::to_string(c.max_exits);
+  if (c.separation) s += ",separation";
+  return s;
+}
+
+int listPlanners() {
+  std::size_t name = 0, caps = 0;
+  for (const auto& p : mrcr::plannerRegistry()) {
+    name = std::max(name, p.name.size());
+    caps = std::max(caps, capabilityText(p.capabilities).size());
+  }
+  for (const auto& p : mrcr::plannerRegistry()) {
+    const std::string c = capabilityText(p.capabilities);
+    std::cout << p.name << std::string(name + 2 - p.name.size(), ' ') << c << std::string(caps + 2 - c.size(), ' ')
+              << p.description << "\n";
+  }
+  return 0;
+}
+
+int describePlanner(const std::string& name) {
+  const mrcr::PlannerInfo& p = mrcr::plannerInfo(name);
+  std::cout << p.name << ": " << p.description << "\n"
+            << "capabilities: " << capabilityText(p.capabilities) << "\n";
+  if (p.options.empty()) {
+    std::cout << "options: none\n";
+    return 0;
+  }
+  std::cout << "options (--option KEY=VALUE):\n";
+  std::vector<std::array<std::string, 5>> rows{{"name", "type", "default", "range", "doc"}};
+  for (const auto& o : p.options)
+    rows.push_back({o.name, mrcr::toString(o.type),
+                    o.default_value.is_string() ? o.default_value.get<std::string>() : o.default_value.dump(),
+                    o.rangeText(), o.doc});
+  std::array<std::size_t, 4> width{};
+  for (const auto& r : rows)
+    for (std::size_t c = 0; c < width.size(); ++c) width[c] = std::max(width[c], r[c].size());
+  for (const auto& r : rows) {
+    std::cout << " ";
+    for (std::size_t c = 0; c < width.size(); ++c) std::cout << " " << r[c] << std::string(width[c] - r[c].size(), ' ');
+    std::cout << " " << r[4] << "\n";
+  }
+  return 0;
+}
+
 mrcr::cli::RegisterCommand planners{
-    "planners", "List the registered planners", [](CLI::App&) {
-      return []() {
-        for (const auto& p : mrcr::plannerRegistry()) std::cout << p.name << "\t" << p.description << "\n";
-        return 0;
-      };
+    "planners", "List the registered planners, or show one planner's options", [](CLI::App& sub) {
+      auto name = std::make_shared<std::string>();
+      sub.add_option("name", *name, "A planner: print its capabilities and options");
+      return [name]() { return name->empty() ? listPlanners() : describePlanner(*name); };
     }};
 
 }  // namespace
