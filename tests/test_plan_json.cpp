@@ -134,7 +134,7 @@ TEST_CASE("plan JSON: the separated claim round-trips beside status; absent read
   j["separated"] = false;
   CHECK_FALSE(planFromJson(j, "mem").separated);
   j["separated"] = "yes";
-  CHECK(parseError(j.dump()) == "plan.json: separated: expected true or false");
+  CHECK(parseError(j.dump()) == "plan.json: separated: expected true or false, got string");
 }
 
 TEST_CASE("plan save is atomic and leaves no temporary file", "[plan_json]") {
@@ -165,24 +165,24 @@ TEST_CASE("plan structural errors name the file and the field", "[plan_json]") {
   CHECK(broken([](auto& j) { j["trips"][0]["return"][0][2] = "soon"; }) ==
         "plan.json: trips[0].return[0]: expected [x, y, t]");
   CHECK(broken([](auto& j) { j["trips"][0].erase("lift"); }) ==
-        "plan.json: trips[0]: missing field 'lift'");
+        "plan.json: trips[0].lift: missing required field");
   CHECK(broken([](auto& j) { j["trips"][0]["robot"] = 1.5; }) ==
-        "plan.json: trips[0].robot: expected an integer");
+        "plan.json: trips[0].robot: expected an integer, got a fractional number");
   CHECK(broken([](auto& j) { j["trips"][0]["drop"] = {1.0}; }) ==
-        "plan.json: trips[0].drop: expected [start, end]");
+        "plan.json: trips[0].drop: expected an array of two numbers");
   CHECK(broken([](auto& j) { j["trips"][0]["grasp"] = "here"; }) ==
-        "plan.json: trips[0].grasp: expected [x, y]");
+        "plan.json: trips[0].grasp: expected an array of two numbers");
   CHECK(broken([](auto& j) { j["trips"][0]["speed"] = 1; }) ==
-        "plan.json: trips[0]: unknown field 'speed'");
+        "plan.json: trips[0].speed: unknown field");
   CHECK(broken([](auto& j) { j["format"] = "mrcr-plan/2"; }) ==
         "plan.json: format: expected \"mrcr-plan/1\", got \"mrcr-plan/2\"");
   CHECK(broken([](auto& j) { j["status"] = "done"; }) ==
         "plan.json: status: unknown plan status 'done'");
-  CHECK(broken([](auto& j) { j.erase("makespan"); }) == "plan.json: missing field 'makespan'");
-  CHECK(broken([](auto& j) { j["trips"] = 3; }) == "plan.json: trips: expected an array of trips");
-  CHECK(broken([](auto& j) { j["stats"] = 3; }) == "plan.json: stats: expected a JSON object");
+  CHECK(broken([](auto& j) { j.erase("makespan"); }) == "plan.json: makespan: missing required field");
+  CHECK(broken([](auto& j) { j["trips"] = 3; }) == "plan.json: trips: expected an array, got number");
+  CHECK(broken([](auto& j) { j["stats"] = 3; }) == "plan.json: stats: expected an object, got number");
   CHECK(broken([](auto& j) { j["robots"] = 1ULL << 40; }) == "plan.json: robots: integer out of range");
-  CHECK(parseError("[1, 2]") == "plan.json: expected a JSON object");
+  CHECK(parseError("[1, 2]") == "plan.json: top level: expected an object, got array");
 }
 
 TEST_CASE("plan loading reports unreadable and malformed files", "[plan_json]") {

@@ -40,128 +40,66 @@ ordered_json tripToJson(const Trip& t) {
   return j;
 }
 
-// Structural reading with messages "<source>: <field path>: <what is wrong>".
-class PlanReader {
- public:
-  explicit PlanReader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw InputError(source_ + ": " + (where.empty() ? "" : where + ": ") + what);
+// Structural reading through the one strict field reader (JsonFields): messages
+// "<source>: <field path>: <what is wrong>", unknown fields refused (MODEL.md "Plan file").
+std::vector<Waypoint> legOf(const JsonFields& f, const char* key) {
+  const json& a = f.array(key);
+  std::vector<Waypoint> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const json& w = a[i];
+    const std::string at = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!w.is_array() || w.size() != 3 || !w[0].is_number() || !w[1].is_number() || !w[2].is_number())
+      f.fail(at.c_str(), "expected [x, y, t]");
+    out.push_back({Vec2(w[0].get<double>(), w[1].get<double>()), w[2].get<double>()});
   }
+  return out;
+}
 
-  void onlyFields(const json& j, std::initializer_list<const char*> known, const std::string& where) const {
-    if (!j.is_object()) fail(where, "expected a JSON object");
-    for (const auto& item : j.items()) {
-      bool ok = false;
-      for (const char* k : known) ok = ok || item.key() == k;
-      if (!ok) fail(where, "unknown field '" + item.key() + "'");
-    }
+Trip tripOf(const JsonFields& f) {
+  f.rejectUnknown({"robot", "object", "exit", "grasp", "path", "lift", "return", "drop"});
+  Trip t;
+  t.robot = f.intValue("robot");
+  t.object = f.intValue("object");
+  t.exit = f.intValue("exit");
+  const auto g = f.numberPair("grasp");
+  t.grasp = Vec2(g[0], g[1]);
+  t.path = legOf(f, "path");
+  t.lift = f.number("lift");
+  t.ret = legOf(f, "return");
+  const auto d = f.numberPair("drop");
+  t.drop_start = d[0];
+  t.drop_end = d[1];
+  return t;
+}
+
+Plan planOf(const json& j, const std::string& source) {
+  const JsonFields f(j, source, "");
+  f.rejectUnknown({"format", "instance", "robots", "planner", "status", "separated", "makespan",
+                   "lower_bound", "single_robot_optimum", "stats", "trips"});
+  const std::string format = f.string("format");
+  if (format != kFormat) f.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + shownText(format) + "\"");
+  Plan p;
+  p.instance = f.string("instance");
+  p.robots = f.intValue("robots");
+  p.planner = f.string("planner");
+  const std::string status = f.string("status");
+  try {
+    p.status = planStatusFromString(status);
+  } catch (const InputError& e) {
+    f.fail("status", e.what());
   }
-
-  const json& field(const json& j, const char* key, const std::string& where) const {
-    const auto it = j.find(key);
-    if (it == j.end()) fail(where, std::string("missing field '") + key + "'");
-    return *it;
-  }
-
-  double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) fail(where, "expected a number");
-    return j.get<double>();
-  }
-
-  int integer(const json& j, const std::string& where) const {
-    if (!j.is_number_integer()) fail(where, "expected an integer");
-    if (j.is_number_unsigned() ? j.get<std::uint64_t>() > std::numeric_limits<int>::max()
-                               : j.get<std::int64_t>() < std::numeric_limits<int>::min() ||
-                                     j.get<std::int64_t>() > std::numeric_limits<int>::max())
-      fail(where, "integer out of range");
-    return j.get<int>();
-  }
-
-  std::string string(const json& j, const std::string& where) const {
-    if (!j.is_string()) fail(where, "expected a string");
-    if (const std::string why = stringFieldProblem(j.get_ref<const std::string&>()); !why.empty()) fail(where, why);
-    return j.get<std::string>();
-  }
-
-  // A fixed-length array of numbers, e.g. [x, y] or [x, y, t].
-  template <std::size_t N>
-  std::array<double, N> numbers(const json& j, const std::string& where, const char* shape) const {
-    if (!j.is_array() || j.size() != N) fail(where, std::string("expected ") + shape);
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) {
-      if (!j[i].is_number()) fail(where, std::string("expected ") + shape);
-      out[i] = j[i].get<double>();
-    }
-    return out;
-  }
-
-  std::vector<Waypoint> leg(const json& j, const std::string& where) const {
-    if (!j.is_array()) fail(where, "expected an array of [x, y, t]");
-    std::vector<Waypoint> out;
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      const auto w = numbers<3>(j[i], where + "[" + std::to_string(i) + "]", "[x, y, t]");
-      out.push_back({Vec2(w[0], w[1]), w[2]});
-    }
-    return out;
-  }
-
-  Trip trip(const json& j, const std::string& where) const {
-    onlyFields(j, {"robot", "object", "exit", "grasp", "path", "lift", "return", "drop"}, where);
-    Trip t;
-    t.robot = integer(field(j, "robot", where), where + ".robot");
-    t.object = integer(field(j, "object", where), where + ".object");
-    t.exit = integer(field(j, "exit", where), where + ".exit");
-    const auto g = numbers<2>(field(j, "grasp", where), where + ".grasp", "[x, y]");
-    t.grasp = Vec2(g[0], g[1]);
-    t.path = leg(field(j, "path", where), where + ".path");
-    t.lift = number(field(j, "lift", where), where + ".lift");
-    t.ret = leg(field(j, "return", where), where + ".return");
-    const auto d = numbers<2>(field(j, "drop", where), where + ".drop", "[start, end]");
-    t.drop_start = d[0];
-    t.drop_end = d[1];
-    return t;
-  }
-
-  Plan plan(const json& j) const {
-    if (!j.is_object()) fail("", "expected a JSON object");
-    onlyFields(j, {"format", "instance", "robots", "planner", "status", "separated", "makespan",
-                   "lower_bound", "single_robot_optimum", "stats", "trips"}, "");
-    const std::string format = string(field(j, "format", ""), "format");
-    if (format != kFormat) fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
-    Plan p;
-    p.instance = string(field(j, "instance", ""), "instance");
-    p.robots = integer(field(j, "robots", ""), "robots");
-    p.planner = string(field(j, "planner", ""), "planner");
-    const std::string status = string(field(j, "status", ""), "status");
-    try {
-      p.status = planStatusFromString(status);
-    } catch (const InputError& e) {
-      fail("status", e.what());
-    }
-    // MODEL.md "Robot-robot separation": absent means false (the paper's planning model).
-    if (const auto it = j.find("separated"); it != j.end()) {
-      if (!it->is_boolean()) fail("separated", "expected true or false");
-      p.separated = it->get<bool>();
-    }
-    p.makespan = number(field(j, "makespan", ""), "makespan");
-    p.lower_bound = number(field(j, "lower_bound", ""), "lower_bound");
-    if (const auto it = j.find("single_robot_optimum"); it != j.end() && !it->is_null())
-      p.single_robot_optimum = number(*it, "single_robot_optimum");
-    if (const auto it = j.find("stats"); it != j.end()) {
-      if (!it->is_object()) fail("stats", "expected a JSON object");
-      p.stats = *it;
-    }
-    const json& trips = field(j, "trips", "");
-    if (!trips.is_array()) fail("trips", "expected an array of trips");
-    for (std::size_t i = 0; i < trips.size(); ++i)
-      p.trips.push_back(trip(trips[i], "trips[" + std::to_string(i) + "]"));
-    return p;
-  }
-
- private:
-  std::string source_;
-};
+  // MODEL.md "Robot-robot separation": absent means false (the paper's planning model).
+  if (f.has("separated")) p.separated = f.boolean("separated");
+  p.makespan = f.number("makespan");
+  p.lower_bound = f.number("lower_bound");
+  if (f.has("single_robot_optimum") && !j["single_robot_optimum"].is_null())
+    p.single_robot_optimum = f.number("single_robot_optimum");
+  if (f.has("stats")) p.stats = f.object("stats").json();
+  const json& trips = f.array("trips");
+  for (std::size_t i = 0; i < trips.size(); ++i)
+    p.trips.push_back(tripOf(JsonFields(trips[i], source, "trips[" + std::to_string(i) + "]")));
+  return p;
+}
 
 ordered_json planToOrderedJson(const Plan& plan) {
   ordered_json j;
@@ -209,7 +147,7 @@ std::string planToText(const Plan& plan) {
 nlohmann::json planToJson(const Plan& plan) { return nlohmann::json(planToOrderedJson(plan)); }
 
 Plan planFromJson(const nlohmann::json& j, const std::string& source) {
-  return PlanReader(source).plan(j);
+  return planOf(j, source);
 }
 
 Plan loadPlan(const std::string& path) { return planFromJson(loadJsonFile(path), path); }

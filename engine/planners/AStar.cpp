@@ -16,7 +16,7 @@
 // status `out_of_memory`, stats.stopped_by = "memory" and the incumbent's makespan in
 // stats.best_makespan (its trips are dropped: an out_of_memory plan's trips are never checked).
 //
-// Options (SolveRequest::options, `--option KEY=VALUE`):
+// Options (`--option KEY=VALUE`; declared by AStarOptions::schema below, `mrcr planners astar`):
 //   heuristic  bounds (default) | machines | paper | blind: heuristics/SearchHeuristic.hpp.
 //              `machines` is TripTimeBounds::remaining (parallel-machine bounds over the
 //              remaining objects' minimal trip times given the robots' release times, the exit's

@@ -11,13 +11,13 @@
 // Anytime: each decision may use 2 / (m + 1) of the remaining time, m being the objects
 // still unassigned (decision i weighs m_i, the branching it faces, out of the m(m+1)/2 all
 // remaining decisions weigh together). When the time limit is reached, the remaining decisions
-// are made by the greedy rule (engine/planners/Greedy.cpp), which costs milliseconds, so a
+// are made by the greedy rule (engine/planners/GreedyRule.hpp), which costs milliseconds, so a
 // feasible instance always gets a complete plan and status `solved`; stats say how many
 // decisions the clock cut short (`time_limited_decisions`) or the greedy rule made
 // (`greedy_decisions`). Status `infeasible` only when the timing model meets a dead end.
 //
-// Incumbent: the exact greedy plan (Greedy.cpp's rule from the initial state, milliseconds) is
-// kept as an incumbent and returned when the committed tree plan turns out longer, which happens
+// Incumbent: the greedy plan (GreedyRule from the initial state: the greedy planner's plan,
+// milliseconds) is kept as an incumbent and returned when the committed tree plan turns out longer, which happens
 // because rollouts ignore robot interactions (the exit queue above all) and so may mislead the
 // tree. Stats report both makespans and which one was returned (`returned`: "mcts" | "greedy"),
 // so a study of the tree alone can read `mcts_makespan`; option incumbent=false disables it.
@@ -27,7 +27,7 @@
 // the same plan for any thread count, as long as the clock ends no decision
 // (time_limited_decisions == 0).
 //
-// Options (SolveRequest::options):
+// Options (declared by MctsOptions::schema below; `mrcr planners mcts` prints them):
 //   iterations   integer >= 0, default 32: least iterations (select/expand/rollout rounds) per
 //                decision; 0 leaves only the paper's depth rule.
 //   exploration  number >= 0, default 1: the constant c of UCB = q + c sqrt(ln N / n), q in [0,1]

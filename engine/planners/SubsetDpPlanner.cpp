@@ -12,7 +12,7 @@
 // status timeout: the most promising sub-plan of the deepest finished layer completed by the
 // greedy rule, and the greedy plan itself.
 //
-// Options (SolveRequest::options):
+// Options (declared in the registrations below; `mrcr planners dp` prints them):
 //   dp-pareto  front_cap  integer 2..255, default 8: sub-plans kept per subset (entry 0 = dp's
 //                         own, plus up to front_cap - 1 non-dominated ones; when there are more,
 //                         the best by makespan, then release sum). Memory and time grow about

@@ -30,7 +30,7 @@ struct RebuiltPlan {
 RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vector<SubsetDpStep>& steps,
                            RobotChoice choice);
 
-// Assigns the objects still unassigned in `plan.state` by the greedy rule of Greedy.cpp (paper
+// Assigns the objects still unassigned in `plan.state` by the greedy rule of GreedyRule.hpp (paper
 // Sec. IV-C: the robot released first takes the object it reaches first); false at a dead end.
 bool completeGreedily(const TimingModel& model, RebuiltPlan& plan);
 

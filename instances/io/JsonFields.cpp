@@ -78,6 +78,18 @@ long long JsonFields::integer(const char* key) const {
   return v.get<long long>();
 }
 
+bool JsonFields::boolean(const char* key) const {
+  const nlohmann::json& v = require(key);
+  if (!v.is_boolean()) fail(key, std::string("expected true or false, got ") + jsonTypeName(v));
+  return v.get<bool>();
+}
+
+int JsonFields::intValue(const char* key) const {
+  const long long v = integer(key);
+  if (v < INT_MIN || v > INT_MAX) fail(key, "integer out of range");
+  return static_cast<int>(v);
+}
+
 std::string JsonFields::string(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_string()) fail(key, std::string("expected a string, got ") + jsonTypeName(v));

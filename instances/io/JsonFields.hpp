@@ -1,5 +1,6 @@
 // JsonFields: strict, field-by-field reading of one JSON object of an input file (MODEL.md
-// "Instance file": unknown fields are an error, not ignored). Every failure is an InputError of
+// "Instance file", "Plan file": unknown fields are an error, not ignored). The one strict field
+// reader of input files (instances, plans). Every failure is an InputError of
 // the form "<file>: <path>: <problem>", e.g. "inst.json: robot.radius: must be positive".
 #pragma once
 #include <array>
@@ -36,6 +37,11 @@ class JsonFields {
   std::array<double, 2> numberPair(const char* key) const;  // [a, b]
   const nlohmann::json& array(const char* key) const;
   JsonFields object(const char* key) const;
+  bool boolean(const char* key) const;  // true or false
+  // An integer that fits in an int ("out of range" otherwise).
+  int intValue(const char* key) const;
+  // The object itself, for a field kept as JSON (a plan's free-form stats).
+  const nlohmann::json& json() const { return j_; }
 
   // Every key of the object must be one of `allowed`.
   void rejectUnknown(std::initializer_list<const char*> allowed) const;
