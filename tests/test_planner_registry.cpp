@@ -213,7 +213,8 @@ TEST_CASE("a stop from outside reaches every phase of a solve", "[registry][term
     const SolveOutcome out = solveInstance(in, st);
     stopper.join();
     CHECK(out.plan.status == PlanStatus::Timeout);
-    CHECK(out.plan.stats["time_limited_decisions"].get<int>() >= 1);
+    // Whenever the stop came (even before the tree started), the greedy rule made the rest.
+    CHECK(out.plan.stats["greedy_decisions"].get<int>() >= 1);
     REQUIRE(out.plan.trips.size() == in.objects.size());
     CHECK(validatePlan(in, out.plan).valid());
   }
