@@ -62,8 +62,16 @@ struct ExecutionOptions {
   // ...and while a robot returning there is within 2 r + goal_standoff + queue_margin (m) of it.
   double queue_margin = 0.5;
 
+  // Last resort (SeparatedFallback.hpp): when no robot has arrived anywhere (grasp point or
+  // home) for retime_seconds (s) while a robot is inside, the stall has outlived the stall
+  // resolver and the completion fallback; the reactive run is abandoned and the whole plan is
+  // re-timed with the separated timing (SeparatedReplay), which the robots follow instead. It must
+  // exceed the longest leg plus a pick (the paper's rooms: legs under 30 m at 1 m/s) and several
+  // fallback_seconds, so that only a persistent stall triggers it.
+  double retime_seconds = 90.0;
   // Bound on simulated time: an execution that has not finished by
-  // max_time_factor * planned makespan + max_time_extra (s) fails, naming its unfinished robots.
+  // max_time_factor * planned makespan + max_time_extra (s) is abandoned the same way (so a
+  // livelock that keeps moving without arriving never loops forever), naming its unfinished robots.
   double max_time_factor = 10.0;
   double max_time_extra = 600.0;
 

@@ -2,8 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <set>
 
+#include "engine/execution/SeparatedFallback.hpp"
 #include "engine/execution/Simulation.hpp"
 #include "engine/model/InputError.hpp"
 
@@ -48,11 +51,20 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   ExecutionOutcome out;
-  out.completed = sim.completed;
-  if (!sim.completed) {
+  std::optional<SeparatedPlan> retimed;
+  if (!sim.completed && sim.abandoned) {
+    // The last resort (SeparatedFallback.hpp): the stall persisted; follow the separated timing.
+    std::string why;
+    retimed = retimeSeparated(instance, plan, why);
+    if (!retimed) {
+      out.failure = sim.failure + "; separated re-timing failed: " + why;
+      return out;
+    }
+  } else if (!sim.completed) {
     out.failure = sim.failure;
     return out;
   }
+  out.completed = true;
   Plan& e = out.plan;
   e.instance = plan.instance;
   e.robots = plan.robots;
@@ -61,19 +73,42 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
   e.separated = true;
   e.lower_bound = plan.lower_bound;  // a bound of the model holds for every plan, executed ones too
   e.single_robot_optimum = plan.single_robot_optimum;
-  e.trips = sim.trips;
+  e.trips = retimed ? retimed->trips : sim.trips;
   for (const Trip& t : e.trips) e.makespan = std::max(e.makespan, t.drop_end);
+  double min_separation = sim.min_separation;
+  if (retimed) {
+    const nlohmann::json& m = retimed->stats["min_separation"];
+    min_separation = m.is_number() ? m.get<double>() : std::numeric_limits<double>::infinity();
+  }
   nlohmann::json stalls = nlohmann::json::array();
   for (const StallRecord& s : sim.stalls) stalls.push_back(s.toJson());
   nlohmann::json exec = {{"method", options.method},
                          {"source_planner", plan.planner},
                          {"planned_makespan", plan.makespan},
                          {"executed_makespan", e.makespan},
-                         {"min_separation", std::isfinite(sim.min_separation) ? nlohmann::json(sim.min_separation) : nlohmann::json(nullptr)},
+                         {"min_separation", std::isfinite(min_separation) ? nlohmann::json(min_separation) : nlohmann::json(nullptr)},
                          {"steps", sim.steps},
                          {"time_step", options.time_step},
                          {"seed", options.seed},
                          {"stalls", stalls}};
+  exec["resolution"] = retimed ? "separated re-timing" : "reactive";
+  if (retimed) {
+    // What triggered the last resort, and the separated timing's own figures; its wall-time
+    // figures only with the wall time, so that --no-wall-time output stays byte-identical.
+    nlohmann::json separation = retimed->stats;
+    if (!options.record_wall_time) {
+      separation.erase("booking_us_per_trip");
+      separation.erase("retime_wall_s");
+    }
+    const StallRecord& s = *sim.abandoned;
+    exec["separated_retiming"] = {{"robots", s.robots},
+                                  {"place", {s.place.x(), s.place.y()}},
+                                  {"stall_time", s.time},
+                                  {"abandoned_at", sim.abandoned_at},
+                                  {"reason", s.resolution},
+                                  {"reactive_steps", sim.steps},
+                                  {"separation", separation}};
+  }
   if (options.record_wall_time) exec["wall_s"] = wall;
   e.stats = {{"execution", exec}, {"source_stats", plan.stats}};
   return out;

@@ -282,6 +282,7 @@ void Simulation::fixMotions() {
 void Simulation::arrive(RobotAgent& a, double t_end) {
   if (a.id == priority_) endFallback(a, t_end, "arrived");
   last_arrival_ = t_end;
+  last_event_ = t_end;
   stalls_at_arrival_ = stalls_.records().size();
   Trip& trip = out_[a.trips[a.current]];
   if (a.phase == Phase::Path) {
@@ -361,11 +362,10 @@ SimulationResult Simulation::run() {
         t - stalls_.records()[stalls_at_arrival_].time >= opt_.fallback_seconds - kTimeSlack)
       startFallback(t);
     if (std::all_of(robots_.begin(), robots_.end(), [](const RobotAgent& a) { return a.phase == Phase::Done; })) break;
-    if (t > t_max) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "execution did not complete by t = %.1f s (bound: %.3g x planned makespan + %.3g s): ",
-                    t, opt_.max_time_factor, opt_.max_time_extra);
-      result.failure = buf + unfinished();
+    if (auto stall = persistentStall(t, t_max)) {
+      result.failure = stall->resolution;
+      result.abandoned = std::move(stall);
+      result.abandoned_at = t;
       result.steps = step;
       result.stalls = stalls_.records();
       return result;

@@ -16,6 +16,7 @@
 // Nothing reads the clock or depends on thread order: the same input and seed give the same
 // execution.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct SimulationResult {
   double min_separation = 0;        // smallest centre distance of two robots inside (inf if never)
   long steps = 0;
   std::vector<StallRecord> stalls;
+  // When the reactive run was abandoned (ExecutionOptions::retime_seconds or the time bound): the
+  // persistent stall, naming the robots inside, the place and the time it began.
+  std::optional<StallRecord> abandoned;
+  double abandoned_at = 0;  // simulated time of abandoning
 };
 
 class Simulation {
@@ -60,6 +65,8 @@ class Simulation {
   Preference retreat(RobotAgent& a, double t);
   void priorityProgress(RobotAgent& a, double t);
   void endFallback(const RobotAgent& robot, double t, const char* what);
+  // The last resort's trigger (ExecutionOptions::retime_seconds, the time bound).
+  std::optional<StallRecord> persistentStall(double t, double t_max);
 
   const Instance& in_;
   const Plan& plan_;
@@ -82,6 +89,7 @@ class Simulation {
   int priority_ = -1;
   int fallback_record_ = -1;
   double last_arrival_ = 0;
+  double last_event_ = 0;  // last arrival, or last instant the room was empty (the last resort)
   std::size_t stalls_at_arrival_ = 0;
 };
 

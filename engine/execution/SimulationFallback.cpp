@@ -30,10 +30,16 @@
 // (clearance >= r, centres >= 2 r apart in continuous time), so safety does not depend on the rule;
 // the rule only makes the room empty around the priority robot. Each fallback is one record in
 // stats.execution.stalls.
+//
+// Last resort (SeparatedFallback.hpp): if even this leaves a stall in place, so that no robot
+// arrives anywhere for ExecutionOptions::retime_seconds while a robot is inside, or the
+// simulated-time bound is reached, persistentStall() ends the reactive run; the executor then
+// re-times the whole plan with separation.
 #include <algorithm>
 #include <cstdio>
 
 #include "engine/execution/Simulation.hpp"
+#include "engine/execution/SimulationDetail.hpp"
 
 namespace mrcr {
 
@@ -152,6 +158,39 @@ void Simulation::endFallback(const RobotAgent& robot, double t, const char* what
   stalls_.note(fallback_record_, text);
   priority_ = -1;
   fallback_record_ = -1;
+}
+
+std::optional<StallRecord> Simulation::persistentStall(double t, double t_max) {
+  std::vector<int> inside;
+  Vec2 centre(0, 0);
+  for (const RobotAgent& a : robots_)
+    if (a.inside()) {
+      inside.push_back(a.id);
+      centre += a.p;
+    }
+  if (inside.empty()) last_event_ = t;  // robots waiting outside for their planned departures
+  const bool timed_out = t > t_max;
+  if (!timed_out && t - last_event_ < opt_.retime_seconds - detail::kTimeSlack) return std::nullopt;
+  StallRecord record;
+  record.robots = inside;
+  // The stall is where the last stall of the robots was recorded (the robots' centre if none was).
+  const bool recorded = stalls_.records().size() > stalls_at_arrival_;
+  if (recorded) {
+    record.place = stalls_.records().back().place;
+    record.time = stalls_.records()[stalls_at_arrival_].time;
+  } else {
+    record.place = inside.empty() ? Vec2(0, 0) : Vec2(centre / static_cast<double>(inside.size()));
+    record.time = last_event_;
+  }
+  char text[240];
+  if (timed_out)
+    std::snprintf(text, sizeof text, "execution did not complete by t = %.1f s (bound: %.3g x planned makespan + %.3g s): ",
+                  t, opt_.max_time_factor, opt_.max_time_extra);
+  else
+    std::snprintf(text, sizeof text, "stall at (%.3f, %.3f) since t = %.1f s persisted (no arrival for %.3g s, to t = %.1f s): ",
+                  record.place.x(), record.place.y(), record.time, opt_.retime_seconds, t);
+  record.resolution = text + unfinished();
+  return record;
 }
 
 void Simulation::priorityProgress(RobotAgent& a, double t) {
