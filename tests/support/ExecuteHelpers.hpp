@@ -45,8 +45,15 @@ inline Plan executeValidated(const Instance& in, const Plan& plan, const Executi
     CHECK(e.trips[i].object == plan.trips[i].object);
     CHECK(e.trips[i].robot == plan.trips[i].robot);
     CHECK(e.trips[i].exit == plan.trips[i].exit);
-    CHECK(e.trips[i].grasp == plan.trips[i].grasp);
-    CHECK(e.trips[i].path.back().p == plan.trips[i].grasp);  // finishes exactly at the grasp point
+    // The reactive run finishes exactly at the planned grasp point; the separated re-timing of
+    // the last resort (SeparatedFallback.hpp) replays the timing model, which may choose another
+    // grasp point of the same object for the later state it meets.
+    if (x.at("resolution") == "reactive") {
+      CHECK(e.trips[i].grasp == plan.trips[i].grasp);
+      CHECK(e.trips[i].path.back().p == plan.trips[i].grasp);
+    } else {
+      CHECK(e.trips[i].path.back().p == e.trips[i].grasp);
+    }
   }
   const auto order = [](const Plan& p, std::map<int, std::vector<int>>& out) {
     std::vector<const Trip*> sorted;
