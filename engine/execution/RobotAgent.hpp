@@ -40,10 +40,15 @@ struct RobotAgent {
   std::vector<Breadcrumb> crumbs;    // for backing off
   bool waiting_for_object = false;  // before a lookahead crossing whose object is present
   bool waiting_for_goal = false;    // its grasp point or home is taken by another robot
+  // ...by a robot that is picking there or still advancing on its own route, so that the wait
+  // ends by itself. Two robots that each stand by the other's goal wait for nothing: their
+  // waits are no progress, and the stall resolver settles them.
+  bool goal_freeing = false;
 
   // Stall detection: the best remaining route length and when it was last improved.
   double best_remaining = 0;
   double progress_at = 0;
+  double advanced_at = 0;  // when the route itself last got shorter (waits excluded)
 
   YieldMode yield = YieldMode::None;
   double backed = 0;        // distance backed off so far
@@ -59,16 +64,18 @@ struct RobotAgent {
   void resetProgress(double now) {
     best_remaining = follower.remaining(p);
     progress_at = now;
+    advanced_at = now;
   }
   // Records progress at `now` (a shorter remaining route by `min_progress` metres, or waiting for
-  // a lift or a taken goal, which is not a stall) and says whether the robot has made none for
+  // a lift or for a goal that is being freed, which is not a stall) and says whether the robot has made none for
   // `seconds` (ExecutionOptions::stall_progress, stall_seconds).
   bool stalledFor(double now, double seconds, double min_progress) {
-    if (waiting_for_object || waiting_for_goal) progress_at = now;
+    if (waiting_for_object || (waiting_for_goal && goal_freeing)) progress_at = now;
     const double remaining = follower.remaining(p);
     if (remaining < best_remaining - min_progress) {
       best_remaining = remaining;
       progress_at = now;
+      advanced_at = now;
     }
     return now - progress_at >= seconds;
   }

@@ -151,6 +151,7 @@ void Simulation::chooseMotions(long step, double t) {
         // Its grasp point or home is taken: wait clear of it, moving straight away while within
         // 2 r of it or of the goal of a robot that does not wait.
         a.waiting_for_goal = true;
+        a.goal_freeing = goalBeingFreed(a, t);
         const auto away = [&](const Vec2& g) {
           return towards(a.p, g + (a.p - g).normalized() * (2 * r_ + opt_.goal_standoff), dt_, speed_);
         };

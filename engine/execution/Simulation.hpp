@@ -55,6 +55,7 @@ class Simulation {
   void chooseMotions(long step, double t);
   Preference backOff(RobotAgent& a, double t);
   bool goalTaken(const RobotAgent& a) const;
+  bool goalBeingFreed(const RobotAgent& a, double t) const;
   const Vec2* goalOfOtherUnder(const RobotAgent& a) const;
   void fixMotions();
   void advance(double t_end);

@@ -198,7 +198,9 @@ void Simulation::priorityProgress(RobotAgent& a, double t) {
   a.yield = YieldMode::Retreat;
   a.retreat_to = static_cast<int>(a.leg.size()) - 2;
   a.progress_at = t;
-  stalls_.note(fallback_record_, "; the priority robot retraced its leg until its route was in sight");
+  // Said once per fallback: the priority robot may retrace several times.
+  const char* text = "; the priority robot retraced its leg until its route was in sight";
+  if (stalls_.records()[fallback_record_].resolution.find(text) == std::string::npos) stalls_.note(fallback_record_, text);
 }
 
 }  // namespace mrcr

@@ -69,6 +69,18 @@ bool Simulation::goalTaken(const RobotAgent& a) const {
   return false;
 }
 
+bool Simulation::goalBeingFreed(const RobotAgent& a, double t) const {
+  // Every robot on a's goal is picking (it leaves after the pick) or has shortened its own route
+  // within stall_seconds (it is on its way). Otherwise the wait may be circular (each of two
+  // robots by the other's goal, in a gap by the exit) and must count towards a stall.
+  const Vec2& goal = a.follower.goal();
+  for (const RobotAgent& b : robots_) {
+    if (b.id == a.id || !b.inside() || (b.p - goal).norm() >= 2 * r_ + opt_.home_margin) continue;
+    if (b.phase != Phase::Pick && t - b.advanced_at >= opt_.stall_seconds - kTimeSlack) return false;
+  }
+  return true;
+}
+
 const Vec2* Simulation::goalOfOtherUnder(const RobotAgent& a) const {
   // A waiting robot must not itself stand on the goal of a robot that is not waiting.
   for (const RobotAgent& b : robots_)
