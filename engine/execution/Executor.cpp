@@ -48,7 +48,6 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
   checkExecutable(instance, plan, options, plan_source);
   const auto start = std::chrono::steady_clock::now();
   const SimulationResult sim = Simulation(instance, plan, options).run();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   ExecutionOutcome out;
   std::optional<SeparatedPlan> retimed;
@@ -109,7 +108,8 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
                                   {"reactive_steps", sim.steps},
                                   {"separation", separation}};
   }
-  if (options.record_wall_time) exec["wall_s"] = wall;
+  // The reactive run and, after a last resort, the re-timing.
+  if (options.record_wall_time) exec["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   e.stats = {{"execution", exec}, {"source_stats", plan.stats}};
   return out;
 }

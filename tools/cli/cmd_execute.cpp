@@ -3,9 +3,11 @@
 // avoidance; MODEL.md "Robot-robot separation"). Each robot keeps its objects, their order and
 // their exits; the motion is replaced by the executed one. Writes a separated mrcr-plan/1 whose
 // stats.execution holds the method, source planner, planned and executed makespans, smallest
-// separation, steps, stalls and wall time.
-// Exit codes: 0 executed, 1 the execution could not complete (one line on stderr naming the
-// robots and places; nothing written), 2 bad input.
+// separation, steps, stalls, resolution and wall time. A stall that outlives the stall resolver
+// and the completion fallback ends the reactive run; the plan is then re-timed with separation
+// and followed (engine/execution/SeparatedFallback.hpp), so every executable plan completes.
+// Exit codes: 0 executed, 1 not even the separated re-timing could replay the plan (one line on
+// stderr naming the robots and places; nothing written), 2 bad input.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -34,8 +36,10 @@ int runExecute(ExecuteArgs& a) {
   }
   mrcr::savePlan(out.plan, a.output);
   const auto& x = out.plan.stats["execution"];
+  if (x["resolution"] != "reactive")
+    std::printf("stall persisted (%s); re-timed with separation\n", x["separated_retiming"]["reason"].get<std::string>().c_str());
   std::printf("executed (%s) makespan %.6g (planned %.6g), min separation %s, %zu stall(s), %ld steps%s\n",
-              a.options.method.c_str(), out.plan.makespan, plan.makespan,
+              x["resolution"] == "reactive" ? a.options.method.c_str() : "separated re-timing", out.plan.makespan, plan.makespan,
               x["min_separation"].is_null() ? "-" : std::to_string(x["min_separation"].get<double>()).c_str(),
               x["stalls"].size(), x["steps"].get<long>(),
               x.contains("wall_s") ? (", " + std::to_string(x["wall_s"].get<double>()) + " s").c_str() : "");
