@@ -16,7 +16,9 @@
 //     depths (from its estimated radius + 1.2 m to the farthest centre 0.5 m from the walls) and
 //     the other in the far half. Trips then cost about 15 s near and 25-30 s far.
 //     Measured (10 seeds, A*, k = 2, narrow exit): the Fig. 8 means of n = 5..10 step by less
-//     than 0.015 (they stepped by up to 0.042 with piles only).
+//     than 0.015 (they stepped by up to 0.042 with piles only). Greedy's means still step by up
+//     to 0.057 (n = 5 to 6), and by 0.051 in scattered rooms, whose trips spread most: there the
+//     saw-tooth is the planner's (the cheapest trip first leaves one robot the last trip alone).
 // The drawing rules of rooms with n >= 10, in the order of the draws:
 //  1. Pile count: 1 with probability 1/2, 2 with 1/3, 3 with 1/6 (a pile needs many objects to
 //     have an inside, so few large piles are what gives long blocking chains), clamped to
@@ -40,6 +42,18 @@
 // Measured over instances/paper (README there): at n = 15 about 29% of the objects are blocked
 // at the start and chains reach depth 3; the mean trip cost varies by a cv of about 0.18 across
 // seeds (0.014 for kind `pile`).
+// What these rules cannot vary: the k = 2 optimality ratio of an optimal planner at n = 15 (A*:
+// 0.513 with sd 0.004 over the ten seeds). With the narrow exit (capacity 1) the two robots' last
+// drops cannot overlap, so a makespan is about (T1 + drop_time) / 2 at least: a floor of
+// 0.5 + 2.5 s / T1, about 0.506-0.510 here. A* sits exactly on that floor in every scattered room
+// of n = 15 (makespan - T1 / 2 = 2.5 s in all ten), and with the wide exit three of the ten
+// cluttered rooms reach 0.500. Above the floor there is only what an even split of the trips
+// misses, under half a trip and only in rooms whose trips all cost alike (a far single pile:
+// 7.7 s, ratio 0.519), and the idling that blocking forces, one pick_time at most per chain, since
+// with lookahead a waiting robot arrives as the blocker is lifted and two robots go down a chain
+// half a trip apart. Far and near piles, loose objects by the far corners and rooms of one far
+// pile or of several near piles were tried: the sd stayed at 0.0004-0.0045, and the cv of the mean
+// trip fell as the rooms grew alike.
 #include <algorithm>
 #include <array>
 #include <cmath>
