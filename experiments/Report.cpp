@@ -138,6 +138,7 @@ std::string markdownReport(const std::vector<nlohmann::json>& lines) {
 std::string executionTable(const std::vector<nlohmann::json>& lines) {
   struct Stats {
     std::vector<double> planned, executed, slowdown, separation, stalls;
+    int retimed = 0;  // executions completed by the separated re-timing, not reactively
   };
   std::map<ReportCell, Stats> cells;
   for (const nlohmann::json& line : lines) {
@@ -152,20 +153,21 @@ std::string executionTable(const std::vector<nlohmann::json>& lines) {
     }
     if (isNumber(line, "min_separation")) s.separation.push_back(line["min_separation"].get<double>());
     if (isNumber(line, "stalls")) s.stalls.push_back(line["stalls"].get<double>());
+    if (line.value("execution_resolution", nlohmann::json()) == "separated re-timing") ++s.retimed;
   }
   if (cells.empty()) return "";
   std::string out =
       "\nPlanned and executed makespans (solved runs; separation: smallest centre distance of two "
       "robots inside, executed plan's when executed):\n\n"
       "| kind | exit | planner | lookahead | k | n | runs | planned makespan | executed makespan | "
-      "executed / planned | min separation m | stalls |\n"
-      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "executed / planned | min separation m | stalls | re-timed |\n"
+      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [c, s] : cells)
     out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") + " | " +
            std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " + std::to_string(s.planned.size()) +
            " | " + meanAndSpread(s.planned, "%.1f ± %.1f") + " | " + meanAndSpread(s.executed, "%.1f ± %.1f") +
            " | " + meanAndSpread(s.slowdown, "%.3f ± %.3f") + " | " + meanAndSpread(s.separation, "%.3f ± %.3f") +
-           " | " + meanAndSpread(s.stalls, "%.1f ± %.1f") + " |\n";
+           " | " + meanAndSpread(s.stalls, "%.1f ± %.1f") + " | " + std::to_string(s.retimed) + " |\n";
   return out;
 }
 

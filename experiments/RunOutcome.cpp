@@ -240,7 +240,7 @@ nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const
     line["ratio"] = line["makespan"].get<double>() / line["T1"].get<double>();
   // Planned beside executed (docs/experiments.md "Results"): the plan's makespan, the executed
   // plan's, the smallest centre distance of two robots inside (the execution's when there is
-  // one, else the separated plan's) and the execution's stalls.
+  // one, else the separated plan's), the execution's stalls and how it completed.
   const auto field = [](const nlohmann::json& summary, const char* group, const char* key) {
     if (!summary.is_object()) return nlohmann::json();
     const nlohmann::json& stats = summary["stats"];
@@ -254,6 +254,8 @@ nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const
                                     : has_makespan ? field(plan, "separation", "min_separation")
                                                    : nlohmann::json();
   line["stalls"] = executed ? field(verdict.executed, "execution", "stalls") : nlohmann::json();
+  line["execution_resolution"] =
+      executed ? field(verdict.executed, "execution", "resolution") : nlohmann::json();
   line["wall_s"] = solve.wall_s;
   line["peak_rss_mb"] = static_cast<double>(solve.peak_rss_bytes) / (1024.0 * 1024.0);
   line["exit_code"] = solve.signal ? nlohmann::json() : nlohmann::json(solve.exit_code);
