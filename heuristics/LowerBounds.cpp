@@ -25,6 +25,10 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
     minTravel_.push_back(travel);
     minTrip_.push_back(travel + in.robot.pick_time + in.robot.drop_time);
   }
+  byTripDescending_.resize(minTrip_.size());
+  std::iota(byTripDescending_.begin(), byTripDescending_.end(), 0);
+  std::stable_sort(byTripDescending_.begin(), byTripDescending_.end(),
+                   [this](int a, int b) { return minTrip_[a] > minTrip_[b]; });
 }
 
 double TripTimeBounds::remaining(const DecisionState& s) const {
@@ -32,8 +36,8 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
   if (s.unassigned.empty()) return lb;
   thread_local std::vector<double> p;
   p.clear();
-  s.unassigned.forEach([&](int o) { p.push_back(minTrip_[o]); });
-  std::sort(p.begin(), p.end(), std::greater<>());
+  for (int o : byTripDescending_)
+    if (s.unassigned.test(o)) p.push_back(minTrip_[o]);
   const int k = s.robots();
   const int m = static_cast<int>(p.size());
   const double rmin = s.earliestRelease();

@@ -38,6 +38,9 @@ class TripTimeBounds {
  private:
   std::vector<double> minTrip_;
   std::vector<double> minTravel_;  // 2 d(o,{o}) / v
+  // Objects by minimal trip, longest first: remaining() filters it by the unassigned set instead
+  // of sorting the remaining trips at every generated state.
+  std::vector<int> byTripDescending_;
   double drop_ = 0;
   int capacity_ = 1;
 };

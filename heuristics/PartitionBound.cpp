@@ -36,31 +36,49 @@ double enumerateAll(const std::vector<double>& p, const SplitValue& value) {
   return best;
 }
 
-// Every subset sum of p[from, to), unsorted, the empty sum first.
-void subsetSums(const std::vector<double>& p, int from, int to, std::vector<double>& sums) {
+// Every subset sum of p[from, to) in ascending order, the empty sum first. Each new trip's sums
+// are the old ones shifted by it, so one merge per trip keeps them sorted: O(2^h) instead of a
+// sort's O(2^h h), which was half of the bound's time. Every sum adds its trips in index order,
+// as the unsorted enumeration did, so the values are the same to the last bit.
+void sortedSubsetSums(const std::vector<double>& p, int from, int to, std::vector<double>& sums,
+                      std::vector<double>& scratch) {
   sums.assign(1, 0.0);
   for (int i = from; i < to; ++i) {
+    const double add = p[i];
+    scratch.resize(2 * sums.size());
+    std::size_t a = 0, b = 0, out = 0;
     const std::size_t n = sums.size();
-    for (std::size_t j = 0; j < n; ++j) sums.push_back(sums[j] + p[i]);
+    while (a < n && b < n) {
+      const double shifted = sums[b] + add;
+      scratch[out++] = sums[a] <= shifted ? sums[a++] : (++b, shifted);
+    }
+    while (a < n) scratch[out++] = sums[a++];
+    while (b < n) scratch[out++] = sums[b++] + add;
+    sums.swap(scratch);
   }
 }
 
 double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value) {
   const int m = static_cast<int>(p.size()), h = m / 2;
-  thread_local std::vector<double> left, right;
-  subsetSums(p, 0, h, left);
-  subsetSums(p, h, m, right);
-  std::sort(right.begin(), right.end());
+  thread_local std::vector<double> left, right, scratch;
+  sortedSubsetSums(p, 0, h, left, scratch);
+  sortedSubsetSums(p, h, m, right, scratch);
   // The two minima of the value, as sums of robot a's trips.
   const double T = value.ra + value.rb + value.total;
   const double targets[2] = {(T - value.drop) / 2 - value.ra, (T + value.drop) / 2 - value.ra};
   double best = std::numeric_limits<double>::infinity();
-  for (double s1 : left)
-    for (double t : targets) {
-      const auto it = std::lower_bound(right.begin(), right.end(), t - s1);
-      if (it != right.end()) best = std::min(best, value(s1 + *it));
-      if (it != right.begin()) best = std::min(best, value(s1 + *std::prev(it)));
+  for (double t : targets) {
+    // For each left sum s1 the right sums next to t - s1. The left sums ascend, so t - s1
+    // descends and the first right sum >= t - s1 (what std::lower_bound finds) only moves left:
+    // one pass over both lists instead of a binary search per left sum.
+    std::size_t j = right.size();
+    for (double s1 : left) {
+      const double want = t - s1;
+      while (j > 0 && right[j - 1] >= want) --j;
+      if (j < right.size()) best = std::min(best, value(s1 + right[j]));
+      if (j > 0) best = std::min(best, value(s1 + right[j - 1]));
     }
+  }
   // The empty and the full split were valued as two-sided splits, which is never below their
   // one-sided value (counted by the caller), so the least value is unchanged.
   return best;

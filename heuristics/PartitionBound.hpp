@@ -8,8 +8,8 @@
 //            = max(x, y, min(x, y) + drop)     otherwise, at an exit of capacity 1 (the two last
 //                                              drops do not overlap), max(x, y) at a wider one.
 // It enumerates every split for |U| <= 12 and meets in the middle above (2^(|U|/2) sums each
-// side, a binary search per left sum: the value is least next to x = (T -+ drop) / 2,
-// T = r_a + r_b + sum p), so A* applies it lazily (when a state reaches the top of its open
+// side, generated in sorted order and scanned once per target: the value is least next to
+// x = (T -+ drop) / 2, T = r_a + r_b + sum p), so A* applies it lazily (when a state reaches the top of its open
 // list, not when it is generated) and only for |U| <= kMaxObjects.
 #pragma once
 #include "heuristics/LowerBounds.hpp"

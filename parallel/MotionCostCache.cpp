@@ -10,6 +10,12 @@
 //  - reachable answers, in "levels": one per distinct care mask (the ellipse masks take at most
 //    n + 1 values per object), each a concurrent map (S & care) -> answer.
 // Two threads may compute the same miss at once; both answers are equal, the first one kept.
+// In front of both, each thread keeps a direct-mapped memo of exact queries (o, S) -> answer: a
+// search asks the same (o, S) again and again (every state with the same unassigned set asks it
+// for each object), and walking the certificate list and one hash probe per level for each of
+// them was most of the hit path's cost. Answers never move or die before their cache, and each
+// cache has a serial number that the memo checks, so an entry can never point into another
+// (or a destroyed) cache.
 #include "parallel/MotionCostCache.hpp"
 
 #include <tbb/concurrent_unordered_map.h>
@@ -43,6 +49,16 @@ const Blocked* findBlocked(const Blocked* head, const ObjectSet& present) {
   return nullptr;
 }
 
+struct MemoEntry {
+  std::uint64_t cache = 0;   // the serial of the cache the answer belongs to; 0: empty
+  int object = -1;
+  ObjectSet present;
+  const MotionResult* answer = nullptr;
+};
+constexpr std::size_t kMemoSlots = std::size_t{1} << 13;  // about 450 KiB per thread
+
+std::atomic<std::uint64_t> nextSerial{1};
+
 struct ObjectLevels {
   std::atomic<const Level*> head{nullptr};
   std::atomic<const Blocked*> blocked{nullptr};
@@ -52,7 +68,7 @@ struct ObjectLevels {
 }  // namespace
 
 struct MotionCostCache::Impl {
-  explicit Impl(int n) : per_object(n) {}
+  explicit Impl(int n) : per_object(n), serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {}
   ~Impl() {
     for (ObjectLevels& levels : per_object) {
       for (const Level* l = levels.head.load(); l;) {
@@ -104,7 +120,11 @@ struct MotionCostCache::Impl {
     return shard;
   }
 
+  // The shared structure's answer (no memo).
+  const MotionResult& lookup(const MotionOracle& oracle, int o, const ObjectSet& present);
+
   std::vector<ObjectLevels> per_object;
+  const std::uint64_t serial;  // unique per cache in this process (the memos' key)
   HitShard hits[kHitShards];
   std::atomic<std::uint64_t> misses{0}, miss_nanoseconds{0}, entries{0};
 };
@@ -115,29 +135,41 @@ MotionCostCache::MotionCostCache(const MotionOracle& oracle)
 MotionCostCache::~MotionCostCache() = default;
 
 const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
-  ObjectLevels& levels = impl_->per_object[o];
-  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+  thread_local std::vector<MemoEntry> memo(kMemoSlots);
+  MemoEntry& e = memo[(present.hash() ^ (static_cast<std::size_t>(o) * 0x9E3779B97F4A7C15ULL)) & (kMemoSlots - 1)];
+  if (e.cache == impl_->serial && e.object == o && e.present == present) {
     impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    return *e.answer;
+  }
+  const MotionResult& answer = impl_->lookup(oracle_, o, present);
+  e = {impl_->serial, o, present, &answer};
+  return answer;
+}
+
+const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, int o, const ObjectSet& present) {
+  ObjectLevels& levels = per_object[o];
+  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+    hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
     return b->answer;
   }
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto found = l->answers.find(present & l->care);
     if (found != l->answers.end()) {
-      impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+      hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
       return found->second;
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  MotionResult computed = oracle_.compute(o, present);
+  MotionResult computed = oracle.compute(o, present);
   const auto elapsed = std::chrono::steady_clock::now() - start;
-  impl_->misses.fetch_add(1, std::memory_order_relaxed);
-  impl_->miss_nanoseconds.fetch_add(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(), std::memory_order_relaxed);
-  if (!computed.reachable) return impl_->addBlocked(levels, present, std::move(computed));
-  const Level& level = impl_->levelFor(levels, computed.care);
+  misses.fetch_add(1, std::memory_order_relaxed);
+  miss_nanoseconds.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(),
+                             std::memory_order_relaxed);
+  if (!computed.reachable) return addBlocked(levels, present, std::move(computed));
+  const Level& level = levelFor(levels, computed.care);
   const ObjectSet key = present & computed.care;
   const auto [it, inserted] = level.answers.emplace(key, std::move(computed));
-  if (inserted) impl_->entries.fetch_add(1, std::memory_order_relaxed);
+  if (inserted) entries.fetch_add(1, std::memory_order_relaxed);
   return it->second;
 }
 

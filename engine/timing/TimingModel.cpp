@@ -24,7 +24,9 @@ TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, SeparationBook
 double TimingModel::earliestDropStart(const DecisionState& state, double t) const {
   const int capacity = instance_.exits.at(0).capacity;
   const double d = instance_.robot.drop_time;
-  std::vector<double> candidates{t};
+  // Reused across calls: this runs for every trip every planner times (A*: every successor).
+  thread_local std::vector<double> candidates;
+  candidates.assign(1, t);
   for (const auto& b : state.drops)
     if (b.end + kDropGap > t) candidates.push_back(b.end + kDropGap);
   std::sort(candidates.begin(), candidates.end());
@@ -46,7 +48,7 @@ double TimingModel::earliestDropStart(const DecisionState& state, double t) cons
 
 std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object,
                                             double depart, const ObjectSet& obstacles,
-                                            const std::vector<PendingLift>& crossed) const {
+                                            std::span<const PendingLift> crossed) const {
   const MotionResult& m = motion_.query(object, obstacles);
   if (!m.reachable) return std::nullopt;
   TripPlan tp;
@@ -56,7 +58,8 @@ std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robo
   tp.motion = &m;
   if (!crossed.empty()) {
     // Arc lengths of the path's vertices, to place each wait just before the footprint it waits for.
-    std::vector<double> vertexArc(m.path.size(), 0.0);
+    thread_local std::vector<double> vertexArc;
+    vertexArc.assign(m.path.size(), 0.0);
     for (std::size_t i = 1; i < m.path.size(); ++i)
       vertexArc[i] = vertexArc[i - 1] + (m.path[i] - m.path[i - 1]).norm();
     const double footprint = instance_.robot.radius * (1 + 1e-6) + 1e-9;
@@ -71,17 +74,27 @@ std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robo
     }
     std::sort(tp.waits.begin(), tp.waits.end(), [](auto& a, auto& b) { return a.arc < b.arc; });
   }
-  finishTiming(state, tp, outboundGeometry(m.path, tp.waits));
+  finishTiming(state, tp);
   return tp;
 }
 
-void TimingModel::finishTiming(const DecisionState& state, TripPlan& tp, const OutboundGeometry& g) const {
+void TimingModel::finishTiming(const DecisionState& state, TripPlan& tp) const {
   // The return retraces exactly the points materialize() will write (wait points included), so
-  // the arrival home computed here is the one in the file, to the last bit.
+  // the arrival home computed here is the one in the file, to the last bit. Most trips wait for
+  // nothing: they walk the path itself, without the allocations of an OutboundGeometry (those
+  // were a tenth of A*'s time per expansion).
   const double v = instance_.robot.max_speed;
-  tp.arrive = walkOut(g, tp.depart, v, tp.waits, [](const Vec2&, double) {});
-  tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
-  tp.home = walkBack(g.points, tp.lift, v, [](const Vec2&, double) {});
+  const auto& path = tp.motion->path;
+  if (tp.waits.empty()) {
+    tp.arrive = walkOutUnwaited(path, tp.depart, v);
+    tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
+    tp.home = walkBack(path, tp.lift, v, [](const Vec2&, double) {});
+  } else {
+    const OutboundGeometry g = outboundGeometry(path, tp.waits);
+    tp.arrive = walkOut(g, tp.depart, v, tp.waits, [](const Vec2&, double) {});
+    tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
+    tp.home = walkBack(g.points, tp.lift, v, [](const Vec2&, double) {});
+  }
   tp.drop_start = earliestDropStart(state, tp.home);
   tp.drop_end = tp.drop_start + instance_.robot.drop_time;
 }
@@ -91,21 +104,23 @@ void TimingModel::separate(const DecisionState& state, TripPlan& tp) const {
   tp.depart = timing.depart;
   tp.waits = timing.waits;
   tp.lift = timing.lift;
-  finishTiming(state, tp, outboundGeometry(tp.motion->path, tp.waits));
+  finishTiming(state, tp);
 }
 
 std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot, int object) const {
   const double t0 = state.release[robot];
-  std::vector<PendingLift> standing;  // assigned objects not yet lifted at departure
+  // Assigned objects not yet lifted at departure. Reused across calls (A* plans every successor);
+  // nothing below plan() waits on TBB, so no other task can run on this thread and reuse it.
+  thread_local std::vector<PendingLift> standing;
+  standing.clear();
   for (const auto& p : state.pending)
     if (p.lift > t0) standing.push_back(p);
   std::sort(standing.begin(), standing.end(), [](auto& a, auto& b) { return a.lift < b.lift; });
 
   if (!lookahead_) {
     // Depart at the first instant the object is reachable among the objects standing then.
-    std::vector<double> times{t0};
-    for (const auto& p : standing) times.push_back(p.lift);
-    for (double t : times) {
+    for (std::size_t i = 0; i <= standing.size(); ++i) {
+      const double t = i == 0 ? t0 : standing[i - 1].lift;
       if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {})) {
         if (separation_) separate(state, *tp);
         return tp;
@@ -118,8 +133,7 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
   for (std::size_t i = 0; i <= standing.size(); ++i) {
     ObjectSet obstacles = state.unassigned;
     for (std::size_t j = i; j < standing.size(); ++j) obstacles.set(standing[j].object);
-    const std::vector<PendingLift> crossed(standing.begin(), standing.begin() + i);
-    auto tp = planAt(state, robot, object, t0, obstacles, crossed);
+    auto tp = planAt(state, robot, object, t0, obstacles, std::span(standing).first(i));
     if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);
   }
   // The separated trip keeps the path of the best unseparated choice; only its timing changes.

@@ -16,6 +16,7 @@
 // tree, because the booked trajectories are history that DecisionState does not hold.
 #pragma once
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "engine/motion/MotionResult.hpp"
@@ -64,11 +65,10 @@ class TimingModel {
 
  private:
   std::optional<TripPlan> planAt(const DecisionState& state, int robot, int object, double depart,
-                                 const ObjectSet& obstacles,
-                                 const std::vector<PendingLift>& crossed) const;
+                                 const ObjectSet& obstacles, std::span<const PendingLift> crossed) const;
 
   // Arrival, lift, home and drop of a trip whose departure and waits are set.
-  void finishTiming(const DecisionState& state, TripPlan& tp, const OutboundGeometry& g) const;
+  void finishTiming(const DecisionState& state, TripPlan& tp) const;
   void separate(const DecisionState& state, TripPlan& tp) const;
 
   const Instance& instance_;

@@ -76,6 +76,15 @@ double walkOut(const OutboundGeometry& g, double depart, double v, const std::ve
   return t;
 }
 
+// The outbound walk of a trip without waits, straight along `path`: the same arrival as walkOut
+// over outboundGeometry(path, {}) to the last bit (that geometry only merges repeated vertices,
+// and advance() over a zero length returns its start exactly), without building the geometry.
+inline double walkOutUnwaited(const std::vector<Vec2>& path, double depart, double v) {
+  double t = depart;
+  for (std::size_t j = 1; j < path.size(); ++j) t = advance(t, (path[j] - path[j - 1]).norm(), v);
+  return t;
+}
+
 // The return leg: the outbound points in reverse order, at top speed from `lift`.
 template <class Emit>
 double walkBack(const std::vector<Vec2>& points, double lift, double v, Emit&& emit) {
