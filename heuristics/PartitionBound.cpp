@@ -9,8 +9,10 @@
 namespace mrcr {
 namespace {
 
-// Up to this many objects every split is enumerated (Gray code); above, meet in the middle.
-constexpr int kEnumerateAll = 12;
+// Up to this many objects every split is enumerated (Gray code); above, meet in the middle, whose
+// 2 * 2^(m/2) sorted sums cost less than the 2^m splits from 7 objects on (at 12 the enumeration
+// was a quarter of A*'s time per expansion).
+constexpr int kEnumerateAll = 6;
 
 // The value of a split whose robot a takes trips summing to `sumA`: see the header. x + y = T is
 // fixed, so as a function of x it falls to (T - drop) / 2, rises to T / 2, falls to (T + drop) / 2

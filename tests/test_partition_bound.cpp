@@ -1,5 +1,5 @@
 // The two-robot partition bound (heuristics/PartitionBound): equal to the least
-// split value over every split, by brute force, for both of its algorithms (every split up to 12
+// split value over every split, by brute force, for both of its algorithms (every split up to 6
 // objects, meet in the middle above), and never above the makespan of a plan.
 #include <catch2/catch.hpp>
 

@@ -64,6 +64,32 @@ TEST_CASE("StateCodec: decode(encode(s)) is s with its releases sorted", "[searc
   }
 }
 
+TEST_CASE("StateCodec: with the drop time, drop ends are derived, to the last bit", "[search]") {
+  const Instance in = test::randomRoom(8, 3);
+  MotionOracle oracle(in);
+  MotionCostCache cache(oracle);
+  const TimingModel model(cache, true);
+  const StateCodec full(3, in.size()), compact(3, in.size(), in.robot.drop_time);
+  for (int assign = 1; assign <= 5; ++assign) {
+    DecisionState s = advanced(model, 3, assign);
+    if (s.drops.empty()) continue;  // every drop already behind every robot
+    DecisionState sorted = s;
+    std::sort(sorted.release.begin(), sorted.release.end());
+    DecisionState back;
+    const auto words = encoded(compact, s);
+    CHECK(words.size() + s.drops.size() == encoded(full, s).size());
+    compact.decode(words.data(), back);
+    CHECK(back == sorted);
+    // A drop whose end is not start + drop time (none the timing model books) keeps its end.
+    s.drops.back().end += 0.5;
+    sorted.drops.back().end += 0.5;
+    const auto odd = encoded(compact, s);
+    CHECK(odd != words);
+    compact.decode(odd.data(), back);
+    CHECK(back == sorted);
+  }
+}
+
 TEST_CASE("StateCodec: robot permutations encode equal, different states differ", "[search]") {
   const Instance in = test::randomRoom(7, 11);
   MotionOracle oracle(in);

@@ -104,7 +104,7 @@ class AStarPlanner final : public Planner {
     const SearchHeuristic heuristic = makeHeuristic(opt.heuristic, bounds);
     const TimingModel model(problem.motion, request.lookahead);
     const DecisionSuccessors successors(model);
-    const StateCodec codec(request.robots, problem.instance.size());
+    const StateCodec codec(request.robots, problem.instance.size(), problem.instance.robot.drop_time);
     const DecisionState root = DecisionState::initial(request.robots, problem.instance.size());
 
     SolveResult result;

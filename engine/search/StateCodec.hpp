@@ -7,12 +7,17 @@
 // DecisionState::nextRobot() on the real states gives the same trips to the last bit.
 // Layout (64-bit words; doubles as their bit patterns, so equality is exact):
 //   [unassigned: ceil(n/64) words][release: k words, ascending][makespan]
-//   [#pending | #drops << 32][pending: object, lift]...[drops: start, end]...
+//   [lanes: 16-bit fields, four per word: #pending, #drops | explicit-ends flag << 15, then the
+//    pending objects][pending lifts][drop starts][drop ends, only with the flag]
+// Compact because A*'s memory is its states: an object index takes 16 bits, not a word, and a
+// drop's end is not stored when it is start + drop time (every drop the timing model books;
+// recomputing it gives the same bits), which made a typical state about a third smaller.
 #pragma once
 #include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "engine/timing/DecisionState.hpp"
@@ -21,7 +26,10 @@ namespace mrcr {
 
 class StateCodec {
  public:
-  StateCodec(int robots, int objects) : robots_(robots), objects_(objects), setWords_((objects + 63) / 64) {}
+  // `dropTime`: the instance's drop duration (Robot::drop_time), so that drop ends equal to
+  // start + dropTime need not be stored; NaN (the default) stores every end.
+  StateCodec(int robots, int objects, double dropTime = std::numeric_limits<double>::quiet_NaN())
+      : robots_(robots), objects_(objects), setWords_((objects + 63) / 64), dropTime_(dropTime) {}
 
   int robots() const { return robots_; }
   int objects() const { return objects_; }
@@ -35,15 +43,18 @@ class StateCodec {
     // Releases are non-negative doubles, whose bit patterns order like their values.
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(releaseAt), out.end());
     out.push_back(std::bit_cast<std::uint64_t>(s.makespan));
-    out.push_back(s.pending.size() | (std::uint64_t{s.drops.size()} << 32));
-    for (const auto& p : s.pending) {
-      out.push_back(static_cast<std::uint64_t>(p.object));
-      out.push_back(std::bit_cast<std::uint64_t>(p.lift));
-    }
-    for (const auto& d : s.drops) {
-      out.push_back(std::bit_cast<std::uint64_t>(d.start));
-      out.push_back(std::bit_cast<std::uint64_t>(d.end));
-    }
+    bool explicitEnds = false;
+    for (const auto& d : s.drops) explicitEnds = explicitEnds || !(d.end == d.start + dropTime_);
+    const std::size_t lanesAt = out.size();
+    out.resize(lanesAt + laneWords(s.pending.size()), 0);
+    auto lane = [&](std::size_t i, std::uint64_t v) { out[lanesAt + i / 4] |= v << (16 * (i % 4)); };
+    lane(0, s.pending.size());
+    lane(1, s.drops.size() | (std::uint64_t{explicitEnds} << 15));
+    for (std::size_t i = 0; i < s.pending.size(); ++i) lane(2 + i, static_cast<std::uint64_t>(s.pending[i].object));
+    for (const auto& p : s.pending) out.push_back(std::bit_cast<std::uint64_t>(p.lift));
+    for (const auto& d : s.drops) out.push_back(std::bit_cast<std::uint64_t>(d.start));
+    if (explicitEnds)
+      for (const auto& d : s.drops) out.push_back(std::bit_cast<std::uint64_t>(d.end));
     return out.size() - start;
   }
 
@@ -54,17 +65,17 @@ class StateCodec {
     s.release.resize(robots_);
     for (int r = 0; r < robots_; ++r) s.release[r] = std::bit_cast<double>(*words++);
     s.makespan = std::bit_cast<double>(*words++);
-    const std::uint64_t counts = *words++;
-    s.pending.resize(counts & 0xFFFFFFFFu);
-    s.drops.resize(counts >> 32);
-    for (auto& p : s.pending) {
-      p.object = static_cast<int>(*words++);
-      p.lift = std::bit_cast<double>(*words++);
-    }
-    for (auto& d : s.drops) {
-      d.start = std::bit_cast<double>(*words++);
-      d.end = std::bit_cast<double>(*words++);
-    }
+    const std::uint64_t* lanes = words;
+    auto lane = [lanes](std::size_t i) { return (lanes[i / 4] >> (16 * (i % 4))) & 0xFFFFu; };
+    const std::uint64_t drops = lane(1);
+    const bool explicitEnds = (drops >> 15) != 0;
+    s.pending.resize(lane(0));
+    s.drops.resize(drops & 0x7FFFu);
+    for (std::size_t i = 0; i < s.pending.size(); ++i) s.pending[i].object = static_cast<int>(lane(2 + i));
+    words += laneWords(s.pending.size());
+    for (auto& p : s.pending) p.lift = std::bit_cast<double>(*words++);
+    for (auto& d : s.drops) d.start = std::bit_cast<double>(*words++);
+    for (auto& d : s.drops) d.end = explicitEnds ? std::bit_cast<double>(*words++) : d.start + dropTime_;
   }
 
   // Cheap facts read straight from an encoding (open-list tie-breaking).
@@ -99,6 +110,10 @@ class StateCodec {
   int robots_;
   int objects_;
   int setWords_;
+  double dropTime_;
+
+  // Words of 16-bit lanes for the two counts and `pending` objects.
+  static std::size_t laneWords(std::size_t pending) { return (2 + pending + 3) / 4; }
 };
 
 }  // namespace mrcr
