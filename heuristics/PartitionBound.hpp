@@ -9,13 +9,13 @@
 //                                              drops do not overlap), max(x, y) at a wider one.
 // It enumerates every split for |U| <= 6 and meets in the middle above (2^(|U|/2) sums each
 // side, generated in sorted order and scanned once per target: the value is least next to
-// x = (T -+ drop) / 2, T = r_a + r_b + sum p), so A* applies it lazily (when a state reaches the top of its open
-// list, not when it is generated) and only for |U| <= kMaxObjects = 16. Above that the subset sums
-// are so dense that the best split is within milliseconds of the even share remaining() already
-// charges ((T + drop) / 2), while the cost grows as 2^(|U|/2): on scattered-n25-s1 the bound at
-// 30 objects made A* three times slower per expansion for no measurable gain in f (its
-// lower bound after 5 s agreed to 1e-4 s; scattered-n22-s1 proved with 99 303 expansions
-// against 99 446 at 16).
+// x = (T -+ drop) / 2, T = r_a + r_b + sum p), so A* applies it lazily (when a state reaches the
+// top of its open list, not when it is generated) and only for |U| <= kMaxObjects = 16. Above
+// that the subset sums are so dense that the best split is within milliseconds of the even share
+// remaining() already charges ((T + drop) / 2), while the cost grows as 2^(|U|/2): on
+// scattered-n25-s1 the bound up to 30 objects made A* three times slower per expansion for no
+// measurable gain in f (its lower bound after 5 s agreed to 1e-4 s), and scattered-n22-s1
+// proved with 99 303 expansions with it against 99 446 without it above 16.
 #pragma once
 #include "heuristics/LowerBounds.hpp"
 
