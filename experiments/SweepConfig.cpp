@@ -18,7 +18,7 @@ FamilySpec parseFamily(const ConfigField& f) {
   f.requireObject({"kind", "objects", "seeds", "exit"});
   FamilySpec family;
   family.kind = f["kind"].choice({"cluttered", "scattered", "pile"});
-  family.objects = f["objects"].integerList(1, kMaxObjects);  // as `mrcr generate --objects`
+  family.objects = f["objects"].integerList(1);  // as `mrcr generate --objects`
   family.seeds = f["seeds"].integerList(0);
   family.exits = f.has("exit") ? f["exit"].choices({"narrow", "wide"})
                                : std::vector<std::string>{"narrow"};

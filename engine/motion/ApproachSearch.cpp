@@ -3,6 +3,11 @@
 // and edges exist only if their masks miss the present set, neighbours are generated only for the
 // few vertices actually settled, the goal is a region whose candidates are produced while settling
 // (not a vertex), and the search stops as soon as no open vertex can beat the best candidate.
+// Edges are evaluated lazily: an edge enters the open list untested and its segment is tested
+// only when it is popped (with n in the thousands most relaxed edges are never popped, and the
+// segment test is the one costly step). So a vertex may sit in the open list several times; the
+// first entry popped whose edge is free settles it with its shortest distance (the key is a
+// consistent lower bound, so a shorter free route would have been popped first).
 #include "engine/motion/ApproachSearch.hpp"
 
 #include <algorithm>
@@ -13,28 +18,27 @@ namespace mrcr {
 
 namespace {
 
-// Per-thread buffers reused across queries; `stamp` marks which entries belong to this query.
+// Per-thread buffers reused across queries; `stamp` marks the vertices this query settled.
 struct Scratch {
-  std::vector<double> dist;
   std::vector<int> parent;
   std::vector<std::uint64_t> stamp;
   std::uint64_t query = 0;
   void reset(int n) {
-    if (static_cast<int>(dist.size()) < n) {
-      dist.resize(n);
+    if (static_cast<int>(parent.size()) < n) {
       parent.resize(n);
       stamp.resize(n, 0);
     }
     ++query;
   }
-  double distance(int v) const { return stamp[v] == query ? dist[v] : std::numeric_limits<double>::infinity(); }
-  void set(int v, double d, int p) { dist[v] = d; parent[v] = p; stamp[v] = query; }
+  bool settled(int v) const { return stamp[v] == query; }
+  void settle(int v, int p) { parent[v] = p; stamp[v] = query; }
 };
 
 struct Open {
   double key;   // dist + lower bound of the rest
   double dist;
   int vertex;
+  int parent;   // the edge parent -> vertex is tested when popped
   bool operator>(const Open& o) const { return key > o.key; }
 };
 
@@ -60,8 +64,7 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
   heap_storage.reserve(64);
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open(std::greater<>{}, std::move(heap_storage));
   Candidate best;
-  scratch.set(home, 0.0, -1);
-  open.push({target.remainingLowerBound(graph.vertex(home).position), 0.0, home});
+  open.push({target.remainingLowerBound(graph.vertex(home).position), 0.0, home, -1});
 
   while (!open.empty()) {
     const Open top = open.top();
@@ -69,7 +72,10 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
     if (top.key >= best.length) break;  // every later candidate is at least top.key long
     const int u = top.vertex;
     const double du = top.dist;
-    if (du > scratch.distance(u)) continue;  // superseded by a shorter route
+    if (scratch.settled(u)) continue;  // settled by a shorter route
+    if (top.parent >= 0 && !graph.segmentFree(graph.vertex(top.parent).position, graph.vertex(u).position, present))
+      continue;
+    scratch.settle(u, top.parent);
     result.settled.push_back(u);
     const Vec2& pu = graph.vertex(u).position;
 
@@ -100,10 +106,11 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
         best.offer(l, u, s.position);
     }
     for (const VisibilityGraph::Edge& e : graph.edgesFrom(u)) {
+      if (scratch.settled(e.to) || !graph.usable(e.to, present)) continue;
       const double dw = du + e.length;
-      if (dw >= scratch.distance(e.to) || e.blockers.intersects(present) || !graph.usable(e.to, present)) continue;
-      scratch.set(e.to, dw, u);
-      open.push({dw + target.remainingLowerBound(graph.vertex(e.to).position), dw, e.to});
+      const double key = dw + target.remainingLowerBound(graph.vertex(e.to).position);
+      if (key >= best.length) continue;  // could never be popped
+      open.push({key, dw, e.to, u});
     }
   }
 

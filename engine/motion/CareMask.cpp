@@ -24,35 +24,40 @@ double ladderRung(double length) {
 
 }  // namespace
 
-ReachableCare::ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach) {
-  const Vec2 home = instance.home();
-  const int n = instance.size();
-  per_object_.resize(n);
-  for (int o = 0; o < n; ++o) {
-    PerObject& p = per_object_[o];
-    const Vec2 c_o = instance.objects[o].center;
-    p.focus_slack = OrientedRect(instance.objects[o]).halfDiagonal() + grasp_reach;
-    std::vector<std::pair<double, int>> keyed;
-    for (int j = 0; j < n; ++j) {
-      if (j == o) continue;
-      const ConvexPolygon& poly = graph.polygon(j);
-      const Vec2& c = poly.boundingCenter();
-      keyed.emplace_back((c - home).norm() + (c - c_o).norm() - 2 * poly.boundingRadius(), j);
-    }
-    std::sort(keyed.begin(), keyed.end());
-    p.prefix.emplace_back();
-    for (const auto& [key, j] : keyed) {
-      p.keys.push_back(key);
-      p.prefix.push_back(p.prefix.back().with(j));
-    }
+ReachableCare::ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach)
+    : instance_(instance),
+      graph_(graph),
+      grasp_reach_(grasp_reach),
+      per_object_(instance.size()),
+      built_(std::make_unique<std::once_flag[]>(instance.size())) {}
+
+void ReachableCare::build(int o) const {
+  const Vec2 home = instance_.home();
+  PerObject& p = per_object_[o];
+  const Vec2 c_o = instance_.objects[o].center;
+  p.focus_slack = OrientedRect(instance_.objects[o]).halfDiagonal() + grasp_reach_;
+  std::vector<std::pair<double, int>> keyed;
+  for (int j = 0; j < instance_.size(); ++j) {
+    if (j == o) continue;
+    const ConvexPolygon& poly = graph_.polygon(j);
+    const Vec2& c = poly.boundingCenter();
+    keyed.emplace_back((c - home).norm() + (c - c_o).norm() - 2 * poly.boundingRadius(), j);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (const auto& [key, j] : keyed) {
+    p.keys.push_back(key);
+    p.objects.push_back(j);
   }
 }
 
 ObjectSet ReachableCare::careFor(int o, double length) const {
+  std::call_once(built_[o], [&] { build(o); });
   const PerObject& p = per_object_[o];
   const double bound = ladderRung(length) + p.focus_slack;
   const auto count = std::upper_bound(p.keys.begin(), p.keys.end(), bound) - p.keys.begin();
-  return p.prefix[count];
+  ObjectSet care;
+  for (std::ptrdiff_t k = 0; k < count; ++k) care.set(p.objects[k]);
+  return care;
 }
 
 namespace {
@@ -64,15 +69,22 @@ bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
     if ((c.array() < box_lo.array() - kCertificateTolerance).any() ||
         (c.array() > box_hi.array() + kCertificateTolerance).any())
       return false;
-    bool covered = false;
-    present.forEach([&](int k) { covered = covered || graph.polygon(k).containsStrictly(c, kCertificateTolerance); });
-    if (covered) return false;
+    if (VisibilityGraph::anyPresent(graph.coveringObjects(c, kCertificateTolerance), present)) return false;
     for (int u : settled)
       if (graph.segmentFree(graph.vertex(u).position, c, present, kCertificateTolerance)) return true;
     return false;
   };
   const ConvexPolygon& pj = graph.polygon(j);
   const auto& vj = pj.vertices();
+  // The present polygons whose edges may cross pj's: those whose boxes meet pj's box.
+  Vec2 lo = vj.front(), hi = vj.front();
+  for (const Vec2& v : vj) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  std::vector<int> near;
+  graph.polygonsNear(lo, hi, near);
+  std::erase_if(near, [&](int k) { return k == j || !present.test(k); });
   for (int i = 0; i < pj.size(); ++i) {
     const Vec2& a = vj[i];
     const Vec2 d = vj[(i + 1) % pj.size()] - a;
@@ -86,11 +98,10 @@ bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
     }
     // Crossings with the edges of overlapping present polygons.
     bool seen = false;
-    present.forEach([&](int k) {
+    for (int k : near) {
       const ConvexPolygon& pk = graph.polygon(k);
-      if (seen || k == j ||
-          (pk.boundingCenter() - pj.boundingCenter()).norm() > pk.boundingRadius() + pj.boundingRadius())
-        return;
+      if (seen || (pk.boundingCenter() - pj.boundingCenter()).norm() > pk.boundingRadius() + pj.boundingRadius())
+        continue;
       const auto& vk = pk.vertices();
       for (int m = 0; m < pk.size() && !seen; ++m) {
         const Vec2& p = vk[m];
@@ -101,7 +112,7 @@ bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
         if (t >= -1e-9 && t <= 1 + 1e-9 && s >= -1e-9 && s <= 1 + 1e-9)
           seen = corner_seen(a + std::clamp(t, 0.0, 1.0) * d);
       }
-    });
+    }
     if (seen) return true;
   }
   return false;
@@ -112,7 +123,12 @@ bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
 ObjectSet unreachableCertificate(const VisibilityGraph& graph, const ObjectSet& present,
                                  const std::vector<int>& settled, int o) {
   const int home = graph.homeVertex();
-  if (!graph.usable(home, present)) return (graph.vertex(home).covered_by & present).without(o);
+  if (!graph.usable(home, present)) {
+    ObjectSet covering;
+    for (int j : graph.vertex(home).covered_by)
+      if (j != o && present.test(j)) covering.set(j);
+    return covering;
+  }
   ObjectSet certificate;
   for (int v : settled)
     if (graph.vertex(v).owner >= 0) certificate.set(graph.vertex(v).owner);

@@ -23,7 +23,12 @@
 // the box edge); it is in B iff such a corner is seen from a settled vertex (the last bend of a
 // shortest path to it). These tests use a tolerance 100x wider than the search's, so doubtful
 // cases go into B, which is always safe.
+// Scale: the per-object key lists are built on first use (a query for o), and a mask is built from
+// its sorted key list rather than kept as n prefix masks per object, which at n = 2000 were
+// gigabytes. The certificate's neighbour and freedom tests go through the PolygonIndex.
 #pragma once
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "engine/motion/VisibilityGraph.hpp"
@@ -34,16 +39,22 @@ class ReachableCare {
  public:
   // `grasp_reach`: r + g, the farthest a grasp point can be from its rectangle.
   ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach);
-  // The care mask of a reachable answer of length `length` for object o.
+  // The care mask of a reachable answer of length `length` for object o. Thread-safe.
   ObjectSet careFor(int o, double length) const;
 
  private:
   struct PerObject {
     double focus_slack = 0;       // R_o
     std::vector<double> keys;     // sorted: |c_j - home| + |c_j - c_o| - 2 rho_j
-    std::vector<ObjectSet> prefix;  // prefix[k] = the objects of the first k keys
+    std::vector<int> objects;     // objects[k]: the j of keys[k]
   };
-  std::vector<PerObject> per_object_;
+  void build(int o) const;
+
+  const Instance& instance_;
+  const VisibilityGraph& graph_;
+  double grasp_reach_;
+  mutable std::vector<PerObject> per_object_;
+  mutable std::unique_ptr<std::once_flag[]> built_;
 };
 
 // B of an unreachable answer; `settled` are all vertices reachable from home in `present`.

@@ -1,6 +1,8 @@
 // GraspTarget: the grasp band and its fixed samples (paper Sec. II-B).
 #include "engine/motion/GraspTarget.hpp"
 
+#include <algorithm>
+
 namespace mrcr {
 
 GraspTarget::GraspTarget(const Object& object, int self, double inner, double outer, int samples_per_side,
@@ -28,8 +30,12 @@ GraspTarget::GraspTarget(const Object& object, int self, double inner, double ou
     for (double t : {t0, t1})
       if (t >= 0 && t <= 1) out.push_back(a + t * (b - a));
   };
+  // The curve lies within `reach` of the centre, so polygons whose box misses that square cannot
+  // cross it; ascending indices keep the candidates in the order of an exhaustive loop.
   const double reach = rect_.halfDiagonal() + outer_;
-  for (int j = 0; j < graph.objectCount(); ++j) {
+  std::vector<int> near;
+  graph.polygonsNear(rect_.center() - Vec2(reach, reach), rect_.center() + Vec2(reach, reach), near);
+  for (int j : near) {
     const ConvexPolygon& p = graph.polygon(j);
     if (j == self || (p.boundingCenter() - rect_.center()).norm() > p.boundingRadius() + reach) continue;
     for (int i = 0; i < p.size(); ++i) crossings(p.vertices()[i], p.vertices()[(i + 1) % p.size()], world);
@@ -52,7 +58,8 @@ GraspTarget::GraspTarget(const Object& object, int self, double inner, double ou
     s.position = w;
     s.in_free_box = graph.inFreeBox(s.position);
     s.covered_by = graph.coveringObjects(s.position);
-    if (s.in_free_box && !s.covered_by.test(self)) samples_.push_back(s);
+    if (s.in_free_box && std::find(s.covered_by.begin(), s.covered_by.end(), self) == s.covered_by.end())
+      samples_.push_back(std::move(s));
   }
 }
 

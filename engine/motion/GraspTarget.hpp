@@ -45,11 +45,11 @@ class GraspTarget {
   struct Sample {
     Vec2 position{0, 0};
     bool in_free_box = false;
-    ObjectSet covered_by;  // objects whose polygon strictly contains the sample
+    std::vector<int> covered_by;  // objects whose polygon strictly contains the sample
   };
   const std::vector<Sample>& samples() const { return samples_; }
   static bool usable(const Sample& s, const ObjectSet& present) {
-    return s.in_free_box && !s.covered_by.intersects(present);
+    return s.in_free_box && !VisibilityGraph::anyPresent(s.covered_by, present);
   }
   const OrientedRect& rect() const { return rect_; }
   double outer() const { return outer_; }

@@ -17,7 +17,7 @@ struct MotionOracle::Impl {
   Impl(const Instance& inst, const OracleOptions& opts)
       : instance(inst),
         options(opts),
-        graph(inst, inst.robot.radius + opts.clearance_margin, opts.arc_segments),
+        graph(inst, inst.robot.radius + opts.clearance_margin, opts.arc_segments, !opts.spatial_index),
         care(inst, graph, inst.robot.radius + inst.robot.reach),
         minimal_length(std::make_unique<std::atomic<double>[]>(inst.size())) {
     const double inner = inst.robot.radius + opts.clearance_margin;

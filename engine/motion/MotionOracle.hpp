@@ -17,6 +17,9 @@ struct OracleOptions {
   int arc_segments = 6;            // polygon edges per 90 degrees of a rounded corner
   double clearance_margin = 1e-5;  // extra inflation (m) so rounding never lets clearance dip below r
   int grasp_samples_per_side = 5;  // fixed grasp candidates per rectangle side (plus corners)
+  // Point and segment tests through an R-tree of the polygons (PolygonIndex.hpp); false tests
+  // every polygon, the exhaustive computation the tests compare the indexed one against.
+  bool spatial_index = true;
 };
 
 class MotionOracle {

@@ -1,5 +1,9 @@
-// VisibilityGraph: static vertices, masks and lazily built bitangent edges (paper Sec. V).
+// VisibilityGraph: static vertices, covering lists and lazily built bitangent edges whose
+// freedom is tested lazily through the PolygonIndex (paper Sec. V).
 #include "engine/motion/VisibilityGraph.hpp"
+
+#include <algorithm>
+#include <optional>
 
 #include "engine/geometry/Inflation.hpp"
 
@@ -9,15 +13,27 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// tangentAt for d = p - x.position with |d| = norm given (the same arithmetic, so the same answer).
+bool tangentFor(const VisibilityGraph::Vertex& x, const Vec2& d, double norm) {
+  if (x.owner < 0) return true;
+  // Relative tolerance so that a segment running along an edge counts as tangent.
+  const double eps = 1e-12 * norm * x.edge_scale;
+  const double side_prev = cross(d, x.to_prev), side_next = cross(d, x.to_next);
+  return !((side_prev > eps && side_next < -eps) || (side_prev < -eps && side_next > eps));
+}
+
 }  // namespace
 
-VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments)
+VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments,
+                                 bool exhaustive)
     : box_lo_(instance.robot.radius, instance.robot.radius),
       box_hi_(instance.width - instance.robot.radius, instance.height - instance.robot.radius) {
   for (const Object& object : instance.objects)
     polygons_.emplace_back(inflatedRectangle(object, inflation_radius, arc_segments));
+  index_ = std::make_unique<PolygonIndex>(polygons_, exhaustive);
   for (int o = 0; o < objectCount(); ++o) {
     const int first = vertexCount(), k = polygons_[o].size();
+    first_vertex_.push_back(first);
     for (int i = 0; i < k; ++i) {
       Vertex v;
       v.position = polygons_[o].vertices()[i];
@@ -31,6 +47,11 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
   home.position = instance.home();
   vertices_.push_back(home);
   for (Vertex& v : vertices_) {
+    if (v.owner >= 0) {
+      v.to_prev = vertices_[v.prev].position - v.position;
+      v.to_next = vertices_[v.next].position - v.position;
+      v.edge_scale = std::max(v.to_prev.norm(), v.to_next.norm());
+    }
     v.in_free_box = inFreeBox(v.position);
     v.covered_by = coveringObjects(v.position);
   }
@@ -47,59 +68,90 @@ bool VisibilityGraph::inFreeBox(const Vec2& p) const {
   return p.x() >= box_lo_.x() && p.x() <= box_hi_.x() && p.y() >= box_lo_.y() && p.y() <= box_hi_.y();
 }
 
-ObjectSet VisibilityGraph::coveringObjects(const Vec2& p) const {
-  ObjectSet covering;
-  for (int j = 0; j < objectCount(); ++j)
-    if (polygons_[j].containsStrictly(p, kTolerance)) covering.set(j);
+std::vector<int> VisibilityGraph::coveringObjects(const Vec2& p, double tolerance) const {
+  std::vector<int> near;
+  index_->nearPoint(p, near);
+  std::vector<int> covering;
+  for (int j : near)
+    if (polygons_[j].containsStrictly(p, tolerance)) covering.push_back(j);
+  std::sort(covering.begin(), covering.end());
   return covering;
 }
 
 bool VisibilityGraph::pointFree(const Vec2& p, const ObjectSet& present) const {
   if (!inFreeBox(p)) return false;
-  bool free = true;
-  present.forEach([&](int j) { free = free && !polygons_[j].containsStrictly(p, kTolerance); });
-  return free;
+  thread_local std::vector<int> near;
+  index_->nearPoint(p, near);
+  for (int j : near)
+    if (present.test(j) && polygons_[j].containsStrictly(p, kTolerance)) return false;
+  return true;
 }
 
 bool VisibilityGraph::segmentFree(const Vec2& a, const Vec2& b, const ObjectSet& present,
                                   double tolerance) const {
-  bool free = true;
-  present.forEach([&](int j) { free = free && !polygons_[j].segmentEntersInterior(a, b, tolerance); });
-  return free;
+  return !index_->anyNearSegment(
+      a, b, [&](int j) { return present.test(j) && polygons_[j].segmentEntersInterior(a, b, tolerance); });
+}
+
+void VisibilityGraph::polygonsNear(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const {
+  index_->nearBox(lo, hi, out);
+  std::sort(out.begin(), out.end());
 }
 
 bool VisibilityGraph::tangentAt(int v, const Vec2& p) const {
   const Vertex& x = vertices_[v];
   if (x.owner < 0) return true;
   const Vec2 d = p - x.position;
-  const Vec2 to_prev = vertices_[x.prev].position - x.position;
-  const Vec2 to_next = vertices_[x.next].position - x.position;
-  // Relative tolerance so that a segment running along an edge counts as tangent.
-  const double eps = 1e-12 * d.norm() * std::max(to_prev.norm(), to_next.norm());
-  const double side_prev = cross(d, to_prev), side_next = cross(d, to_next);
-  return !((side_prev > eps && side_next < -eps) || (side_prev < -eps && side_next > eps));
+  return tangentFor(x, d, d.norm());
 }
 
-ObjectSet VisibilityGraph::blockersOf(const Vec2& a, const Vec2& b) const {
-  ObjectSet blockers;
-  for (int j = 0; j < objectCount(); ++j)
-    if (polygons_[j].segmentEntersInterior(a, b, kTolerance)) blockers.set(j);
-  return blockers;
+// Whether no vertex of polygon j can be an edge end seen from polygon vertex v: the line from v
+// to any point of j's bounding circle separates v's neighbours (it runs into the interior angle
+// of v's polygon, or its opposite) by more than `margin`, so tangentAt(v, .) fails for every
+// vertex of j. The margin (1 mm, plus a share for long lines and very unequal edges) is wider
+// than tangentAt's relative tolerance, so the skip never drops an edge; it leaves ~7% of the
+// polygons to test, where every vertex was tested before.
+struct VisibilityGraph::TangentCone {
+  explicit TangentCone(const Vertex& x)
+      : position(x.position),
+        prev_unit(x.to_prev.normalized()),
+        next_unit(x.to_next.normalized()),
+        ratio(x.edge_scale / std::min(x.to_prev.norm(), x.to_next.norm())) {}
+  Vec2 position, prev_unit, next_unit;
+  double ratio;  // longer over shorter neighbouring edge
+};
+
+bool VisibilityGraph::cannotBeTangent(const TangentCone& cone, int j) const {
+  constexpr double margin = 1e-3;
+  const Vec2 c = polygons_[j].boundingCenter() - cone.position;
+  const double radius = polygons_[j].boundingRadius();
+  const double reach = radius + (margin + 1e-11 * (c.norm() + radius) * cone.ratio);
+  const double left_of_next = cross(cone.next_unit, c), left_of_prev = cross(cone.prev_unit, c);
+  return (left_of_next > reach && -left_of_prev > reach) || (-left_of_next > reach && left_of_prev > reach);
 }
 
 std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
   const Vertex& from = vertices_[v];
   std::vector<Edge> edges;
   if (!from.in_free_box) return edges;
+  const std::optional<TangentCone> cone = from.owner >= 0 ? std::optional<TangentCone>(from) : std::nullopt;
   for (int w = 0; w < homeVertex(); ++w) {
     const Vertex& to = vertices_[w];
+    // Whole polygons first (same order of edges as testing every vertex).
+    if (cone && to.owner != from.owner && w == first_vertex_[to.owner] && cannotBeTangent(*cone, to.owner)) {
+      w += polygons_[to.owner].size() - 1;
+      continue;
+    }
     if (w == v || !to.in_free_box) continue;
     // Two vertices of one polygon see each other only along an edge of it.
     if (to.owner == from.owner && w != from.prev && w != from.next) continue;
-    if (!tangentAt(v, to.position) || !tangentAt(w, from.position)) continue;
-    const ObjectSet blockers = blockersOf(from.position, to.position);
-    if (blockers.test(to.owner) || (from.owner >= 0 && blockers.test(from.owner))) continue;
-    edges.push_back({w, (to.position - from.position).norm(), blockers});
+    const Vec2 out = to.position - from.position, back = from.position - to.position;
+    const double length = out.norm();
+    if (!tangentFor(from, out, length) || !tangentFor(to, back, back.norm())) continue;
+    if (polygons_[to.owner].segmentEntersInterior(from.position, to.position, kTolerance) ||
+        (from.owner >= 0 && polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance)))
+      continue;
+    edges.push_back({w, length});
   }
   return edges;
 }

@@ -1,20 +1,25 @@
 // VisibilityGraph: the reduced visibility graph among all inflated objects (paper Sec. V),
 // built once per instance and shared by every query d(o, S).
 // Vertices are the inflated-polygon vertices of every object plus home. Whether a vertex or an
-// edge exists in a present set S depends on S only through fixed masks computed once:
+// edge exists in a present set S:
 //  - a vertex is usable iff its object is present, it lies in the free box and no present polygon
-//    strictly contains it (`covered_by`);
-//  - an edge is usable iff no present polygon's interior is entered by it (`blockers`).
-// So a query never repeats geometry: it intersects bitsets. Edges are only the bitangent ones
-// (the segment supports the polygon at both ends): a shortest path among convex obstacles bends
-// only where it wraps a polygon, so other edges can never be on it. Edge lists are built per
-// vertex on first use (thread-safe) because a query touches only the few vertices it settles.
+//    strictly contains it (`covered_by`, a fixed list found once through the PolygonIndex);
+//  - an edge is usable iff no present polygon's interior is entered by it. This is evaluated
+//    lazily, by the search, for the edges it actually pops (segmentFree: an R-tree query plus
+//    exact tests of the present polygons near the segment). Storing each edge's blockers as a
+//    mask, as before, cost O(n) per edge to build and O(n) bits per edge to keep, which at
+//    n = 1000 was most of a cold query and gigabytes of masks.
+// Edges are only the bitangent ones (the segment supports the polygon at both ends): a shortest
+// path among convex obstacles bends only where it wraps a polygon, so other edges can never be on
+// it. Edge lists are built per vertex on first use (thread-safe) because a query touches only the
+// few vertices it settles.
 #pragma once
 #include <atomic>
 #include <memory>
 #include <vector>
 
 #include "engine/geometry/ConvexPolygon.hpp"
+#include "engine/motion/PolygonIndex.hpp"
 #include "engine/model/Instance.hpp"
 #include "engine/model/ObjectSet.hpp"
 
@@ -30,15 +35,18 @@ class VisibilityGraph {
     int owner = -1;          // object index; -1 for home
     int prev = -1, next = -1;  // neighbouring vertices on the owner's polygon
     bool in_free_box = false;
-    ObjectSet covered_by;    // objects whose polygon strictly contains this vertex
+    std::vector<int> covered_by;  // objects whose polygon strictly contains this vertex (few)
+    // Fixed for the tangent tests, which building an edge list makes for thousands of pairs.
+    Vec2 to_prev{0, 0}, to_next{0, 0};  // neighbours minus position
+    double edge_scale = 0;              // max(|to_prev|, |to_next|)
   };
   struct Edge {
     int to = 0;
     double length = 0;
-    ObjectSet blockers;      // objects whose polygon interior the edge enters
   };
 
-  VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments);
+  // `exhaustive`: no spatial index (PolygonIndex.hpp), every test visits every polygon.
+  VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments, bool exhaustive = false);
   ~VisibilityGraph();
   VisibilityGraph(const VisibilityGraph&) = delete;
   VisibilityGraph& operator=(const VisibilityGraph&) = delete;
@@ -53,29 +61,42 @@ class VisibilityGraph {
   const Vec2& freeBoxLow() const { return box_lo_; }
   const Vec2& freeBoxHigh() const { return box_hi_; }
   bool inFreeBox(const Vec2& p) const;
-  // Objects whose polygon strictly contains p (a fixed mask, for points reused across queries).
-  ObjectSet coveringObjects(const Vec2& p) const;
+  // Objects whose polygon strictly contains p (deeper than `tolerance`), ascending: a fixed
+  // list, for points reused across queries.
+  std::vector<int> coveringObjects(const Vec2& p, double tolerance = kTolerance) const;
+  static bool anyPresent(const std::vector<int>& objects, const ObjectSet& present) {
+    for (int j : objects)
+      if (present.test(j)) return true;
+    return false;
+  }
   bool usable(int v, const ObjectSet& present) const {
     const Vertex& x = vertices_[v];
-    return x.in_free_box && (x.owner < 0 || present.test(x.owner)) && !x.covered_by.intersects(present);
+    return x.in_free_box && (x.owner < 0 || present.test(x.owner)) && !anyPresent(x.covered_by, present);
   }
   // Point in the free box and outside every present polygon.
   bool pointFree(const Vec2& p, const ObjectSet& present) const;
   // The segment enters no present polygon (deeper than `tolerance`).
   bool segmentFree(const Vec2& a, const Vec2& b, const ObjectSet& present,
                    double tolerance = kTolerance) const;
+  // Polygons whose bounding box meets the box [lo, hi], ascending, into `out` (a superset of
+  // those that reach into the box).
+  void polygonsNear(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const;
   // The line from vertex v towards p supports v's polygon at v (always true for home).
   bool tangentAt(int v, const Vec2& p) const;
-  // The bitangent edges leaving v (never towards home).
+  // The bitangent edges leaving v (never towards home) that enter neither end's own polygon;
+  // whether one is free in S is a segmentFree test the search makes lazily.
   const std::vector<Edge>& edgesFrom(int v) const;
 
  private:
   std::vector<Edge> buildEdges(int v) const;
-  ObjectSet blockersOf(const Vec2& a, const Vec2& b) const;
+  struct TangentCone;  // v's interior angle as unit edge normals (buildEdges' polygon skip)
+  bool cannotBeTangent(const TangentCone& cone, int j) const;
 
   Vec2 box_lo_, box_hi_;
   std::vector<ConvexPolygon> polygons_;
+  std::unique_ptr<PolygonIndex> index_;
   std::vector<Vertex> vertices_;
+  std::vector<int> first_vertex_;  // per object: the index of its polygon's first vertex
   // Published once per vertex by compare-and-swap; a lost race only wastes the loser's work.
   mutable std::unique_ptr<std::atomic<const std::vector<Edge>*>[]> edges_;
 };

@@ -55,6 +55,9 @@ struct PlannerInfo {
   std::string description;
   std::function<std::unique_ptr<Planner>()> make;
   OptionCheck checkOptions;
+  // The most objects the planner takes; 0 for no limit. The exact planners keep fixed-width
+  // encodings on their hot paths (engine/model/ObjectSet.hpp) and refuse wider instances.
+  int max_objects = 0;
 };
 
 // For planners without options: throws InputError naming the first key given, so that a typo
@@ -67,6 +70,8 @@ const std::vector<PlannerInfo>& plannerRegistry();
 std::unique_ptr<Planner> makePlanner(const std::string& name);
 // Throws InputError when `name` is unknown ("--planner: ...") or `options` are not what it takes.
 void checkPlannerOptions(const std::string& name, const nlohmann::json& options);
+// Throws InputError when planner `name` has a max_objects below the instance's object count.
+void checkPlannerWidth(const std::string& name, const Instance& instance);
 // "greedy, crp-dp, ...": for messages naming the known planners.
 std::string knownPlanners();
 

@@ -40,6 +40,7 @@ void checkRequest(const Instance& in, const SolveSettings& st) {
 SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   checkRequest(instance, st);
   checkPlannerOptions(st.planner, st.request.options);  // before T1, which may take minutes
+  checkPlannerWidth(st.planner, instance);
   auto planner = makePlanner(st.planner);
   const SolveRequest& req = st.request;
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, req.limits.threads);

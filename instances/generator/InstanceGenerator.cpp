@@ -87,9 +87,8 @@ std::string generatedInstanceName(const GeneratorOptions& options) {
 GeneratedInstance generateInstance(const GeneratorOptions& options) {
   if (!(options.size >= 4 && options.size <= 1000))
     throw InputError("--size: must be in [4, 1000] m, got " + formatSize(options.size));
-  if (options.objects < 1 || options.objects > kMaxObjects)
-    throw InputError("--objects: must be in [1, " + std::to_string(kMaxObjects) + "], got " +
-                     std::to_string(options.objects));
+  if (options.objects < 1)
+    throw InputError("--objects: must be at least 1, got " + std::to_string(options.objects));
   const Instance room = emptyRoom(options);
   // The exit width does not enter the stream: narrow and wide instances of one seed have the
   // same objects, so the two exits can be compared on equal rooms.

@@ -4,12 +4,32 @@
 #include <sstream>
 #include <unordered_map>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include "engine/model/InputError.hpp"
 #include "instances/io/ObjectGeometry.hpp"
 
 namespace mrcr {
 
 namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using Point = bg::model::point<double, 2, bg::cs::cartesian>;
+using Box = bg::model::box<Point>;
+
+Box boundingBox(const Object& o) {
+  Box b(Point(o.center.x(), o.center.y()), Point(o.center.x(), o.center.y()));
+  for (const Vec2& c : o.corners()) bg::expand(b, Point(c.x(), c.y()));
+  return b;
+}
+
+bgi::rtree<std::pair<Box, int>, bgi::quadratic<16>> objectBoxIndex(const std::vector<Object>& objects) {
+  std::vector<std::pair<Box, int>> entries;
+  for (int i = 0; i < static_cast<int>(objects.size()); ++i) entries.emplace_back(boundingBox(objects[i]), i);
+  return {entries.begin(), entries.end()};  // packed (bulk-loaded) tree
+}
 
 std::string num(double x) {
   std::ostringstream s;
@@ -108,16 +128,21 @@ void checkInstanceRules(const Instance& in, const std::string& source) {
       throw InputError(source + ": " + describeObject(in, i) + ": duplicate id (also objects[" +
                        std::to_string(it->second) + "])");
   }
-  // All pairs: n <= kMaxObjects keeps this at a few ten thousand exact rectangle tests, fast
-  // enough that a spatial index would only add code.
-  for (int i = 0; i < in.size(); ++i)
-    for (int j = 0; j < i; ++j)
-      if (objectsOverlap(in.objects[i], in.objects[j]))
-        throw InputError(source + ": " + describeObject(in, i) + ": overlaps object id " +
-                         std::to_string(in.objects[j].id));
+  // Overlaps: exact rectangle tests only for pairs whose bounding boxes meet (an R-tree, since n
+  // has no cap and all pairs would be quadratic). Reported as the all-pairs loop would: the
+  // first object in file order that overlaps an earlier one, with the earliest such one.
+  const auto boxes = objectBoxIndex(in.objects);
+  for (int i = 0; i < in.size(); ++i) {
+    int first = i;
+    for (auto it = boxes.qbegin(bgi::intersects(boundingBox(in.objects[i]))); it != boxes.qend(); ++it)
+      if (it->second < first && objectsOverlap(in.objects[i], in.objects[it->second])) first = it->second;
+    if (first < i)
+      throw InputError(source + ": " + describeObject(in, i) + ": overlaps object id " +
+                       std::to_string(in.objects[first].id));
+  }
 
   // Static obstacles (MODEL.md "Instance"): inside the workspace, overlapping no object and no
-  // other obstacle. All pairs again: both counts are bounded by the loader (kMaxObjects).
+  // other obstacle. All pairs against obstacles: the loader bounds their count (InstanceIO.cpp).
   const int m = static_cast<int>(in.obstacles.size());
   for (int i = 0; i < m; ++i) {
     const Object& o = in.obstacles[i];

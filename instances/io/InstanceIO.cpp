@@ -22,12 +22,14 @@ constexpr const char* kFormat = "mrcr-instance/1";
 
 // Ranges of the numbers (metres, m/s, seconds). They keep every derived time finite with a wide
 // margin: a leg is at most a few thousand visibility-graph edges of at most kMaxLength, so at
-// most ~1e10 m, taking at most 1e10 / kMinSpeed = 1e16 s, and a plan of kMaxObjects trips of
-// two legs plus pick and drop ends before ~1e19 s, far below the largest double (1.8e308).
+// most ~1e10 m, taking at most 1e10 / kMinSpeed = 1e16 s, and a plan of n trips of two legs plus
+// pick and drop ends before ~1e16 * 3n s, far below the largest double (1.8e308) for any n a
+// file can hold (MODEL.md "Instance" puts no cap on n).
 // Lengths and speed have a floor so that ratios (capacity = width / 2r) stay representable.
 constexpr double kMinLength = 1e-6, kMaxLength = 1e6;     // workspace, sizes, radius, reach, exit
 constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e6;
 constexpr double kMaxActionTime = 1e9;                    // pick and drop, in (0, 1e9]
+constexpr std::size_t kMaxObstacles = 256;                // static obstacles per instance
 constexpr int kMaxCapacity = 1'000'000;                   // robots at an exit at once
 
 Side parseSide(const JsonFields& f) {
@@ -161,19 +163,16 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
                                  in.robot.radius));
 
   const nlohmann::json& objects = top.array("objects");
-  if (objects.size() > static_cast<std::size_t>(kMaxObjects))
-    top.fail("objects", std::to_string(objects.size()) + " objects, at most " +
-                            std::to_string(kMaxObjects) + " are supported");
   for (std::size_t i = 0; i < objects.size(); ++i)
     in.objects.push_back(parseObject(JsonFields(objects[i], source, "objects[" + std::to_string(i) + "]")));
 
   if (top.has("obstacles")) {
     const nlohmann::json& obstacles = top.array("obstacles");
-    // The same bound as objects: it keeps the loader's pairwise checks and every later
-    // consumer's obstacle loops within what the engine is built for.
-    if (obstacles.size() > static_cast<std::size_t>(kMaxObjects))
+    // A bound that keeps the loader's pairwise obstacle checks and every later consumer's
+    // obstacle loops (the validator tests each trip against each obstacle) within reach.
+    if (obstacles.size() > kMaxObstacles)
       top.fail("obstacles", std::to_string(obstacles.size()) + " obstacles, at most " +
-                                std::to_string(kMaxObjects) + " are supported");
+                                std::to_string(kMaxObstacles) + " are supported");
     for (std::size_t i = 0; i < obstacles.size(); ++i)
       in.obstacles.push_back(parseObstacle(
           JsonFields(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"), static_cast<int>(i)));

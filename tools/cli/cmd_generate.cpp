@@ -1,6 +1,7 @@
 // `mrcr generate`: writes a random feasible instance (InstanceGenerator.hpp; paper Sec. V) and
 // prints the share of objects unreachable at the start.
 #include <cstdio>
+#include <limits>
 #include <iostream>
 #include <memory>
 
@@ -48,7 +49,7 @@ mrcr::cli::RegisterCommand reg{
           ->check(CLI::IsMember({"scattered", "cluttered", "pile"}))
           ->capture_default_str();
       sub.add_option("--objects,-n", a->objects, "number of objects")
-          ->check(mrcr::cli::integerIn(1, mrcr::kMaxObjects))->capture_default_str();
+          ->check(mrcr::cli::integerIn(1, std::numeric_limits<int>::max()))->capture_default_str();
       sub.add_option("--seed,-s", a->seed, "random seed (same seed, same file on every machine)")
           ->check(mrcr::cli::seedValue())->capture_default_str();
       sub.add_option("--exit", a->exit, "narrow (width 1, capacity 1) | wide (width 2, capacity 2)")
