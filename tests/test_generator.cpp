@@ -256,7 +256,7 @@ TEST_CASE("cluttered rooms block a fifth of the objects on average, scattered on
 
 TEST_CASE("bad generator options are input errors", "[generator]") {
   CHECK_THROWS_AS(generateInstance({LayoutKind::Cluttered, 0, 1, ExitWidth::Narrow}), InputError);
-  CHECK_THROWS_AS(generateInstance({LayoutKind::Cluttered, kMaxObjects + 1, 1, ExitWidth::Narrow}), InputError);
+  CHECK_THROWS_AS(generateInstance({LayoutKind::Cluttered, -3, 1, ExitWidth::Narrow}), InputError);
   CHECK_THROWS_AS(layoutKindFromString("heaps"), InputError);
   CHECK(layoutKindFromString("pile") == LayoutKind::Pile);
   CHECK_THROWS_AS(exitWidthFromString("huge"), InputError);

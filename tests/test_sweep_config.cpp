@@ -131,7 +131,7 @@ TEST_CASE("mrcr sweep with a bad config prints one line naming the key and exits
   const auto r = h.mrcr({"sweep", "bad.json", "-o", "out"});
   CHECK(r.exit_code == 2);
   REQUIRE(r.errLines().size() == 1);
-  CHECK(r.errLines()[0] == "mrcr: error: bad.json: families[0].objects[1]: expected an integer in [1, 256], got \"ten\"");
+  CHECK(r.errLines()[0] == "mrcr: error: bad.json: families[0].objects[1]: expected an integer >= 1, got \"ten\"");
   CHECK(r.out.empty());
   CHECK_FALSE(std::filesystem::exists(h.dir() / "out"));  // nothing half-written
 

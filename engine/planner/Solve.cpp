@@ -76,7 +76,12 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
 
   const TripTimeBounds bounds(cache);
   double t1 = st.t1_given;
-  if (t1 <= 0 && st.t1_time_share > 0) {
+  // T1 is crp-dp's exact single-robot DP, whose memo keeps ObjectSet's inline words: on a wider
+  // instance it is skipped as crp-dp refuses it (PlannerRegistry.cpp), and the plan's lower
+  // bound comes from the trip-time bounds alone.
+  const bool t1_too_wide = instance.size() > ObjectSet::kInlineBits;
+  if (t1 <= 0 && st.t1_time_share > 0 && t1_too_wide) plan.stats["t1_status"] = "too_many_objects";
+  if (t1 <= 0 && st.t1_time_share > 0 && !t1_too_wide) {
     Limits l = req.limits;
     l.time_s = std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s);
     const Termination t1term(l);
