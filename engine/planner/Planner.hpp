@@ -60,6 +60,9 @@ struct PlannerCapabilities {
   bool seeded = false;      // randomised: the plan depends on --seed
   int max_exits = 1;        // exits an instance may have (MODEL.md "Exits")
   bool separation = true;   // its trips may be re-timed by --separation on (MODEL.md "Robot-robot separation")
+  // The most objects it takes; 0 for no limit. The exact planners keep fixed-width encodings on
+  // their hot paths (engine/model/ObjectSet.hpp) and refuse wider instances.
+  int max_objects = 0;
 };
 
 struct PlannerInfo {

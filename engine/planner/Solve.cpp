@@ -32,6 +32,10 @@ void checkRequest(const Instance& in, const SolveSettings& st, const PlannerCapa
     throw InputError(in.name + ": exits: planner " + st.planner + " supports " +
                      (can.max_exits == 1 ? std::string("exactly one exit") : "1 to " + std::to_string(can.max_exits) + " exits") +
                      " for now");
+  if (can.max_objects > 0 && in.size() > can.max_objects)
+    throw InputError(in.name + ": planner " + st.planner + " handles at most " + std::to_string(can.max_objects) +
+                     " objects (an exact search over fixed-width sets), this instance has " +
+                     std::to_string(in.size()) + "; use greedy or mcts");
   if (st.separation && !can.separation)
     throw InputError("--separation: planner " + st.planner + " does not support separated re-timing");
   // MODEL.md "Static obstacles": the motion oracle does not know them yet, so a planner would
@@ -80,7 +84,12 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
 
   const TripTimeBounds bounds(cache);
   double t1 = st.t1_given;
-  if (t1 <= 0 && st.t1_time_share > 0) {
+  // T1 is crp-dp's exact single-robot DP, whose memo keeps ObjectSet's inline words: on a wider
+  // instance it is skipped as crp-dp refuses it (its max_objects), and the plan's lower
+  // bound comes from the trip-time bounds alone.
+  const bool t1_too_wide = instance.size() > ObjectSet::kInlineBits;
+  if (t1 <= 0 && st.t1_time_share > 0 && t1_too_wide) plan.stats["t1_status"] = "too_many_objects";
+  if (t1 <= 0 && st.t1_time_share > 0 && !t1_too_wide) {
     const Termination t1term = total.child(std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s));
     const T1Outcome r = solveSingleRobot(cache, t1term);
     plan.stats["t1_wall_s"] = t1term.elapsed();

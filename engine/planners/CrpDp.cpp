@@ -63,7 +63,7 @@ class CrpDpPlanner final : public Planner {
 const RegisterPlanner registration{{
     "crp-dp",
     "exact single-robot optimum by subset DP; its order dealt to the first free robot",
-    {.exact = false, .threads = false, .seeded = false},
+    {.exact = false, .threads = false, .seeded = false, .max_objects = ObjectSet::kInlineBits},
     {},
     [] { return std::make_unique<CrpDpPlanner>(); },
 }};

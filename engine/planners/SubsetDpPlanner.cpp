@@ -177,7 +177,7 @@ class SubsetDpPlanner final : public Planner {
 const RegisterPlanner dp{{
     "dp",
     "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model",
-    {.exact = false, .threads = true, .seeded = false},
+    {.exact = false, .threads = true, .seeded = false, .max_objects = kMaxSubsetDpObjects},
     {motionOption()},
     [] { return std::make_unique<SubsetDpPlanner>(false); },
 }};
@@ -185,7 +185,7 @@ const RegisterPlanner dp{{
 const RegisterPlanner dpPareto{{
     "dp-pareto",
     "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)",
-    {.exact = false, .threads = true, .seeded = false},
+    {.exact = false, .threads = true, .seeded = false, .max_objects = kMaxSubsetDpObjects},
     {OptionSpec::integer("front_cap", 8, 2, 255, "sub-plans kept per subset"), motionOption()},
     [] { return std::make_unique<SubsetDpPlanner>(true); },
 }};

@@ -107,6 +107,7 @@ std::string capabilityText(const mrcr::PlannerCapabilities& c) {
   if (c.seeded) s += ",seeded";
   s += ",exits=" + std::to_string(c.max_exits);
   if (c.separation) s += ",separation";
+  if (c.max_objects > 0) s += ",objects<=" + std::to_string(c.max_objects);
   return s;
 }
 
