@@ -11,7 +11,7 @@
 //    (dp, dp-pareto) index subsets by one 64-bit mask (kMaxSubsetDpObjects), A*'s StateCodec
 //    stores the unassigned set as ceil(n/64) raw words and decodes into the inline words, the
 //    single-robot DP (crp-dp, T1) memoises inline sets. Each refuses an instance wider than it
-//    (PlannerInfo::max_objects, checked by `mrcr solve` before anything runs), so their hot
+//    (PlannerCapabilities::max_objects, checked by `mrcr solve` before anything runs), so their hot
 //    paths never touch the heap extension.
 // Not boost::dynamic_bitset: it always allocates, which the exact planners' per-state copies
 // and per-lookup cache keys cannot afford, and it has no small-buffer variant.

@@ -77,7 +77,7 @@ class StateTable {
  private:
   // Node ids are 32-bit, so the table holds at most 2^32 - 1 states per worker. A state of more
   // than kChunkWords words (over 32 000 objects) cannot occur: astar refuses more than
-  // ObjectSet::kInlineBits objects (PlannerInfo::max_objects).
+  // ObjectSet::kInlineBits objects (PlannerCapabilities::max_objects).
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static constexpr std::size_t kInitialSlots = 1 << 12;
   static constexpr int kChunkBits = 15;                      // 256 KiB of words per chunk
