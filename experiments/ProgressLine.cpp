@@ -30,7 +30,11 @@ void ProgressLine::update(std::size_t done, std::size_t failures, std::size_t ru
   const double elapsed = std::chrono::duration<double>(now - started_).count();
   const std::size_t ran = done - already_done_;
   std::string left = "?";
-  if (ran > 0) left = "~" + duration(elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done));
+  // Appended, not `"~" + std::string&&`: that trips GCC 12's false -Wrestrict (GCC bug 105651).
+  if (ran > 0) {
+    left.assign(1, '~');
+    left += duration(elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done));
+  }
   std::fprintf(stderr, "\r\033[K%s: %zu/%zu runs, %zu failed, %zu running, %s elapsed, %s left",
                name_.c_str(), done, total_, failures, running, duration(elapsed).c_str(), left.c_str());
   std::fflush(stderr);

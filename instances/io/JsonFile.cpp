@@ -106,7 +106,8 @@ class Checker : public nlohmann::json_sax<nlohmann::json> {
     for (const Frame& f : frames_) {
       if (&f == &frames_.back() && f.object && !withLastKey) break;
       if (f.object) out += (out.empty() ? "" : ".") + f.key;
-      else out += "[" + std::to_string(f.index == 0 ? 0 : f.index - 1) + "]";
+      // Appended piece by piece: `"[" + std::string&&` trips GCC 12's false -Wrestrict (GCC bug 105651).
+      else ((out += '[') += std::to_string(f.index == 0 ? 0 : f.index - 1)) += ']';
     }
     return out.empty() ? "top level" : shownText(out, 120);
   }

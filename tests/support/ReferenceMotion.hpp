@@ -17,11 +17,19 @@
 // Slow (a few ten milliseconds per set) and only for tests.
 #pragma once
 #include <algorithm>
+// Boost.Geometry's round joins (buffer_join_round.hpp) read the corner point `ip` that the buffer
+// code assigns only on the path that uses it; inlined at -O2, GCC 12 cannot follow that and
+// reports ip as maybe uninitialized, a false positive of the kind GCC's meta-bug 24639 tracks.
+// The pragma covers the Boost headers' lines (so this must be the unit's first Boost.Geometry
+// include; the tests that use this header include no other).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
+#pragma GCC diagnostic pop
 #include <cmath>
 #include <limits>
 #include <numbers>
