@@ -1,9 +1,6 @@
 // TestInstances: small helpers that build Instances in code for tests and benchmarks
 // (MODEL.md "Instance"; generator defaults: 10 x 10 workspace, r = 0.3, one south exit at 5).
 #pragma once
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
 #include <random>
 #include <string>
 
@@ -34,19 +31,9 @@ inline void addObject(Instance& inst, Vec2 center, double length, double width, 
   inst.objects.push_back(makeObject(inst.size(), center, length, width, yaw));
 }
 
-// Rectangles overlap (touching counts), via Boost.Geometry.
-inline bool overlaps(const Object& a, const Object& b) {
-  namespace bg = boost::geometry;
-  using Point = bg::model::d2::point_xy<double>;
-  using Polygon = bg::model::polygon<Point, false>;  // counter-clockwise
-  const auto toPolygon = [](const Object& o) {
-    Polygon p;
-    for (const Vec2& c : o.corners()) bg::append(p.outer(), Point(c.x(), c.y()));
-    bg::append(p.outer(), p.outer().front());
-    return p;
-  };
-  return bg::intersects(toPolygon(a), toPolygon(b));
-}
+// Rectangles overlap (touching counts), via Boost.Geometry (in TestInstances.cpp, so that the
+// many tests including this header do not parse Boost.Geometry).
+bool overlaps(const Object& a, const Object& b);
 
 // n random non-overlapping rectangles (sides 0.2..1.0 by 0.1..0.4, any yaw) inside the workspace,
 // none covering the home disc; deterministic for a seed.
