@@ -20,8 +20,11 @@ endif()
 # ccache (Debian's package, installed by tools/scripts/install-deps.sh) when present: rebuilds of
 # unchanged translation units (and of a fresh clone of a tree built before) come from its cache.
 find_program(MRCR_CCACHE ccache)
+# The sloppiness: ccache caches units built with a precompiled header (MRCR_PCH below) only when
+# told that the header's timestamp and macros may be ignored (it still hashes its contents).
 if(MRCR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${MRCR_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+      ${MRCR_CCACHE})
 endif()
 
 set(MRCR_SANITIZE "" CACHE STRING "'' | address | thread")
@@ -32,7 +35,26 @@ elseif(MRCR_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+# Warnings are defects: the gate's presets (release, asan, tsan, fuzz) make them errors; a
+# developer trying a newer compiler can turn that off with -DMRCR_WERROR=OFF.
+option(MRCR_WERROR "Treat compiler warnings as errors (ON in the gate's presets)" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic $<$<BOOL:${MRCR_WERROR}>:-Werror>)
+# Boost 1.74's Boost.Math, reached through Boost.Geometry, includes Boost's own deprecated
+# <boost/detail/no_exceptions_support.hpp>, which prints a #pragma message in every such unit.
+add_compile_definitions(BOOST_ALLOW_DEPRECATED_HEADERS)
+
+# Precompiled headers where they pay: Catch2 in the tests and CLI11 in the command line are
+# parsed once per target instead of once per unit (measured: about 1.5 s of CPU saved per test
+# unit). The libraries gain nothing: their cost is instantiating nlohmann-json and Eigen code,
+# which a precompiled header does not save, and loading its 150 MB costs more than parsing.
+option(MRCR_PCH "Precompile Catch2 and CLI11 (with json and Eigen) for the tests and the CLI" ON)
+function(mrcr_pch target)
+  if(MRCR_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+set(MRCR_PCH_COMMON <nlohmann/json.hpp> <Eigen/Core> <algorithm> <functional> <map> <memory>
+    <optional> <string> <vector>)
 
 find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -71,12 +93,29 @@ if(MRCR_FUZZ)
   return()
 endif()
 
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+  mrcr_glob(TEST_SRC tests/*.cpp)
+  list(FILTER TEST_SRC EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: MRCR_FUZZ only
+  set(MRCR_PCH_TESTS ${MRCR_PCH_COMMON} <catch2/catch.hpp>)
+  # The runner defines CATCH_CONFIG_MAIN before including Catch2, so it cannot use the header
+  # precompiled without it.
+  set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
+
 mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
 mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
 
 mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.cpp
           engine/planner/*.cpp engine/planners/*.cpp heuristics/*.cpp parallel/*.cpp
           engine/execution/*.cpp instances/generator/*.cpp instances/render/*.cpp)
+# MRCR_SANITIZE=thread (the `tsan` preset) checks the parallel code (below): the executor and the
+# renderers, which no test of parallel code reaches, are left out.
+if(MRCR_SANITIZE STREQUAL "thread")
+  list(FILTER ENGINE_SRC EXCLUDE REGEX "/(engine/execution|instances/render)/")
+endif()
 mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boost Threads::Threads)
 # The plan viewer's page template (instances/viewer: real .html/.js/.css files) embedded into the
 # binary as raw string literals by cmake/EmbedText.cmake: `mrcr view` writes a self-contained page.
@@ -89,6 +128,29 @@ add_custom_command(OUTPUT ${VIEWER_HEADER}
 target_sources(mrcr_engine PRIVATE ${VIEWER_HEADER})
 target_include_directories(mrcr_engine PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
+if(MRCR_SANITIZE STREQUAL "thread")
+  # TSan checks the parallel code: its binary holds only the test files with a test case tagged
+  # [parallel] (and tests/support), and the TSan build stops here: no runner, CLI, benchmarks or
+  # other tests. Any edit of a test file re-runs this selection.
+  if(BUILD_TESTING)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TEST_SRC})
+    set(PARALLEL_TEST_SRC)
+    foreach(src ${TEST_SRC})
+      file(STRINGS ${src} parallel_cases REGEX "TEST_CASE\\(.*\\[parallel\\]")
+      if(parallel_cases OR src MATCHES "/tests/(main\\.cpp|support/)")
+        list(APPEND PARALLEL_TEST_SRC ${src})
+      endif()
+    endforeach()
+    add_executable(mrcr_parallel_tests ${PARALLEL_TEST_SRC})
+    target_link_libraries(mrcr_parallel_tests PRIVATE mrcr_engine mrcr_validate Catch2::Catch2)
+    target_compile_definitions(mrcr_parallel_tests PRIVATE MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    mrcr_pch(mrcr_parallel_tests ${MRCR_PCH_TESTS})
+    catch_discover_tests(mrcr_parallel_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
+                         PROPERTIES TIMEOUT 900 LABELS parallel)
+  endif()
+  return()
+endif()
+
 mrcr_glob(RUNNER_SRC experiments/*.cpp)
 mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC} DEPS mrcr_engine mrcr_validate)
 # A sweep's sidecar records the build type and asks git for the revision of this source tree.
@@ -98,6 +160,7 @@ target_compile_definitions(mrcr_runner PRIVATE MRCR_BUILD_TYPE="${CMAKE_BUILD_TY
 mrcr_glob(CLI_SRC tools/cli/*.cpp)
 add_executable(mrcr ${CLI_SRC})
 target_link_libraries(mrcr PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
+mrcr_pch(mrcr ${MRCR_PCH_COMMON} <CLI/CLI.hpp>)
 
 # Benchmarks print figures; they are never part of the test suite.
 mrcr_glob(BENCH_SRC tools/bench/*.cpp)
@@ -106,21 +169,21 @@ foreach(src ${BENCH_SRC})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # One unit each: the CLI's header (same flags; the extra macro is not used in the header).
+  if(MRCR_PCH)
+    target_precompile_headers(${name} REUSE_FROM mrcr)
+  endif()
 endforeach()
 
-include(CTest)
 if(BUILD_TESTING)
-  find_package(Catch2 2.13 REQUIRED)
-  include(Catch)
-  mrcr_glob(TEST_SRC tests/*.cpp)
-  list(FILTER TEST_SRC EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: MRCR_FUZZ only
   add_executable(mrcr_tests ${TEST_SRC})
   target_link_libraries(mrcr_tests PRIVATE mrcr_runner mrcr_engine mrcr_validate Catch2::Catch2)
   target_compile_definitions(mrcr_tests PRIVATE
     MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRCR_CLI="$<TARGET_FILE:mrcr>")
+  mrcr_pch(mrcr_tests ${MRCR_PCH_TESTS})
   add_dependencies(mrcr_tests mrcr)
   # Every test once: the tests of parallel code (Catch2 tag [parallel]) carry the label
-  # `parallel`, so the TSan build can run just them (`ctest --preset tsan -L parallel`).
+  # `parallel` (the TSan build above runs just them).
   catch_discover_tests(mrcr_tests TEST_SPEC "~[parallel]" TEST_PREFIX "mrcr:" PROPERTIES TIMEOUT 600)
   catch_discover_tests(mrcr_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
                        PROPERTIES TIMEOUT 900 LABELS parallel)

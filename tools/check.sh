@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command 2 (and CI's .ci/run): installs what is missing, builds Release, ASan+UBSan
 # and TSan, and runs the whole test suite in Release and under ASan+UBSan, the parallel code's
-# tests under TSan, and the Slurm end-to-end test on a single-node cluster it starts itself.
+# tests under TSan (a build of just them: mrcr_parallel_tests), and the Slurm end-to-end test on
+# a single-node cluster it starts itself. Every build treats compiler warnings as errors.
 # After ASan it fuzzes the loaders of every input file for 60 s each (tools/scripts/fuzz.sh).
 # MRCR_SKIP_SLURM=1 skips the Slurm test (e.g. on a laptop without root).
 set -euo pipefail
@@ -28,9 +29,9 @@ ctest --preset asan -j"$jobs"
 stage "Fuzzing (libFuzzer + ASan + UBSan, 60 s per loader: instance, plan, sweep config)"
 tools/scripts/fuzz.sh 60
 
-stage "TSan build (parallel code)"
+stage "TSan build (the engine and the test files with [parallel] tests)"
 cmake --preset tsan >/dev/null
-cmake --build --preset tsan -j"$jobs" --target mrcr_tests mrcr
+cmake --build --preset tsan -j"$jobs" --target mrcr_parallel_tests
 stage "TSan tests: every test tagged [parallel]"
 ctest --preset tsan -j"$jobs" -L parallel
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Coverage-guided fuzzing of everything the engine reads (tests/fuzz): builds the `fuzz` preset
 # (clang-14, libFuzzer + ASan + UBSan) and runs each target for SECONDS (default 60) on a copy of
-# its seed corpus in a temporary folder; nothing is written into the repository.
+# its seed corpus in a temporary folder, one target per core at a time; nothing is written into
+# the repository.
 # Exits non-zero on any finding (crash, sanitizer report, uncaught exception other than the
 # engine's InputError, timeout, out of memory), printing the input's path and the command that
 # reproduces it. A finding that is fixed is kept as a regression input under
@@ -35,19 +36,35 @@ seeds() {
   esac
 }
 
-failed=0
-for target in fuzz_instance fuzz_plan fuzz_sweep_config; do
-  bin=build/fuzz/tests/fuzz/$target
-  dir=$work/$target
+# One target: libFuzzer in the foreground of this function, its exit code left in $dir/rc.
+fuzz_target() {
+  local target=$1 bin=build/fuzz/tests/fuzz/$1 dir=$work/$1 rc=0
   mkdir -p "$dir/corpus" "$dir/findings"
   # shellcheck disable=SC2046  # the seed list is globbed on purpose
   cp $(seeds "$target") "$dir/corpus/"
   for r in tests/fuzz/regressions/"${target#fuzz_}"/*; do [ -f "$r" ] && cp "$r" "$dir/corpus/"; done
   echo "== fuzz.sh: $target for $secs s (corpus $(ls "$dir/corpus" | wc -l) files, log $dir/log)"
-  rc=0
   "$bin" "${limits[@]}" -max_total_time="$secs" -print_final_stats=1 \
          -dict="tests/fuzz/dict/${target#fuzz_}.dict" -artifact_prefix="$dir/findings/" \
          "$dir/corpus" >"$dir/log" 2>&1 || rc=$?
+  echo "$rc" >"$dir/rc"
+}
+
+# Each libFuzzer process uses one core: the targets run side by side, as many at once as there
+# are cores, each still for its full SECONDS.
+targets=(fuzz_instance fuzz_plan fuzz_sweep_config)
+for target in "${targets[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+  fuzz_target "$target" &
+done
+wait
+
+failed=0
+for target in "${targets[@]}"; do
+  bin=build/fuzz/tests/fuzz/$target
+  dir=$work/$target
+  rc=$(cat "$dir/rc" 2>/dev/null || echo 1)
+  echo "== fuzz.sh: $target"
   grep -E '^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::average_exec_per_sec' "$dir/log" || true
   findings=("$dir"/findings/*)
   if [ "$rc" -ne 0 ] || [ -e "${findings[0]}" ]; then
