@@ -12,7 +12,15 @@ extra=(--with-plot --with-fuzz)
 tools/scripts/install-deps.sh "${extra[@]}"
 jobs=$(nproc)
 start=$SECONDS
-stage() { echo "== [$((SECONDS - start)) s] $*"; }
+# CPU seconds (user + sys) of every finished child so far: on a shared machine, CPU / cores
+# estimates what a stage takes on a quiet one.
+# (`times` must run in this shell, not in a pipe's subshell, so it writes to a file.)
+times_file=$(mktemp); trap 'rm -f "$times_file"' EXIT
+stage() {
+  times >"$times_file"
+  local cpu; cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, t, /[ms]/); n += t[1] * 60 + t[2] } printf "%.0f", n }' "$times_file")
+  echo "== [$((SECONDS - start)) s, CPU $cpu s] $*"
+}
 
 stage "Release build"
 cmake --preset release >/dev/null
