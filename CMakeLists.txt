@@ -43,11 +43,13 @@ add_compile_options(-Wall -Wextra -Wpedantic $<$<BOOL:${MRCR_WERROR}>:-Werror>)
 # <boost/detail/no_exceptions_support.hpp>, which prints a #pragma message in every such unit.
 add_compile_definitions(BOOST_ALLOW_DEPRECATED_HEADERS)
 
-# Precompiled headers where they pay: Catch2 in the tests and CLI11 in the command line are
-# parsed once per target instead of once per unit (measured: about 1.5 s of CPU saved per test
-# unit). The libraries gain nothing: their cost is instantiating nlohmann-json and Eigen code,
-# which a precompiled header does not save, and loading its 150 MB costs more than parsing.
-option(MRCR_PCH "Precompile Catch2 and CLI11 (with json and Eigen) for the tests and the CLI" ON)
+# Precompiled headers (OFF: measured, not yet safe under -Werror). Catch2 and CLI11 (with json
+# and Eigen) precompiled for the tests and the CLI save about 1.5 s of CPU per test unit; the
+# libraries gain nothing (their cost is instantiating json and Eigen code, and loading a 150 MB
+# header costs more than parsing). But with the header precompiled, GCC 12 inlines differently
+# and reports a false -Warray-bounds in tests/test_execute.cpp (std::string's move constructor),
+# which the unit without it does not; turn it on only after a full -Werror build of every preset.
+option(MRCR_PCH "Precompile Catch2 and CLI11 (with json and Eigen) for the tests and the CLI" OFF)
 function(mrcr_pch target)
   if(MRCR_PCH)
     target_precompile_headers(${target} PRIVATE ${ARGN})
@@ -169,10 +171,6 @@ foreach(src ${BENCH_SRC})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # One unit each: the CLI's header (same flags; the extra macro is not used in the header).
-  if(MRCR_PCH)
-    target_precompile_headers(${name} REUSE_FROM mrcr)
-  endif()
 endforeach()
 
 if(BUILD_TESTING)
