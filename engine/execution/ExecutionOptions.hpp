@@ -61,6 +61,16 @@ struct ExecutionOptions {
   double home_margin = 0.05;
   // ...and while a robot returning there is within 2 r + goal_standoff + queue_margin (m) of it.
   double queue_margin = 0.5;
+  // Ordered use of each exit's home area (HomeZoneOrder.hpp): per exit, a first-come order for
+  // the disc of home_zone_radius (m) around the home; only the robot at its head may enter it
+  // (to depart, or to come home), and it releases the disc once it has left it. The radius
+  // exceeds 2 r + goal_standoff + queue_margin (1.4 m at r = 0.3), so a robot holding at its edge
+  // does not keep a departure waiting.
+  bool home_zone_order = true;
+  double home_zone_radius = 1.5;
+  // A returning robot not at the head holds once within home_zone_radius + home_zone_hold (m) of
+  // the home: two steps at v = 1, so it stops before the disc.
+  double home_zone_hold = 0.2;
 
   // Last resort (SeparatedFallback.hpp): when no robot has arrived anywhere (grasp point or
   // home) for retime_seconds (s) while a robot is inside, the stall has outlived the stall

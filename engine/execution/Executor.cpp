@@ -89,6 +89,7 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
                          {"steps", sim.steps},
                          {"time_step", options.time_step},
                          {"seed", options.seed},
+                         {"home_zone_order", options.home_zone_order},
                          {"stalls", stalls}};
   exec["resolution"] = retimed ? "separated re-timing" : "reactive";
   if (retimed) {

@@ -44,6 +44,9 @@ struct RobotAgent {
   // ends by itself. Two robots that each stand by the other's goal wait for nothing: their
   // waits are no progress, and the stall resolver settles them.
   bool goal_freeing = false;
+  // Returning, it holds outside its home's zone until it is at the head of the zone's order
+  // (HomeZoneOrder.hpp): a wait that ends by itself, not a stall.
+  bool waiting_for_zone = false;
 
   // Stall detection: the best remaining route length and when it was last improved.
   double best_remaining = 0;
@@ -70,7 +73,7 @@ struct RobotAgent {
   // a lift or for a goal that is being freed, which is not a stall) and says whether the robot has made none for
   // `seconds` (ExecutionOptions::stall_progress, stall_seconds).
   bool stalledFor(double now, double seconds, double min_progress) {
-    if (waiting_for_object || (waiting_for_goal && goal_freeing)) progress_at = now;
+    if (waiting_for_object || waiting_for_zone || (waiting_for_goal && goal_freeing)) progress_at = now;
     const double remaining = follower.remaining(p);
     if (remaining < best_remaining - min_progress) {
       best_remaining = remaining;

@@ -40,6 +40,7 @@ Simulation::Simulation(const Instance& instance, const Plan& plan, const Executi
       dt_(options.time_step),
       map_(instance),
       stalls_(options, instance.robot.radius, instance.robot.max_speed),
+      zone_(instance, options),
       min_separation_(kInf) {
   for (const Exit& e : in_.exits) queues_.emplace_back(e.capacity);
   robots_.resize(plan.robots);
@@ -109,12 +110,14 @@ void Simulation::enterRoom(RobotAgent& a, double t) {
 }
 
 void Simulation::departures(double t) {
+  zone_.update(robots_);
   // The completion fallback empties the room first, unless the priority robot waits before a
   // lookahead crossing whose object a robot still outside is to lift.
   if (priority_ >= 0 && !robots_[priority_].waiting_for_object) return;
   for (RobotAgent& a : robots_) {
     if (a.phase != Phase::Outside || t < a.ready_at - kTimeSlack) continue;
-    if (homeClear(a.exit, t, a.id) && pathOpen(a)) enterRoom(a, t);
+    if (!pathOpen(a) || !zoneTurn(a, a.exit, t)) continue;
+    if (homeClear(a.exit, t, a.id)) enterRoom(a, t);
   }
 }
 
@@ -144,10 +147,12 @@ void Simulation::chooseMotions(long step, double t) {
     if (a.yield == YieldMode::BackOff) pref = backOff(a, t);
     if (!a.moving()) continue;  // backed off to its home and left
     a.waiting_for_goal = false;
+    a.waiting_for_zone = false;
     if (a.yield == YieldMode::None) {
       pref = a.follower.prefer(a.p, map_, dt_, speed_, obstacle_radius);
       const double to_goal = (a.follower.goal() - a.p).norm();
-      if (to_goal < 2 * r_ + opt_.goal_standoff && goalTaken(a)) {
+      if (a.phase == Phase::Return) holdForZone(a, t, pref);
+      if (!a.waiting_for_zone && to_goal < 2 * r_ + opt_.goal_standoff && goalTaken(a)) {
         // Its grasp point or home is taken: wait clear of it, moving straight away while within
         // 2 r of it or of the goal of a robot that does not wait.
         a.waiting_for_goal = true;

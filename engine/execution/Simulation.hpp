@@ -3,9 +3,10 @@
 // objects, their order and their exits; what changes is the motion and hence the times.
 // One step of `time_step`:
 //   1. picks that are over lift their objects (lift >= arrival + pick_time), departures whose
-//      home is clear of robots inside enter the room;
-//   2. every moving robot gets a preferred velocity (TripFollower, or backing off) and ORCA's
-//      velocity from it (OrcaLines + LinearProgram);
+//      home is clear of robots inside, and whose turn it is in the home zone's order
+//      (HomeZoneOrder), enter the room;
+//   2. every moving robot gets a preferred velocity (TripFollower, or backing off, or holding
+//      outside a home zone for its turn) and ORCA's velocity from it (OrcaLines + LinearProgram);
 //   3. the exact checks turn velocities into motions that keep every guarantee of MODEL.md:
 //      clearance to present objects and obstacles and the box (ObstacleMap: the step is cut
 //      where it would break), then centres >= 2 r apart over the whole step (PairSeparation:
@@ -22,6 +23,7 @@
 
 #include "engine/execution/ExecutionOptions.hpp"
 #include "engine/execution/ExitQueue.hpp"
+#include "engine/execution/HomeZoneOrder.hpp"
 #include "engine/execution/ObstacleMap.hpp"
 #include "engine/execution/RobotAgent.hpp"
 #include "engine/execution/StallResolver.hpp"
@@ -51,6 +53,10 @@ class Simulation {
   void departures(double t);
   bool homeClear(int exit, double t, int self) const;
   bool pathOpen(const RobotAgent& a) const;
+  // The home zone's order (HomeZoneOrder.hpp, SimulationWaits.cpp): whether `a` may use the zone
+  // of `exit` now (asking if it has not), and a returning robot's hold outside the zone.
+  bool zoneTurn(const RobotAgent& a, int exit, double t);
+  void holdForZone(RobotAgent& a, double t, Preference& pref);
   void enterRoom(RobotAgent& a, double t);
   void chooseMotions(long step, double t);
   Preference backOff(RobotAgent& a, double t);
@@ -78,6 +84,7 @@ class Simulation {
   std::vector<RobotAgent> robots_;
   std::vector<Trip> out_;
   StallResolver stalls_;
+  HomeZoneOrder zone_;
 
   // Per robot, for the step being made.
   std::vector<Vec2> move_;

@@ -24,10 +24,34 @@ bool Simulation::homeClear(int exit, double t, int self) const {
     const bool present = b.inside() || b.left_at >= t - kTimeSlack;
     const double d = (b.p - home).norm();
     if (present && d < 2 * r_ + opt_.home_margin) return false;
-    if (b.phase == Phase::Return && (b.follower.goal() - home).norm() <= 1e-9 && d < 2 * r_ + opt_.goal_standoff + opt_.queue_margin)
+    // One holding for its turn in the home zone's order waits for this departure.
+    if (b.phase == Phase::Return && !b.waiting_for_zone && (b.follower.goal() - home).norm() <= 1e-9 &&
+        d < 2 * r_ + opt_.goal_standoff + opt_.queue_margin)
       return false;
   }
   return true;
+}
+
+bool Simulation::zoneTurn(const RobotAgent& a, int exit, double t) {
+  // Suspended during the completion fallback, whose priority robot must not wait for a turn.
+  if (!zone_.enabled() || priority_ >= 0) return true;
+  zone_.ask(exit, a, t);
+  zone_.update(robots_);
+  return zone_.isHead(exit, a.id);
+}
+
+void Simulation::holdForZone(RobotAgent& a, double t, Preference& pref) {
+  const int exit = out_[a.trips[a.current]].exit;
+  const Vec2 home = in_.home(exit);
+  const double d = (a.p - home).norm();
+  // A return that starts in the zone (it picked there) is in it already: holding would block it.
+  if (!zone_.enabled() || d > zone_.holdDistance() || (a.leg.front().p - home).norm() <= zone_.holdDistance()) return;
+  if (zoneTurn(a, exit, t)) return;
+  a.waiting_for_zone = true;
+  // Standing still, ORCA still makes way; pushed into the zone that way, it steps back out.
+  const double edge = zone_.radius() + 0.5 * (zone_.holdDistance() - zone_.radius());
+  pref = d < edge - 1e-9 && d > 1e-9 ? towards(a.p, home + (a.p - home) / d * edge, dt_, speed_) : Preference{};
+  pref.lands = false;
 }
 
 bool Simulation::pathOpen(const RobotAgent& a) const {

@@ -23,12 +23,14 @@ struct ExecuteArgs {
   std::string instance, plan, output;
   mrcr::ExecutionOptions options;
   bool no_wall_time = false;
+  bool no_home_zone_order = false;
 };
 
 int runExecute(ExecuteArgs& a) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
   const mrcr::Plan plan = mrcr::loadPlan(a.plan);
   a.options.record_wall_time = !a.no_wall_time;
+  a.options.home_zone_order = !a.no_home_zone_order;
   const mrcr::ExecutionOutcome out = mrcr::executePlan(instance, plan, a.options, a.plan);
   if (!out.completed) {
     std::cerr << "mrcr execute: " << out.failure << "\n";
@@ -57,6 +59,8 @@ mrcr::cli::RegisterCommand reg{
           ->check(CLI::IsMember({"orca"}))->capture_default_str();
       sub.add_option("--time-step", a->options.time_step, "Simulation step in seconds, in (0, 1]")->capture_default_str();
       sub.add_option("--seed", a->options.seed, "Seed of the symmetry-breaking perturbation")->capture_default_str();
+      sub.add_flag("--no-home-zone-order", a->no_home_zone_order,
+                   "Let robots use each exit's home area without taking turns (ExecutionOptions::home_zone_order)");
       sub.add_flag("--no-wall-time", a->no_wall_time, "Leave wall_s out of stats, so equal inputs write identical files");
       return [a] { return runExecute(*a); };
     }};
