@@ -119,8 +119,9 @@ TEST_CASE("execute: greedy plans of random rooms pass the validator once execute
 
 // Rooms of the paper's Fig. 9 grid (instances/paper) where ORCA with yielding alone livelocked
 // by an exit home: a returning robot and a departing one head-on (n10-s4, n20-s8, n20-s9), three
-// robots crowding the home (n10-s6). The completion fallback (SimulationFallback.cpp) must settle
-// them; the plans come from the real planners.
+// robots crowding the home (n10-s6). Without the home zone's order (HomeZoneOrder.hpp) they still
+// stall there, and the completion fallback (SimulationFallback.cpp) must settle them; with the
+// order they take turns and complete reactively. The plans come from the real planners.
 TEST_CASE("execute: livelocks by an exit home of the Fig. 9 rooms complete by the fallback, >= 2r apart", "[execute]") {
   struct Case {
     const char* room;
@@ -137,8 +138,11 @@ TEST_CASE("execute: livelocks by an exit home of the Fig. 9 rooms complete by th
     call.robots = c.robots;
     const Plan plan = solveValidated(in, call);
     INFO(c.room << " k = " << c.robots << " " << c.planner);
-    const Plan e = executeValidated(in, plan);
+    ExecutionOptions unordered = quietExecution();
+    unordered.home_zone_order = false;
+    const Plan e = executeValidated(in, plan, unordered);
     CHECK_FALSE(e.stats.at("execution").at("stalls").empty());
+    CHECK(executeValidated(in, plan).stats.at("execution").at("resolution") == "reactive");
   }
 }
 
