@@ -9,7 +9,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -240,20 +240,37 @@ TEST_CASE("mrcr planners lists every planner; mrcr planners NAME prints its opti
   CHECK_THAT(unknown.err, Catch::Contains("unknown planner 'nope'"));
 }
 
+// One row of the README's planners table, "| `name` | ... | options cell |": its name and last
+// cell. Parsed by hand: std::regex makes GCC 12 report libstdc++'s regex automaton as maybe used
+// uninitialized under -fsanitize=address (a false positive, GCC bug 105616).
+namespace {
+std::optional<std::pair<std::string, std::string>> plannerRow(const std::string& line) {
+  if (line.rfind("| `", 0) != 0 || line.size() < 6 || line.compare(line.size() - 2, 2, " |") != 0) return std::nullopt;
+  const std::size_t close = line.find('`', 3);
+  if (close == std::string::npos || line.compare(close, 3, "` |") != 0) return std::nullopt;
+  const std::string name = line.substr(3, close - 3);
+  if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos)
+    return std::nullopt;
+  const std::string body = line.substr(0, line.size() - 2);
+  const std::size_t last = body.rfind(" | ");
+  if (last == std::string::npos || last <= close + 1) return std::nullopt;
+  return std::make_pair(name, body.substr(last + 3));
+}
+}  // namespace
+
 TEST_CASE("the README's planners table is the registry's", "[registry]") {
   std::ifstream readme(std::string(MRCR_SOURCE_DIR) + "/README.md");
   REQUIRE(readme);
   std::set<std::string> rows;
-  const std::regex row("^\\| `([a-z0-9-]+)` \\|.*\\| (.*) \\|$");
   bool inTable = false;
   std::map<std::string, std::string> optionCells;
   for (std::string line; std::getline(readme, line);) {
     if (line == "## Planners") inTable = true;
     else if (inTable && line.rfind("#", 0) == 0) break;  // the next section: other tables
-    std::smatch m;
-    if (inTable && std::regex_match(line, m, row)) {
-      rows.insert(m[1]);
-      optionCells[m[1]] = m[2];
+    if (!inTable) continue;
+    if (const auto row = plannerRow(line)) {
+      rows.insert(row->first);
+      optionCells[row->first] = row->second;
     }
   }
   std::set<std::string> registered;
