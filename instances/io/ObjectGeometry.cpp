@@ -1,9 +1,16 @@
 // Pairwise geometry of objects with Boost.Geometry (ObjectGeometry.hpp).
 #include "instances/io/ObjectGeometry.hpp"
 
+// Under -fsanitize=thread GCC 12 reports the `factor` that Boost.Geometry's rescaling policy
+// (policies/robustness/rescale_policy.hpp) copies as maybe uninitialized; Boost computes it before
+// the policy is built, so this is a false positive of the kind GCC's meta-bug 24639 tracks.
+// The pragma covers the Boost headers' lines, so these must be the unit's first Boost includes.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#pragma GCC diagnostic pop
 #include <vector>
 
 namespace mrcr {
