@@ -5,12 +5,17 @@
 // (policies/robustness/rescale_policy.hpp) copies as maybe uninitialized; Boost computes it before
 // the policy is built, so this is a false positive of the kind GCC's meta-bug 24639 tracks.
 // The pragma covers the Boost headers' lines, so these must be the unit's first Boost includes.
+// Clang has no such warning and would reject the unknown group under -Werror (the fuzz build).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 #include <vector>
 
 namespace mrcr {

@@ -22,14 +22,19 @@
 // reports ip as maybe uninitialized, a false positive of the kind GCC's meta-bug 24639 tracks.
 // The pragma covers the Boost headers' lines (so this must be the unit's first Boost.Geometry
 // include; the tests that use this header include no other).
+// Clang has no such warning and would reject the unknown group under -Werror (the fuzz build).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 #include <cmath>
 #include <limits>
 #include <numbers>
