@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/timing/DecisionState.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

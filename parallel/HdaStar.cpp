@@ -11,7 +11,7 @@
 
 #include <time.h>
 
-#include "engine/search/StateTable.hpp"
+#include "parallel/StateTable.hpp"
 
 namespace mrcr {
 namespace {

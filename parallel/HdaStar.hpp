@@ -24,9 +24,9 @@
 #include <limits>
 #include <vector>
 
-#include "engine/planner/Termination.hpp"
-#include "engine/search/DecisionSuccessors.hpp"
-#include "engine/search/StateCodec.hpp"
+#include "engine/model/Termination.hpp"
+#include "parallel/DecisionSuccessors.hpp"
+#include "parallel/StateCodec.hpp"
 #include "heuristics/SearchHeuristic.hpp"
 
 namespace mrcr {

@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "engine/model/InputError.hpp"
-#include "engine/search/DecisionSuccessors.hpp"
+#include "parallel/DecisionSuccessors.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/BruteForce.hpp"
 #include "tests/support/RandomRooms.hpp"
@@ -129,7 +129,7 @@ TEST_CASE("astar with one robot finds the single-robot optimum T1", "[astar]") {
     SolveSettings st;
     st.planner = "astar";
     st.request.robots = 1;
-    st.t1_time_share = 1;  // T1 by the subset DP (engine/planners/SingleRobotOptimum)
+    st.t1_time_share = 1;  // T1 by the subset DP (heuristics/SingleRobotOptimum)
     const SolveOutcome out = solveInstance(in, st);
     INFO(out.summary);
     REQUIRE(out.plan.status == PlanStatus::Solved);

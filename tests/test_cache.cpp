@@ -1,12 +1,12 @@
 // MotionCostCache: cached answers equal fresh oracle answers under concurrent use, and repeated
-// or care-equivalent queries hit (parallel/MotionCostCache).
+// or care-equivalent queries hit (engine/motion/MotionCostCache).
 #include <catch2/catch.hpp>
 #include <random>
 #include <thread>
 #include <vector>
 
 #include "instances/generator/InstanceGenerator.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 #include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;

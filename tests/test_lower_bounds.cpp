@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/timing/TimingModel.hpp"
 #include "heuristics/LowerBounds.hpp"
 #include "instances/generator/InstanceGenerator.hpp"

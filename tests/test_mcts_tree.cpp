@@ -7,7 +7,7 @@
 
 #include "engine/motion/MotionOracle.hpp"
 #include "engine/planners/MctsTree.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 #include "tests/support/BruteForce.hpp"
 #include "tests/support/RandomRooms.hpp"
 

@@ -1,4 +1,4 @@
-// A*'s state storage (engine/search): StateCodec's canonical encoding, including the robot
+// A*'s state storage (parallel/): StateCodec's canonical encoding, including the robot
 // symmetry reduction A*'s optimality rests on (identical robots, paper Sec. IV-A; MODEL.md
 // "Robots"), and StateTable's duplicate detection across chunk and index growth.
 #include <catch2/catch.hpp>
@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "engine/motion/MotionOracle.hpp"
-#include "engine/search/StateCodec.hpp"
-#include "engine/search/StateTable.hpp"
+#include "parallel/StateCodec.hpp"
+#include "parallel/StateTable.hpp"
 #include "engine/timing/TimingModel.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 #include "tests/support/RandomRooms.hpp"
 
 using namespace mrcr;

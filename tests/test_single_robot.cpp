@@ -1,11 +1,11 @@
-// The exact single-robot optimum T1 (engine/planners/SingleRobotOptimum) against brute force over
+// The exact single-robot optimum T1 (heuristics/SingleRobotOptimum) against brute force over
 // every removal order on small rooms, cluttered ones included so that blocking matters.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <numeric>
 
-#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "tests/support/RandomRooms.hpp"
 
 using namespace mrcr;

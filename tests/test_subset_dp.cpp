@@ -9,7 +9,7 @@
 #include <numeric>
 
 #include "engine/planner/Solve.hpp"
-#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDp.hpp"
 #include "engine/planners/SubsetDpRebuild.hpp"

@@ -3,7 +3,7 @@
 #include "engine/execution/SeparatedFallback.hpp"
 
 #include "engine/motion/MotionOracle.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

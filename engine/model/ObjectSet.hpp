@@ -89,7 +89,7 @@ class ObjectSet {
     return false;
   }
   std::uint64_t low64() const { return w_[0]; }
-  // Raw 64-bit words, for compact encodings (engine/search/StateCodec.hpp). Reading past the
+  // Raw 64-bit words, for compact encodings (parallel/StateCodec.hpp). Reading past the
   // stored words gives 0; writing past them grows the set.
   int words() const { return kInlineWords + static_cast<int>(extra_); }
   std::uint64_t word(int w) const { return w < kInlineWords ? w_[w] : extraWord(static_cast<std::uint32_t>(w - kInlineWords)); }

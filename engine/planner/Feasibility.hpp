@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

@@ -18,8 +18,8 @@
 
 #include "engine/plan/Plan.hpp"
 #include "engine/planner/PlannerOptions.hpp"
-#include "engine/planner/Termination.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/model/Termination.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

@@ -8,7 +8,7 @@
 
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Feasibility.hpp"
-#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/timing/SeparatedReplay.hpp"
 #include "heuristics/LowerBounds.hpp"
 

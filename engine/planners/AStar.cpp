@@ -1,5 +1,5 @@
 // astar: the paper's near-optimal A* (Sec. IV-A) over the model's
-// decision epochs (engine/search/DecisionSuccessors.hpp: the robot released first takes any
+// decision epochs (parallel/DecisionSuccessors.hpp: the robot released first takes any
 // object the timing model can plan), run by parallel/HdaStar. It is exact for those epochs: when
 // it ends with status `solved`, no plan in that graph has a smaller makespan, and every plan
 // greedy, crp-dp and mcts build lies in it.
@@ -38,8 +38,8 @@
 #include "instances/io/JsonFile.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
-#include "engine/search/DecisionSuccessors.hpp"
-#include "engine/search/StateCodec.hpp"
+#include "parallel/DecisionSuccessors.hpp"
+#include "parallel/StateCodec.hpp"
 #include "heuristics/LowerBounds.hpp"
 #include "heuristics/SearchHeuristic.hpp"
 #include "parallel/HdaStar.hpp"

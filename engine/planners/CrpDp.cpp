@@ -3,7 +3,7 @@
 // first, a baseline that shows what a good order alone is worth without multi-robot reasoning.
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
-#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/timing/TimingModel.hpp"
 
 namespace mrcr {

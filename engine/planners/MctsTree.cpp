@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "parallel/TsanHandOff.hpp"
+#include "engine/motion/TsanHandOff.hpp"
 
 namespace mrcr {
 namespace {

@@ -17,7 +17,7 @@
 #include "engine/planners/SubsetDpLayer.hpp"
 #include "engine/planners/SubsetDpMotion.hpp"
 #include "engine/planners/SubsetNumbering.hpp"
-#include "parallel/TsanHandOff.hpp"
+#include "engine/motion/TsanHandOff.hpp"
 
 namespace mrcr {
 namespace {

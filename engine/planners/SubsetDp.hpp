@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/planner/Termination.hpp"
+#include "engine/model/Termination.hpp"
 #include "engine/planners/SubsetDpMotion.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "engine/geometry/ConvexPolygon.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

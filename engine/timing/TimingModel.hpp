@@ -24,7 +24,7 @@
 #include "engine/timing/DecisionState.hpp"
 #include "engine/timing/SeparationBooking.hpp"
 #include "engine/timing/TripWalk.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

@@ -18,7 +18,7 @@
 #include <unordered_set>
 
 #include "instances/generator/InstanceGenerator.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 #include "tools/bench/BenchArgs.hpp"
 
 namespace {

@@ -14,8 +14,8 @@
 #include <optional>
 #include <vector>
 
-#include "engine/planner/Termination.hpp"
-#include "parallel/MotionCostCache.hpp"
+#include "engine/model/Termination.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 

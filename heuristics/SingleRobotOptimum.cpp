@@ -1,4 +1,4 @@
-#include "engine/planners/SingleRobotOptimum.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 
 #include <cmath>
 #include <unordered_map>

@@ -16,7 +16,7 @@
 // them was most of the hit path's cost. Answers never move or die before their cache, and each
 // cache has a serial number that the memo checks, so an entry can never point into another
 // (or a destroyed) cache.
-#include "parallel/MotionCostCache.hpp"
+#include "engine/motion/MotionCostCache.hpp"
 
 #include <tbb/concurrent_unordered_map.h>
 

@@ -1,6 +1,6 @@
 // StateTable: the states one A* worker has generated (its open and closed states alike), for
 // duplicate detection and plan recovery ("duplicate detection on a compact
-// state encoding"). Encodings (engine/search/StateCodec.hpp) live back to back in a word arena
+// state encoding"). Encodings (parallel/StateCodec.hpp) live back to back in a word arena
 // and the index is an open-addressing table of (hash tag, node) words, so storing a state costs
 // no allocation of its own and a lookup touches the arena only on a tag match.
 // The arena and the node records grow in fixed chunks, never by moving what they hold: a
@@ -15,7 +15,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/search/StateCodec.hpp"
+#include "parallel/StateCodec.hpp"
 
 namespace mrcr {
 
