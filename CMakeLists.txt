@@ -40,6 +40,13 @@ endif()
 # developer trying a newer compiler can turn that off with -DMRCR_WERROR=OFF.
 option(MRCR_WERROR "Treat compiler warnings as errors (ON in the gate's presets)" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic $<$<BOOL:${MRCR_WERROR}>:-Werror>)
+# Unity builds (ON in the gate's presets: several .cpp files compiled as one unit, which halves
+# to thirds the CPU of the build) make GCC see each .cpp as an included header, and it then warns
+# that a class of that file has a member of an anonymous-namespace type (-Wsubobject-linkage):
+# right for headers, a false positive for a .cpp file.
+if(CMAKE_UNITY_BUILD)
+  add_compile_options(-Wno-subobject-linkage)
+endif()
 # Boost 1.74's Boost.Math, reached through Boost.Geometry, includes Boost's own deprecated
 # <boost/detail/no_exceptions_support.hpp>, which prints a #pragma message in every such unit.
 add_compile_definitions(BOOST_ALLOW_DEPRECATED_HEADERS)
@@ -105,7 +112,13 @@ if(BUILD_TESTING)
   set(MRCR_PCH_TESTS ${MRCR_PCH_COMMON} <catch2/catch.hpp>)
   # The runner defines CATCH_CONFIG_MAIN before including Catch2, so it cannot use the header
   # precompiled without it.
-  set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                              SKIP_UNITY_BUILD_INCLUSION ON)  # Catch2's implementation: alone, in parallel
+  # Extra flags for the test files alone (not the libraries they test). The sanitizer presets give
+  # -O0: a test file only drives the libraries, and GCC 12 takes 4x longer to compile Catch2's
+  # expanded assertions under ASan + UBSan at -O2 than at -O0 (measured on tests/test_cli.cpp).
+  set(MRCR_TEST_CXX_FLAGS "" CACHE STRING "Extra compile flags for the test files only (e.g. -O0)")
+  separate_arguments(MRCR_TEST_CXX_FLAGS_LIST UNIX_COMMAND "${MRCR_TEST_CXX_FLAGS}")
 endif()
 
 mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
@@ -154,6 +167,7 @@ if(MRCR_SANITIZE STREQUAL "thread")
     target_link_libraries(mrcr_parallel_tests PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mrcr_planners>"
                           mrcr_engine mrcr_validate Catch2::Catch2)
     target_compile_definitions(mrcr_parallel_tests PRIVATE MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_options(mrcr_parallel_tests PRIVATE ${MRCR_TEST_CXX_FLAGS_LIST})
     mrcr_pch(mrcr_parallel_tests ${MRCR_PCH_TESTS})
     catch_discover_tests(mrcr_parallel_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
                          PROPERTIES TIMEOUT 900 LABELS parallel)
@@ -187,6 +201,7 @@ if(BUILD_TESTING)
   target_link_libraries(mrcr_tests PRIVATE mrcr_runner mrcr_engine mrcr_validate Catch2::Catch2)
   target_compile_definitions(mrcr_tests PRIVATE
     MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRCR_CLI="$<TARGET_FILE:mrcr>")
+  target_compile_options(mrcr_tests PRIVATE ${MRCR_TEST_CXX_FLAGS_LIST})
   mrcr_pch(mrcr_tests ${MRCR_PCH_TESTS})
   add_dependencies(mrcr_tests mrcr)
   # Every test once: the tests of parallel code (Catch2 tag [parallel]) carry the label

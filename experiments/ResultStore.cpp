@@ -16,7 +16,7 @@ namespace mrcr::runner {
 namespace fs = std::filesystem;
 namespace {
 
-[[noreturn]] void throwErrno(const std::string& what) {
+[[noreturn]] void throwIoErrno(const std::string& what) {
   throw std::system_error(errno, std::generic_category(), what);
 }
 
@@ -25,7 +25,7 @@ void writeAll(int fd, const std::string& bytes, const fs::path& path) {
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throwErrno("writing " + path.string());
+    if (n < 0) throwIoErrno("writing " + path.string());
     done += static_cast<std::size_t>(n);
   }
 }
@@ -77,7 +77,7 @@ ResultStore::ResultStore(const fs::path& path, const std::string& sweep_id)
     : path_(path), sweep_id_(sweep_id) {
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throwErrno("cannot open " + path.string());
+  if (fd_ < 0) throwIoErrno("cannot open " + path.string());
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
     throw InputError(path.string() + ": another sweep is writing this file");
@@ -93,7 +93,7 @@ ResultStore::ResultStore(const fs::path& path, const std::string& sweep_id)
     }
     torn_bytes_ = file.torn_bytes;
     if (torn_bytes_ > 0 && ::ftruncate(fd_, static_cast<off_t>(file.valid_bytes)) != 0)
-      throwErrno("cannot truncate " + path.string());
+      throwIoErrno("cannot truncate " + path.string());
   } catch (...) {
     ::close(fd_);
     throw;
@@ -110,7 +110,7 @@ void ResultStore::append(const nlohmann::json& line) {
     throw std::logic_error("ResultStore::append: run " + run + " is foreign or already recorded");
   // Replace, not throw, on bad UTF-8: a solver log quoted in "error" may hold any bytes.
   writeAll(fd_, line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", path_);
-  if (::fsync(fd_) != 0) throwErrno("fsync " + path_.string());
+  if (::fsync(fd_) != 0) throwIoErrno("fsync " + path_.string());
   recorded_.insert(run);
 }
 

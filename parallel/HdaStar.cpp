@@ -16,7 +16,6 @@
 namespace mrcr {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double threadCpuSeconds() {
   timespec ts{};
@@ -63,7 +62,7 @@ struct Worker {
 };
 
 struct Goal {
-  double makespan = kInf;
+  double makespan = std::numeric_limits<double>::infinity();
   std::uint64_t parent = StateTable::kNoParent;
   int action = 0;
 };
@@ -404,7 +403,7 @@ class Search {
   std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
   std::mutex goalMutex_;
   Goal goal_;
-  double lost_ = kInf;                   // guarded by goalMutex_
+  double lost_ = std::numeric_limits<double>::infinity();                   // guarded by goalMutex_
 };
 
 }  // namespace

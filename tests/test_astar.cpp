@@ -12,14 +12,11 @@
 #include "tests/support/BruteForce.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 
 using namespace mrcr;
 
 namespace {
-
-Instance generated(LayoutKind kind, int n, std::uint64_t seed) {
-  return generateInstance({kind, n, seed, ExitWidth::Narrow}).instance;
-}
 
 // a <= b up to the issue's relative tolerance for "beaten".
 bool noWorse(double a, double b) { return a <= b * (1 + 1e-6); }
@@ -40,7 +37,7 @@ double graphOptimum(const DecisionSuccessors& successors, const DecisionState& s
 TEST_CASE("astar: valid plans that greedy, mcts and crp-dp never beat on small instances", "[astar]") {
   for (const LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
     for (const int n : {5, 7}) {
-      const Instance in = generated(kind, n, 1);
+      const Instance in = test::generatedRoom(kind, n, 1);
       for (const bool lookahead : {true, false}) {
         INFO(in.name << " lookahead " << lookahead);
         const Plan astar = test::solveValidated(in, {.planner = "astar", .lookahead = lookahead});
@@ -84,7 +81,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
 }
 
 TEST_CASE("a stop of astar reaches its incumbent seeding", "[astar][termination]") {
-  const Instance in = generated(LayoutKind::Pile, 10, 3);
+  const Instance in = test::generatedRoom(LayoutKind::Pile, 10, 3);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   const Problem problem{in, cache};
@@ -104,7 +101,7 @@ TEST_CASE("a stop of astar reaches its incumbent seeding", "[astar][termination]
 }
 
 TEST_CASE("astar under a small memory budget says out_of_memory, with or without an incumbent", "[astar]") {
-  const Instance in = generated(LayoutKind::Pile, 10, 4);
+  const Instance in = test::generatedRoom(LayoutKind::Pile, 10, 4);
   const Plan seeded = test::solveValidated(in, {.planner = "astar", .memory_mb = 0.01});
   CHECK(seeded.status == PlanStatus::OutOfMemory);
   CHECK(seeded.stats.at("stopped_by") == "memory");
@@ -125,7 +122,7 @@ TEST_CASE("astar options: unknown names are input errors", "[astar]") {
 
 TEST_CASE("astar with one robot finds the single-robot optimum T1", "[astar]") {
   for (const LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
-    const Instance in = generated(kind, 8, 5);
+    const Instance in = test::generatedRoom(kind, 8, 5);
     SolveSettings st;
     st.planner = "astar";
     st.request.robots = 1;

@@ -12,15 +12,12 @@
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/ExecuteHelpers.hpp"
 #include "tests/support/SolveHelpers.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 
 using namespace mrcr;
 using namespace mrcr::test;
 
 namespace {
-
-Instance generated(LayoutKind kind, int n, std::uint64_t seed, ExitWidth exit) {
-  return generateInstance({kind, n, seed, exit}).instance;
-}
 
 Plan solved(const Instance& in, const char* planner, int robots) {
   SolveCall call;
@@ -48,7 +45,7 @@ void checkRetimingRecord(const Plan& e) {
 // Fig. 8 grid, cluttered n = 11, seed 5, greedy, k = 2: both robots wait by the narrow exit, each
 // for the other (one for its grasp point, the other for the object the first is to lift).
 TEST_CASE("execute: the Fig. 8 room where two robots wait for each other by the exit completes", "[execute]") {
-  const Instance in = generated(LayoutKind::Cluttered, 11, 5, ExitWidth::Narrow);
+  const Instance in = test::generatedRoom(LayoutKind::Cluttered, 11, 5, ExitWidth::Narrow);
   const Plan e = executeValidated(in, solved(in, "greedy", 2));
   checkRetimingRecord(e);
 }
@@ -65,7 +62,7 @@ TEST_CASE("execute: crowded narrow-exit rooms with k = 10 and 20 complete, >= 2r
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered})
     for (const std::uint64_t seed : {1, 2})
       for (const int k : {10, 20}) {
-        const Instance in = generated(kind, 25, seed, ExitWidth::Narrow);
+        const Instance in = test::generatedRoom(kind, 25, seed, ExitWidth::Narrow);
         INFO("seed " << seed << " k " << k);
         const Plan e = executeValidated(in, solved(in, "greedy", k));
         checkRetimingRecord(e);
@@ -74,7 +71,7 @@ TEST_CASE("execute: crowded narrow-exit rooms with k = 10 and 20 complete, >= 2r
 
 TEST_CASE("execute: the last resort follows the separated timing and records its trigger", "[execute]") {
   // A time bound of 1 s abandons the reactive run early, on any plan.
-  const Instance in = generated(LayoutKind::Scattered, 10, 1, ExitWidth::Narrow);
+  const Instance in = test::generatedRoom(LayoutKind::Scattered, 10, 1, ExitWidth::Narrow);
   const Plan plan = solved(in, "greedy", 3);
   ExecutionOptions options = quietExecution();
   options.max_time_factor = 0;

@@ -36,13 +36,13 @@ bool clearableOneByOne(const Instance& instance) {
   return true;
 }
 
-GeneratedInstance generated(LayoutKind kind, int n, std::uint64_t seed, ExitWidth exit = ExitWidth::Narrow) {
+GeneratedInstance generation(LayoutKind kind, int n, std::uint64_t seed, ExitWidth exit = ExitWidth::Narrow) {
   return generateInstance({kind, n, seed, exit});
 }
 
 double meanShare(LayoutKind kind, int n, int seeds) {
   double sum = 0;
-  for (int seed = 1; seed <= seeds; ++seed) sum += unreachableShare(generated(kind, n, seed).start);
+  for (int seed = 1; seed <= seeds; ++seed) sum += unreachableShare(generation(kind, n, seed).start);
   return sum / seeds;
 }
 
@@ -114,11 +114,11 @@ TEST_CASE("kind pile is the cluttered layout of earlier releases, byte for byte"
 }
 
 TEST_CASE("generated rooms use MODEL.md's defaults and load back unchanged", "[generator]") {
-  const GeneratedInstance narrow = generated(LayoutKind::Cluttered, 10, 3);
-  const GeneratedInstance wide = generated(LayoutKind::Scattered, 10, 3, ExitWidth::Wide);
+  const GeneratedInstance narrow = generation(LayoutKind::Cluttered, 10, 3);
+  const GeneratedInstance wide = generation(LayoutKind::Scattered, 10, 3, ExitWidth::Wide);
   CHECK(narrow.instance.name == "cluttered-n10-s3");
   CHECK(wide.instance.name == "scattered-n10-s3-wide");
-  CHECK(generated(LayoutKind::Pile, 10, 3).instance.name == "pile-n10-s3");
+  CHECK(generation(LayoutKind::Pile, 10, 3).instance.name == "pile-n10-s3");
   for (const Instance* in : {&narrow.instance, &wide.instance}) {
     CHECK(in->width == 10);
     CHECK(in->height == 10);
@@ -150,7 +150,7 @@ TEST_CASE("every generated instance is feasible", "[generator]") {
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered, LayoutKind::Pile})
     for (int n : {5, 15, 25})
       for (std::uint64_t seed : {1, 2, 3}) {
-        const Instance in = generated(kind, n, seed).instance;
+        const Instance in = generation(kind, n, seed).instance;
         INFO(in.name);
         REQUIRE(in.size() == n);
         CHECK(clearableOneByOne(in));
@@ -160,7 +160,7 @@ TEST_CASE("every generated instance is feasible", "[generator]") {
 TEST_CASE("large cluttered rooms (more piles than the usual three) are generated and feasible", "[generator]") {
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile})
     for (int n : {40, 50}) {
-      const Instance in = generated(kind, n, 1).instance;
+      const Instance in = generation(kind, n, 1).instance;
       INFO(in.name);
       REQUIRE(in.size() == n);
       CHECK(clearableOneByOne(in));
@@ -171,7 +171,7 @@ TEST_CASE("object sizes stay in the documented ranges, bars included", "[generat
   int bars = 0, objects = 0;
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered})
     for (std::uint64_t seed = 1; seed <= 4; ++seed)
-      for (const Object& o : generated(kind, 15, seed).instance.objects) {
+      for (const Object& o : generation(kind, 15, seed).instance.objects) {
         ++objects;
         const bool bar = o.length >= kRoomShapes.thin_length_min;
         bars += bar;
@@ -199,7 +199,7 @@ TEST_CASE("cluttered rooms differ from seed to seed; pile rooms do not", "[gener
   int deepest = 0;
   std::vector<double> tripMeans;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const Instance in = generated(LayoutKind::Cluttered, 15, seed).instance;
+    const Instance in = generation(LayoutKind::Cluttered, 15, seed).instance;
     clusters.insert(clusterCount(in));
     const double d = (centroid(in) - in.home(0)).norm();
     nearest = std::min(nearest, d);
@@ -215,7 +215,7 @@ TEST_CASE("cluttered rooms differ from seed to seed; pile rooms do not", "[gener
   // The old layout: always the far band, so trips cost alike.
   std::vector<double> pileTrips;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const Instance in = generated(LayoutKind::Pile, 15, seed).instance;
+    const Instance in = generation(LayoutKind::Pile, 15, seed).instance;
     CHECK(centroid(in).y() >= 7.5);
     pileTrips.push_back(measureRoom(in).trip_mean);
   }
@@ -228,7 +228,7 @@ TEST_CASE("small cluttered rooms hold a near pile, a far pile and a loose object
   for (int n = 5; n <= 9; ++n)
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       INFO("n = " << n << ", seed = " << seed);
-      const Instance in = generated(LayoutKind::Cluttered, n, seed).instance;
+      const Instance in = generation(LayoutKind::Cluttered, n, seed).instance;
       CHECK(in.size() == n);
       CHECK(clusterCount(in) >= 2);
       CHECK(clearableOneByOne(in));
@@ -250,7 +250,7 @@ TEST_CASE("cluttered rooms block a fifth of the objects on average, scattered on
     CHECK(meanShare(LayoutKind::Cluttered, n, 10) >= 0.2);
     CHECK(meanShare(LayoutKind::Pile, n, 4) >= 0.25);
     for (std::uint64_t seed = 1; seed <= 4; ++seed)
-      CHECK(unreachableShare(generated(LayoutKind::Scattered, n, seed).start) <= 0.05);
+      CHECK(unreachableShare(generation(LayoutKind::Scattered, n, seed).start) <= 0.05);
   }
 }
 

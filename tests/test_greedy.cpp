@@ -11,7 +11,7 @@ using namespace mrcr;
 
 namespace {
 
-Plan solveWith(const Instance& in, const std::string& planner, int k, bool lookahead) {
+Plan solveValid(const Instance& in, const std::string& planner, int k, bool lookahead) {
   SolveSettings settings;
   settings.planner = planner;
   settings.request.robots = k;
@@ -36,8 +36,8 @@ TEST_CASE("greedy on the paper's Fig. 3: lookahead goes straight through a bar b
   in.name = "fig3";
   const int bar = test::addBox(in, 5.0, 3.0, 8.0, 0.2);
   const int box = test::addBox(in, 5.0, 4.5, 0.4, 0.2);
-  const Plan on = solveWith(in, "greedy", 2, true);
-  const Plan off = solveWith(in, "greedy", 2, false);
+  const Plan on = solveValid(in, "greedy", 2, true);
+  const Plan off = solveValid(in, "greedy", 2, false);
   REQUIRE(on.status == PlanStatus::Solved);
   REQUIRE(off.status == PlanStatus::Solved);
   const auto tripOf = [](const Plan& p, int id) {
@@ -62,7 +62,7 @@ TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both look
       for (int k = 1; k <= 4; ++k)
         for (bool lookahead : {true, false}) {
           INFO(in.name << " k=" << k << " lookahead=" << lookahead);
-          const Plan p = solveWith(in, "greedy", k, lookahead);
+          const Plan p = solveValid(in, "greedy", k, lookahead);
           CHECK(p.status == PlanStatus::Solved);
           CHECK(p.trips.size() == in.objects.size());
           CHECK(p.makespan >= p.lower_bound * (1 - 1e-9));
@@ -74,9 +74,9 @@ TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both look
 
 TEST_CASE("crp-dp deals the optimal single-robot order, with one robot it is T1", "[greedy]") {
   const Instance in = generateInstance({LayoutKind::Pile, 10, 3, ExitWidth::Narrow}).instance;
-  const Plan one = solveWith(in, "crp-dp", 1, true);
+  const Plan one = solveValid(in, "crp-dp", 1, true);
   REQUIRE(one.single_robot_optimum);
   CHECK(one.makespan == Approx(*one.single_robot_optimum).epsilon(1e-9));
-  const Plan two = solveWith(in, "crp-dp", 2, true);
+  const Plan two = solveValid(in, "crp-dp", 2, true);
   CHECK(two.makespan <= one.makespan * (1 + 1e-9));
 }

@@ -29,7 +29,7 @@ namespace {
 
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-json validInstance() {
+json randomValidInstance() {
   Instance in = test::randomCluttered(4, 7);
   return instanceToJson(in);
 }
@@ -68,21 +68,21 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
     expectRefused(solve(), {in, "nested deeper than"});
   }
   SECTION("a duplicate key") {
-    json j = validInstance();
+    json j = randomValidInstance();
     std::string text = j.dump();
     text.insert(text.find("\"radius\""), "\"radius\": 0.3, ");
     writeText(in, text);
     expectRefused(solve(), {in, "robot", "duplicate key \"radius\""});
   }
   SECTION("a number that overflows a double") {
-    std::string text = validInstance().dump();
+    std::string text = randomValidInstance().dump();
     const auto at = text.find("\"max_speed\":") + 12;
     text.replace(at, text.find_first_of(",}", at) - at, "1e309");
     writeText(in, text);
     expectRefused(solve(), {in, "line 1", "robot.max_speed: number out of range", "1e309"});
   }
   SECTION("a finite time that would make every makespan infinite") {
-    json j = validInstance();
+    json j = randomValidInstance();
     j["robot"]["pick_time"] = 1e308;
     writeText(in, j.dump());
     expectRefused(solve(), {in, "robot.pick_time", "must be at most"});
@@ -92,14 +92,14 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
     expectRefused(solve(), {in, "is a directory"});
   }
   SECTION("a newline in a value cannot forge a second error line") {
-    json j = validInstance();
+    json j = randomValidInstance();
     j["exits"][0]["side"] = "up\nmrcr: error: forged";
     writeText(in, j.dump());
     const auto r = solve();
     expectRefused(r, {in, "exits[0].side", "\\n"});
   }
   SECTION("a 50 MB string is not echoed back") {
-    json j = validInstance();
+    json j = randomValidInstance();
     j["format"] = std::string(50'000'000, 'x');
     writeText(in, j.dump());
     expectRefused(solve(), {in, "format", "longer than"});
@@ -110,7 +110,7 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
 
 TEST_CASE("a tiny radius with the default exit capacity loads, plans and validates", "[hostile]") {
   test::TempDir dir;
-  json j = validInstance();
+  json j = randomValidInstance();
   // The default capacity width / 2r is 2.5e10 robots at once: clamped, not overflowed into an int.
   j["workspace"] = {{"width", 1e6}, {"height", 1e6}};
   j["robot"]["radius"] = 2e-6;
@@ -126,7 +126,7 @@ TEST_CASE("a tiny radius with the default exit capacity loads, plans and validat
 
 TEST_CASE("hostile plan files are refused by the validator with one line", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", validInstance().dump());
+  writeText(dir / "in.json", randomValidInstance().dump());
   REQUIRE(test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"}).exit_code == 0);
   const json plan = json::parse(test::readWhole(dir / "plan.json"));
 
@@ -152,7 +152,7 @@ TEST_CASE("hostile plan files are refused by the validator with one line", "[hos
 
 TEST_CASE("a plan that breaks a rule thousands of times gets a bounded report", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", validInstance().dump());
+  writeText(dir / "in.json", randomValidInstance().dump());
   REQUIRE(test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"}).exit_code == 0);
   json plan = json::parse(test::readWhole(dir / "plan.json"));
   const json trip = plan["trips"][0];
@@ -167,7 +167,7 @@ TEST_CASE("a plan that breaks a rule thousands of times gets a bounded report", 
 TEST_CASE("output paths that are not regular files are never replaced", "[hostile]") {
   test::TempDir dir;
   const std::string in = dir / "in.json";
-  writeText(in, validInstance().dump());
+  writeText(in, randomValidInstance().dump());
   auto solveTo = [&](const std::string& out) { return test::runCli({"solve", in, "-o", out}); };
 
   SECTION("a character device is written through") {
@@ -227,7 +227,7 @@ TEST_CASE("a writer killed mid-write leaves a temporary that the next write remo
 
 TEST_CASE("hostile command-line numbers are refused naming the option", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", validInstance().dump());
+  writeText(dir / "in.json", randomValidInstance().dump());
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--t1", "12abc"}, "--t1"},          {{"--t1", "-5"}, "--t1"},
       {{"--memory-limit", "nan"}, "--memory-limit"}, {{"--time-limit", "inf"}, "--time-limit"},

@@ -17,6 +17,7 @@
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tools/validate/Validator.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 
 using namespace mrcr;
 
@@ -48,10 +49,6 @@ SolveOutcome solveWith(const Instance& in, const std::string& planner, int robot
   st.request.options = std::move(options);
   st.t1_time_share = 0;  // the tests that need T1 compute it themselves
   return solveInstance(in, st);
-}
-
-Instance generated(LayoutKind kind, int n, std::uint64_t seed, ExitWidth exit = ExitWidth::Narrow) {
-  return generateInstance({kind, n, seed, exit}).instance;
 }
 
 // The least makespan of SubPlanModel over every valid removal order and every robot slot
@@ -155,7 +152,7 @@ TEST_CASE("dp-pareto uncapped finds the optimum of the DP's cost model; dp never
 TEST_CASE("dp and dp-pareto plans validate on generated instances", "[subset_dp][parallel]") {
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile, LayoutKind::Scattered}) {
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      const Instance in = generated(kind, 9, seed, seed == 2 ? ExitWidth::Wide : ExitWidth::Narrow);
+      const Instance in = test::generatedRoom(kind, 9, seed, seed == 2 ? ExitWidth::Wide : ExitWidth::Narrow);
       for (bool lookahead : {true, false}) {
         double dpMakespan = 0;
         for (const std::string planner : {"dp", "dp-pareto"}) {
@@ -173,7 +170,7 @@ TEST_CASE("dp and dp-pareto plans validate on generated instances", "[subset_dp]
 }
 
 TEST_CASE("dp's result does not depend on the thread count", "[subset_dp][parallel]") {
-  const Instance in = generated(LayoutKind::Pile, 12, 3);
+  const Instance in = test::generatedRoom(LayoutKind::Pile, 12, 3);
   for (const std::string planner : {"dp", "dp-pareto"}) {
     const SolveOutcome one = solveWith(in, planner, 2, true, 1);
     const SolveOutcome two = solveWith(in, planner, 2, true, 2);
@@ -192,7 +189,7 @@ TEST_CASE("dp with one robot equals the single-robot optimum T1", "[subset_dp]")
   // where the oracle is not quite monotone (SubsetDpMotion.hpp), so there the DP may pick a
   // slightly worse order: T1 stays a lower bound, and the gap is small.
   for (LayoutKind kind : {LayoutKind::Pile, LayoutKind::Scattered}) {
-    const Instance in = generated(kind, 9, 4);
+    const Instance in = test::generatedRoom(kind, 9, 4);
     MotionOracle oracle(in);
     MotionCostCache cache(oracle);
     const T1Outcome t1 = solveSingleRobot(cache, Termination(Limits{}));
@@ -212,7 +209,7 @@ TEST_CASE("dp with one robot equals the single-robot optimum T1", "[subset_dp]")
 }
 
 TEST_CASE("dp refuses with out_of_memory when the budget is too small", "[subset_dp]") {
-  const Instance in = generated(LayoutKind::Scattered, 10, 1);
+  const Instance in = test::generatedRoom(LayoutKind::Scattered, 10, 1);
   const std::size_t need = subsetDpMemoryNeed(10, 2, in.exits[0].capacity, 1);
   CHECK(need >= (1u << 10) * sizeof(SubPlanBack));
   for (const std::string planner : {"dp", "dp-pareto"}) {
@@ -227,7 +224,7 @@ TEST_CASE("dp refuses with out_of_memory when the budget is too small", "[subset
 }
 
 TEST_CASE("dp on timeout returns a valid plan", "[subset_dp]") {
-  const Instance in = generated(LayoutKind::Pile, 10, 2);
+  const Instance in = test::generatedRoom(LayoutKind::Pile, 10, 2);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   const Problem problem{in, cache};
@@ -251,7 +248,7 @@ TEST_CASE("dp on timeout returns a valid plan", "[subset_dp]") {
 
 TEST_CASE("a DP prefix completed greedily is a valid plan", "[subset_dp]") {
   // The timeout path from a finished layer: the best sub-plan of layer m, replayed and completed.
-  const Instance in = generated(LayoutKind::Pile, 10, 5);
+  const Instance in = test::generatedRoom(LayoutKind::Pile, 10, 5);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   const SubsetDpRun run = runSubsetDp(cache, {2, 1}, Termination(Limits{}));

@@ -9,7 +9,7 @@
 namespace mrcr {
 namespace {
 
-constexpr double kEpsilon = 1e-9;
+constexpr double kOrcaEpsilon = 1e-9;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Vec2 perp(const Vec2& d) { return {-d.y(), d.x()}; }
@@ -38,8 +38,8 @@ void addObstacleLines(const OrcaAgent& agent, const std::vector<ObstacleEdge>& e
     // Already covered by the line of a nearer edge?
     bool covered = false;
     for (const OrcaLine& line : lines)
-      if (det(inv_tau * rel1 - line.point, line.direction) - inv_tau * radius >= -kEpsilon &&
-          det(inv_tau * rel2 - line.point, line.direction) - inv_tau * radius >= -kEpsilon) {
+      if (det(inv_tau * rel1 - line.point, line.direction) - inv_tau * radius >= -kOrcaEpsilon &&
+          det(inv_tau * rel2 - line.point, line.direction) - inv_tau * radius >= -kOrcaEpsilon) {
         covered = true;
         break;
       }

@@ -17,7 +17,6 @@ using detail::kTimeSlack;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Centres are kept 2 r + kPairMargin apart, so rounding never takes them below 2 r.
 constexpr double kPairMargin = 1e-7;
 
@@ -41,7 +40,7 @@ Simulation::Simulation(const Instance& instance, const Plan& plan, const Executi
       map_(instance),
       stalls_(options, instance.robot.radius, instance.robot.max_speed),
       zone_(instance, options),
-      min_separation_(kInf) {
+      min_separation_(std::numeric_limits<double>::infinity()) {
   for (const Exit& e : in_.exits) queues_.emplace_back(e.capacity);
   robots_.resize(plan.robots);
   out_ = plan.trips;

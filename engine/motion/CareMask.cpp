@@ -15,7 +15,7 @@ constexpr double kLadderRatio = 1.02;
 constexpr double kLadderFloor = 0.01;  // lengths below this share the lowest rung
 constexpr double kCertificateTolerance = 100 * VisibilityGraph::kTolerance;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double crossProduct(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double ladderRung(double length) {
   const double padded = std::max(length * (1 + 1e-6) + 1e-9, kLadderFloor);
@@ -106,9 +106,9 @@ bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
       for (int m = 0; m < pk.size() && !seen; ++m) {
         const Vec2& p = vk[m];
         const Vec2 e = vk[(m + 1) % pk.size()] - p;
-        const double den = cross(d, e);
+        const double den = crossProduct(d, e);
         if (std::abs(den) <= 1e-15 * d.norm() * e.norm()) continue;  // parallel: the ends are found elsewhere
-        const double t = cross(p - a, e) / den, s = cross(p - a, d) / den;
+        const double t = crossProduct(p - a, e) / den, s = crossProduct(p - a, d) / den;
         if (t >= -1e-9 && t <= 1 + 1e-9 && s >= -1e-9 && s <= 1 + 1e-9)
           seen = corner_seen(a + std::clamp(t, 0.0, 1.0) * d);
       }

@@ -19,7 +19,7 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-constexpr const char* kFormat = "mrcr-plan/1";
+constexpr const char* kPlanFormat = "mrcr-plan/1";
 
 ordered_json legToJson(const std::vector<Waypoint>& leg) {
   ordered_json out = ordered_json::array();
@@ -77,7 +77,7 @@ Plan planOf(const json& j, const std::string& source) {
   f.rejectUnknown({"format", "instance", "robots", "planner", "status", "separated", "makespan",
                    "lower_bound", "single_robot_optimum", "stats", "trips"});
   const std::string format = f.string("format");
-  if (format != kFormat) f.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + shownText(format) + "\"");
+  if (format != kPlanFormat) f.fail("format", "expected \"" + std::string(kPlanFormat) + "\", got \"" + shownText(format) + "\"");
   Plan p;
   p.instance = f.string("instance");
   p.robots = f.intValue("robots");
@@ -103,7 +103,7 @@ Plan planOf(const json& j, const std::string& source) {
 
 ordered_json planToOrderedJson(const Plan& plan) {
   ordered_json j;
-  j["format"] = kFormat;
+  j["format"] = kPlanFormat;
   j["instance"] = plan.instance;
   j["robots"] = plan.robots;
   j["planner"] = plan.planner;

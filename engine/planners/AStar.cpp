@@ -251,7 +251,7 @@ class AStarPlanner final : public Planner {
   }
 };
 
-const RegisterPlanner registration{{
+const RegisterPlanner aStarRegistration{{
     "astar",
     "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy",
     {.exact = true, .threads = true, .seeded = false, .max_objects = ObjectSet::kInlineBits},

@@ -60,7 +60,7 @@ class CrpDpPlanner final : public Planner {
   }
 };
 
-const RegisterPlanner registration{{
+const RegisterPlanner crpDpRegistration{{
     "crp-dp",
     "exact single-robot optimum by subset DP; its order dealt to the first free robot",
     {.exact = false, .threads = false, .seeded = false, .max_objects = ObjectSet::kInlineBits},

@@ -43,7 +43,7 @@ class GreedyPlanner final : public Planner {
   }
 };
 
-const RegisterPlanner registration{{
+const RegisterPlanner greedyRegistration{{
     "greedy",
     "paper Sec. IV-C: each idle robot takes the closest available object",
     {.exact = false, .threads = false, .seeded = false},

@@ -177,7 +177,7 @@ class MctsPlanner final : public Planner {
   }
 };
 
-const RegisterPlanner registration{{
+const RegisterPlanner mctsRegistration{{
     "mcts",
     "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts",
     {.exact = false, .threads = true, .seeded = true},

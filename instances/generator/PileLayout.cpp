@@ -17,13 +17,13 @@ constexpr int kObjectsPerPile = 15;
 // Gap between objects of a pile: far below a robot's diameter, so a robot cannot slip between
 // neighbours, yet large enough that the inflated obstacles of the motion oracle stay disjoint.
 constexpr double kPileGap = 0.03;
-// Candidates for the k-th object of a pile are drawn from a disc kPileSpread times the radius
-// of a disc covered at density kPileFill by k objects of mean area; when none fits (the pile
+// Candidates for the k-th object of a pile are drawn from a disc kEarlierPileSpread times the radius
+// of a disc covered at density kEarlierPileFill by k objects of mean area; when none fits (the pile
 // jammed), the disc widens.
-constexpr double kPileFill = 0.5;
-constexpr double kPileSpread = 1.2;
-constexpr double kWidening = 1.25;
-constexpr int kMaxWidenings = 8;
+constexpr double kEarlierPileFill = 0.5;
+constexpr double kEarlierPileSpread = 1.2;
+constexpr double kEarlierWidening = 1.25;
+constexpr int kEarlierMaxWidenings = 8;
 constexpr int kCandidatesPerObject = 300;
 // Piles stand in the far part of the room (away from the south exit): blocked objects are then
 // also far objects, as in the paper's Fig. 7 (left).
@@ -36,7 +36,7 @@ constexpr double kPileRegionDrop = 0.15, kPileRegionLowest = 0.3;
 
 double pileRadius(int objects) {
   const double meanArea = kPileShapes.meanArea();
-  return std::sqrt(objects * meanArea / (kPileFill * std::numbers::pi));
+  return std::sqrt(objects * meanArea / (kEarlierPileFill * std::numbers::pi));
 }
 
 // Centres for piles of the given sizes, far enough apart that a robot passes between piles.
@@ -77,8 +77,8 @@ std::optional<std::vector<Object>> samplePileLayout(const Instance& room, int n,
       // Of many candidates that fit, keep the one nearest the pile's centre: piles grow from the
       // inside out, tight, with gaps narrower than a robot between neighbours.
       std::optional<Object> best;
-      double radius = kPileSpread * pileRadius(k + 1);
-      for (int widening = 0; widening < kMaxWidenings && !best; ++widening, radius *= kWidening) {
+      double radius = kEarlierPileSpread * pileRadius(k + 1);
+      for (int widening = 0; widening < kEarlierMaxWidenings && !best; ++widening, radius *= kEarlierWidening) {
         int found = 0;
         for (int t = 0; t < kTriesPerObject && found < kCandidatesPerObject; ++t) {
           const Vec2 at = centre + radius * uniformInUnitDisc(rng);

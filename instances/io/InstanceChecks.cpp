@@ -16,12 +16,12 @@ namespace {
 
 namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;
-using Point = bg::model::point<double, 2, bg::cs::cartesian>;
-using Box = bg::model::box<Point>;
+using BgPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using Box = bg::model::box<BgPoint>;
 
 Box boundingBox(const Object& o) {
-  Box b(Point(o.center.x(), o.center.y()), Point(o.center.x(), o.center.y()));
-  for (const Vec2& c : o.corners()) bg::expand(b, Point(c.x(), c.y()));
+  Box b(BgPoint(o.center.x(), o.center.y()), BgPoint(o.center.x(), o.center.y()));
+  for (const Vec2& c : o.corners()) bg::expand(b, BgPoint(c.x(), c.y()));
   return b;
 }
 

@@ -18,7 +18,7 @@ namespace mrcr {
 
 namespace {
 
-constexpr const char* kFormat = "mrcr-instance/1";
+constexpr const char* kInstanceFormat = "mrcr-instance/1";
 
 // Ranges of the numbers (metres, m/s, seconds). They keep every derived time finite with a wide
 // margin: a leg is at most a few thousand visibility-graph edges of at most kMaxLength, so at
@@ -120,7 +120,7 @@ nlohmann::ordered_json toOrderedJson(const Instance& in) {
                        {"size", {o.length, o.width}},
                        {"yaw", o.yaw}});
   const RobotSpec& r = in.robot;
-  oj j = {{"format", kFormat},
+  oj j = {{"format", kInstanceFormat},
           {"name", in.name},
           {"workspace", {{"width", in.width}, {"height", in.height}}},
           {"exits", exits},
@@ -145,8 +145,8 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
   const JsonFields top(j, source, "");
   top.rejectUnknown({"format", "name", "workspace", "exits", "robot", "objects", "obstacles"});
   const std::string format = top.string("format");
-  if (format != kFormat)
-    top.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + shownText(format) + "\"");
+  if (format != kInstanceFormat)
+    top.fail("format", "expected \"" + std::string(kInstanceFormat) + "\", got \"" + shownText(format) + "\"");
 
   Instance in;
   in.name = top.string("name");

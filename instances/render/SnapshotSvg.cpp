@@ -16,7 +16,7 @@ using svg::fmt;
 constexpr double kFont = 11, kCharWidth = 6.5, kLineHeight = 16;
 constexpr const char* kObjectFill = "#d8c8a8";
 constexpr const char* kObjectEdge = "#6b5a3a";
-constexpr const char* kObstacleFill = "#5f6b78";
+constexpr const char* kSnapshotObstacleFill = "#5f6b78";
 
 // "r3": built by appending, as `"r" + std::string` trips a false -Wrestrict in GCC 12.
 std::string robotName(int robot) {
@@ -72,7 +72,7 @@ std::string renderSnapshotSvg(const Instance& in, const Plan& plan, double time)
   for (int e = 0; e < in.exitCount(); ++e)
     body += "  <circle cx=\"" + fmt(c.x(in.home(e).x())) + "\" cy=\"" + fmt(c.y(in.home(e).y())) + "\" r=\"" +
             fmt(rPx) + "\" fill=\"none\" stroke=\"#2e8b57\" stroke-dasharray=\"3,2\"/>\n";
-  for (const Object& o : in.obstacles) body += svg::polygon(c, o.corners(), std::string("fill=\"") + kObstacleFill + "\"");
+  for (const Object& o : in.obstacles) body += svg::polygon(c, o.corners(), std::string("fill=\"") + kSnapshotObstacleFill + "\"");
   for (int i = 0; i < in.size(); ++i)
     if (state.present[i])
       body += svg::polygon(c, in.objects[i].corners(),

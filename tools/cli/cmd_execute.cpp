@@ -48,7 +48,7 @@ int runExecute(ExecuteArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand executeCommand{
     "execute", "Execute a plan with reactive collision avoidance among robots (writes a separated plan)",
     [](CLI::App& sub) {
       auto a = std::make_shared<ExecuteArgs>();

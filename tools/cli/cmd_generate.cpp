@@ -39,7 +39,7 @@ int runGenerate(const GenerateArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand generateCommand{
     "generate", "Write a random feasible instance (scattered, cluttered or pile; the paper's Fig. 7)",
     [](CLI::App& sub) {
       auto a = std::make_shared<GenerateArgs>();

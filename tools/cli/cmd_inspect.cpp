@@ -112,7 +112,7 @@ int runInspect(const InspectArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand inspectCommand{
     "inspect", "Reachability at the start, d(o, S) and which objects block which", [](CLI::App& sub) {
       auto a = std::make_shared<InspectArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();

@@ -38,7 +38,7 @@ int runMerge(const MergeArgs& args) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{"merge", "join the results files of a sweep's shards", [](CLI::App& sub) {
+mrcr::cli::RegisterCommand mergeCommand{"merge", "join the results files of a sweep's shards", [](CLI::App& sub) {
                                  auto args = std::make_shared<MergeArgs>();
                                  sub.add_option("results", args->inputs, "shard results files (.jsonl)")
                                      ->required();

@@ -49,7 +49,7 @@ int runRender(const RenderArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand renderCommand{
     "render", "Draw an instance (and a plan, or its state at --time T) as SVG", [](CLI::App& sub) {
       auto a = std::make_shared<RenderArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();

@@ -49,7 +49,7 @@ int runReport(const ReportArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{"report", "tables of sweep results (mean and spread per cell); --html: a page to send",
+mrcr::cli::RegisterCommand reportCommand{"report", "tables of sweep results (mean and spread per cell); --html: a page to send",
                                [](CLI::App& sub) {
                                  auto a = std::make_shared<ReportArgs>();
                                  sub.add_option("results", a->inputs, "results files (.jsonl)")->required();

@@ -47,7 +47,7 @@ nlohmann::json parseOptions(const std::vector<std::string>& kvs) {
   return j;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand solveCommand{
     "solve", "Plan an instance with a planner and write the plan (mrcr-plan/1)",
     [](CLI::App& sub) {
       auto a = std::make_shared<SolveArgs>();

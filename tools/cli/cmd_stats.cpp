@@ -121,7 +121,7 @@ int runStats(const StatsArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand statsCommand{
     "stats", "Per room: blocked share, longest blocking chain, single-trip cost; spread over rooms",
     [](CLI::App& sub) {
       auto a = std::make_shared<StatsArgs>();

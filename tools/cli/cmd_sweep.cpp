@@ -113,7 +113,7 @@ int runSweepCommand(const SweepArgs& args) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand sweepCommand{
     "sweep", "run an experiment sweep (locally, one shard, or as Slurm scripts)", [](CLI::App& sub) {
       auto args = std::make_shared<SweepArgs>();
       sub.add_option("config", args->config, "sweep config (JSON, docs/experiments.md)")->required();

@@ -110,7 +110,7 @@ int runTestSolve(const TestSolveArgs& a) {
   return realSolve(a, a.planner == "test-invalid");
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand sweepTestSolveCommand{
     "sweep-test-solve", "(internal) `mrcr solve` with misbehaving test-* planners, for runner tests",
     [](CLI::App& sub) {
       sub.group("");  // hidden from `mrcr --help`

@@ -29,7 +29,7 @@ int runSweepValidate(const std::string& instance_file, const std::string& plan_f
   return 1;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand sweepValidateCommand{
     "sweep-validate", "(internal) validate one sweep run's plan: exit 0 valid, 1 invalid",
     [](CLI::App& sub) {
       sub.group("");  // hidden from `mrcr --help`: only the sweep runner calls it

@@ -45,7 +45,7 @@ int runValidate(const ValidateArgs& a) {
   return 1;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand validateCommand{
     "validate", "Check a plan against every rule of the model (independent validator)",
     [](CLI::App& sub) {
       auto a = std::make_shared<ValidateArgs>();

@@ -33,7 +33,7 @@ int runView(const ViewArgs& a) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand reg{
+mrcr::cli::RegisterCommand viewCommand{
     "view", "Animate plans of one instance side by side in a self-contained HTML page", [](CLI::App& sub) {
       auto a = std::make_shared<ViewArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
