@@ -1,11 +1,7 @@
 # MRCR engine: multi-robot clutter removal planning (Tang, Han, Yu).
-# Layout (one library per layer; a layer may only use the layers listed before it):
-#   mrcr_model     engine/model, engine/plan, instances/io     data types and file formats
-#   mrcr_validate  tools/validate                              independent plan checker (own geometry)
-#   mrcr_engine    engine/*, heuristics, parallel, instances   oracle, timing model, execution
-#   mrcr_planners  engine/planner, engine/planners             the planners, their registry, solve
-#   mrcr_runner    experiments                                 sweeps, results, Slurm
-#   mrcr           tools/cli                                   the command line
+# One static library per layer (README.md "Layout": the table says which folders each layer
+# holds and which layers and libraries it may use; tools/scripts/check-layers.py, ctest
+# `layers:includes`, fails on an include or a mrcr_layer line below that disagrees with it).
 cmake_minimum_required(VERSION 3.25)
 project(mrcr VERSION 0.1.0 LANGUAGES CXX)
 
@@ -71,22 +67,40 @@ function(mrcr_glob out)
   set(${out} ${_files} PARENT_SCOPE)
 endfunction()
 
-# A layer library; a layer that has no sources yet is an interface library of its dependencies.
+# A layer: `mrcr_layer(mrcr_<layer> FOLDERS <folders> DEPS <lower layers and libraries>)`, one
+# static library of the folders' sources (not their subfolders: each folder is named in the
+# table) that links its dependencies PUBLIC, so that a layer sees what its lower layers may use.
+# WHOLE_ARCHIVE: every binary that links the layer, directly or through another layer, gets
+# each of its objects (see mrcr_planners). Folders in MRCR_LEFT_OUT (the TSan build) are not
+# compiled; a layer left without sources is an interface library of its dependencies.
 function(mrcr_layer name)
-  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
-  if(L_SOURCES)
-    add_library(${name} STATIC ${L_SOURCES})
-    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${name} PUBLIC ${L_DEPS})
-  else()
+  cmake_parse_arguments(L "WHOLE_ARCHIVE" "" "FOLDERS;DEPS" ${ARGN})
+  set(sources)
+  foreach(folder ${L_FOLDERS})
+    if(NOT folder IN_LIST MRCR_LEFT_OUT)
+      file(GLOB folder_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.cpp)
+      list(APPEND sources ${folder_sources})
+    endif()
+  endforeach()
+  if(NOT sources)
     add_library(${name} INTERFACE)
     target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
     target_link_libraries(${name} INTERFACE ${L_DEPS})
+  elseif(L_WHOLE_ARCHIVE)
+    add_library(${name}_archive STATIC ${sources})
+    target_include_directories(${name}_archive PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name}_archive PUBLIC ${L_DEPS})
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${name}_archive>")
+  else()
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${L_DEPS})
   endif()
 endfunction()
 
-mrcr_glob(MODEL_SRC engine/model/*.cpp engine/plan/*.cpp instances/io/*.cpp)
-mrcr_layer(mrcr_model SOURCES ${MODEL_SRC} DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::boost)
+mrcr_layer(mrcr_model FOLDERS engine/model engine/plan instances/io
+           DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::boost)
 
 # MRCR_FUZZ (the `fuzz` preset; clang only): the libFuzzer targets of tests/fuzz and the sources
 # they read with, and nothing else. The normal builds never see them.
@@ -106,36 +120,45 @@ if(BUILD_TESTING)
   # The runner defines CATCH_CONFIG_MAIN before including Catch2, so it cannot use the header
   # precompiled without it.
   set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  # The layer table (README.md "Layout") against every include and the mrcr_layer lines below.
+  add_test(NAME layers:includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/scripts/check-layers.py
+           --root ${PROJECT_SOURCE_DIR})
 endif()
 
-mrcr_glob(VALIDATE_SRC tools/validate/*.cpp)
-mrcr_layer(mrcr_validate SOURCES ${VALIDATE_SRC} DEPS mrcr_model)
-
-mrcr_glob(ENGINE_SRC engine/geometry/*.cpp engine/motion/*.cpp engine/timing/*.cpp
-          heuristics/*.cpp parallel/*.cpp
-          engine/execution/*.cpp instances/generator/*.cpp instances/render/*.cpp)
 # MRCR_SANITIZE=thread (the `tsan` preset) checks the parallel code (below): the executor and the
 # renderers, which no test of parallel code reaches, are left out.
 if(MRCR_SANITIZE STREQUAL "thread")
-  list(FILTER ENGINE_SRC EXCLUDE REGEX "/(engine/execution|instances/render)/")
+  set(MRCR_LEFT_OUT engine/execution instances/render)
 endif()
-mrcr_layer(mrcr_engine SOURCES ${ENGINE_SRC} DEPS mrcr_model TBB::tbb Boost::boost Threads::Threads)
+
+mrcr_layer(mrcr_validate FOLDERS tools/validate DEPS mrcr_model Boost::boost)
+mrcr_layer(mrcr_motion FOLDERS engine/geometry engine/motion DEPS mrcr_model Boost::boost TBB::tbb)
+mrcr_layer(mrcr_timing FOLDERS engine/timing DEPS mrcr_motion nlohmann_json::nlohmann_json)
+mrcr_layer(mrcr_heuristics FOLDERS heuristics DEPS mrcr_timing)
+mrcr_layer(mrcr_planner FOLDERS engine/planner
+           DEPS mrcr_heuristics nlohmann_json::nlohmann_json TBB::tbb)
+mrcr_layer(mrcr_parallel FOLDERS parallel DEPS mrcr_heuristics Threads::Threads)
+# Each planner registers itself from its own file (engine/planner/Planner.hpp) and nothing refers
+# to that file, so a plain static link would drop it: every binary that links the planners gets
+# their library whole.
+mrcr_layer(mrcr_planners WHOLE_ARCHIVE FOLDERS engine/planners
+           DEPS mrcr_planner mrcr_parallel TBB::tbb)
+mrcr_layer(mrcr_execution FOLDERS engine/execution
+           DEPS mrcr_timing Boost::boost nlohmann_json::nlohmann_json)
+mrcr_layer(mrcr_instances FOLDERS instances/generator instances/render instances/viewer
+           DEPS mrcr_motion nlohmann_json::nlohmann_json)
 # The plan viewer's page template (instances/viewer: real .html/.js/.css files) embedded into the
 # binary as raw string literals by cmake/EmbedText.cmake: `mrcr view` writes a self-contained page.
-mrcr_glob(VIEWER_ASSETS instances/viewer/*.html instances/viewer/*.css instances/viewer/*.js)
-set(VIEWER_HEADER ${PROJECT_BINARY_DIR}/generated/instances/viewer/ViewerAssets.hpp)
-add_custom_command(OUTPUT ${VIEWER_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${VIEWER_HEADER} -DNAMESPACE=mrcr::viewer_assets
-          "-DFILES=${VIEWER_ASSETS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${VIEWER_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake VERBATIM)
-target_sources(mrcr_engine PRIVATE ${VIEWER_HEADER})
-target_include_directories(mrcr_engine PRIVATE ${PROJECT_BINARY_DIR}/generated)
-
-# Each planner registers itself from its own file (engine/planner/Planner.hpp) and nothing refers
-# to that file, so a plain static link would drop it: every binary gets the planners' library
-# whole, through mrcr_runner (the CLI, the tests and the benchmarks all link it).
-mrcr_glob(PLANNERS_SRC engine/planner/*.cpp engine/planners/*.cpp)
-mrcr_layer(mrcr_planners SOURCES ${PLANNERS_SRC} DEPS mrcr_engine)
+if(NOT "instances/render" IN_LIST MRCR_LEFT_OUT)
+  mrcr_glob(VIEWER_ASSETS instances/viewer/*.html instances/viewer/*.css instances/viewer/*.js)
+  set(VIEWER_HEADER ${PROJECT_BINARY_DIR}/generated/instances/viewer/ViewerAssets.hpp)
+  add_custom_command(OUTPUT ${VIEWER_HEADER}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${VIEWER_HEADER} -DNAMESPACE=mrcr::viewer_assets
+            "-DFILES=${VIEWER_ASSETS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${VIEWER_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake VERBATIM)
+  target_sources(mrcr_instances PRIVATE ${VIEWER_HEADER})
+  target_include_directories(mrcr_instances PRIVATE ${PROJECT_BINARY_DIR}/generated)
+endif()
 
 if(MRCR_SANITIZE STREQUAL "thread")
   # TSan checks the parallel code: its binary holds only the test files with a test case tagged
@@ -151,8 +174,8 @@ if(MRCR_SANITIZE STREQUAL "thread")
       endif()
     endforeach()
     add_executable(mrcr_parallel_tests ${PARALLEL_TEST_SRC})
-    target_link_libraries(mrcr_parallel_tests PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mrcr_planners>"
-                          mrcr_engine mrcr_validate Catch2::Catch2)
+    target_link_libraries(mrcr_parallel_tests PRIVATE mrcr_planners mrcr_instances mrcr_validate
+                          Catch2::Catch2)
     target_compile_definitions(mrcr_parallel_tests PRIVATE MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     mrcr_pch(mrcr_parallel_tests ${MRCR_PCH_TESTS})
     catch_discover_tests(mrcr_parallel_tests TEST_SPEC "[parallel]" TEST_PREFIX "parallel:"
@@ -161,16 +184,15 @@ if(MRCR_SANITIZE STREQUAL "thread")
   return()
 endif()
 
-mrcr_glob(RUNNER_SRC experiments/*.cpp)
-mrcr_layer(mrcr_runner SOURCES ${RUNNER_SRC}
-           DEPS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mrcr_planners>" mrcr_engine mrcr_validate)
+mrcr_layer(mrcr_runner FOLDERS experiments
+           DEPS mrcr_planner mrcr_instances nlohmann_json::nlohmann_json Threads::Threads)
 # A sweep's sidecar records the build type and asks git for the revision of this source tree.
 target_compile_definitions(mrcr_runner PRIVATE MRCR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            MRCR_GIT_DIR="${PROJECT_SOURCE_DIR}")
 
 mrcr_glob(CLI_SRC tools/cli/*.cpp)
 add_executable(mrcr ${CLI_SRC})
-target_link_libraries(mrcr PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
+target_link_libraries(mrcr PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate CLI11::CLI11)
 mrcr_pch(mrcr ${MRCR_PCH_COMMON} <CLI/CLI.hpp>)
 
 # Benchmarks print figures; they are never part of the test suite.
@@ -178,13 +200,15 @@ mrcr_glob(BENCH_SRC tools/bench/*.cpp)
 foreach(src ${BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE mrcr_runner mrcr_engine mrcr_validate CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate
+                        CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 if(BUILD_TESTING)
   add_executable(mrcr_tests ${TEST_SRC})
-  target_link_libraries(mrcr_tests PRIVATE mrcr_runner mrcr_engine mrcr_validate Catch2::Catch2)
+  target_link_libraries(mrcr_tests PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate
+                        Catch2::Catch2)
   target_compile_definitions(mrcr_tests PRIVATE
     MRCR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRCR_CLI="$<TARGET_FILE:mrcr>")
   mrcr_pch(mrcr_tests ${MRCR_PCH_TESTS})
