@@ -7,20 +7,20 @@
 
 #include "engine/model/ObjectSet.hpp"
 #include "engine/planner/Solve.hpp"
-#include "experiments/ConfigField.hpp"
+#include "instances/io/JsonFields.hpp"
 #include "instances/io/JsonFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
 namespace {
 
-FamilySpec parseFamily(const ConfigField& f) {
-  f.requireObject({"kind", "objects", "seeds", "exit"});
+FamilySpec parseFamily(const JsonFields& f) {
+  f.rejectUnknown({"kind", "objects", "seeds", "exit"});
   FamilySpec family;
-  family.kind = f["kind"].choice({"cluttered", "scattered", "pile"});
-  family.objects = f["objects"].integerList(1);  // as `mrcr generate --objects`
-  family.seeds = f["seeds"].integerList(0);
-  family.exits = f.has("exit") ? f["exit"].choices({"narrow", "wide"})
+  family.kind = f.field("kind").choice({"cluttered", "scattered", "pile"});
+  family.objects = f.field("objects").integerList(1);  // as `mrcr generate --objects`
+  family.seeds = f.field("seeds").integerList(0);
+  family.exits = f.has("exit") ? f.field("exit").choices({"narrow", "wide"})
                                : std::vector<std::string>{"narrow"};
   return family;
 }
@@ -34,34 +34,33 @@ bool plainName(const std::string& name) {
          });
 }
 
-std::string parseName(const ConfigField& f) {
-  const std::string name = f.string();
+std::string parseName(const JsonFields& f) {
+  const std::string name = f.asString();
   if (!plainName(name)) f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
-                     ConfigField::shown(f.json()));
+                     JsonFields::shown(f.json()));
   return name;
 }
 
-PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanner,
+PlannerSpec parsePlanner(const JsonFields& f, const PlannerCheck& isKnownPlanner,
                          const PlannerOptionsCheck& checkOptions) {
   PlannerSpec planner;
-  std::optional<ConfigField> nameField;
+  std::optional<JsonFields> nameField;
   if (f.json().is_string()) {
     nameField = f;
     planner.lookahead = {true};
   } else {
-    f.requireObject({"name", "label", "lookahead", "options"});
-    if (auto label = f.optional("label")) planner.label = label->string();
+    f.rejectUnknown({"name", "label", "lookahead", "options"});
+    if (auto label = f.optional("label")) planner.label = label->asString();
     if (auto options = f.optional("options")) {
       if (!options->json().is_object())
-        options->fail("expected an object of planner options, got " + ConfigField::shown(options->json()));
-      for (const auto& [key, value] : options->json().items()) {
-        const ConfigField option = (*options)[key.c_str()];
+        options->fail("expected an object of planner options, got " + JsonFields::shown(options->json()));
+      for (const auto& [key, value] : options->json().items())
         if (!value.is_primitive() || value.is_null())
-          option.fail("expected a number, string or boolean, got " + ConfigField::shown(value));
-      }
+          options->fail(shownText(key).c_str(),
+                        "expected a number, string or boolean, got " + JsonFields::shown(value));
       planner.options = options->json();
     }
-    nameField = f["name"];
+    nameField = f.field("name");
     planner.lookahead.clear();
     if (auto la = f.optional("lookahead")) {
       for (const std::string& v : la->choices({"on", "off"})) planner.lookahead.push_back(v == "on");
@@ -69,7 +68,7 @@ PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanne
       planner.lookahead = {true};
     }
   }
-  planner.name = nameField->string();
+  planner.name = nameField->asString();
   if (planner.label.empty()) planner.label = planner.name;
   if (isKnownPlanner && !isKnownPlanner(planner.name))
     nameField->fail("unknown planner \"" + shownText(planner.name) + "\"");
@@ -77,7 +76,7 @@ PlannerSpec parsePlanner(const ConfigField& f, const PlannerCheck& isKnownPlanne
     try {
       checkOptions(planner.name, planner.options);
     } catch (const InputError& e) {
-      (f.has("options") ? f["options"] : *nameField).fail(e.what());
+      (f.has("options") ? f.field("options") : *nameField).fail(e.what());
     }
   }
   return planner;
@@ -89,21 +88,21 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
                              const std::filesystem::path& base_dir,
                              const PlannerCheck& isKnownPlanner,
                              const PlannerOptionsCheck& checkOptions) {
-  const ConfigField root(document, source);
-  root.requireObject({"name", "description", "families", "robots", "planners", "time_limit_s",
+  const JsonFields root = JsonFields::value(document, source, "");
+  root.rejectUnknown({"name", "description", "families", "robots", "planners", "time_limit_s",
                       "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir",
                       "separation", "execute"});
   SweepConfig config;
   config.source = source;
   config.document = document;
-  config.name = root.has("name") ? parseName(root["name"])
+  config.name = root.has("name") ? parseName(root.field("name"))
                                  : std::filesystem::path(source).stem().string();
   if (!root.has("name") && !plainName(config.name))
     root.fail("the file's name is not a plain sweep name (letters, digits, '-', '_', '.'): give a \"name\"");
-  if (auto d = root.optional("description")) d->string();
-  for (const ConfigField& f : root["families"].elements()) config.families.push_back(parseFamily(f));
-  config.robots = root["robots"].integerList(1, kMaxRobots);  // as `mrcr solve --robots`
-  for (const ConfigField& f : root["planners"].elements()) {
+  if (auto d = root.optional("description")) d->asString();
+  for (const JsonFields& f : root.field("families").elements()) config.families.push_back(parseFamily(f));
+  config.robots = root.field("robots").integerList(1, kMaxRobots);  // as `mrcr solve --robots`
+  for (const JsonFields& f : root.field("planners").elements()) {
     config.planners.push_back(parsePlanner(f, isKnownPlanner, checkOptions));
     for (std::size_t i = 0; i + 1 < config.planners.size(); ++i)
       if (config.planners[i].label == config.planners.back().label)
@@ -116,11 +115,11 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   }
   if (auto e = root.optional("execute")) config.execute = e->choices({"none", "orca"});
   // The same bounds as `mrcr solve` (tools/cli/cmd_solve.cpp), so that no run is refused.
-  if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->number(0, 3.2e7);
-  if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->integer(1, 1'000'000'000);
-  if (auto t = root.optional("threads")) config.threads = t->integer(1, 1024);
-  if (auto r = root.optional("repetitions")) config.repetitions = r->integer(1, 100'000);
-  if (auto g = root.optional("grace_s")) config.grace_s = g->number(0, 86'400);
+  if (auto t = root.optional("time_limit_s")) config.time_limit_s = t->asNumber(0, 3.2e7);
+  if (auto m = root.optional("memory_limit_mb")) config.memory_limit_mb = m->asInteger(1, 1'000'000'000);
+  if (auto t = root.optional("threads")) config.threads = t->asInteger(1, 1024);
+  if (auto r = root.optional("repetitions")) config.repetitions = r->asInteger(1, 100'000);
+  if (auto g = root.optional("grace_s")) config.grace_s = g->asNumber(0, 86'400);
   // The grid is expanded in memory; a config whose lists multiply past this is a typo.
   constexpr double kMaxRuns = 10'000'000;
   double instances = 0, settings = 0;
@@ -132,7 +131,7 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
     root.fail("the grid has " + std::to_string(static_cast<long long>(runs)) + " runs, more than " +
               std::to_string(static_cast<long long>(kMaxRuns)));
   if (auto dir = root.optional("instances_dir")) {
-    config.instances_dir = fs::absolute(base_dir / dir->string()).lexically_normal();
+    config.instances_dir = fs::absolute(base_dir / dir->asString()).lexically_normal();
     if (!std::filesystem::is_directory(*config.instances_dir))
       dir->fail("not a directory: " + config.instances_dir->string());
   }

@@ -173,7 +173,8 @@ TEST_CASE("plan structural errors name the file and the field", "[plan_json]") {
   CHECK(broken([](auto& j) { j["trips"][0]["grasp"] = "here"; }) ==
         "plan.json: trips[0].grasp: expected an array of two numbers");
   CHECK(broken([](auto& j) { j["trips"][0]["speed"] = 1; }) ==
-        "plan.json: trips[0].speed: unknown field");
+        "plan.json: trips[0].speed: unknown field (known here: robot, object, exit, grasp, path, lift, "
+        "return, drop)");
   CHECK(broken([](auto& j) { j["format"] = "mrcr-plan/2"; }) ==
         "plan.json: format: expected \"mrcr-plan/1\", got \"mrcr-plan/2\"");
   CHECK(broken([](auto& j) { j["status"] = "done"; }) ==

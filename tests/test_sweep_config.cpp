@@ -91,11 +91,11 @@ TEST_CASE("config mistakes name the file and the key", "[sweep]") {
 
   j = validConfig();
   j["families"][0]["seedz"] = j["families"][0]["seeds"];
-  CHECK_THAT(errorOf(j), Catch::StartsWith("t.json: families[0].seedz: unknown key"));
+  CHECK(errorOf(j) == "t.json: families[0].seedz: unknown field (known here: kind, objects, seeds, exit)");
 
   j = validConfig();
   j.erase("robots");
-  CHECK(errorOf(j) == "t.json: robots: missing (required)");
+  CHECK(errorOf(j) == "t.json: robots: missing required field");
 
   j = validConfig();
   j["robots"] = {1, 0};

@@ -1,8 +1,9 @@
 # The libFuzzer targets (configured only with -DMRCR_FUZZ=ON, the `fuzz` preset; run by
 # tools/scripts/fuzz.sh). Everything they reach is instrumented for coverage and checked by
 # ASan + UBSan (UB aborts, so that libFuzzer records it); only the fuzz binaries link libFuzzer's
-# main. The sweep config target compiles the two config sources itself instead of linking
-# mrcr_runner, which would drag the whole engine (planners, TBB) into the clang build.
+# main. The sweep config target compiles the config parser itself (its field reader is the
+# model's JsonFields) instead of linking mrcr_runner, which would drag the planner layer and
+# everything under it (motion, TBB) into the clang build.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MRCR_FUZZ needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: use the `fuzz` preset")
 endif()
@@ -18,5 +19,4 @@ endfunction()
 
 mrcr_fuzz_target(fuzz_instance)
 mrcr_fuzz_target(fuzz_plan)
-mrcr_fuzz_target(fuzz_sweep_config ${PROJECT_SOURCE_DIR}/experiments/SweepConfig.cpp
-                 ${PROJECT_SOURCE_DIR}/experiments/ConfigField.cpp)
+mrcr_fuzz_target(fuzz_sweep_config ${PROJECT_SOURCE_DIR}/experiments/SweepConfig.cpp)

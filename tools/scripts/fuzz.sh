@@ -18,7 +18,7 @@ cmake --build --preset fuzz -j"$(nproc)"
 
 # -max_len: nlohmann-json's parser is iterative, but copying and dump()ing a value recurse, so a
 # deeply nested value overflows the stack (measured under ASan: a sweep config whose "name" is
-# 16000 nested arrays overflows in ConfigField::shown's dump(); 8180 levels, the most 16 KiB of
+# 16000 nested arrays overflows in JsonFields::shown's dump(); 8180 levels, the most 16 KiB of
 # balanced brackets can hold, do not). Refusing deep nesting up front is the loaders' job (a depth
 # limit before the DOM parse); this bound keeps the fuzzers on other faults meanwhile. 16 KiB is
 # eight times the largest seed.
