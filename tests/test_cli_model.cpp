@@ -1,6 +1,7 @@
 // The extended model on the command line (MODEL.md "Instance": several exits, static obstacles):
-// `mrcr solve` and `mrcr inspect` refuse what the motion oracle cannot handle yet with one line
-// naming the instance and the field (exit 2, nothing written); `mrcr render` draws it; `mrcr
+// `mrcr solve` plans around static obstacles; `mrcr solve` and `mrcr inspect` refuse what the
+// motion oracle cannot handle yet (several exits) with one line naming the instance and the field
+// (exit 2, nothing written); `mrcr render` draws it; `mrcr
 // validate` appends the smallest robot distance to its `valid makespan X` line.
 #include <catch2/catch.hpp>
 
@@ -26,27 +27,26 @@ Instance withObstacle() {
 
 }  // namespace
 
-TEST_CASE("solve and inspect refuse static obstacles; render draws them", "[cli]") {
+TEST_CASE("solve plans around static obstacles, inspect and render show them", "[cli][obstacles]") {
   test::TempDir dir;
   const std::string inst = dir / "inst.json", plan = dir / "plan.json", svg = dir / "inst.svg";
   saveInstance(withObstacle(), inst);
   REQUIRE_NOTHROW(loadInstance(inst));
 
   const auto solved = runCli({"solve", inst, "--robots", "2", "-o", plan});
-  CHECK(solved.exit_code == 2);
-  CHECK(test::lineCount(solved.err) == 1);
-  CHECK_THAT(solved.err, Catch::Contains("obstacles: the planners do not support static obstacles"));
-  CHECK_FALSE(std::filesystem::exists(plan));
+  REQUIRE(solved.exit_code == 0);
+  const auto validated = runCli({"validate", inst, plan});
+  CHECK(validated.exit_code == 0);
+  CHECK_THAT(validated.out, Catch::StartsWith("valid makespan"));
 
   const auto inspected = runCli({"inspect", inst});
-  CHECK(inspected.exit_code == 2);
-  CHECK_THAT(inspected.err, Catch::Contains(inst + ": obstacles: inspect does not support"));
+  CHECK(inspected.exit_code == 0);
 
   const auto drawn = runCli({"render", inst, "-o", svg});
   REQUIRE(drawn.exit_code == 0);
   const std::string picture = test::readWhole(svg);
   CHECK_THAT(picture, Catch::Contains("<title>obstacle 0</title>"));
-  CHECK_THAT(picture, Catch::Contains("reachability not computed"));
+  CHECK_THAT(picture, !Catch::Contains("reachability not computed"));
 }
 
 TEST_CASE("solve and inspect refuse several exits; render draws every gap", "[cli]") {

@@ -356,3 +356,21 @@ TEST_CASE("two overlapping obstacles are an error naming both", "[instance_io]")
   j["obstacles"][1]["center"] = {6.0, 2.5};  // onto obstacles[0]
   CHECK_THAT(loadError(j), Contains("obstacles[1]: overlaps obstacles[0]"));
 }
+
+TEST_CASE("an obstacle covering an exit's home is an error naming both", "[instance_io][obstacles]") {
+  nlohmann::json j = withObstacles();
+  // Home of exits[0] is (5, 0.3); a wall segment standing on the south wall 0.1 m east of it.
+  j["obstacles"][0] = nlohmann::json::parse(R"({"center": [5.3, 0.5], "size": [0.2, 1.0], "yaw": 0.0})");
+  CHECK_THAT(loadError(j), Contains("obstacles[0]: covers the home of exits[0]"));
+  // Touching the robot's disc at home is allowed (clearance exactly r).
+  j["obstacles"][0]["center"] = {5.4, 0.5};
+  test::TempDir tmp;
+  CHECK(loadInstance(writeText(tmp, j.dump())).obstacles.size() == 2);
+}
+
+TEST_CASE("an obstacle standing on a wall loads: wall segments touch it", "[instance_io][obstacles]") {
+  nlohmann::json j = withObstacles();
+  j["obstacles"][0] = nlohmann::json::parse(R"({"center": [9.0, 6.0], "size": [2.0, 0.15], "yaw": 0.0})");
+  test::TempDir tmp;
+  CHECK(loadInstance(writeText(tmp, j.dump())).obstacles[0].center == Vec2(9.0, 6.0));
+}

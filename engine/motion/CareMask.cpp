@@ -134,8 +134,9 @@ ObjectSet unreachableCertificate(const VisibilityGraph& graph, const ObjectSet& 
     if (graph.vertex(v).owner >= 0) certificate.set(graph.vertex(v).owner);
   const Vec2& box_lo = graph.freeBoxLow();
   const Vec2& box_hi = graph.freeBoxHigh();
+  // Obstacles (bits from objectCount() on) stand in every set: whether they touch R never matters.
   (present - certificate).without(o).forEach([&](int j) {
-    if (boundaryReachable(graph, present, settled, j, box_lo, box_hi)) certificate.set(j);
+    if (j < graph.objectCount() && boundaryReachable(graph, present, settled, j, box_lo, box_hi)) certificate.set(j);
   });
   return certificate.without(o);
 }

@@ -23,6 +23,9 @@
 // the box edge); it is in B iff such a corner is seen from a settled vertex (the last bend of a
 // shortest path to it). These tests use a tolerance 100x wider than the search's, so doubtful
 // cases go into B, which is always safe.
+// Static obstacles (MODEL.md "Static obstacles") are in every present set, so neither mask needs
+// them: the ellipse keys list objects only, and a certificate's obstacle bits are dropped by the
+// oracle (every S' contains them).
 // Scale: the per-object key lists are built on first use (a query for o), and a mask is built from
 // its sorted key list rather than kept as n prefix masks per object, which at n = 2000 were
 // gigabytes. The certificate's neighbour and freedom tests go through the PolygonIndex.

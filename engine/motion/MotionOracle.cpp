@@ -19,7 +19,9 @@ struct MotionOracle::Impl {
         options(opts),
         graph(inst, inst.robot.radius + opts.clearance_margin, opts.arc_segments, !opts.spatial_index),
         care(inst, graph, inst.robot.radius + inst.robot.reach),
-        minimal_length(std::make_unique<std::atomic<double>[]>(inst.size())) {
+        minimal_length(std::make_unique<std::atomic<double>[]>(inst.size())),
+        objects(ObjectSet::firstN(inst.size())) {
+    for (int j = inst.size(); j < graph.polygonCount(); ++j) obstacles.set(j);
     const double inner = inst.robot.radius + opts.clearance_margin;
     const double outer = inst.robot.radius + inst.robot.reach - opts.clearance_margin;
     for (int o = 0; o < inst.size(); ++o)
@@ -33,6 +35,8 @@ struct MotionOracle::Impl {
   ReachableCare care;
   std::vector<GraspTarget> targets;
   std::unique_ptr<std::atomic<double>[]> minimal_length;  // NaN until first asked
+  ObjectSet objects;    // bits 0..n-1
+  ObjectSet obstacles;  // bits n..n+m-1: the graph's polygons of the static obstacles, always present
 };
 
 MotionOracle::MotionOracle(const Instance& instance, OracleOptions options)
@@ -44,8 +48,8 @@ const Instance& MotionOracle::instance() const { return impl_->instance; }
 const OracleOptions& MotionOracle::options() const { return impl_->options; }
 
 MotionResult MotionOracle::compute(int o, const ObjectSet& present) const {
-  const ObjectSet obstacles = present.with(o);
-  Approach approach = searchApproach(impl_->graph, impl_->targets[o], obstacles);
+  const ObjectSet standing = present.with(o) | impl_->obstacles;
+  Approach approach = searchApproach(impl_->graph, impl_->targets[o], standing);
   MotionResult result;
   result.reachable = approach.reachable;
   if (approach.reachable) {
@@ -54,7 +58,9 @@ MotionResult MotionOracle::compute(int o, const ObjectSet& present) const {
     result.path = std::move(approach.path);
     result.care = impl_->care.careFor(o, approach.length);
   } else {
-    result.care = unreachableCertificate(impl_->graph, obstacles, approach.settled, o);
+    // The certificate may name obstacles (their walls bound home's component too); they stand in
+    // every set, and the cache tests `present contains certificate` on object sets.
+    result.care = unreachableCertificate(impl_->graph, standing, approach.settled, o) & impl_->objects;
   }
   return result;
 }

@@ -1,7 +1,9 @@
 // MotionOracle: exact, uncached motion costs (paper Sec. II-B grasp planner + Sec. V visibility
 // graph; MODEL.md "Motion" and "Reachable").
-//  - every object is inflated by the robot radius into a conservative convex polygon that contains
-//    the true rounded rectangle, so any path it returns keeps clearance >= r;
+//  - every object and every static obstacle is inflated by the robot radius into a conservative
+//    convex polygon that contains the true rounded rectangle, so any path it returns keeps
+//    clearance >= r; obstacles are polygons that are always present (MODEL.md "Static
+//    obstacles"), so d(o, S) is the shortest path in the free space of S and the obstacles;
 //  - grasp points lie where dist(centre, rectangle) is in [r, r + g];
 //  - the shortest path from home to a grasp point runs on the visibility graph of the present
 //    inflated polygons inside the free box [r, W-r] x [r, H-r].
@@ -33,10 +35,13 @@ class MotionOracle {
   const OracleOptions& options() const;
 
   // d(o, S): reachability, length, grasp point and path for object `o` when the objects in
-  // `present` stand. `o` itself is always an obstacle to its own approach (its bit is ignored).
+  // `present` stand (and every static obstacle). `o` itself is always an obstacle to its own
+  // approach (its bit is ignored). The answer's care mask names objects only: obstacles stand in
+  // every S, so no answer depends on them.
   MotionResult compute(int o, const ObjectSet& present) const;
 
-  // d(o, {o}): the shortest approach with no other object present; a lower bound on d(o, S).
+  // d(o, {o}): the shortest approach with no other object present (the obstacles still stand);
+  // a lower bound on d(o, S).
   double minimalLength(int o) const;
 
   // The inflated polygon of object o (counter-clockwise vertices).

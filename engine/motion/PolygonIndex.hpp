@@ -1,4 +1,5 @@
-// PolygonIndex: a Boost.Geometry R-tree over the bounding boxes of the inflated objects, so that
+// PolygonIndex: a Boost.Geometry R-tree over the bounding boxes of the inflated objects and static
+// obstacles (one tree for both: obstacles are polygons that are always present), so that
 // the motion oracle's point and segment tests against a present set S visit only the polygons
 // near the point or the segment, not every object of S (paper Sec. V visibility graph; MODEL.md
 // "Motion"). With thousands of objects (MODEL.md "Instance" puts no cap on n) the exhaustive

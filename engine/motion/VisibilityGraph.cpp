@@ -27,11 +27,14 @@ bool tangentFor(const VisibilityGraph::Vertex& x, const Vec2& d, double norm) {
 VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments,
                                  bool exhaustive)
     : box_lo_(instance.robot.radius, instance.robot.radius),
-      box_hi_(instance.width - instance.robot.radius, instance.height - instance.robot.radius) {
+      box_hi_(instance.width - instance.robot.radius, instance.height - instance.robot.radius),
+      object_count_(instance.size()) {
   for (const Object& object : instance.objects)
     polygons_.emplace_back(inflatedRectangle(object, inflation_radius, arc_segments));
+  for (const Object& obstacle : instance.obstacles)
+    polygons_.emplace_back(inflatedRectangle(obstacle, inflation_radius, arc_segments));
   index_ = std::make_unique<PolygonIndex>(polygons_, exhaustive);
-  for (int o = 0; o < objectCount(); ++o) {
+  for (int o = 0; o < polygonCount(); ++o) {
     const int first = vertexCount(), k = polygons_[o].size();
     first_vertex_.push_back(first);
     for (int i = 0; i < k; ++i) {

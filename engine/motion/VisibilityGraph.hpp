@@ -1,6 +1,12 @@
-// VisibilityGraph: the reduced visibility graph among all inflated objects (paper Sec. V),
-// built once per instance and shared by every query d(o, S).
-// Vertices are the inflated-polygon vertices of every object plus home. Whether a vertex or an
+// VisibilityGraph: the reduced visibility graph among all inflated objects and static obstacles
+// (paper Sec. V; MODEL.md "Static obstacles"), built once per instance and shared by every query
+// d(o, S).
+// Polygons 0..n-1 are the objects, n..n+m-1 the static obstacles, all in one PolygonIndex. An
+// obstacle is a permanent polygon: a present set handed to the graph has the bits n..n+m-1 always
+// set (MotionOracle::compute adds them), so every test below treats obstacles exactly as objects
+// that are never lifted, with no second code path (paths avoid them, grasp points and vertices
+// inside them are not free, their corners are vertices of the graph).
+// Vertices are the inflated-polygon vertices of every polygon plus home. Whether a vertex or an
 // edge exists in a present set S:
 //  - a vertex is usable iff its object is present, it lies in the free box and no present polygon
 //    strictly contains it (`covered_by`, a fixed list found once through the PolygonIndex);
@@ -32,10 +38,10 @@ class VisibilityGraph {
 
   struct Vertex {
     Vec2 position{0, 0};
-    int owner = -1;          // object index; -1 for home
+    int owner = -1;          // polygon index (object, or obstacle from objectCount() on); -1 for home
     int prev = -1, next = -1;  // neighbouring vertices on the owner's polygon
     bool in_free_box = false;
-    std::vector<int> covered_by;  // objects whose polygon strictly contains this vertex (few)
+    std::vector<int> covered_by;  // polygons that strictly contain this vertex (few)
     // Fixed for the tangent tests, which building an edge list makes for thousands of pairs.
     Vec2 to_prev{0, 0}, to_next{0, 0};  // neighbours minus position
     double edge_scale = 0;              // max(|to_prev|, |to_next|)
@@ -51,8 +57,10 @@ class VisibilityGraph {
   VisibilityGraph(const VisibilityGraph&) = delete;
   VisibilityGraph& operator=(const VisibilityGraph&) = delete;
 
-  int objectCount() const { return static_cast<int>(polygons_.size()); }
-  const ConvexPolygon& polygon(int o) const { return polygons_[o]; }
+  // Objects n; polygons n + m (the obstacles follow the objects).
+  int objectCount() const { return object_count_; }
+  int polygonCount() const { return static_cast<int>(polygons_.size()); }
+  const ConvexPolygon& polygon(int j) const { return polygons_[j]; }
   int vertexCount() const { return static_cast<int>(vertices_.size()); }
   const Vertex& vertex(int v) const { return vertices_[v]; }
   int homeVertex() const { return vertexCount() - 1; }
@@ -61,8 +69,8 @@ class VisibilityGraph {
   const Vec2& freeBoxLow() const { return box_lo_; }
   const Vec2& freeBoxHigh() const { return box_hi_; }
   bool inFreeBox(const Vec2& p) const;
-  // Objects whose polygon strictly contains p (deeper than `tolerance`), ascending: a fixed
-  // list, for points reused across queries.
+  // Polygons that strictly contain p (deeper than `tolerance`), ascending: a fixed list, for
+  // points reused across queries.
   std::vector<int> coveringObjects(const Vec2& p, double tolerance = kTolerance) const;
   static bool anyPresent(const std::vector<int>& objects, const ObjectSet& present) {
     for (int j : objects)
@@ -93,10 +101,11 @@ class VisibilityGraph {
   bool cannotBeTangent(const TangentCone& cone, int j) const;
 
   Vec2 box_lo_, box_hi_;
+  int object_count_ = 0;
   std::vector<ConvexPolygon> polygons_;
   std::unique_ptr<PolygonIndex> index_;
   std::vector<Vertex> vertices_;
-  std::vector<int> first_vertex_;  // per object: the index of its polygon's first vertex
+  std::vector<int> first_vertex_;  // per polygon: the index of its first vertex
   // Published once per vertex by compare-and-swap; a lost race only wastes the loser's work.
   mutable std::unique_ptr<std::atomic<const std::vector<Edge>*>[]> edges_;
 };

@@ -38,10 +38,6 @@ void checkRequest(const Instance& in, const SolveSettings& st, const PlannerCapa
                      std::to_string(in.size()) + "; use greedy or mcts");
   if (st.separation && !can.separation)
     throw InputError("--separation: planner " + st.planner + " does not support separated re-timing");
-  // MODEL.md "Static obstacles": the motion oracle does not know them yet, so a planner would
-  // plan straight through them; refuse rather than write a plan that ignores them.
-  if (!in.obstacles.empty())
-    throw InputError(in.name + ": obstacles: the planners do not support static obstacles yet");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/Blocking.hpp"
 #include "instances/generator/ObjectLayouts.hpp"
+#include "instances/generator/ObstacleLayout.hpp"
 #include "instances/io/InstanceChecks.hpp"
 
 namespace mrcr {
@@ -17,6 +18,8 @@ namespace {
 // Layouts to sample before giving up. A layout fails when its sampler jams or some object can
 // never be reached; at the densities of the paper's experiments this happens rarely.
 constexpr int kMaxAttempts = 200;
+// The loader's cap on static obstacles (InstanceIO.cpp), so that every generated file loads.
+constexpr int kMaxGeneratedObstacles = 256;
 
 Instance emptyRoom(const GeneratorOptions& options) {
   Instance room;
@@ -81,7 +84,8 @@ std::string generatedInstanceName(const GeneratorOptions& options) {
   return layoutKindName(options.kind) + "-n" +
          std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
          (options.exit == ExitWidth::Wide ? "-wide" : "") +
-         (options.size != 10 ? "-w" + formatSize(options.size) : std::string());
+         (options.size != 10 ? "-w" + formatSize(options.size) : std::string()) +
+         (options.obstacles > 0 ? "-m" + std::to_string(options.obstacles) : std::string());
 }
 
 GeneratedInstance generateInstance(const GeneratorOptions& options) {
@@ -89,11 +93,20 @@ GeneratedInstance generateInstance(const GeneratorOptions& options) {
     throw InputError("--size: must be in [4, 1000] m, got " + formatSize(options.size));
   if (options.objects < 1)
     throw InputError("--objects: must be at least 1, got " + std::to_string(options.objects));
-  const Instance room = emptyRoom(options);
+  if (options.obstacles < 0 || options.obstacles > kMaxGeneratedObstacles)
+    throw InputError("--obstacles: must be in [0, " + std::to_string(kMaxGeneratedObstacles) + "], got " +
+                     std::to_string(options.obstacles));
+  const Instance empty = emptyRoom(options);
   // The exit width does not enter the stream: narrow and wide instances of one seed have the
   // same objects, so the two exits can be compared on equal rooms.
   Xoshiro256 rng(options.seed);
   for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
+    Instance room = empty;
+    if (options.obstacles > 0) {
+      auto obstacles = sampleObstacleLayout(empty, options.obstacles, rng);
+      if (!obstacles) continue;
+      room.obstacles = std::move(*obstacles);
+    }
     auto objects = sampleLayout(options.kind, room, options.objects, rng);
     if (!objects) continue;
     GeneratedInstance out;

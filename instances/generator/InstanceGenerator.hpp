@@ -5,7 +5,9 @@
 // have the defaults of MODEL.md ("Defaults of the
 // generator": W = H = 10, r = 0.3, v = 1, one south exit at offset 5, narrow = width 1.0 and
 // capacity 1, wide = width 2.0 and capacity 2). The same options give the same instance, byte for
-// byte, on every machine: all randomness is Xoshiro256 with hand-written sampling.
+// byte, on every machine: all randomness is Xoshiro256 with hand-written sampling. With
+// `obstacles` > 0 each attempt first draws the static obstacles (ObstacleLayout.hpp), then the
+// objects around them; feasibility is checked with the obstacles standing.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -28,13 +30,18 @@ struct GeneratorOptions {
   // (greedy at n = 200) need more floor. The exit stays at the middle of the south wall and the
   // pick and drop times stay W / (2 v), as in the paper's Sec. V.
   double size = 10;
+  // Static obstacles (MODEL.md "Static obstacles"): pillars and wall segments drawn by the rule
+  // of ObstacleLayout.hpp before the objects, 0 to 256 (the loader's cap). 0 draws nothing, so
+  // rooms without obstacles are the bytes they always were.
+  int obstacles = 0;
 };
 
 // Throw InputError for names other than scattered|cluttered|pile and narrow|wide.
 LayoutKind layoutKindFromString(const std::string& s);
 ExitWidth exitWidthFromString(const std::string& s);
 
-// "cluttered-n12-s3", plus "-wide" for the wide exit and "-w30" for a 30 m room; "pile-n12-s3" for
+// "cluttered-n12-s3", plus "-wide" for the wide exit, "-w30" for a 30 m room and "-m4" for four
+// static obstacles; "pile-n12-s3" for
 // kind pile (whose rooms equal those that earlier releases named "cluttered-n12-s3", name aside).
 std::string layoutKindName(LayoutKind kind);
 std::string generatedInstanceName(const GeneratorOptions& options);

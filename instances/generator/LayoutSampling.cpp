@@ -1,6 +1,7 @@
 // Shared pieces of the object layouts (LayoutSampling.hpp; paper Sec. V).
 #include "instances/generator/LayoutSampling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -46,6 +47,13 @@ bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const O
         p.y() > room.height - wallMargin)
       return false;
   if (c.distanceTo(room.home(0)) < kHomeKeepOut) return false;
+  // Static obstacles (ObstacleLayout.hpp) keep a robot's passage from every object, whatever the
+  // layout's own gap: a pile never seals itself against a pillar or a wall segment.
+  const double passage = std::max(gap, 2 * room.robot.radius + 0.1);
+  for (const Object& p : room.obstacles) {
+    if ((p.center - c.center).norm() - halfDiagonal(p) - halfDiagonal(c) >= passage) continue;
+    if (objectClearance(p, c) < passage) return false;
+  }
   for (const Object& p : placed) {
     // Bounding circles first: most pairs are far apart, and the exact distance is costlier.
     if ((p.center - c.center).norm() - halfDiagonal(p) - halfDiagonal(c) >= gap) continue;

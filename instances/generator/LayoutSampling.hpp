@@ -48,8 +48,9 @@ double quantize(double x, double perUnit);
 // (never two draws in one argument list, whose evaluation order C++ leaves open).
 Object sampleObject(Xoshiro256& rng, const ShapeRange& shapes, int id, double x, double y);
 
-// Whether `c` may join `placed`: at least `wallMargin` from every wall, clear of the home, and at
-// least `gap` from every placed object.
+// Whether `c` may join `placed`: at least `wallMargin` from every wall, clear of the home, at
+// least `gap` from every placed object, and at least max(gap, 2 r + 0.1) from every static
+// obstacle of `room` (none unless --obstacles, so the layouts without them are unchanged).
 bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const Object& c, double wallMargin, double gap);
 
 // By rejection from the square rather than by angle and radius: only exact IEEE arithmetic, so

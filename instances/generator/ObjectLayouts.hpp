@@ -21,7 +21,8 @@
 
 namespace mrcr {
 
-// n objects with ids 0..n-1 in `room` (whose objects are ignored), or nullopt when the sampler
+// n objects with ids 0..n-1 in `room` (whose objects are ignored and whose static obstacles
+// they keep clear of, see fitsLayout), or nullopt when the sampler
 // ran out of tries (the caller resamples). Every kind keeps every object away from the home so a
 // robot can always leave it.
 std::optional<std::vector<Object>> sampleScatteredLayout(const Instance& room, int n, Xoshiro256& rng);

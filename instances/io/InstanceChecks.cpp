@@ -141,8 +141,11 @@ void checkInstanceRules(const Instance& in, const std::string& source) {
                        std::to_string(in.objects[first].id));
   }
 
-  // Static obstacles (MODEL.md "Instance"): inside the workspace, overlapping no object and no
-  // other obstacle. All pairs against obstacles: the loader bounds their count (InstanceIO.cpp).
+  // Static obstacles (MODEL.md "Instance"): inside the workspace (touching a wall is allowed: a
+  // wall segment), overlapping no object and no other obstacle, and leaving every exit's home
+  // free: an obstacle never moves, so a robot could never stand there to depart or drop (an
+  // object covering a home is no loader error, it makes the plan `infeasible`). All pairs
+  // against obstacles: the loader bounds their count (InstanceIO.cpp).
   const int m = static_cast<int>(in.obstacles.size());
   for (int i = 0; i < m; ++i) {
     const Object& o = in.obstacles[i];
@@ -156,6 +159,10 @@ void checkInstanceRules(const Instance& in, const std::string& source) {
     for (int j = 0; j < i; ++j)
       if (objectsOverlap(o, in.obstacles[j]))
         throw InputError(source + ": " + describeObstacle(i) + ": overlaps " + describeObstacle(j));
+    for (int e = 0; e < in.exitCount(); ++e)
+      if (o.distanceTo(in.home(e)) < r)
+        throw InputError(source + ": " + describeObstacle(i) + ": covers the home of exits[" + std::to_string(e) +
+                         "] (closer than r = " + num(r) + " to it), so no robot can depart or drop there");
   }
 }
 

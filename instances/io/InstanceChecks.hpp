@@ -2,7 +2,7 @@
 // the workspace; each exit is a gap at least one robot wide lying within its wall, and no two
 // exits' gaps overlap or meet at a corner; every object and static obstacle lies inside
 // [0,W] x [0,H]; object ids are unique; no two of them overlap (touching is allowed, see
-// ObjectGeometry.hpp).
+// ObjectGeometry.hpp); no static obstacle comes closer than r to an exit's home.
 #pragma once
 #include <string>
 

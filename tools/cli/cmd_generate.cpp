@@ -20,6 +20,7 @@ struct GenerateArgs {
   std::uint64_t seed = 1;
   std::string exit = "narrow";
   double size = 10;
+  int obstacles = 0;
   std::string output;
 };
 
@@ -30,6 +31,7 @@ int runGenerate(const GenerateArgs& a) {
   options.seed = a.seed;
   options.exit = mrcr::exitWidthFromString(a.exit);
   options.size = a.size;
+  options.obstacles = a.obstacles;
   const mrcr::GeneratedInstance g = mrcr::generateInstance(options);
   mrcr::saveInstance(g.instance, a.output);
   const double share = mrcr::unreachableShare(g.start);
@@ -57,6 +59,9 @@ mrcr::cli::RegisterCommand reg{
           ->capture_default_str();
       sub.add_option("--size", a->size, "side of the square room in m (more room for large n)")
           ->check(mrcr::cli::realIn(4, 1000))->capture_default_str();
+      sub.add_option("--obstacles,-m", a->obstacles,
+                     "static obstacles: pillars and wall segments leaving corridors (ObstacleLayout.hpp)")
+          ->check(mrcr::cli::integerIn(0, 256))->capture_default_str();
       sub.add_option("-o,--output", a->output, "instance file to write")->required();
       return [a] { return runGenerate(*a); };
     }};

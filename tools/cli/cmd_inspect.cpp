@@ -97,11 +97,9 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
 
 int runInspect(const InspectArgs& a) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
-  // The motion oracle plans from the home of exit 0 among the objects only; on an instance with
-  // static obstacles or several exits its reachability and d(o, S) would be wrong, not merely
-  // rough (MODEL.md "Reachable": from the nearest home, in the free space of S and obstacles).
-  if (!instance.obstacles.empty())
-    throw mrcr::InputError(a.instance + ": obstacles: inspect does not support static obstacles yet");
+  // The motion oracle plans from the home of exit 0 (among the objects and the static
+  // obstacles); on an instance with several exits its reachability and d(o, S) would be wrong,
+  // not merely rough (MODEL.md "Reachable": from the nearest home).
   if (instance.exitCount() != 1)
     throw mrcr::InputError(a.instance + ": exits: inspect supports exactly one exit for now");
   const std::vector<ObjectReport> reports = inspect(instance);

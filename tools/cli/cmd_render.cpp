@@ -38,10 +38,10 @@ int runRender(const RenderArgs& a) {
     mrcr::writeFileAtomically(a.output, mrcr::renderSnapshotSvg(instance, *plan, *a.time));
     return 0;
   }
-  // The motion oracle knows one exit and no static obstacles; elsewhere its colours would lie,
-  // so the picture leaves reachability out.
+  // The motion oracle knows one exit; elsewhere its colours would lie, so the picture leaves
+  // reachability out.
   std::vector<bool> reachable;
-  if (instance.obstacles.empty() && instance.exitCount() == 1) {
+  if (instance.exitCount() == 1) {
     const mrcr::MotionOracle oracle(instance);
     for (const mrcr::MotionResult& m : mrcr::startReachability(oracle)) reachable.push_back(m.reachable);
   }
