@@ -19,7 +19,8 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
     // dist(home, rect) - (r + g) long, whatever the oracle's discretisation does. The oracle's
     // d(o, {o}) is equal but for its clearance margin (1e-5 m) where the straight approach is
     // free, yet it is not guaranteed below every d(o, S) near walls (its grasp candidates are
-    // samples), and a bound must never exceed a real plan.
+    // samples), and a bound must never exceed a real plan. Static obstacles only lengthen
+    // paths, so the straight-line term stays a bound, and d(o, {o}) is taken among them.
     const double shortest = std::min(oracle.minimalLength(o), std::max(0.0, in.objects[o].distanceTo(home) - grasp));
     const double travel = 2 * shortest / in.robot.max_speed;
     minTravel_.push_back(travel);

@@ -312,7 +312,7 @@ TEST_CASE("static obstacles load, round-trip and are written only when present",
 }
 
 TEST_CASE("bundled instance files round-trip byte for byte", "[instance_io]") {
-  for (const char* name : {"instances/default.json", "instances/paper/cluttered-n10-s1.json",
+  for (const char* name : {"instances/default.json", "instances/obstacles.json", "instances/paper/cluttered-n10-s1.json",
                            "instances/paper/scattered-n10-s1-wide.json"}) {
     const std::string path = std::string(MRCR_SOURCE_DIR) + "/" + name;
     std::ifstream file(path, std::ios::binary);

@@ -48,7 +48,8 @@ const Instance& MotionOracle::instance() const { return impl_->instance; }
 const OracleOptions& MotionOracle::options() const { return impl_->options; }
 
 MotionResult MotionOracle::compute(int o, const ObjectSet& present) const {
-  const ObjectSet standing = present.with(o) | impl_->obstacles;
+  ObjectSet standing = present.with(o);
+  standing |= impl_->obstacles;
   Approach approach = searchApproach(impl_->graph, impl_->targets[o], standing);
   MotionResult result;
   result.reachable = approach.reachable;

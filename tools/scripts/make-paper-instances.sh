@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates instances/paper/ (both kinds, n = 5, 10, 15, 20, 25, seeds 1..10, narrow and wide
-# exits: 200 files) and the bundled default instance instances/default.json, all with
+# exits: 200 files), the bundled default instance instances/default.json and the obstacle room
+# instances/obstacles.json, all with
 # `mrcr generate`, and rewrites instances/paper/README.md with the room statistics that
 # `mrcr stats` measures on the files just written (blocked share, longest blocking chain,
 # single-trip cost, and their spread over the ten seeds). The generator is deterministic, so running this again
@@ -29,6 +30,8 @@ done
 # The quick start's room: one pile in a corner, four of ten objects blocked, dp solves it at
 # once for k = 2.
 "$mrcr" generate --kind cluttered --objects 10 --seed 6 --exit narrow -o instances/default.json >/dev/null
+# The bundled room with static obstacles: a pile behind a wall segment, two pillars, another segment.
+"$mrcr" generate --kind cluttered --objects 10 --seed 2 --obstacles 4 -o instances/obstacles.json >/dev/null
 
 # One table row per kind and n: the statistics of `mrcr stats` over the ten narrow rooms (a wide
 # room holds the same objects), as "mean (sd)" over the seeds, and the coefficient of variation
