@@ -1,7 +1,7 @@
 // Reachability and d(o, S) of the motion oracle agree with an independent
 // implementation (tests/support/ReferenceMotion.hpp: Boost.Geometry buffers, dense goal points,
 // plain Dijkstra) on instances this project has not seen: the same reachable sets and lengths
-// within 1%.
+// within 1%, with static obstacles too.
 // Known limit, by design: the oracle's obstacles are conservative polygons (6 edges per quarter
 // circle, corners up to 2.6 mm beyond r), so a gap whose true width is within about 5 mm of 2 r
 // is closed for the oracle but open for the reference (64-gons, 0.4 mm). Then the oracle's path
@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
@@ -116,4 +117,56 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
   WARN("oracle vs reference: " << tally.reachable << " reachable, " << tally.unreachable
                                << " unreachable answers agree; worst length difference "
                                << 100 * tally.worst_relative << "%");
+}
+
+TEST_CASE("oracle and reference agree around static obstacles", "[motion][reference][obstacles]") {
+  // The reference knows objects only: it gets the obstacles as extra objects (indices n..n+m-1)
+  // that stand in every set, which is what the model makes them (MODEL.md "Static obstacles").
+  std::vector<Instance> rooms;
+  for (const auto& [kind, n, seed, m] : {std::tuple{LayoutKind::Cluttered, 12, 1001, 4},
+                                         std::tuple{LayoutKind::Cluttered, 15, 1002, 6},
+                                         std::tuple{LayoutKind::Scattered, 15, 1003, 5},
+                                         std::tuple{LayoutKind::Pile, 12, 1004, 3}}) {
+    GeneratorOptions g{kind, n, static_cast<std::uint64_t>(seed), ExitWidth::Narrow};
+    g.obstacles = m;
+    rooms.push_back(generateInstance(g).instance);
+  }
+  std::mt19937_64 rng(2026);
+  Tally tally;
+  for (const Instance& inst : rooms) {
+    Instance as_objects = inst;
+    ObjectSet obstacles;
+    for (const Object& o : inst.obstacles) {
+      obstacles.set(as_objects.size());
+      as_objects.objects.push_back(o);
+      as_objects.objects.back().id = as_objects.size() - 1;
+    }
+    as_objects.obstacles.clear();
+    const MotionOracle oracle(inst);
+    const test::ReferenceMotion reference(as_objects);
+    for (double keep : {1.0, 0.7, 0.4}) {
+      std::bernoulli_distribution coin(keep);
+      ObjectSet present;
+      for (int i = 0; i < inst.size(); ++i)
+        if (coin(rng)) present.set(i);
+      const std::vector<double> expected = reference.distances(present | obstacles);
+      present.forEach([&](int o) {
+        const MotionResult got = oracle.compute(o, present);
+        INFO(inst.name << ": object " << o << " with " << present.count() << " present; oracle " << got.length
+                       << ", reference " << expected[o]);
+        REQUIRE(got.reachable == std::isfinite(expected[o]));
+        if (!got.reachable) {
+          ++tally.unreachable;
+          return;
+        }
+        ++tally.reachable;
+        const double relative = std::abs(got.length - expected[o]) / std::max(expected[o], 1e-9);
+        tally.worst_relative = std::max(tally.worst_relative, relative);
+        CHECK(relative <= 0.01);
+      });
+    }
+  }
+  CHECK(tally.reachable > 50);
+  WARN("with obstacles: " << tally.reachable << " reachable, " << tally.unreachable
+                          << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative << "%");
 }
