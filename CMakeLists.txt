@@ -126,13 +126,18 @@ if(BUILD_TESTING)
   set(MRCR_PCH_TESTS ${MRCR_PCH_COMMON} <catch2/catch.hpp>)
   # The runner defines CATCH_CONFIG_MAIN before including Catch2, so it cannot use the header
   # precompiled without it.
+  # Catch2's implementation: alone (in parallel with the test units), and at -O1 at most, since
+  # the runner's speed does not matter (-O3 costs 35 s of CPU here).
   set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
-                              SKIP_UNITY_BUILD_INCLUSION ON)  # Catch2's implementation: alone, in parallel
+                              SKIP_UNITY_BUILD_INCLUSION ON)
   # Extra flags for the test files alone (not the libraries they test). The sanitizer presets give
   # -O0: a test file only drives the libraries, and GCC 12 takes 4x longer to compile Catch2's
   # expanded assertions under ASan + UBSan at -O2 than at -O0 (measured on tests/test_cli.cpp).
   set(MRCR_TEST_CXX_FLAGS "" CACHE STRING "Extra compile flags for the test files only (e.g. -O0)")
   separate_arguments(MRCR_TEST_CXX_FLAGS_LIST UNIX_COMMAND "${MRCR_TEST_CXX_FLAGS}")
+  if(NOT MRCR_TEST_CXX_FLAGS)
+    set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+  endif()
   # The layer table (README.md "Layout") against every include and the mrcr_layer lines below.
   add_test(NAME layers:includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/scripts/check-layers.py
            --root ${PROJECT_SOURCE_DIR})

@@ -18,9 +18,6 @@ using namespace mrcr;
 
 namespace {
 
-// a <= b up to the issue's relative tolerance for "beaten".
-bool noWorse(double a, double b) { return a <= b * (1 + 1e-6); }
-
 // Every path of the decision graph, depth first: no duplicate detection, no bound.
 double graphOptimum(const DecisionSuccessors& successors, const DecisionState& s) {
   if (s.done()) return s.makespan;
@@ -47,7 +44,7 @@ TEST_CASE("astar: valid plans that greedy, mcts and crp-dp never beat on small i
           const Plan p = test::solveValidated(in, {.planner = other, .lookahead = lookahead});
           REQUIRE(p.status == PlanStatus::Solved);
           INFO(other << " " << p.makespan << " astar " << astar.makespan);
-          CHECK(noWorse(astar.makespan, p.makespan));
+          CHECK(test::noWorse(astar.makespan, p.makespan));
         }
       }
     }
@@ -75,7 +72,7 @@ TEST_CASE("astar equals brute force over the decision graph on tiny instances", 
       }
       // Dispatching in any decision order (not only the robot released first deciding) finds
       // nothing better: the canonical order loses no plan of these instances.
-      CHECK(noWorse(graph, test::assignmentOptimum(model, 2)));
+      CHECK(test::noWorse(graph, test::assignmentOptimum(model, 2)));
     }
   }
 }

@@ -27,8 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
 json randomValidInstance() {
   Instance in = test::randomCluttered(4, 7);
   return instanceToJson(in);
@@ -64,27 +62,27 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
   auto solve = [&] { return test::runCli({"solve", in, "--robots", "2", "-o", out}); };
 
   SECTION("nesting 100 000 levels deep (the parser must not recurse into it)") {
-    writeText(in, deepArray(100000));
+    test::writeWhole(in, deepArray(100000));
     expectRefused(solve(), {in, "nested deeper than"});
   }
   SECTION("a duplicate key") {
     json j = randomValidInstance();
     std::string text = j.dump();
     text.insert(text.find("\"radius\""), "\"radius\": 0.3, ");
-    writeText(in, text);
+    test::writeWhole(in, text);
     expectRefused(solve(), {in, "robot", "duplicate key \"radius\""});
   }
   SECTION("a number that overflows a double") {
     std::string text = randomValidInstance().dump();
     const auto at = text.find("\"max_speed\":") + 12;
     text.replace(at, text.find_first_of(",}", at) - at, "1e309");
-    writeText(in, text);
+    test::writeWhole(in, text);
     expectRefused(solve(), {in, "line 1", "robot.max_speed: number out of range", "1e309"});
   }
   SECTION("a finite time that would make every makespan infinite") {
     json j = randomValidInstance();
     j["robot"]["pick_time"] = 1e308;
-    writeText(in, j.dump());
+    test::writeWhole(in, j.dump());
     expectRefused(solve(), {in, "robot.pick_time", "must be at most"});
   }
   SECTION("a directory given as the instance") {
@@ -94,14 +92,14 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
   SECTION("a newline in a value cannot forge a second error line") {
     json j = randomValidInstance();
     j["exits"][0]["side"] = "up\nmrcr: error: forged";
-    writeText(in, j.dump());
+    test::writeWhole(in, j.dump());
     const auto r = solve();
     expectRefused(r, {in, "exits[0].side", "\\n"});
   }
   SECTION("a 50 MB string is not echoed back") {
     json j = randomValidInstance();
     j["format"] = std::string(50'000'000, 'x');
-    writeText(in, j.dump());
+    test::writeWhole(in, j.dump());
     expectRefused(solve(), {in, "format", "longer than"});
   }
   fs::remove_all(in);
@@ -117,7 +115,7 @@ TEST_CASE("a tiny radius with the default exit capacity loads, plans and validat
   j["robot"]["pick_time"] = j["robot"]["drop_time"] = 1.0;
   j["exits"][0] = {{"side", "south"}, {"offset", 5e5}, {"width", 1e5}};
   j["objects"] = json::array();
-  writeText(dir / "in.json", j.dump());
+  test::writeWhole(dir / "in.json", j.dump());
   const auto solved = test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"});
   INFO(solved.err);
   REQUIRE(solved.exit_code == 0);
@@ -126,18 +124,18 @@ TEST_CASE("a tiny radius with the default exit capacity loads, plans and validat
 
 TEST_CASE("hostile plan files are refused by the validator with one line", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", randomValidInstance().dump());
+  test::writeWhole(dir / "in.json", randomValidInstance().dump());
   REQUIRE(test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"}).exit_code == 0);
   const json plan = json::parse(test::readWhole(dir / "plan.json"));
 
   SECTION("deep nesting") {
-    writeText(dir / "bad.json", deepArray(100000));
+    test::writeWhole(dir / "bad.json", deepArray(100000));
     expectRefused(test::runCli({"validate", dir / "in.json", dir / "bad.json"}), {dir / "bad.json", "nested deeper"});
   }
   SECTION("a duplicate key") {
     std::string text = plan.dump();
     text.insert(1, "\"makespan\": 1, ");
-    writeText(dir / "bad.json", text);
+    test::writeWhole(dir / "bad.json", text);
     expectRefused(test::runCli({"validate", dir / "in.json", dir / "bad.json"}),
                   {dir / "bad.json", "duplicate key \"makespan\""});
   }
@@ -145,19 +143,19 @@ TEST_CASE("hostile plan files are refused by the validator with one line", "[hos
     std::string text = plan.dump();
     const auto at = text.find("\"makespan\":") + 11;
     text.replace(at, text.find_first_of(",}", at) - at, "-1e400");
-    writeText(dir / "bad.json", text);
+    test::writeWhole(dir / "bad.json", text);
     expectRefused(test::runCli({"validate", dir / "in.json", dir / "bad.json"}), {dir / "bad.json", "out of range"});
   }
 }
 
 TEST_CASE("a plan that breaks a rule thousands of times gets a bounded report", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", randomValidInstance().dump());
+  test::writeWhole(dir / "in.json", randomValidInstance().dump());
   REQUIRE(test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"}).exit_code == 0);
   json plan = json::parse(test::readWhole(dir / "plan.json"));
   const json trip = plan["trips"][0];
   for (int i = 0; i < 3000; ++i) plan["trips"].push_back(trip);
-  writeText(dir / "bad.json", plan.dump());
+  test::writeWhole(dir / "bad.json", plan.dump());
   const test::CliResult r = test::runCli({"validate", dir / "in.json", dir / "bad.json"});
   CHECK(r.exit_code == 1);
   CHECK(test::lineCount(r.out) <= 101);
@@ -167,7 +165,7 @@ TEST_CASE("a plan that breaks a rule thousands of times gets a bounded report", 
 TEST_CASE("output paths that are not regular files are never replaced", "[hostile]") {
   test::TempDir dir;
   const std::string in = dir / "in.json";
-  writeText(in, randomValidInstance().dump());
+  test::writeWhole(in, randomValidInstance().dump());
   auto solveTo = [&](const std::string& out) { return test::runCli({"solve", in, "-o", out}); };
 
   SECTION("a character device is written through") {
@@ -190,7 +188,7 @@ TEST_CASE("output paths that are not regular files are never replaced", "[hostil
     CHECK(leftovers(dir.path, {"in.json", "d"}).empty());
   }
   SECTION("a symlink is followed: the target is replaced, the link and permissions stay") {
-    writeText(dir / "target.json", "old");
+    test::writeWhole(dir / "target.json", "old");
     fs::permissions(dir / "target.json", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
     fs::create_symlink("target.json", dir / "link.json");
     REQUIRE(solveTo(dir / "link.json").exit_code == 0);
@@ -227,7 +225,7 @@ TEST_CASE("a writer killed mid-write leaves a temporary that the next write remo
 
 TEST_CASE("hostile command-line numbers are refused naming the option", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", randomValidInstance().dump());
+  test::writeWhole(dir / "in.json", randomValidInstance().dump());
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--t1", "12abc"}, "--t1"},          {{"--t1", "-5"}, "--t1"},
       {{"--memory-limit", "nan"}, "--memory-limit"}, {{"--time-limit", "inf"}, "--time-limit"},
@@ -248,7 +246,7 @@ TEST_CASE("hostile command-line numbers are refused naming the option", "[hostil
 
 TEST_CASE("astar stopped by its memory budget says out_of_memory", "[hostile]") {
   test::TempDir dir;
-  writeText(dir / "in.json", instanceToJson(test::randomCluttered(10, 4)).dump());
+  test::writeWhole(dir / "in.json", instanceToJson(test::randomCluttered(10, 4)).dump());
   const auto r = test::runCli({"solve", dir / "in.json", "--planner", "astar", "--memory-limit", "0.01", "-o",
                                dir / "plan.json"});
   INFO(r.err);
@@ -262,7 +260,7 @@ TEST_CASE("an object over the exit's home is named as the cause", "[hostile]") {
   test::TempDir dir;
   Instance in = test::emptyInstance();
   test::addObject(in, in.home() + Vec2(0, 0.3), 0.6, 0.4);
-  writeText(dir / "in.json", instanceToJson(in).dump());
+  test::writeWhole(dir / "in.json", instanceToJson(in).dump());
   const auto r = test::runCli({"solve", dir / "in.json", "-o", dir / "plan.json"});
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.err, Contains("covers the home of exits[0]"));

@@ -28,7 +28,7 @@ Instance generatedWithObstacles(LayoutKind kind, int n, std::uint64_t seed, int 
 
 // Hand-made: a wall segment from the west wall and a pillar split the room; two objects hide
 // behind the segment, one behind the pillar, a pile of three next to the east wall.
-Instance corridorRoom() {
+Instance obstacleCorridorRoom() {
   Instance in = test::emptyRoom();
   in.name = "corridor";
   in.obstacles = {test::makeObject(0, {3.0, 4.0}, 6.0, 0.15), test::makeObject(1, {7.0, 3.0}, 0.5, 0.5, 0.4)};
@@ -42,11 +42,9 @@ Instance corridorRoom() {
 }
 
 std::vector<Instance> obstacleRooms() {
-  return {corridorRoom(), generatedWithObstacles(LayoutKind::Cluttered, 7, 1, 3),
+  return {obstacleCorridorRoom(), generatedWithObstacles(LayoutKind::Cluttered, 7, 1, 3),
           generatedWithObstacles(LayoutKind::Scattered, 6, 2, 4)};
 }
-
-bool noWorse(double a, double b) { return a <= b * (1 + 1e-6); }
 
 }  // namespace
 
@@ -63,7 +61,7 @@ TEST_CASE("every planner plans rooms with obstacles into valid plans; astar is n
       REQUIRE(p.status == PlanStatus::Solved);
       CHECK(p.trips.size() == static_cast<std::size_t>(in.size()));
       CHECK(p.lower_bound <= astar.makespan * (1 + 1e-9));  // every bound stays below the optimum
-      CHECK(noWorse(astar.makespan, p.makespan));
+      CHECK(test::noWorse(astar.makespan, p.makespan));
     }
   }
 }
@@ -87,7 +85,7 @@ TEST_CASE("with one robot astar, crp-dp and the exact dp agree on T1 around obst
 }
 
 TEST_CASE("separated re-timing and execution stay valid around obstacles", "[obstacles]") {
-  const Instance in = corridorRoom();
+  const Instance in = obstacleCorridorRoom();
   const Plan separated = test::solveValidated(in, {.planner = "greedy", .separation = true});
   CHECK(separated.separated);
   const Plan plan = test::solveValidated(in, {.planner = "greedy"});

@@ -11,6 +11,9 @@
 
 namespace mrcr::test {
 
+// a <= b up to a relative 1e-6: "never beaten" for makespans computed along different paths.
+inline bool noWorse(double a, double b) { return a <= b * (1 + 1e-6); }
+
 struct SolveCall {
   std::string planner = "greedy";
   int robots = 2;
