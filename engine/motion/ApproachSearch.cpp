@@ -53,11 +53,11 @@ struct Candidate {
 
 }  // namespace
 
-Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present) {
+Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present,
+                        int home) {
   thread_local Scratch scratch;
   scratch.reset(graph.vertexCount());
   Approach result;
-  const int home = graph.homeVertex();
   if (!graph.usable(home, present)) return result;
 
   std::vector<Open> heap_storage;

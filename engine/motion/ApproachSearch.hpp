@@ -1,4 +1,4 @@
-// ApproachSearch: the shortest path from home to an object's grasp band for one present set
+// ApproachSearch: the shortest path from a home to an object's grasp band for one present set
 // (paper Sec. V shortest path on the visibility graph).
 #pragma once
 #include <vector>
@@ -17,6 +17,8 @@ struct Approach {
 };
 
 // `present` must contain the target object itself: it is an obstacle to its own approach.
-Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present);
+// `home`: the graph vertex the path starts from (VisibilityGraph::homeVertex(exit)).
+Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present,
+                        int home);
 
 }  // namespace mrcr

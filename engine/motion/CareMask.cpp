@@ -24,15 +24,16 @@ double ladderRung(double length) {
 
 }  // namespace
 
-ReachableCare::ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach)
+ReachableCare::ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach, Vec2 home)
     : instance_(instance),
       graph_(graph),
       grasp_reach_(grasp_reach),
+      home_(std::move(home)),
       per_object_(instance.size()),
       built_(std::make_unique<std::once_flag[]>(instance.size())) {}
 
 void ReachableCare::build(int o) const {
-  const Vec2 home = instance_.home();
+  const Vec2& home = home_;
   PerObject& p = per_object_[o];
   const Vec2 c_o = instance_.objects[o].center;
   p.focus_slack = OrientedRect(instance_.objects[o]).halfDiagonal() + grasp_reach_;
@@ -57,6 +58,18 @@ ObjectSet ReachableCare::careFor(int o, double length) const {
   const auto count = std::upper_bound(p.keys.begin(), p.keys.end(), bound) - p.keys.begin();
   ObjectSet care;
   for (std::ptrdiff_t k = 0; k < count; ++k) care.set(p.objects[k]);
+  return care;
+}
+
+ObjectSet pathCare(const VisibilityGraph& graph, const Vec2& a, const Vec2& b, double length, int self) {
+  const double bound = ladderRung(length);
+  ObjectSet care;
+  for (int j = 0; j < graph.objectCount(); ++j) {
+    if (j == self) continue;
+    const ConvexPolygon& poly = graph.polygon(j);
+    const Vec2& c = poly.boundingCenter();
+    if ((c - a).norm() + (c - b).norm() - 2 * poly.boundingRadius() <= bound) care.set(j);
+  }
   return care;
 }
 
@@ -121,8 +134,7 @@ bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
 }  // namespace
 
 ObjectSet unreachableCertificate(const VisibilityGraph& graph, const ObjectSet& present,
-                                 const std::vector<int>& settled, int o) {
-  const int home = graph.homeVertex();
+                                 const std::vector<int>& settled, int o, int home) {
   if (!graph.usable(home, present)) {
     ObjectSet covering;
     for (int j : graph.vertex(home).covered_by)

@@ -37,8 +37,9 @@ namespace mrcr {
 
 class ReachableCare {
  public:
-  // `grasp_reach`: r + g, the farthest a grasp point can be from its rectangle.
-  ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach);
+  // `grasp_reach`: r + g, the farthest a grasp point can be from its rectangle; `home`: where the
+  // answers' paths start (one ReachableCare per exit).
+  ReachableCare(const Instance& instance, const VisibilityGraph& graph, double grasp_reach, Vec2 home);
   // The care mask of a reachable answer of length `length` for object o. Thread-safe.
   ObjectSet careFor(int o, double length) const;
 
@@ -53,12 +54,20 @@ class ReachableCare {
   const Instance& instance_;
   const VisibilityGraph& graph_;
   double grasp_reach_;
+  Vec2 home_;
   mutable std::vector<PerObject> per_object_;
   mutable std::unique_ptr<std::once_flag[]> built_;
 };
 
-// B of an unreachable answer; `settled` are all vertices reachable from home in `present`.
+// B of an unreachable answer; `settled` are all vertices reachable from `home` (a graph vertex)
+// in `present`.
 ObjectSet unreachableCertificate(const VisibilityGraph& graph, const ObjectSet& present,
-                                 const std::vector<int>& settled, int o);
+                                 const std::vector<int>& settled, int o, int home);
+
+// The care mask of a point-to-point shortest path of length `length` between `a` and `b` (the
+// return of a trip, grasp point -> home): every object whose polygon may meet the ellipse
+// {y : |y - a| + |y - b| <= L}, L being `length` rounded up as for the approach masks, apart
+// from `self` (the lifted object). The argument of the header comment applies with R_o = 0.
+ObjectSet pathCare(const VisibilityGraph& graph, const Vec2& a, const Vec2& b, double length, int self);
 
 }  // namespace mrcr

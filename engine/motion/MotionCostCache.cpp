@@ -16,6 +16,11 @@
 // them was most of the hit path's cost. Answers never move or die before their cache, and each
 // cache has a serial number that the memo checks, so an entry can never point into another
 // (or a destroyed) cache.
+// Several exits: the per-object lists are per (object, exit), slot o * E + e, so with one exit
+// every slot, hash and memo key is the one it always was. Returns (grasp point -> a chosen home)
+// are kept in levels of their own per (approach answer, exit): the approach answer fixes the
+// object and the grasp point, and a return's care mask is its ellipse (CareMask.hpp, pathCare);
+// an unreachable return is keyed by its whole present set.
 #include "engine/motion/MotionCostCache.hpp"
 
 #include <tbb/concurrent_unordered_map.h>
@@ -65,22 +70,36 @@ struct ObjectLevels {
   std::mutex adding;
 };
 
+struct ReturnKey {
+  const MotionResult* approach;
+  int exit;
+  bool operator==(const ReturnKey&) const = default;
+};
+struct ReturnKeyHash {
+  std::size_t operator()(const ReturnKey& k) const {
+    return std::hash<const void*>{}(k.approach) ^ (static_cast<std::size_t>(k.exit) * 0x9E3779B97F4A7C15ULL);
+  }
+};
+
 }  // namespace
 
 struct MotionCostCache::Impl {
-  explicit Impl(int n) : per_object(n), serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {}
+  Impl(int n, int exit_count)
+      : exits(exit_count), per_object(std::size_t(n) * exit_count), serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {}
   ~Impl() {
-    for (ObjectLevels& levels : per_object) {
-      for (const Level* l = levels.head.load(); l;) {
-        const Level* next = l->next;
-        delete l;
-        l = next;
-      }
-      for (const Blocked* b = levels.blocked.load(); b;) {
-        const Blocked* next = b->next;
-        delete b;
-        b = next;
-      }
+    for (ObjectLevels& levels : per_object) release(levels);
+    for (auto& entry : returns) release(*entry.second);
+  }
+  static void release(ObjectLevels& levels) {
+    for (const Level* l = levels.head.load(); l;) {
+      const Level* next = l->next;
+      delete l;
+      l = next;
+    }
+    for (const Blocked* b = levels.blocked.load(); b;) {
+      const Blocked* next = b->next;
+      delete b;
+      b = next;
     }
   }
 
@@ -121,33 +140,78 @@ struct MotionCostCache::Impl {
   }
 
   // The shared structure's answer (no memo).
-  const MotionResult& lookup(const MotionOracle& oracle, int o, const ObjectSet& present);
+  const MotionResult& lookup(const MotionOracle& oracle, int o, const ObjectSet& present, int exit);
 
-  std::vector<ObjectLevels> per_object;
+  const int exits;
+  std::vector<ObjectLevels> per_object;  // slot o * exits + e
+  // Per (approach answer, exit): the return levels (only their `head` and `adding` are used).
+  tbb::concurrent_unordered_map<ReturnKey, std::unique_ptr<ObjectLevels>, ReturnKeyHash> returns;
+  std::mutex adding_return;
   const std::uint64_t serial;  // unique per cache in this process (the memos' key)
   HitShard hits[kHitShards];
   std::atomic<std::uint64_t> misses{0}, miss_nanoseconds{0}, entries{0};
 };
 
 MotionCostCache::MotionCostCache(const MotionOracle& oracle)
-    : oracle_(oracle), impl_(std::make_unique<Impl>(oracle.instance().size())) {}
+    : oracle_(oracle), impl_(std::make_unique<Impl>(oracle.instance().size(), oracle.exitCount())) {}
 
 MotionCostCache::~MotionCostCache() = default;
 
-const MotionResult& MotionCostCache::query(int o, const ObjectSet& present) {
+const MotionResult& MotionCostCache::query(int o, const ObjectSet& present, int exit) {
   thread_local std::vector<MemoEntry> memo(kMemoSlots);
-  MemoEntry& e = memo[(present.hash() ^ (static_cast<std::size_t>(o) * 0x9E3779B97F4A7C15ULL)) & (kMemoSlots - 1)];
-  if (e.cache == impl_->serial && e.object == o && e.present == present) {
+  const int slot = o * impl_->exits + exit;  // o itself with one exit
+  MemoEntry& e = memo[(present.hash() ^ (static_cast<std::size_t>(slot) * 0x9E3779B97F4A7C15ULL)) & (kMemoSlots - 1)];
+  if (e.cache == impl_->serial && e.object == slot && e.present == present) {
     impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
     return *e.answer;
   }
-  const MotionResult& answer = impl_->lookup(oracle_, o, present);
-  e = {impl_->serial, o, present, &answer};
+  const MotionResult& answer = impl_->lookup(oracle_, o, present, exit);
+  e = {impl_->serial, slot, present, &answer};
   return answer;
 }
 
-const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, int o, const ObjectSet& present) {
-  ObjectLevels& levels = per_object[o];
+MotionCostCache::Nearest MotionCostCache::queryNearest(int o, const ObjectSet& present) {
+  Nearest best{&query(o, present, 0), 0};
+  for (int e = 1; e < impl_->exits; ++e) {
+    const MotionResult& m = query(o, present, e);
+    if (m.reachable && (!best.answer->reachable || m.length < best.answer->length)) best = {&m, e};
+  }
+  return best;
+}
+
+const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, int o, const ObjectSet& present,
+                                                 int exit) {
+  const ReturnKey key{&approach, exit};
+  auto found = impl_->returns.find(key);
+  if (found == impl_->returns.end()) {
+    std::lock_guard lock(impl_->adding_return);
+    found = impl_->returns.find(key);
+    if (found == impl_->returns.end()) found = impl_->returns.emplace(key, std::make_unique<ObjectLevels>()).first;
+  }
+  ObjectLevels& levels = *found->second;
+  for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
+    const auto hit = l->answers.find(present & l->care);
+    if (hit != l->answers.end()) {
+      impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+      return hit->second;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  MotionResult computed = oracle_.computeReturn(o, approach.grasp, present, exit);
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  impl_->misses.fetch_add(1, std::memory_order_relaxed);
+  impl_->miss_nanoseconds.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(),
+                                    std::memory_order_relaxed);
+  const Level& level = impl_->levelFor(levels, computed.care);
+  const ObjectSet k = present & computed.care;
+  const auto [it, inserted] = level.answers.emplace(k, std::move(computed));
+  if (inserted) impl_->entries.fetch_add(1, std::memory_order_relaxed);
+  return it->second;
+}
+
+const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, int o, const ObjectSet& present,
+                                                  int exit) {
+  ObjectLevels& levels = per_object[std::size_t(o) * exits + exit];
   if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
     hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
     return b->answer;
@@ -160,7 +224,7 @@ const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, in
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  MotionResult computed = oracle.compute(o, present);
+  MotionResult computed = oracle.compute(o, present, exit);
   const auto elapsed = std::chrono::steady_clock::now() - start;
   misses.fetch_add(1, std::memory_order_relaxed);
   miss_nanoseconds.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(),

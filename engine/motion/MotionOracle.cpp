@@ -9,6 +9,7 @@
 #include "engine/motion/ApproachSearch.hpp"
 #include "engine/motion/CareMask.hpp"
 #include "engine/motion/GraspTarget.hpp"
+#include "engine/motion/ReturnSearch.hpp"
 #include "engine/motion/VisibilityGraph.hpp"
 
 namespace mrcr {
@@ -18,21 +19,23 @@ struct MotionOracle::Impl {
       : instance(inst),
         options(opts),
         graph(inst, inst.robot.radius + opts.clearance_margin, opts.arc_segments, !opts.spatial_index),
-        care(inst, graph, inst.robot.radius + inst.robot.reach),
-        minimal_length(std::make_unique<std::atomic<double>[]>(inst.size())) {
+        minimal_length(std::make_unique<std::atomic<double>[]>(std::size_t(inst.size()) * inst.exitCount())) {
+    for (int e = 0; e < inst.exitCount(); ++e)
+      care.push_back(std::make_unique<ReachableCare>(inst, graph, inst.robot.radius + inst.robot.reach, inst.home(e)));
     const double inner = inst.robot.radius + opts.clearance_margin;
     const double outer = inst.robot.radius + inst.robot.reach - opts.clearance_margin;
     for (int o = 0; o < inst.size(); ++o)
       targets.emplace_back(inst.objects[o], o, inner, outer, opts.grasp_samples_per_side, graph);
-    for (int o = 0; o < inst.size(); ++o) minimal_length[o].store(std::numeric_limits<double>::quiet_NaN());
+    for (int i = 0; i < inst.size() * inst.exitCount(); ++i)
+      minimal_length[i].store(std::numeric_limits<double>::quiet_NaN());
   }
 
   const Instance& instance;
   OracleOptions options;
   VisibilityGraph graph;
-  ReachableCare care;
+  std::vector<std::unique_ptr<ReachableCare>> care;  // per exit (the ellipses' focus is the home)
   std::vector<GraspTarget> targets;
-  std::unique_ptr<std::atomic<double>[]> minimal_length;  // NaN until first asked
+  std::unique_ptr<std::atomic<double>[]> minimal_length;  // per (object, exit); NaN until first asked
 };
 
 MotionOracle::MotionOracle(const Instance& instance, OracleOptions options)
@@ -43,27 +46,48 @@ MotionOracle::~MotionOracle() = default;
 const Instance& MotionOracle::instance() const { return impl_->instance; }
 const OracleOptions& MotionOracle::options() const { return impl_->options; }
 
-MotionResult MotionOracle::compute(int o, const ObjectSet& present) const {
+int MotionOracle::exitCount() const { return impl_->instance.exitCount(); }
+
+MotionResult MotionOracle::compute(int o, const ObjectSet& present, int exit) const {
   const ObjectSet obstacles = present.with(o);
-  Approach approach = searchApproach(impl_->graph, impl_->targets[o], obstacles);
+  const int home = impl_->graph.homeVertex(exit);
+  Approach approach = searchApproach(impl_->graph, impl_->targets[o], obstacles, home);
   MotionResult result;
   result.reachable = approach.reachable;
   if (approach.reachable) {
     result.length = approach.length;
     result.grasp = approach.grasp;
     result.path = std::move(approach.path);
-    result.care = impl_->care.careFor(o, approach.length);
+    result.care = impl_->care[exit]->careFor(o, approach.length);
   } else {
-    result.care = unreachableCertificate(impl_->graph, obstacles, approach.settled, o);
+    result.care = unreachableCertificate(impl_->graph, obstacles, approach.settled, o, home);
   }
   return result;
 }
 
-double MotionOracle::minimalLength(int o) const {
-  double cached = impl_->minimal_length[o].load(std::memory_order_relaxed);
+MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectSet& present, int exit) const {
+  const ObjectSet after = present.without(o);
+  ReturnPath back = searchReturn(impl_->graph, grasp, after, impl_->graph.homeVertex(exit));
+  MotionResult result;
+  result.reachable = back.reachable;
+  result.grasp = grasp;
+  if (back.reachable) {
+    result.length = back.length;
+    result.path = std::move(back.path);
+    result.care = pathCare(impl_->graph, grasp, impl_->instance.home(exit), back.length, o);
+  } else {
+    // No certificate like the approach's: an unreachable return holds for this set alone.
+    result.care = ObjectSet::firstN(impl_->instance.size()).without(o);
+  }
+  return result;
+}
+
+double MotionOracle::minimalLength(int o, int exit) const {
+  std::atomic<double>& slot = impl_->minimal_length[std::size_t(o) * impl_->instance.exitCount() + exit];
+  double cached = slot.load(std::memory_order_relaxed);
   if (std::isnan(cached)) {
-    cached = compute(o, ObjectSet().with(o)).length;
-    impl_->minimal_length[o].store(cached, std::memory_order_relaxed);
+    cached = compute(o, ObjectSet().with(o), exit).length;
+    slot.store(cached, std::memory_order_relaxed);
   }
   return cached;
 }

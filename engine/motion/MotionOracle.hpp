@@ -3,8 +3,11 @@
 //  - every object is inflated by the robot radius into a conservative convex polygon that contains
 //    the true rounded rectangle, so any path it returns keeps clearance >= r;
 //  - grasp points lie where dist(centre, rectangle) is in [r, r + g];
-//  - the shortest path from home to a grasp point runs on the visibility graph of the present
-//    inflated polygons inside the free box [r, W-r] x [r, H-r].
+//  - the shortest path from a home to a grasp point runs on the visibility graph of the present
+//    inflated polygons inside the free box [r, W-r] x [r, H-r]; one graph serves every exit, each
+//    exit's home being a vertex of it (MODEL.md "Home");
+//  - a return (MODEL.md "A trip", step 3) is the shortest path from a grasp point to a chosen home
+//    in the free space after the lift (ReturnSearch.hpp).
 // compute() is const and thread-safe. Callers use MotionCostCache, not this, in search loops.
 #pragma once
 #include <memory>
@@ -32,12 +35,21 @@ class MotionOracle {
   const Instance& instance() const;
   const OracleOptions& options() const;
 
-  // d(o, S): reachability, length, grasp point and path for object `o` when the objects in
-  // `present` stand. `o` itself is always an obstacle to its own approach (its bit is ignored).
-  MotionResult compute(int o, const ObjectSet& present) const;
+  int exitCount() const;
 
-  // d(o, {o}): the shortest approach with no other object present; a lower bound on d(o, S).
-  double minimalLength(int o) const;
+  // d(o, S) from the home of `exit`: reachability, length, grasp point and path for object `o`
+  // when the objects in `present` stand. `o` itself is always an obstacle to its own approach
+  // (its bit is ignored).
+  MotionResult compute(int o, const ObjectSet& present, int exit = 0) const;
+
+  // The return of a trip that lifted `o` at `grasp`: the shortest path grasp -> the home of
+  // `exit` when the objects in `present` stand (o's bit is ignored: it is carried). `path` runs
+  // grasp, ..., home; `care` is the mask the answer depends on (CareMask.hpp, pathCare).
+  MotionResult computeReturn(int o, const Vec2& grasp, const ObjectSet& present, int exit) const;
+
+  // d(o, {o}) from the home of `exit`: the shortest approach with no other object present; a
+  // lower bound on d(o, S) from that home.
+  double minimalLength(int o, int exit = 0) const;
 
   // The inflated polygon of object o (counter-clockwise vertices).
   const std::vector<Vec2>& inflatedPolygon(int o) const;

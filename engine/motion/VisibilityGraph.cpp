@@ -43,9 +43,12 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
       vertices_.push_back(v);
     }
   }
-  Vertex home;
-  home.position = instance.home();
-  vertices_.push_back(home);
+  first_home_ = vertexCount();
+  for (int e = 0; e < instance.exitCount(); ++e) {
+    Vertex home;
+    home.position = instance.home(e);
+    vertices_.push_back(home);
+  }
   for (Vertex& v : vertices_) {
     if (v.owner >= 0) {
       v.to_prev = vertices_[v.prev].position - v.position;
@@ -135,7 +138,7 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
   std::vector<Edge> edges;
   if (!from.in_free_box) return edges;
   const std::optional<TangentCone> cone = from.owner >= 0 ? std::optional<TangentCone>(from) : std::nullopt;
-  for (int w = 0; w < homeVertex(); ++w) {
+  for (int w = 0; w < first_home_; ++w) {
     const Vertex& to = vertices_[w];
     // Whole polygons first (same order of edges as testing every vertex).
     if (cone && to.owner != from.owner && w == first_vertex_[to.owner] && cannotBeTangent(*cone, to.owner)) {

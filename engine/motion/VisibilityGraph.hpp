@@ -1,6 +1,7 @@
 // VisibilityGraph: the reduced visibility graph among all inflated objects (paper Sec. V),
 // built once per instance and shared by every query d(o, S).
-// Vertices are the inflated-polygon vertices of every object plus home. Whether a vertex or an
+// Vertices are the inflated-polygon vertices of every object plus one home per exit (MODEL.md
+// "Home"; the homes are the last vertices, in exit order). Whether a vertex or an
 // edge exists in a present set S:
 //  - a vertex is usable iff its object is present, it lies in the free box and no present polygon
 //    strictly contains it (`covered_by`, a fixed list found once through the PolygonIndex);
@@ -32,7 +33,7 @@ class VisibilityGraph {
 
   struct Vertex {
     Vec2 position{0, 0};
-    int owner = -1;          // object index; -1 for home
+    int owner = -1;          // object index; -1 for a home
     int prev = -1, next = -1;  // neighbouring vertices on the owner's polygon
     bool in_free_box = false;
     std::vector<int> covered_by;  // objects whose polygon strictly contains this vertex (few)
@@ -55,7 +56,8 @@ class VisibilityGraph {
   const ConvexPolygon& polygon(int o) const { return polygons_[o]; }
   int vertexCount() const { return static_cast<int>(vertices_.size()); }
   const Vertex& vertex(int v) const { return vertices_[v]; }
-  int homeVertex() const { return vertexCount() - 1; }
+  int homeCount() const { return vertexCount() - first_home_; }
+  int homeVertex(int exit = 0) const { return first_home_ + exit; }
 
   // The box [r, W-r] x [r, H-r] the robot centre must stay in.
   const Vec2& freeBoxLow() const { return box_lo_; }
@@ -81,9 +83,9 @@ class VisibilityGraph {
   // Polygons whose bounding box meets the box [lo, hi], ascending, into `out` (a superset of
   // those that reach into the box).
   void polygonsNear(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const;
-  // The line from vertex v towards p supports v's polygon at v (always true for home).
+  // The line from vertex v towards p supports v's polygon at v (always true for a home).
   bool tangentAt(int v, const Vec2& p) const;
-  // The bitangent edges leaving v (never towards home) that enter neither end's own polygon;
+  // The bitangent edges leaving v (never towards a home) that enter neither end's own polygon;
   // whether one is free in S is a segmentFree test the search makes lazily.
   const std::vector<Edge>& edgesFrom(int v) const;
 
@@ -97,6 +99,7 @@ class VisibilityGraph {
   std::unique_ptr<PolygonIndex> index_;
   std::vector<Vertex> vertices_;
   std::vector<int> first_vertex_;  // per object: the index of its polygon's first vertex
+  int first_home_ = 0;             // the home of exit e is vertex first_home_ + e
   // Published once per vertex by compare-and-swap; a lost race only wastes the loser's work.
   mutable std::unique_ptr<std::atomic<const std::vector<Edge>*>[]> edges_;
 };
