@@ -4,7 +4,9 @@
 //  - which objects are still unassigned (O_NA),
 //  - the lift times of assigned objects that may still be standing (the part of O_1..O_k that
 //    lookahead needs: a path may cross an object's place only after its lift),
-//  - the exit's booked drop intervals that may still delay a future drop,
+//  - the exits' booked drop intervals that may still delay a future drop,
+//  - with several exits, the exit each robot is at (MODEL.md "A trip": its next trip departs
+//    from that exit's home; robot i starts at exit i mod E),
 //  - the makespan so far.
 // Entries that no future trip can see (lifts and drops before every robot's release) are pruned,
 // so two states that differ only in the past compare equal (A* duplicate detection).
@@ -24,6 +26,7 @@ struct PendingLift {
 
 struct DropBooking {
   double start, end;
+  int exit = 0;
   bool operator==(const DropBooking&) const = default;
 };
 
@@ -31,16 +34,23 @@ struct DecisionState {
   std::vector<double> release;        // per robot
   ObjectSet unassigned;               // O_NA
   std::vector<PendingLift> pending;   // assigned, maybe still standing
-  std::vector<DropBooking> drops;     // exit 0 bookings that may still matter
+  std::vector<DropBooking> drops;     // bookings (of every exit) that may still matter
+  // Per robot, the exit it is at; empty with one exit (every robot at exit 0), so that one-exit
+  // states are as small, and compare and encode, as they always did.
+  std::vector<int> at_exit;
   double makespan = 0;
 
-  static DecisionState initial(int robots, int objects) {
+  // `exits`: the instance's exit count (MODEL.md "Robots": robot i starts at exit i mod E).
+  static DecisionState initial(int robots, int objects, int exits = 1) {
     DecisionState s;
     s.release.assign(robots, 0.0);
     s.unassigned = ObjectSet::firstN(objects);
+    if (exits > 1)
+      for (int i = 0; i < robots; ++i) s.at_exit.push_back(i % exits);
     return s;
   }
   int robots() const { return static_cast<int>(release.size()); }
+  int exitOf(int robot) const { return at_exit.empty() ? 0 : at_exit[robot]; }
   bool done() const { return unassigned.empty(); }
   // The robot that decides next: earliest release, lowest index on ties.
   int nextRobot() const {

@@ -14,12 +14,13 @@ std::optional<SeparatedPlan> separateTrips(MotionCostCache& motion, bool lookahe
   std::vector<bool> seen(instance.size(), false);
   for (const Trip& trip : trips) {
     const int object = instance.indexOfId(trip.object);
-    if (object < 0 || seen[object] || trip.robot < 0 || trip.robot >= robots || trip.exit != 0) {
+    if (object < 0 || seen[object] || trip.robot < 0 || trip.robot >= robots || trip.exit < 0 ||
+        trip.exit >= instance.exitCount()) {
       why = "trip of object " + std::to_string(trip.object) + " cannot be replayed";
       return std::nullopt;
     }
     seen[object] = true;
-    order.push_back({object, trip.robot});
+    order.push_back({object, trip.robot, trip.exit});
   }
   const auto plain = replay(TimingModel(motion, lookahead), robots, order);
   SeparationBooking booking(instance.robot);

@@ -46,9 +46,17 @@ SeparationBooking::Leg SeparationBooking::makeLeg(const std::vector<Vec2>& point
   return leg;
 }
 
-SeparationBooking::Leg SeparationBooking::makeReturn(const std::vector<Vec2>& points) const {
-  std::vector<Vec2> back(points.rbegin(), points.rend());
-  return makeLeg(back, 0, back.size() - 1);
+SeparationBooking::Leg SeparationBooking::makeReturn(const std::vector<Vec2>& points,
+                                                    const std::vector<Vec2>* back) const {
+  if (back) {
+    // The written return merges repeated points (walkForward); so does its leg.
+    std::vector<Vec2> distinct;
+    for (const Vec2& p : *back)
+      if (distinct.empty() || distinct.back() != p) distinct.push_back(p);
+    return makeLeg(distinct, 0, distinct.size() - 1);
+  }
+  std::vector<Vec2> reversed(points.rbegin(), points.rend());
+  return makeLeg(reversed, 0, reversed.size() - 1);
 }
 
 double SeparationBooking::earliestStart(const Leg& leg, double x) const {
@@ -137,17 +145,21 @@ struct SeparationBooking::Search {
   }
 };
 
-std::vector<TimedSegment> SeparationBooking::timedSegments(const OutboundGeometry& g,
-                                                           const SeparatedTiming& timing) const {
+std::vector<TimedSegment> SeparationBooking::timedSegments(const OutboundGeometry& g, const SeparatedTiming& timing,
+                                                           const std::vector<Vec2>* back) const {
   Trip trip;
   walkOut(g, timing.depart, robot_.max_speed, timing.waits,
           [&](const Vec2& p, double t) { trip.path.push_back({p, t}); });
-  walkBack(g.points, timing.lift, robot_.max_speed, [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); });
+  const auto emit = [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); };
+  if (back)
+    walkForward(*back, timing.lift, robot_.max_speed, emit);
+  else
+    walkBack(g.points, timing.lift, robot_.max_speed, emit);
   return BookedTrajectories::insideSegments(trip);
 }
 
 SeparatedTiming SeparationBooking::retime(const std::vector<Vec2>& path, const std::vector<PathWait>& waits,
-                                          double depart) {
+                                          double depart, const std::vector<Vec2>* back) {
   const auto t0 = std::chrono::steady_clock::now();
   const OutboundGeometry g = outboundGeometry(path, waits);
   const int grasp = static_cast<int>(g.points.size()) - 1;
@@ -167,7 +179,7 @@ SeparatedTiming SeparationBooking::retime(const std::vector<Vec2>& path, const s
     search.legs.push_back(makeLeg(g.points, from, s.point));
     from = s.point;
   }
-  search.legs.push_back(makeReturn(g.points));
+  search.legs.push_back(makeReturn(g.points, back));
   search.start.assign(search.legs.size(), 0);
   search.earliest.assign(search.legs.size(), 0);
 
@@ -186,7 +198,7 @@ SeparatedTiming SeparationBooking::retime(const std::vector<Vec2>& path, const s
   };
   // The written trajectory is what is checked, against half the margin.
   auto clearOf = [&](const SeparatedTiming& timing, double& seen) {
-    seen = booked_.closestApproach(timedSegments(g, timing));
+    seen = booked_.closestApproach(timedSegments(g, timing, back));
     return seen >= 2 * robot_.radius + kMargin / 2;
   };
 

@@ -1,7 +1,8 @@
 // SeparationBooking: separated timing of trips by path-velocity decomposition (Kant and Zucker,
 // "Toward efficient trajectory planning: the path-velocity decomposition", IJRR 1986), for
 // MODEL.md "Robot-robot separation". Trips are booked one after the other; a new trip keeps its
-// geometric path (out path, pick at the grasp point, retraced return) and only its timing is
+// geometric path (out path, pick at the grasp point, return: retraced, or with several exits the
+// given path to the home of the trip's exit) and only its timing is
 // chosen, against the trips booked before it, which never move again:
 //  - it may wait outside before departing, at each of its lookahead wait points, and at the
 //    grasp point before lifting (MODEL.md "A trip": lift >= arrival + pick_time);
@@ -50,8 +51,10 @@ class SeparationBooking {
 
   // The earliest separated timing of a trip that leaves home along `path` no earlier than
   // `depart`, with `waits` (sorted by arc) whose `until` are the earliest leave times (the lifts
-  // it waits for), and pick time from the robot spec.
-  SeparatedTiming retime(const std::vector<Vec2>& path, const std::vector<PathWait>& waits, double depart);
+  // it waits for), and pick time from the robot spec. `back`: the return's points (grasp point
+  // first, MODEL.md "A trip" step 3), or nullptr for a return that retraces the outbound points.
+  SeparatedTiming retime(const std::vector<Vec2>& path, const std::vector<PathWait>& waits, double depart,
+                         const std::vector<Vec2>* back = nullptr);
   // Books a trip as written in the plan; later trips keep clear of it.
   void book(const Trip& trip);
 
@@ -71,14 +74,15 @@ class SeparationBooking {
   struct Search;
 
   Leg makeLeg(const std::vector<Vec2>& points, std::size_t from, std::size_t to) const;
-  Leg makeReturn(const std::vector<Vec2>& points) const;
+  Leg makeReturn(const std::vector<Vec2>& points, const std::vector<Vec2>* back) const;
   // The earliest start >= x at which `leg` keeps clear of every booked robot.
   double earliestStart(const Leg& leg, double x) const;
   // The first interval of times meeting [from, until] at which a robot standing at p would be
   // too close to a booked one, merged with the intervals that overlap it (its end is when the
   // passage is over); nullopt if there is none.
   std::optional<TimeInterval> standingBlock(const Vec2& p, double from, double until) const;
-  std::vector<TimedSegment> timedSegments(const OutboundGeometry& g, const SeparatedTiming& timing) const;
+  std::vector<TimedSegment> timedSegments(const OutboundGeometry& g, const SeparatedTiming& timing,
+                                          const std::vector<Vec2>* back) const;
 
   RobotSpec robot_;
   double clearance_;  // 2 r + kMargin

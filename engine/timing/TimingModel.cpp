@@ -21,26 +21,26 @@ constexpr double kWaitSetback = 1e-4;
 TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, SeparationBooking* separation)
     : instance_(motion.instance()), motion_(motion), lookahead_(lookahead), separation_(separation) {}
 
-double TimingModel::earliestDropStart(const DecisionState& state, double t) const {
-  const int capacity = instance_.exits.at(0).capacity;
+double TimingModel::earliestDropStart(const DecisionState& state, double t, int exit) const {
+  const int capacity = instance_.exits.at(exit).capacity;
   const double d = instance_.robot.drop_time;
   // Reused across calls: this runs for every trip every planner times (A*: every successor).
   thread_local std::vector<double> candidates;
   candidates.assign(1, t);
   for (const auto& b : state.drops)
-    if (b.end + kDropGap > t) candidates.push_back(b.end + kDropGap);
+    if (b.exit == exit && b.end + kDropGap > t) candidates.push_back(b.end + kDropGap);
   std::sort(candidates.begin(), candidates.end());
   for (double s : candidates) {
     // Occupancy of a drop is [start, end + gap); count the most bookings active at once inside
     // the new drop's occupancy (the maximum is reached at its start or at a booking's start).
     auto activeAt = [&](double x) {
       int n = 0;
-      for (const auto& b : state.drops) n += (b.start <= x && x < b.end + kDropGap);
+      for (const auto& b : state.drops) n += (b.exit == exit && b.start <= x && x < b.end + kDropGap);
       return n;
     };
     int most = activeAt(s);
     for (const auto& b : state.drops)
-      if (b.start > s && b.start < s + d + kDropGap) most = std::max(most, activeAt(b.start));
+      if (b.exit == exit && b.start > s && b.start < s + d + kDropGap) most = std::max(most, activeAt(b.start));
     if (most < capacity) return s;
   }
   return candidates.back();  // unreachable: after the last booking the exit is free
@@ -48,12 +48,14 @@ double TimingModel::earliestDropStart(const DecisionState& state, double t) cons
 
 std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object,
                                             double depart, const ObjectSet& obstacles,
-                                            std::span<const PendingLift> crossed) const {
-  const MotionResult& m = motion_.query(object, obstacles);
+                                            std::span<const PendingLift> crossed, int exit) const {
+  const int from = state.exitOf(robot);
+  const MotionResult& m = motion_.query(object, obstacles, from);
   if (!m.reachable) return std::nullopt;
   TripPlan tp;
   tp.robot = robot;
   tp.object = object;
+  tp.from_exit = from;
   tp.depart = depart;
   tp.motion = &m;
   if (!crossed.empty()) {
@@ -75,6 +77,7 @@ std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robo
     std::sort(tp.waits.begin(), tp.waits.end(), [](auto& a, auto& b) { return a.arc < b.arc; });
   }
   finishTiming(state, tp);
+  if (instance_.exitCount() > 1 && !chooseReturn(state, tp, exit)) return std::nullopt;
   return tp;
 }
 
@@ -88,26 +91,63 @@ void TimingModel::finishTiming(const DecisionState& state, TripPlan& tp) const {
   if (tp.waits.empty()) {
     tp.arrive = walkOutUnwaited(path, tp.depart, v);
     tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
-    tp.home = walkBack(path, tp.lift, v, [](const Vec2&, double) {});
+    finishReturn(state, tp, path);
   } else {
     const OutboundGeometry g = outboundGeometry(path, tp.waits);
     tp.arrive = walkOut(g, tp.depart, v, tp.waits, [](const Vec2&, double) {});
     tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
-    tp.home = walkBack(g.points, tp.lift, v, [](const Vec2&, double) {});
+    finishReturn(state, tp, g.points);
   }
-  tp.drop_start = earliestDropStart(state, tp.home);
+}
+
+void TimingModel::finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound) const {
+  const double v = instance_.robot.max_speed;
+  if (tp.back) {
+    tp.home = walkForward(tp.back->path, tp.lift, v, [](const Vec2&, double) {});
+  } else {
+    if (instance_.exitCount() > 1) return;  // not chosen yet: chooseReturn() times it
+    tp.home = walkBack(outbound, tp.lift, v, [](const Vec2&, double) {});
+  }
+  tp.drop_start = earliestDropStart(state, tp.home, tp.exit);
   tp.drop_end = tp.drop_start + instance_.robot.drop_time;
 }
 
+bool TimingModel::chooseReturn(const DecisionState& state, TripPlan& tp, int exit) const {
+  // Free space after the lift: the objects this state knows to stand then, the lifted one gone.
+  // Objects only disappear, so a return free at the lift stays free to the end.
+  const ObjectSet after = state.presentAt(tp.lift).without(tp.object);
+  const double v = instance_.robot.max_speed;
+  const int first = exit == kBestExit ? 0 : exit;
+  const int last = exit == kBestExit ? instance_.exitCount() - 1 : exit;
+  bool found = false;
+  for (int e = first; e <= last; ++e) {
+    const MotionResult& back = motion_.queryReturn(*tp.motion, tp.object, after, e);
+    if (!back.reachable) continue;
+    const double home = walkForward(back.path, tp.lift, v, [](const Vec2&, double) {});
+    const double start = earliestDropStart(state, home, e);
+    const double end = start + instance_.robot.drop_time;
+    if (found && end >= tp.drop_end) continue;  // ties: the lower exit
+    found = true;
+    tp.exit = e;
+    tp.back = &back;
+    tp.home = home;
+    tp.drop_start = start;
+    tp.drop_end = end;
+  }
+  return found;
+}
+
 void TimingModel::separate(const DecisionState& state, TripPlan& tp) const {
-  const SeparatedTiming timing = separation_->retime(tp.motion->path, tp.waits, tp.depart);
+  const SeparatedTiming timing =
+      separation_->retime(tp.motion->path, tp.waits, tp.depart, tp.back ? &tp.back->path : nullptr);
   tp.depart = timing.depart;
   tp.waits = timing.waits;
   tp.lift = timing.lift;
   finishTiming(state, tp);
 }
 
-std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot, int object) const {
+std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot, int object, int exit) const {
+  if (instance_.exitCount() == 1 && exit > 0) return std::nullopt;
   const double t0 = state.release[robot];
   // Assigned objects not yet lifted at departure. Reused across calls (A* plans every successor);
   // nothing below plan() waits on TBB, so no other task can run on this thread and reuse it.
@@ -121,7 +161,7 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
     // Depart at the first instant the object is reachable among the objects standing then.
     for (std::size_t i = 0; i <= standing.size(); ++i) {
       const double t = i == 0 ? t0 : standing[i - 1].lift;
-      if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {})) {
+      if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {}, exit)) {
         if (separation_) separate(state, *tp);
         return tp;
       }
@@ -133,7 +173,7 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
   for (std::size_t i = 0; i <= standing.size(); ++i) {
     ObjectSet obstacles = state.unassigned;
     for (std::size_t j = i; j < standing.size(); ++j) obstacles.set(standing[j].object);
-    auto tp = planAt(state, robot, object, t0, obstacles, std::span(standing).first(i));
+    auto tp = planAt(state, robot, object, t0, obstacles, std::span(standing).first(i), exit);
     if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);
   }
   // The separated trip keeps the path of the best unseparated choice; only its timing changes.
@@ -155,7 +195,8 @@ void TimingModel::apply(DecisionState& state, const TripPlan& trip) const {
   state.release[trip.robot] = trip.drop_end;
   state.unassigned.reset(trip.object);
   state.pending.push_back({trip.object, trip.lift});
-  state.drops.push_back({trip.drop_start, trip.drop_end});
+  state.drops.push_back({trip.drop_start, trip.drop_end, trip.exit});
+  if (!state.at_exit.empty()) state.at_exit[trip.robot] = trip.exit;
   state.makespan = std::max(state.makespan, trip.drop_end);
   prune(state);
   if (separation_) separation_->book(materialize(trip));
@@ -177,22 +218,26 @@ Trip TimingModel::materialize(const TripPlan& tp) const {
   Trip trip;
   trip.robot = tp.robot;
   trip.object = instance_.objects[tp.object].id;
-  trip.exit = 0;
+  trip.exit = tp.exit;
   trip.grasp = tp.motion->grasp;
   const OutboundGeometry g = outboundGeometry(tp.motion->path, tp.waits);
   walkOut(g, tp.depart, v, tp.waits, [&](const Vec2& p, double t) { trip.path.push_back({p, t}); });
   trip.lift = tp.lift;
-  walkBack(g.points, tp.lift, v, [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); });
+  const auto emit = [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); };
+  if (tp.back)
+    walkForward(tp.back->path, tp.lift, v, emit);
+  else
+    walkBack(g.points, tp.lift, v, emit);
   trip.drop_start = tp.drop_start;
   trip.drop_end = tp.drop_end;
   return trip;
 }
 
 std::optional<Schedule> replay(const TimingModel& model, int robots, const std::vector<Assignment>& order) {
-  DecisionState state = DecisionState::initial(robots, model.instance().size());
+  DecisionState state = model.initialState(robots);
   Schedule schedule;
   for (const auto& a : order) {
-    const auto tp = model.plan(state, a.robot, a.object);
+    const auto tp = model.plan(state, a.robot, a.object, a.exit);
     if (!tp) return std::nullopt;
     schedule.trips.push_back(model.materialize(*tp));
     model.apply(state, *tp);

@@ -7,8 +7,12 @@
 //    lifts first: the robot waits just outside that object's footprint until the lift. Which
 //    pending objects to treat this way is chosen to finish the trip earliest (treating none of
 //    them that way is one of the options, so lookahead never makes a single trip later);
-//  - pick, retraced return at full speed, and a drop slot at the exit: at most `capacity` robots
-//    drop at once, the others queue at home.
+//  - pick, return at full speed, and a drop slot at the trip's exit: at most that exit's
+//    `capacity` robots drop at once, the others queue at its home. With one exit the return
+//    retraces the path (as the paper's robots do); with several (MODEL.md "A trip") the trip
+//    departs from the home of the exit its robot is at and returns by the shortest path in the
+//    free space after the lift (MotionCostCache::queryReturn) to the exit of its choice: by
+//    default the one whose drop ends earliest (ties: the lower exit index).
 // plan() has no side effects; apply() commits; materialize() writes the timed waypoints.
 // With a SeparationBooking (MODEL.md "Robot-robot separation"), plan() re-times the trip it
 // would make against the trips booked so far (same path, later departure or longer waits) and
@@ -30,10 +34,15 @@ namespace mrcr {
 
 struct TripPlan {
   int robot = 0, object = 0;
+  int from_exit = 0, exit = 0;            // the exit it departs from; the exit it returns to
   double depart = 0, arrive = 0, lift = 0, home = 0, drop_start = 0, drop_end = 0;
   const MotionResult* motion = nullptr;   // path home -> grasp (owned by the cache)
+  const MotionResult* back = nullptr;     // return grasp -> home of `exit`; nullptr: retraced
   std::vector<PathWait> waits;            // sorted by arc
 };
+
+// plan()'s exit argument: the return exit the trip ends earliest at.
+inline constexpr int kBestExit = -1;
 
 class TimingModel {
  public:
@@ -46,9 +55,16 @@ class TimingModel {
   bool lookahead() const { return lookahead_; }
   bool separated() const { return separation_ != nullptr; }
 
-  // The trip of `robot` for `object` from `state`, or nullopt if the object cannot be reached
-  // (never, given the unassigned objects; or, with lookahead off, never before they move).
-  std::optional<TripPlan> plan(const DecisionState& state, int robot, int object) const;
+  // The root state of a plan for `robots` robots (each at its start exit).
+  DecisionState initialState(int robots) const {
+    return DecisionState::initial(robots, instance_.size(), instance_.exitCount());
+  }
+
+  // The trip of `robot` for `object` from `state` returning to `exit` (kBestExit: the exit whose
+  // drop ends earliest), or nullopt if the object cannot be reached (never, given the unassigned
+  // objects; or, with lookahead off, never before they move) or, with several exits, `exit` not
+  // from the grasp point.
+  std::optional<TripPlan> plan(const DecisionState& state, int robot, int object, int exit = kBestExit) const;
   // Commits the trip and prunes what no later trip can see (and books it, with separation).
   void apply(DecisionState& state, const TripPlan& trip) const;
   // With lookahead off a robot with nothing reachable waits for the next lift: returns false if
@@ -60,15 +76,22 @@ class TimingModel {
   // Seconds to drive `length` metres at top speed (rounded up by a relative 1e-9 so that a
   // checker recomputing the speed never sees it above v).
   double travelTime(double length) const { return length / instance_.robot.max_speed * (1.0 + 1e-9); }
-  // The earliest start >= t of a drop at the exit given the state's bookings.
-  double earliestDropStart(const DecisionState& state, double t) const;
+  // The earliest start >= t of a drop at `exit` given the state's bookings there.
+  double earliestDropStart(const DecisionState& state, double t, int exit = 0) const;
 
  private:
   std::optional<TripPlan> planAt(const DecisionState& state, int robot, int object, double depart,
-                                 const ObjectSet& obstacles, std::span<const PendingLift> crossed) const;
+                                 const ObjectSet& obstacles, std::span<const PendingLift> crossed,
+                                 int exit) const;
 
-  // Arrival, lift, home and drop of a trip whose departure and waits are set.
+  // Arrival, lift, home and drop of a trip whose departure, waits and exits are set (with
+  // several exits its return path is looked up here).
   void finishTiming(const DecisionState& state, TripPlan& tp) const;
+  // With several exits: sets the trip's return exit (`exit`, or the earliest drop end), its return
+  // path and the times after the lift; false if no wanted exit is reachable from the grasp point.
+  bool chooseReturn(const DecisionState& state, TripPlan& tp, int exit) const;
+  // Home and drop times of a trip whose lift and return are set.
+  void finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound) const;
   void separate(const DecisionState& state, TripPlan& tp) const;
 
   const Instance& instance_;
@@ -84,6 +107,7 @@ class TimingModel {
 // nullopt if some object cannot be reached.
 struct Assignment {
   int object, robot;
+  int exit = kBestExit;  // the return exit (kBestExit: the timing model's choice)
 };
 struct Schedule {
   std::vector<Trip> trips;

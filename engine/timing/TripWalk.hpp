@@ -97,4 +97,18 @@ double walkBack(const std::vector<Vec2>& points, double lift, double v, Emit&& e
   return t;
 }
 
+// A return that need not retrace (several exits: grasp point -> the home of the trip's exit):
+// `points` in travel order, at top speed from `lift`, repeated points merged.
+template <class Emit>
+double walkForward(const std::vector<Vec2>& points, double lift, double v, Emit&& emit) {
+  double t = lift;
+  emit(points.front(), t);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (points[i] == points[i - 1]) continue;
+    t = advance(t, (points[i] - points[i - 1]).norm(), v);
+    emit(points[i], t);
+  }
+  return t;
+}
+
 }  // namespace mrcr
