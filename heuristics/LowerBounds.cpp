@@ -11,8 +11,9 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
   const Instance& in = motion.instance();
   const auto& oracle = motion.oracle();
   drop_ = in.robot.drop_time;
-  capacity_ = in.exits.at(0).capacity;
-  const Vec2 home = in.home();
+  // Drops of all exits together: at most the sum of the capacities at one instant.
+  capacity_ = 0;
+  for (const Exit& x : in.exits) capacity_ += x.capacity;
   const double grasp = in.robot.radius + in.robot.reach;
   for (int o = 0; o < in.size(); ++o) {
     // Any grasp point lies within r + g of the rectangle, so every approach is at least
@@ -20,7 +21,11 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
     // d(o, {o}) is equal but for its clearance margin (1e-5 m) where the straight approach is
     // free, yet it is not guaranteed below every d(o, S) near walls (its grasp candidates are
     // samples), and a bound must never exceed a real plan.
-    const double shortest = std::min(oracle.minimalLength(o), std::max(0.0, in.objects[o].distanceTo(home) - grasp));
+    // The same holds for the way back from any grasp point to any home, whatever path it takes
+    // (a return need not retrace), so each leg costs at least the least of these over the homes.
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < in.exitCount(); ++e)
+      shortest = std::min({shortest, oracle.minimalLength(o, e), std::max(0.0, in.objects[o].distanceTo(in.home(e)) - grasp)});
     const double travel = 2 * shortest / in.robot.max_speed;
     minTravel_.push_back(travel);
     minTrip_.push_back(travel + in.robot.pick_time + in.robot.drop_time);
@@ -86,6 +91,9 @@ double TripTimeBounds::paperHeuristic(const DecisionState& s) const {
 
 double instanceLowerBound(const TripTimeBounds& bounds, int robots, int objects, double t1) {
   const double lb = bounds.remaining(DecisionState::initial(robots, objects));
+  // T1 / k (Prop. III.1) is left out with several exits: there the robots start at different
+  // exits and T1's trips take their shortest returns, and neither makes T1 / k a bound of every
+  // plan (MODEL.md "Reachable"); the caller passes t1 <= 0 then.
   return t1 > 0 ? std::max(lb, t1 / robots) : lb;
 }
 

@@ -1,8 +1,10 @@
 // Lower bounds on the makespan (paper Prop. III.1 for T1/k). They need no
 // search: each remaining object costs at least its minimal trip time p_o = 2 d(o,{o})/v + pick +
-// drop (no obstacle can shorten a path, no wait is negative), so the classic parallel-machine
-// bounds with robot release times apply, and the exit adds a single-resource bound on the drops.
-// All bounds here are admissible for A*.
+// drop (no obstacle can shorten a path, no wait is negative; d from the nearest home, and the
+// same least length bounds the way back to any home, so it holds for returns that do not retrace
+// and for several exits), so the classic parallel-machine bounds with robot release times apply,
+// and the exits add a resource bound on the drops: at most the sum of their capacities drop at
+// one instant (MODEL.md "A trip", step 4). All bounds here are admissible for A*.
 #pragma once
 #include <vector>
 
@@ -18,7 +20,7 @@ class TripTimeBounds {
   double minimalTrip(int o) const { return minTrip_[o]; }
   const std::vector<double>& minimalTrips() const { return minTrip_; }
   double dropTime() const { return drop_; }
-  int exitCapacity() const { return capacity_; }
+  int exitCapacity() const { return capacity_; }  // the sum over the exits
 
   // A bound on the makespan of every completion of `state` (its committed trips included):
   //   max( makespan so far, r_min + p_max, (sum r_i + sum p) / k, r_min + p_k + p_(k+1),

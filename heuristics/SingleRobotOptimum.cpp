@@ -135,6 +135,7 @@ class SingleRobotDp {
 }  // namespace
 
 T1Outcome solveSingleRobot(MotionCostCache& motion, const Termination& termination) {
+  if (motion.instance().exitCount() > 1) return solveSingleRobotExits(motion, termination);
   SingleRobotDp dp(motion, termination);
   const ObjectSet all = ObjectSet::firstN(motion.instance().size());
   T1Outcome out;

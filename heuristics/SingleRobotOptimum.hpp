@@ -10,6 +10,11 @@
 //     into the connected components of that dependency.
 // States are remaining sets (bitsets) memoised in a hash map: with rule 2 and 3 the states
 // visited are a tiny fraction of 2^n, so a dense 2^n table would waste memory.
+// Several exits (MODEL.md "Reachable", the several-exit T1): the robot starts at exit 0, goes
+// out by a shortest path from the exit it is at and back by a shortest path in the free space
+// after the lift to the exit of its choice; SingleRobotExits.cpp solves that by DP over
+// (remaining set, exit), without rules 2 and 3 (both assume every trip starts at one home), so it
+// refuses more than kMaxObjectsSeveralExits objects (status TooLarge).
 #pragma once
 #include <optional>
 #include <vector>
@@ -22,16 +27,23 @@ namespace mrcr {
 struct SingleRobotSolution {
   double t1 = 0;              // the optimum (seconds)
   std::vector<int> order;     // an optimal removal order (object indices)
+  std::vector<int> exits;     // several exits: the return exit of each trip of `order`; else empty
   std::uint64_t states = 0;   // memoised DP states
 };
 
-enum class T1Status { Solved, Timeout, OutOfMemory, Infeasible };
+enum class T1Status { Solved, Timeout, OutOfMemory, Infeasible, TooLarge };
+
+// The several-exit DP's limit: (2^n subsets) x (exits) states, without the pile rules.
+inline constexpr int kMaxObjectsSeveralExits = 16;
 
 struct T1Outcome {
   T1Status status = T1Status::Solved;
   std::optional<SingleRobotSolution> solution;
 };
 
+// T1 of the motion's instance (one exit or several).
 T1Outcome solveSingleRobot(MotionCostCache& motion, const Termination& termination);
+// The several-exit DP (SingleRobotExits.cpp); solveSingleRobot calls it when E > 1.
+T1Outcome solveSingleRobotExits(MotionCostCache& motion, const Termination& termination);
 
 }  // namespace mrcr

@@ -8,7 +8,7 @@ std::vector<int> neverReachable(MotionCostCache& motion) {
   for (bool progress = true; progress && !present.empty();) {
     progress = false;
     present.forEach([&](int o) {
-      if (motion.query(o, present).reachable) {
+      if (motion.queryNearest(o, present).answer->reachable) {  // from any home (MODEL.md "Reachable")
         present.reset(o);
         progress = true;
       }
