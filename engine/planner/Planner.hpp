@@ -58,7 +58,9 @@ struct PlannerCapabilities {
   bool exact = false;       // status solved means no plan of the model's decision epochs is shorter
   bool threads = false;     // uses --threads > 1 (TBB or its own workers)
   bool seeded = false;      // randomised: the plan depends on --seed
-  int max_exits = 1;        // exits an instance may have (MODEL.md "Exits")
+  // Exits an instance may have (MODEL.md "Instance"); 0 for no limit. A planner whose search or
+  // cost model assumes one home keeps 1 and is refused several.
+  int max_exits = 1;
   bool separation = true;   // its trips may be re-timed by --separation on (MODEL.md "Robot-robot separation")
   // The most objects it takes; 0 for no limit. The exact planners keep fixed-width encodings on
   // their hot paths (engine/model/ObjectSet.hpp) and refuse wider instances.

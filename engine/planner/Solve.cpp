@@ -28,10 +28,17 @@ void checkRequest(const Instance& in, const SolveSettings& st, const PlannerCapa
   if (r.limits.threads < 1) throw InputError("--threads: must be at least 1");
   if (!(r.limits.time_s > 0)) throw InputError("--time-limit: must be positive");
   if (!(r.limits.memory_mb >= 0)) throw InputError("--memory-limit: must not be negative");
-  if (in.exits.empty() || in.exits.size() > static_cast<std::size_t>(can.max_exits))
+  if (in.exits.empty()) throw InputError(in.name + ": exits: the instance has none");
+  if (can.max_exits > 0 && in.exitCount() > can.max_exits) {
+    std::string supported;
+    for (const PlannerInfo& p : plannerRegistry())
+      if (p.capabilities.max_exits == 0 || p.capabilities.max_exits >= in.exitCount())
+        supported += (supported.empty() ? "" : ", ") + p.name;
     throw InputError(in.name + ": exits: planner " + st.planner + " supports " +
-                     (can.max_exits == 1 ? std::string("exactly one exit") : "1 to " + std::to_string(can.max_exits) + " exits") +
-                     " for now");
+                     (can.max_exits == 1 ? std::string("exactly one exit") : "at most " + std::to_string(can.max_exits) + " exits") +
+                     ", this instance has " + std::to_string(in.exitCount()) +
+                     (supported.empty() ? std::string() : "; planners that take them: " + supported));
+  }
   if (can.max_objects > 0 && in.size() > can.max_objects)
     throw InputError(in.name + ": planner " + st.planner + " handles at most " + std::to_string(can.max_objects) +
                      " objects (an exact search over fixed-width sets), this instance has " +
@@ -97,7 +104,10 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
       t1 = r.solution->t1;
       plan.stats["t1_states"] = r.solution->states;
     } else {
-      plan.stats["t1_status"] = r.status == T1Status::Timeout ? "timeout" : "out_of_memory";
+      plan.stats["t1_status"] = r.status == T1Status::Timeout      ? "timeout"
+                                : r.status == T1Status::TooLarge   ? "too_many_objects"
+                                : r.status == T1Status::Infeasible ? "infeasible"
+                                                                   : "out_of_memory";
     }
   }
 
@@ -130,7 +140,10 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
       r.message += (r.message.empty() ? "" : "; ") + ("separation: " + why);
     }
   }
-  plan.lower_bound = std::max(instanceLowerBound(bounds, req.robots, instance.size(), t1), r.lower_bound);
+  // With several exits T1 / k is no bound (LowerBounds.hpp, instanceLowerBound); T1 is still
+  // reported, as the several-exit single-robot optimum the ratio refers to.
+  const double t1_bound = instance.exitCount() == 1 ? t1 : 0.0;
+  plan.lower_bound = std::max(instanceLowerBound(bounds, req.robots, instance.size(), t1_bound), r.lower_bound);
   if (t1 > 0) plan.single_robot_optimum = t1;
   for (auto& [key, value] : r.stats.items()) plan.stats[key] = value;
   plan.stats["wall_s"] = wall;

@@ -1,6 +1,11 @@
 // crp-dp: the exact single-robot optimum (SingleRobotOptimum) as a planner. With k = 1 its plan
 // is optimal; with k > 1 the optimal single-robot order is dealt to whichever robot is free
 // first, a baseline that shows what a good order alone is worth without multi-robot reasoning.
+// Several exits: T1 is the DP over (remaining set, exit the robot is at) of SingleRobotExits.cpp,
+// exact for k = 1 (each trip returns to the exit the DP chose); with k > 1 a trip keeps the DP's
+// exit where its return reaches it and otherwise takes the timing model's choice. That DP has no
+// pile decomposition, so crp-dp refuses several exits beyond kMaxObjectsSeveralExits objects.
+#include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
 #include "heuristics/SingleRobotOptimum.hpp"
@@ -24,6 +29,12 @@ class CrpDpPlanner final : public Planner {
   SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions&,
                     const Termination& term) override {
     SolveResult result;
+    const int exits = problem.instance.exitCount();
+    if (exits > 1 && problem.instance.size() > kMaxObjectsSeveralExits)
+      throw InputError(problem.instance.name + ": planner crp-dp handles at most " +
+                       std::to_string(kMaxObjectsSeveralExits) + " objects with several exits (" +
+                       std::to_string(exits) + " here; an exact DP over subsets and exits), this instance has " +
+                       std::to_string(problem.instance.size()) + "; use greedy or mcts");
     const T1Outcome t1 = solveSingleRobot(problem.motion, term);
     if (!t1.solution) {
       switch (t1.status) {
@@ -36,13 +47,17 @@ class CrpDpPlanner final : public Planner {
     }
     const auto& s = *t1.solution;
     result.stats = statsJson(CrpDpStats{s.t1, s.states});
-    result.lower_bound = s.t1 / request.robots;
+    // T1 / k bounds the plans of one exit that retrace (Prop. III.1); not with several exits.
+    result.lower_bound = exits == 1 ? s.t1 / request.robots : 0.0;
     const TimingModel model(problem.motion, request.lookahead);
-    DecisionState state = DecisionState::initial(request.robots, problem.instance.size());
-    for (int o : s.order) {
+    DecisionState state = model.initialState(request.robots);
+    for (std::size_t i = 0; i < s.order.size(); ++i) {
+      const int o = s.order[i];
       for (;;) {
         const int robot = state.nextRobot();
-        if (auto tp = model.plan(state, robot, o)) {
+        auto tp = s.exits.empty() ? model.plan(state, robot, o) : model.plan(state, robot, o, s.exits[i]);
+        if (!tp && !s.exits.empty()) tp = model.plan(state, robot, o);
+        if (tp) {
           result.trips.push_back(model.materialize(*tp));
           model.apply(state, *tp);
           break;
@@ -63,7 +78,7 @@ class CrpDpPlanner final : public Planner {
 const RegisterPlanner registration{{
     "crp-dp",
     "exact single-robot optimum by subset DP; its order dealt to the first free robot",
-    {.exact = false, .threads = false, .seeded = false, .max_objects = ObjectSet::kInlineBits},
+    {.exact = false, .threads = false, .seeded = false, .max_exits = 0, .max_objects = ObjectSet::kInlineBits},
     {},
     [] { return std::make_unique<CrpDpPlanner>(); },
 }};

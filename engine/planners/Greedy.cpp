@@ -1,5 +1,6 @@
 // greedy: the paper's greedy best-first search (Sec. IV-C): whenever a robot is idle it takes the
-// closest available object (GreedyRule.hpp: closeness, lookahead off, ties).
+// closest available object (GreedyRule.hpp: closeness, lookahead off, ties, and with several
+// exits the return exit: the one whose drop ends earliest).
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
 #include "engine/planners/GreedyRule.hpp"
@@ -22,7 +23,7 @@ class GreedyPlanner final : public Planner {
     const TimingModel model(problem.motion, request.lookahead);
     GreedyRule rule(model);
     SolveResult result;
-    DecisionState state = DecisionState::initial(request.robots, problem.instance.size());
+    DecisionState state = model.initialState(request.robots);
     while (!state.done()) {
       if (term.expired()) {
         result.status = PlanStatus::Timeout;
@@ -46,7 +47,7 @@ class GreedyPlanner final : public Planner {
 const RegisterPlanner registration{{
     "greedy",
     "paper Sec. IV-C: each idle robot takes the closest available object",
-    {.exact = false, .threads = false, .seeded = false},
+    {.exact = false, .threads = false, .seeded = false, .max_exits = 0},
     {},
     [] { return std::make_unique<GreedyPlanner>(); },
 }};

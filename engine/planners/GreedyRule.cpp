@@ -10,7 +10,13 @@ namespace mrcr {
 GreedyRule::GreedyRule(const TimingModel& model) : model_(model) {
   const int n = model.instance().size();
   approach_.resize(n);
-  for (int o = 0; o < n; ++o) approach_[o] = model.travelTime(model.motion().oracle().minimalLength(o));
+  // The least over the homes, so that the bound holds whichever exit the robot is at.
+  const int exits = model.instance().exitCount();
+  for (int o = 0; o < n; ++o) {
+    double least = model.motion().oracle().minimalLength(o, 0);
+    for (int e = 1; e < exits; ++e) least = std::min(least, model.motion().oracle().minimalLength(o, e));
+    approach_[o] = model.travelTime(least);
+  }
   byApproach_.resize(n);
   std::iota(byApproach_.begin(), byApproach_.end(), 0);
   std::stable_sort(byApproach_.begin(), byApproach_.end(), [&](int a, int b) { return approach_[a] < approach_[b]; });

@@ -4,6 +4,10 @@
 // object, closeness being the time until it stands at the grasp point (lookahead waits included);
 // with lookahead off only objects reachable now count, and a robot with none idles until the
 // next lift.
+// Several exits (MODEL.md "A trip"): closeness is measured from the home of the exit the robot is
+// at, and the chosen trip returns to the exit where its drop ends earliest (TimingModel::plan,
+// kBestExit; ties to the lower exit), so a robot comes home where it can drop soonest, not
+// necessarily where it left.
 // Ties: the paper names no tie order. Equal arrival times go to the object listed first in the
 // instance file, so that the plan is a function of the file alone.
 #pragma once

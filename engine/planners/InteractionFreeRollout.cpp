@@ -11,7 +11,12 @@ InteractionFreeRollout::InteractionFreeRollout(MotionCostCache& motion) : motion
   const Instance& in = motion.instance();
   speed_ = in.robot.max_speed;
   handling_ = in.robot.pick_time + in.robot.drop_time;
-  for (int o = 0; o < in.size(); ++o) minLength_.push_back(motion.oracle().minimalLength(o));
+  exits_ = in.exitCount();
+  for (int o = 0; o < in.size(); ++o) {
+    double least = motion.oracle().minimalLength(o, 0);
+    for (int e = 1; e < exits_; ++e) least = std::min(least, motion.oracle().minimalLength(o, e));
+    minLength_.push_back(least);
+  }
   byMinLength_.resize(in.size());
   std::iota(byMinLength_.begin(), byMinLength_.end(), 0);
   std::stable_sort(byMinLength_.begin(), byMinLength_.end(),
@@ -19,6 +24,7 @@ InteractionFreeRollout::InteractionFreeRollout(MotionCostCache& motion) : motion
 }
 
 double InteractionFreeRollout::makespan(const DecisionState& state) const {
+  if (exits_ > 1) return makespanSeveralExits(state);
   thread_local std::vector<double> release;
   release = state.release;
   ObjectSet remaining = state.unassigned;
@@ -41,6 +47,37 @@ double InteractionFreeRollout::makespan(const DecisionState& state) const {
     auto robot = std::min_element(release.begin(), release.end());
     *robot += 2 * best / speed_ + handling_;
     makespan = std::max(makespan, *robot);
+    remaining.reset(chosen);
+  }
+  return makespan;
+}
+
+double InteractionFreeRollout::makespanSeveralExits(const DecisionState& state) const {
+  thread_local std::vector<double> release;
+  thread_local std::vector<int> at;
+  release = state.release;
+  at.resize(release.size());
+  for (std::size_t i = 0; i < release.size(); ++i) at[i] = state.exitOf(static_cast<int>(i));
+  ObjectSet remaining = state.unassigned;
+  double makespan = state.makespan;
+  while (!remaining.empty()) {
+    const auto robot = std::min_element(release.begin(), release.end()) - release.begin();
+    double best = std::numeric_limits<double>::infinity();
+    int chosen = -1;
+    for (int o : byMinLength_) {
+      if (!remaining.test(o)) continue;
+      if (minLength_[o] >= best) break;
+      const MotionResult& m = motion_.query(o, remaining, at[robot]);
+      if (m.reachable && m.length < best) {
+        best = m.length;
+        chosen = o;
+      }
+    }
+    if (chosen < 0) return std::numeric_limits<double>::infinity();
+    const auto nearest = motion_.queryNearest(chosen, remaining);
+    release[robot] += (best + nearest.answer->length) / speed_ + handling_;
+    at[robot] = nearest.exit;
+    makespan = std::max(makespan, release[robot]);
     remaining.reset(chosen);
   }
   return makespan;

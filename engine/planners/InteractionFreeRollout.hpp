@@ -4,7 +4,9 @@
 // robot speed, and ignore interactions between robots".
 // From a decision state the robot with the earliest release repeatedly takes the closest object
 // (least d(o, S)) and is busy for 2 d(o, S) / v + pick + drop, S being the objects still
-// unassigned. Ignored, on purpose, to keep a rollout at a few cached distance look-ups per step:
+// unassigned. With several exits the robot goes out from the home of the exit it is at and comes
+// back to the exit nearest the object, the way back estimated by that home's d(o, S) (the return
+// from the grasp point itself would cost a second search per step). Ignored, on purpose, to keep a rollout at a few cached distance look-ups per step:
 // robot-robot interaction, lookahead waits, the waits for lifts that lookahead off imposes, and
 // queueing at the exit. The result is an estimate, not a bound; the planner's committed trips
 // are always timed exactly by TimingModel.
@@ -25,9 +27,12 @@ class InteractionFreeRollout {
   double makespan(const DecisionState& state) const;
 
  private:
+  double makespanSeveralExits(const DecisionState& state) const;
+
   MotionCostCache& motion_;
-  std::vector<double> minLength_;  // d(o, {o}): no present set gives a shorter approach
+  std::vector<double> minLength_;  // d(o, {o}) from the nearest home: no present set gives a shorter approach
   std::vector<int> byMinLength_;   // objects by minLength_, ascending (ties: lower index)
+  int exits_ = 1;
   double speed_ = 1;
   double handling_ = 0;            // pick + drop
 };

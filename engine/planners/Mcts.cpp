@@ -16,6 +16,11 @@
 // decisions the clock cut short (`time_limited_decisions`) or the greedy rule made
 // (`greedy_decisions`). Status `infeasible` only when the timing model meets a dead end.
 //
+// Several exits (MODEL.md "A trip"): an action is still an object for the robot released first;
+// the timing model times its trip from the exit that robot is at and returns it to the exit where
+// its drop ends earliest (TimingModel::plan, kBestExit), and the rollout follows each robot's exit
+// (InteractionFreeRollout.hpp).
+//
 // Incumbent: the greedy plan (GreedyRule from the initial state: the greedy planner's plan,
 // milliseconds) is kept as an incumbent and returned when the committed tree plan turns out longer, which happens
 // because rollouts ignore robot interactions (the exit queue above all) and so may mislead the
@@ -102,7 +107,7 @@ class MctsPlanner final : public Planner {
     const MctsOptions opt(options);
     const TimingModel model(problem.motion, request.lookahead);
     const InteractionFreeRollout rollout(problem.motion);
-    MctsTree tree(model, rollout, DecisionState::initial(request.robots, problem.instance.size()),
+    MctsTree tree(model, rollout, model.initialState(request.robots),
                   opt.exploration, request.seed);
 
     SolveResult result;
@@ -145,7 +150,7 @@ class MctsPlanner final : public Planner {
     result.makespan = state.makespan;
     stats.mcts_makespan = state.makespan;
     if (opt.incumbent) {
-      DecisionState g = DecisionState::initial(request.robots, problem.instance.size());
+      DecisionState g = model.initialState(request.robots);
       std::vector<Trip> greedyTrips;
       if (completeGreedily(model, g, greedyTrips)) {
         stats.greedy_makespan = g.makespan;
@@ -180,7 +185,7 @@ class MctsPlanner final : public Planner {
 const RegisterPlanner registration{{
     "mcts",
     "paper Sec. IV-D: UCB tree search over decision states with greedy interaction-free rollouts",
-    {.exact = false, .threads = true, .seeded = true},
+    {.exact = false, .threads = true, .seeded = true, .max_exits = 0},
     MctsOptions::schema(),
     [] { return std::make_unique<MctsPlanner>(); },
 }};

@@ -105,7 +105,7 @@ std::string capabilityText(const mrcr::PlannerCapabilities& c) {
   std::string s = c.exact ? "exact" : "heuristic";
   if (c.threads) s += ",threads";
   if (c.seeded) s += ",seeded";
-  s += ",exits=" + std::to_string(c.max_exits);
+  s += ",exits=" + (c.max_exits == 0 ? std::string("any") : std::to_string(c.max_exits));
   if (c.separation) s += ",separation";
   if (c.max_objects > 0) s += ",objects<=" + std::to_string(c.max_objects);
   return s;
