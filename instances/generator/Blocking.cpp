@@ -20,14 +20,14 @@ double unreachableShare(const std::vector<MotionResult>& start) {
   return static_cast<double>(blocked) / static_cast<double>(start.size());
 }
 
-bool clearableByGreedyRemoval(const MotionOracle& oracle) {
+bool clearableByGreedyRemoval(const MotionOracle& oracle, int exit) {
   ObjectSet present = ObjectSet::firstN(oracle.instance().size());
   // Each round removes everything reachable at once (rather than one object per round): the
   // same answer by monotonicity, with n oracle calls per round instead of per removal.
   while (!present.empty()) {
     ObjectSet reachable;
     present.forEach([&](int o) {
-      if (oracle.compute(o, present).reachable) reachable.set(o);
+      if (oracle.compute(o, present, exit).reachable) reachable.set(o);
     });
     if (reachable.empty()) return false;
     present -= reachable;

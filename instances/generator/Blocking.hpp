@@ -19,7 +19,8 @@ double unreachableShare(const std::vector<MotionResult>& start);
 // can eventually be removed. Greedy removal decides it exactly, because removing an object never
 // makes another unreachable: if any removal order clears the room, removing whatever is
 // reachable, round after round, does too.
-bool clearableByGreedyRemoval(const MotionOracle& oracle);
+// `exit`: the home every approach starts from.
+bool clearableByGreedyRemoval(const MotionOracle& oracle, int exit = 0);
 
 // blocked_by(o, S): a smallest-by-inclusion set B of the other present objects whose removal
 // makes o reachable (o reachable given S - B, unreachable given S - B + b for every b in B).

@@ -28,13 +28,17 @@ Instance emptyRoom(const GeneratorOptions& options) {
   room.robot.pick_time = room.width / (2 * room.robot.max_speed);  // paper Sec. V
   room.robot.drop_time = room.robot.pick_time;
   room.robot.reach = 0.1;
-  Exit exit;
-  exit.side = Side::South;
-  exit.offset = options.size / 2;
-  exit.width = options.exit == ExitWidth::Wide ? 2.0 : 1.0;
-  exit.capacity = options.exit == ExitWidth::Wide ? 2 : 1;
-  room.exits.push_back(exit);
+  for (int e = 0; e < options.exits; ++e) room.exits.push_back(exitPlacement(e, room.width, room.height, options.exit));
   return room;
+}
+
+// The homes of exits 1.. are not known to the layout samplers (they keep clear of exit 0's
+// home only); a layout crowding one of them is drawn again.
+bool clearOfExtraHomes(const Instance& in) {
+  for (int e = 1; e < in.exitCount(); ++e)
+    for (const Object& o : in.objects)
+      if (o.distanceTo(in.home(e)) < kExtraHomeClearance) return false;
+  return true;
 }
 
 // "30", "12.5": the shortest decimal that reads back as the same size.
@@ -54,6 +58,19 @@ std::optional<std::vector<Object>> sampleLayout(LayoutKind kind, const Instance&
 }
 
 }  // namespace
+
+Exit exitPlacement(int e, double width, double height, ExitWidth kind) {
+  static constexpr Side kSides[] = {Side::South, Side::North, Side::West, Side::East};
+  // Offsets as fractions of the wall's length, in the order of the rule above.
+  static constexpr double kAlong[] = {0.5, 0.5, 0.5, 0.5, 0.25, 0.75, 0.75, 0.25};
+  Exit x;
+  x.side = kSides[e % 4];
+  const double wall = (x.side == Side::South || x.side == Side::North) ? width : height;
+  x.offset = wall * kAlong[e % kMaxGeneratedExits];
+  x.width = kind == ExitWidth::Wide ? 2.0 : 1.0;
+  x.capacity = kind == ExitWidth::Wide ? 2 : 1;
+  return x;
+}
 
 LayoutKind layoutKindFromString(const std::string& s) {
   if (s == "scattered") return LayoutKind::Scattered;
@@ -81,7 +98,8 @@ std::string generatedInstanceName(const GeneratorOptions& options) {
   return layoutKindName(options.kind) + "-n" +
          std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
          (options.exit == ExitWidth::Wide ? "-wide" : "") +
-         (options.size != 10 ? "-w" + formatSize(options.size) : std::string());
+         (options.size != 10 ? "-w" + formatSize(options.size) : std::string()) +
+         (options.exits != 1 ? "-e" + std::to_string(options.exits) : std::string());
 }
 
 GeneratedInstance generateInstance(const GeneratorOptions& options) {
@@ -89,6 +107,11 @@ GeneratedInstance generateInstance(const GeneratorOptions& options) {
     throw InputError("--size: must be in [4, 1000] m, got " + formatSize(options.size));
   if (options.objects < 1)
     throw InputError("--objects: must be at least 1, got " + std::to_string(options.objects));
+  if (options.exits < 1 || options.exits > kMaxGeneratedExits)
+    throw InputError("--exits: must be in [1, " + std::to_string(kMaxGeneratedExits) + "], got " +
+                     std::to_string(options.exits));
+  if (options.exits > 4 && options.size < 8)
+    throw InputError("--exits: more than 4 exits need a room of at least 8 m (--size), got " + formatSize(options.size));
   const Instance room = emptyRoom(options);
   // The exit width does not enter the stream: narrow and wide instances of one seed have the
   // same objects, so the two exits can be compared on equal rooms.
@@ -101,9 +124,12 @@ GeneratedInstance generateInstance(const GeneratorOptions& options) {
     out.instance.objects = std::move(*objects);
     // The layout samplers promise these rules; checking costs nothing next to the oracle and
     // guarantees that every generated file loads.
+    if (!clearOfExtraHomes(out.instance)) continue;
     checkInstanceRules(out.instance, out.instance.name);
     const MotionOracle oracle(out.instance);
-    if (!clearableByGreedyRemoval(oracle)) continue;
+    bool clearable = true;
+    for (int e = 0; e < out.instance.exitCount() && clearable; ++e) clearable = clearableByGreedyRemoval(oracle, e);
+    if (!clearable) continue;
     out.start = startReachability(oracle);
     out.attempts = attempt;
     return out;

@@ -28,13 +28,28 @@ struct GeneratorOptions {
   // (greedy at n = 200) need more floor. The exit stays at the middle of the south wall and the
   // pick and drop times stay W / (2 v), as in the paper's Sec. V.
   double size = 10;
+  // Exits (1 to kMaxGeneratedExits), all of the width and capacity `exit` says, placed by
+  // exitPlacement(). The objects do not depend on it: the same seed draws the same layout, and a
+  // layout is kept only if every object lies at least kExtraHomeClearance from every further
+  // home and the room can be cleared from each home alone (so robots starting at any exit can
+  // work, whatever k is).
+  int exits = 1;
 };
+
+inline constexpr int kMaxGeneratedExits = 8;
+inline constexpr double kExtraHomeClearance = 1.0;  // m between an object and a home of exit >= 1
+
+// The generator's placement rule for exit e (0-based) of a W x H room: the wall centres first,
+// south (as MODEL.md's default exit), north, west, east; then the quarter points, south at W/4,
+// north at 3W/4, west at 3H/4, east at H/4 (each wall's second gap on the side away from its
+// neighbour's, so that no two gaps overlap in rooms of at least 8 m).
+Exit exitPlacement(int e, double width, double height, ExitWidth kind);
 
 // Throw InputError for names other than scattered|cluttered|pile and narrow|wide.
 LayoutKind layoutKindFromString(const std::string& s);
 ExitWidth exitWidthFromString(const std::string& s);
 
-// "cluttered-n12-s3", plus "-wide" for the wide exit and "-w30" for a 30 m room; "pile-n12-s3" for
+// "cluttered-n12-s3", plus "-wide" for the wide exit, "-w30" for a 30 m room and "-e4" for 4 exits; "pile-n12-s3" for
 // kind pile (whose rooms equal those that earlier releases named "cluttered-n12-s3", name aside).
 std::string layoutKindName(LayoutKind kind);
 std::string generatedInstanceName(const GeneratorOptions& options);

@@ -20,6 +20,7 @@ struct GenerateArgs {
   std::uint64_t seed = 1;
   std::string exit = "narrow";
   double size = 10;
+  int exits = 1;
   std::string output;
 };
 
@@ -30,6 +31,7 @@ int runGenerate(const GenerateArgs& a) {
   options.seed = a.seed;
   options.exit = mrcr::exitWidthFromString(a.exit);
   options.size = a.size;
+  options.exits = a.exits;
   const mrcr::GeneratedInstance g = mrcr::generateInstance(options);
   mrcr::saveInstance(g.instance, a.output);
   const double share = mrcr::unreachableShare(g.start);
@@ -57,6 +59,10 @@ mrcr::cli::RegisterCommand reg{
           ->capture_default_str();
       sub.add_option("--size", a->size, "side of the square room in m (more room for large n)")
           ->check(mrcr::cli::realIn(4, 1000))->capture_default_str();
+      sub.add_option("--exits", a->exits,
+                     "number of exits, 1-8, each of the --exit width: wall centres south, north, west, "
+                     "east, then south W/4, north 3W/4, west 3H/4, east H/4 (InstanceGenerator.hpp)")
+          ->check(mrcr::cli::integerIn(1, mrcr::kMaxGeneratedExits))->capture_default_str();
       sub.add_option("-o,--output", a->output, "instance file to write")->required();
       return [a] { return runGenerate(*a); };
     }};
