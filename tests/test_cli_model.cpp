@@ -49,14 +49,18 @@ TEST_CASE("solve and inspect refuse static obstacles; render draws them", "[cli]
   CHECK_THAT(picture, Catch::Contains("reachability not computed"));
 }
 
-TEST_CASE("solve and inspect refuse several exits; render draws every gap", "[cli]") {
+TEST_CASE("solve takes several exits where the planner does, inspect refuses; render draws every gap", "[cli]") {
   test::TempDir dir;
   const std::string inst = dir / "inst.json", svg = dir / "inst.svg";
   Instance in = generateInstance({LayoutKind::Scattered, 5, 1, ExitWidth::Narrow}).instance;
   in.exits.push_back(Exit{Side::North, 5.0, 1.0, 1});
   saveInstance(in, inst);
   REQUIRE(loadInstance(inst).exitCount() == 2);
-  CHECK(runCli({"solve", inst, "--robots", "2", "-o", dir / "plan.json"}).exit_code == 2);
+  REQUIRE(runCli({"solve", inst, "--robots", "2", "--planner", "greedy", "-o", dir / "plan.json"}).exit_code == 0);
+  CHECK(runCli({"validate", inst, dir / "plan.json"}).exit_code == 0);
+  const auto refused = runCli({"solve", inst, "--robots", "2", "--planner", "astar", "-o", dir / "plan2.json"});
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("planner astar supports exactly one exit, this instance has 2"));
   const auto inspected = runCli({"inspect", inst});
   CHECK(inspected.exit_code == 2);
   CHECK_THAT(inspected.err, Catch::Contains("exits: inspect supports exactly one exit"));
