@@ -9,17 +9,16 @@ namespace mrcr {
 
 GreedyRule::GreedyRule(const TimingModel& model) : model_(model) {
   const int n = model.instance().size();
-  approach_.resize(n);
-  // The least over the homes, so that the bound holds whichever exit the robot is at.
   const int exits = model.instance().exitCount();
-  for (int o = 0; o < n; ++o) {
-    double least = model.motion().oracle().minimalLength(o, 0);
-    for (int e = 1; e < exits; ++e) least = std::min(least, model.motion().oracle().minimalLength(o, e));
-    approach_[o] = model.travelTime(least);
+  approach_.assign(exits, std::vector<double>(n));
+  byApproach_.assign(exits, std::vector<int>(n));
+  for (int e = 0; e < exits; ++e) {
+    std::vector<double>& approach = approach_[e];
+    for (int o = 0; o < n; ++o) approach[o] = model.travelTime(model.motion().oracle().minimalLength(o, e));
+    std::iota(byApproach_[e].begin(), byApproach_[e].end(), 0);
+    std::stable_sort(byApproach_[e].begin(), byApproach_[e].end(),
+                     [&](int a, int b) { return approach[a] < approach[b]; });
   }
-  byApproach_.resize(n);
-  std::iota(byApproach_.begin(), byApproach_.end(), 0);
-  std::stable_sort(byApproach_.begin(), byApproach_.end(), [&](int a, int b) { return approach_[a] < approach_[b]; });
 }
 
 bool GreedyRule::decide(DecisionState& state, std::vector<Trip>& trips) {
@@ -27,10 +26,12 @@ bool GreedyRule::decide(DecisionState& state, std::vector<Trip>& trips) {
     const int robot = state.nextRobot();
     const double t0 = state.release[robot];
     std::optional<TripPlan> best;
-    for (int o : byApproach_) {
+    const int from = state.exitOf(robot);
+    const std::vector<double>& approach = approach_[from];
+    for (int o : byApproach_[from]) {
       if (!state.unassigned.test(o)) continue;
       // Strictly slower even at best: cannot win, nor tie (a tie may go to a lower index).
-      if (best && t0 + approach_[o] > best->arrive) break;
+      if (best && t0 + approach[o] > best->arrive) break;
       auto tp = model_.plan(state, robot, o);
       ++evaluated_;
       if (!tp || (!model_.lookahead() && tp->depart > t0)) continue;

@@ -33,8 +33,10 @@ class GreedyRule {
   const TimingModel& model_;
   // Objects by their shortest conceivable approach: once that alone is slower than the best
   // candidate, no later object can win, so most decisions look at a few objects only.
-  std::vector<double> approach_;
-  std::vector<int> byApproach_;
+  // Per exit (the robot's departure home), since with several exits an object near one home
+  // is far from another.
+  std::vector<std::vector<double>> approach_;
+  std::vector<std::vector<int>> byApproach_;
   std::uint64_t evaluated_ = 0;
 };
 

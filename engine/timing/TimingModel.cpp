@@ -117,16 +117,25 @@ bool TimingModel::chooseReturn(const DecisionState& state, TripPlan& tp, int exi
   // Objects only disappear, so a return free at the lift stays free to the end.
   const ObjectSet after = state.presentAt(tp.lift).without(tp.object);
   const double v = instance_.robot.max_speed;
-  const int first = exit == kBestExit ? 0 : exit;
-  const int last = exit == kBestExit ? instance_.exitCount() - 1 : exit;
+  const double drop = instance_.robot.drop_time;
+  // A return is at least the straight line to its home, and the earliest drop start never
+  // decreases with the arrival: so each exit has a lower bound on its drop end, and exits are
+  // tried by that bound, the return search (the costly part) skipped once the bound cannot win.
+  // The choice is the one trying every exit would make.
+  thread_local std::vector<std::pair<double, int>> order;
+  order.clear();
+  for (int e = exit == kBestExit ? 0 : exit; e <= (exit == kBestExit ? instance_.exitCount() - 1 : exit); ++e)
+    order.emplace_back(earliestDropStart(state, tp.lift + (instance_.home(e) - tp.motion->grasp).norm() / v, e) + drop, e);
+  std::sort(order.begin(), order.end());
   bool found = false;
-  for (int e = first; e <= last; ++e) {
+  for (const auto& [bound, e] : order) {
+    if (found && (bound > tp.drop_end || (bound == tp.drop_end && e > tp.exit))) break;
     const MotionResult& back = motion_.queryReturn(*tp.motion, tp.object, after, e);
     if (!back.reachable) continue;
     const double home = walkForward(back.path, tp.lift, v, [](const Vec2&, double) {});
     const double start = earliestDropStart(state, home, e);
-    const double end = start + instance_.robot.drop_time;
-    if (found && end >= tp.drop_end) continue;  // ties: the lower exit
+    const double end = start + drop;
+    if (found && (end > tp.drop_end || (end == tp.drop_end && e > tp.exit))) continue;  // ties: the lower exit
     found = true;
     tp.exit = e;
     tp.back = &back;
