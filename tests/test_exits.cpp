@@ -198,6 +198,7 @@ TEST_CASE("crp-dp is exact for k = 1 with several exits; T1 bounds every single-
   const double t1 = *crp.plan.single_robot_optimum;
   // The plan follows T1's order and exits: its makespan is T1 but for travel-time rounding.
   CHECK(crp.plan.makespan == Approx(t1).epsilon(1e-6));
+  CHECK(crp.plan.lower_bound <= t1);  // the bound holds below the exact k = 1 optimum
   for (const std::string planner : {"greedy", "mcts"}) {
     const SolveOutcome other = solveWithT1(in, planner, 1);
     REQUIRE(other.plan.status == PlanStatus::Solved);

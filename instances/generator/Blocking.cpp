@@ -10,7 +10,14 @@ std::vector<MotionResult> startReachability(const MotionOracle& oracle) {
   const ObjectSet all = ObjectSet::firstN(n);
   std::vector<MotionResult> start;
   start.reserve(n);
-  for (int o = 0; o < n; ++o) start.push_back(oracle.compute(o, all));
+  for (int o = 0; o < n; ++o) {
+    MotionResult nearest = oracle.compute(o, all, 0);
+    for (int e = 1; e < oracle.exitCount(); ++e) {
+      MotionResult m = oracle.compute(o, all, e);
+      if (m.reachable && (!nearest.reachable || m.length < nearest.length)) nearest = std::move(m);
+    }
+    start.push_back(std::move(nearest));
+  }
   return start;
 }
 

@@ -9,7 +9,8 @@
 
 namespace mrcr {
 
-// compute(o, all objects) for every object o: the state at time 0.
+// compute(o, all objects) for every object o: the state at time 0, from the nearest home (MODEL.md
+// "Reachable"; with several exits the shortest reachable answer over the exits, lowest exit on ties).
 std::vector<MotionResult> startReachability(const MotionOracle& oracle);
 
 // Share of objects unreachable at the start (0 for an empty instance).
