@@ -8,6 +8,9 @@
 //    departs now or after a pending lift (crp-dp's plans do the latter), or it idles until the
 //    next lift (greedy does when nothing is reachable now, crp-dp when its next object is not).
 //    Offering all of these makes the graph contain every plan those planners can return.
+// Several exits (MODEL.md "A trip"): a trip's return exit is part of the decision, so an action
+// is object * E + return exit (with one exit, the object), and every (object, exit) the timing
+// model can plan is a successor: the graph holds every plan of these decision epochs.
 // A state with no unassigned object is a goal; its makespan is exact.
 #pragma once
 #include <optional>
@@ -29,12 +32,23 @@ class DecisionSuccessors {
   template <class Emit>
   void expand(const DecisionState& s, DecisionState& child, Emit&& emit) const {
     const int robot = s.nextRobot();
+    const int exits = model_.instance().exitCount();
     s.unassigned.forEach([&](int o) {
-      const auto trip = model_.plan(s, robot, o);
-      if (!trip) return;
-      child = s;
-      model_.apply(child, *trip);
-      emit(o, static_cast<const DecisionState&>(child));
+      if (exits == 1) {
+        const auto trip = model_.plan(s, robot, o);
+        if (!trip) return;
+        child = s;
+        model_.apply(child, *trip);
+        emit(o, static_cast<const DecisionState&>(child));
+        return;
+      }
+      for (int e = 0; e < exits; ++e) {
+        const auto trip = model_.plan(s, robot, o, e);
+        if (!trip) continue;
+        child = s;
+        model_.apply(child, *trip);
+        emit(o * exits + e, static_cast<const DecisionState&>(child));
+      }
     });
     if (!model_.lookahead()) {
       child = s;
@@ -54,8 +68,9 @@ class DecisionSuccessors {
       out.available = !model_.lookahead() && model_.idleUntilNextLift(s, robot);
       return out;
     }
-    if (action < 0 || action >= model_.instance().size() || !s.unassigned.test(action)) return out;
-    out.trip = model_.plan(s, robot, action);
+    const int exits = model_.instance().exitCount();
+    if (action < 0 || action >= model_.instance().size() * exits || !s.unassigned.test(action / exits)) return out;
+    out.trip = exits == 1 ? model_.plan(s, robot, action) : model_.plan(s, robot, action / exits, action % exits);
     out.available = out.trip.has_value();
     if (out.available) model_.apply(s, *out.trip);
     return out;

@@ -9,6 +9,9 @@
 //   [unassigned: ceil(n/64) words][release: k words, ascending][makespan]
 //   [lanes: 16-bit fields, four per word: #pending, #drops | explicit-ends flag << 15, then the
 //    pending objects][pending lifts][drop starts][drop ends, only with the flag]
+// With several exits (MODEL.md "A trip": a robot's future depends on the exit it is at too) the
+// robots are sorted by (release, exit), and the lanes go on with each robot's exit in that order
+// and each drop's exit; one-exit encodings are exactly as before.
 // Compact because A*'s memory is its states: an object index takes 16 bits, not a word, and a
 // drop's end is not stored when it is start + drop time (every drop the timing model books;
 // recomputing it gives the same bits), which made a typical state about a third smaller.
@@ -28,8 +31,8 @@ class StateCodec {
  public:
   // `dropTime`: the instance's drop duration (Robot::drop_time), so that drop ends equal to
   // start + dropTime need not be stored; NaN (the default) stores every end.
-  StateCodec(int robots, int objects, double dropTime = std::numeric_limits<double>::quiet_NaN())
-      : robots_(robots), objects_(objects), setWords_((objects + 63) / 64), dropTime_(dropTime) {}
+  StateCodec(int robots, int objects, double dropTime = std::numeric_limits<double>::quiet_NaN(), int exits = 1)
+      : robots_(robots), objects_(objects), setWords_((objects + 63) / 64), dropTime_(dropTime), exits_(exits) {}
 
   int robots() const { return robots_; }
   int objects() const { return objects_; }
@@ -39,18 +42,31 @@ class StateCodec {
     const std::size_t start = out.size();
     for (int w = 0; w < setWords_; ++w) out.push_back(s.unassigned.word(w));
     const std::size_t releaseAt = out.size();
-    for (double r : s.release) out.push_back(std::bit_cast<std::uint64_t>(r));
     // Releases are non-negative doubles, whose bit patterns order like their values.
-    std::sort(out.begin() + static_cast<std::ptrdiff_t>(releaseAt), out.end());
+    thread_local std::vector<std::pair<std::uint64_t, int>> robots;
+    if (exits_ > 1) {
+      robots.clear();
+      for (int r = 0; r < robots_; ++r) robots.emplace_back(std::bit_cast<std::uint64_t>(s.release[r]), s.exitOf(r));
+      std::sort(robots.begin(), robots.end());
+      for (const auto& [release, exit] : robots) out.push_back(release);
+    } else {
+      for (double r : s.release) out.push_back(std::bit_cast<std::uint64_t>(r));
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(releaseAt), out.end());
+    }
     out.push_back(std::bit_cast<std::uint64_t>(s.makespan));
     bool explicitEnds = false;
     for (const auto& d : s.drops) explicitEnds = explicitEnds || !(d.end == d.start + dropTime_);
     const std::size_t lanesAt = out.size();
-    out.resize(lanesAt + laneWords(s.pending.size()), 0);
+    out.resize(lanesAt + laneWords(s.pending.size(), s.drops.size()), 0);
     auto lane = [&](std::size_t i, std::uint64_t v) { out[lanesAt + i / 4] |= v << (16 * (i % 4)); };
     lane(0, s.pending.size());
     lane(1, s.drops.size() | (std::uint64_t{explicitEnds} << 15));
     for (std::size_t i = 0; i < s.pending.size(); ++i) lane(2 + i, static_cast<std::uint64_t>(s.pending[i].object));
+    if (exits_ > 1) {
+      std::size_t i = 2 + s.pending.size();
+      for (const auto& [release, exit] : robots) lane(i++, static_cast<std::uint64_t>(exit));
+      for (const auto& d : s.drops) lane(i++, static_cast<std::uint64_t>(d.exit));
+    }
     for (const auto& p : s.pending) out.push_back(std::bit_cast<std::uint64_t>(p.lift));
     for (const auto& d : s.drops) out.push_back(std::bit_cast<std::uint64_t>(d.start));
     if (explicitEnds)
@@ -72,7 +88,15 @@ class StateCodec {
     s.pending.resize(lane(0));
     s.drops.resize(drops & 0x7FFFu);
     for (std::size_t i = 0; i < s.pending.size(); ++i) s.pending[i].object = static_cast<int>(lane(2 + i));
-    words += laneWords(s.pending.size());
+    if (exits_ > 1) {
+      std::size_t i = 2 + s.pending.size();
+      s.at_exit.resize(robots_);
+      for (int r = 0; r < robots_; ++r) s.at_exit[r] = static_cast<int>(lane(i++));
+      for (auto& d : s.drops) d.exit = static_cast<int>(lane(i++));
+    } else {
+      s.at_exit.clear();
+    }
+    words += laneWords(s.pending.size(), s.drops.size());
     for (auto& p : s.pending) p.lift = std::bit_cast<double>(*words++);
     for (auto& d : s.drops) d.start = std::bit_cast<double>(*words++);
     for (auto& d : s.drops) d.end = explicitEnds ? std::bit_cast<double>(*words++) : d.start + dropTime_;
@@ -111,9 +135,14 @@ class StateCodec {
   int objects_;
   int setWords_;
   double dropTime_;
+  int exits_;
 
-  // Words of 16-bit lanes for the two counts and `pending` objects.
-  static std::size_t laneWords(std::size_t pending) { return (2 + pending + 3) / 4; }
+  // Words of 16-bit lanes for the two counts and `pending` objects (and, with several exits, the
+  // robots' and the drops' exits).
+  std::size_t laneWords(std::size_t pending, std::size_t drops) const {
+    const std::size_t exitLanes = exits_ > 1 ? static_cast<std::size_t>(robots_) + drops : 0;
+    return (2 + pending + exitLanes + 3) / 4;
+  }
 };
 
 }  // namespace mrcr

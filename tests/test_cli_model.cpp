@@ -58,9 +58,9 @@ TEST_CASE("solve takes several exits where the planner does, inspect refuses; re
   REQUIRE(loadInstance(inst).exitCount() == 2);
   REQUIRE(runCli({"solve", inst, "--robots", "2", "--planner", "greedy", "-o", dir / "plan.json"}).exit_code == 0);
   CHECK(runCli({"validate", inst, dir / "plan.json"}).exit_code == 0);
-  const auto refused = runCli({"solve", inst, "--robots", "2", "--planner", "astar", "-o", dir / "plan2.json"});
+  const auto refused = runCli({"solve", inst, "--robots", "2", "--planner", "dp", "-o", dir / "plan2.json"});
   CHECK(refused.exit_code == 2);
-  CHECK_THAT(refused.err, Catch::Contains("planner astar supports exactly one exit, this instance has 2"));
+  CHECK_THAT(refused.err, Catch::Contains("planner dp supports exactly one exit, this instance has 2"));
   const auto inspected = runCli({"inspect", inst});
   CHECK(inspected.exit_code == 2);
   CHECK_THAT(inspected.err, Catch::Contains("exits: inspect supports exactly one exit"));

@@ -213,7 +213,7 @@ TEST_CASE("crp-dp is exact for k = 1 with several exits; T1 bounds every single-
 
 TEST_CASE("planners without several exits refuse them by name, with the count", "[exits]") {
   const Instance in = generated(6, 1, 2);
-  for (const std::string planner : {"astar", "dp", "dp-pareto"}) {
+  for (const std::string planner : {"dp", "dp-pareto"}) {
     SolveSettings st;
     st.planner = planner;
     st.request.robots = 2;
@@ -264,4 +264,25 @@ TEST_CASE("generator: --exits places the gaps by its rule, keeps them clear, and
   CHECK(four.exits[2].side == Side::West);
   CHECK(four.exits[3].side == Side::East);
   CHECK_THROWS_WITH(generated(12, 5, 9), Catch::Contains("--exits: must be in [1, 8]"));
+}
+
+TEST_CASE("astar is exact with several exits: k = 1 meets T1, k = 2 and 3 never above greedy or mcts", "[exits]") {
+  const Instance in = generated(6, 4, 2);
+  const double t1 = *solveWithT1(in, "crp-dp", 1).plan.single_robot_optimum;
+  const SolveOutcome one = solveWithT1(in, "astar", 1);
+  REQUIRE(one.plan.status == PlanStatus::Solved);
+  CHECK(one.plan.makespan == Approx(t1).epsilon(1e-6));
+  for (int k : {2, 3}) {
+    const SolveOutcome exact = solveWithT1(in, "astar", k);
+    REQUIRE(exact.plan.status == PlanStatus::Solved);
+    CHECK(exact.plan.lower_bound <= exact.plan.makespan);
+    for (const std::string planner : {"greedy", "mcts", "crp-dp"})
+      CHECK(exact.plan.makespan <= solveWithT1(in, planner, k).plan.makespan * (1 + 1e-9));
+    // The parallel search finds the same makespan.
+    test::SolveCall call;
+    call.planner = "astar";
+    call.robots = k;
+    call.threads = 2;
+    CHECK(test::solveValidated(in, call).makespan == Approx(exact.plan.makespan).epsilon(1e-12));
+  }
 }

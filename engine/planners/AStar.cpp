@@ -2,7 +2,9 @@
 // decision epochs (parallel/DecisionSuccessors.hpp: the robot released first takes any
 // object the timing model can plan), run by parallel/HdaStar. It is exact for those epochs: when
 // it ends with status `solved`, no plan in that graph has a smaller makespan, and every plan
-// greedy, crp-dp and mcts build lies in it.
+// greedy, crp-dp and mcts build lies in it. With several exits a decision is an object and the
+// exit its trip returns to, and the state holds the exit each robot is at (StateCodec.hpp), so
+// the search stays exact over those epochs.
 //
 // Threads: one planner name for serial and parallel search. `--threads N` (Limits::threads)
 // runs hash-distributed A* with N workers; N = 1 is plain A* in the calling thread. The makespan
@@ -38,6 +40,7 @@
 #include "instances/io/JsonFile.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
+#include "engine/model/InputError.hpp"
 #include "parallel/DecisionSuccessors.hpp"
 #include "parallel/StateCodec.hpp"
 #include "heuristics/LowerBounds.hpp"
@@ -142,8 +145,9 @@ class AStarPlanner final : public Planner {
     const SearchHeuristic heuristic = makeHeuristic(opt.heuristic, bounds);
     const TimingModel model(problem.motion, request.lookahead);
     const DecisionSuccessors successors(model);
-    const StateCodec codec(request.robots, problem.instance.size(), problem.instance.robot.drop_time);
-    const DecisionState root = DecisionState::initial(request.robots, problem.instance.size());
+    const StateCodec codec(request.robots, problem.instance.size(), problem.instance.robot.drop_time,
+                           problem.instance.exitCount());
+    const DecisionState root = model.initialState(request.robots);
 
     SolveResult result;
     if (root.done()) return result;
@@ -159,7 +163,12 @@ class AStarPlanner final : public Planner {
       // A child: a stop of this search (its clock, or one from outside) also ends the seeding.
       seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
       const Termination seedTerm = term.child(seedRequest.limits.time_s);
-      SolveResult r = runPlanner(name, problem, seedRequest, seedTerm);
+      SolveResult r;
+      try {
+        r = runPlanner(name, problem, seedRequest, seedTerm);
+      } catch (const InputError&) {
+        r = SolveResult{};  // a seed that refuses the instance (crp-dp beyond its several-exit limit)
+      }
       seeds[name] = r.trips.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.makespan);
       if (!r.trips.empty() && (incumbent.trips.empty() || r.makespan < incumbent.makespan)) {
         incumbent = std::move(r);
@@ -254,7 +263,7 @@ class AStarPlanner final : public Planner {
 const RegisterPlanner registration{{
     "astar",
     "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy",
-    {.exact = true, .threads = true, .seeded = false, .max_objects = ObjectSet::kInlineBits},
+    {.exact = true, .threads = true, .seeded = false, .max_exits = 0, .max_objects = ObjectSet::kInlineBits},
     AStarOptions::schema(),
     [] { return std::make_unique<AStarPlanner>(); },
 }};

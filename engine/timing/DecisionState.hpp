@@ -52,9 +52,16 @@ struct DecisionState {
   int robots() const { return static_cast<int>(release.size()); }
   int exitOf(int robot) const { return at_exit.empty() ? 0 : at_exit[robot]; }
   bool done() const { return unassigned.empty(); }
-  // The robot that decides next: earliest release, lowest index on ties.
+  // The robot that decides next: earliest release, lowest index on ties; with several exits
+  // ties go to the lower exit first, so that robots equal in (release, exit), the only things
+  // a future depends on, are the ones that may swap (A*'s state codec sorts robots by them).
   int nextRobot() const {
-    return static_cast<int>(std::min_element(release.begin(), release.end()) - release.begin());
+    if (at_exit.empty())
+      return static_cast<int>(std::min_element(release.begin(), release.end()) - release.begin());
+    int best = 0;
+    for (int i = 1; i < robots(); ++i)
+      if (release[i] < release[best] || (release[i] == release[best] && at_exit[i] < at_exit[best])) best = i;
+    return best;
   }
   double earliestRelease() const { return *std::min_element(release.begin(), release.end()); }
   // Objects standing at time t: the unassigned ones (lifted only by later decisions) and the
