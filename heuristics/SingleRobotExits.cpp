@@ -18,17 +18,17 @@
 namespace mrcr {
 namespace {
 
-struct Stop {
+struct ExitDpStop {
   T1Status status;
 };
 
-struct State {
+struct ExitDpState {
   ObjectSet remaining;
   int exit;
-  bool operator==(const State&) const = default;
+  bool operator==(const ExitDpState&) const = default;
 };
-struct StateHash {
-  std::size_t operator()(const State& s) const {
+struct ExitDpStateHash {
+  std::size_t operator()(const ExitDpState& s) const {
     return ObjectSetHash{}(s.remaining) ^ (static_cast<std::size_t>(s.exit) * 0x9E3779B97F4A7C15ULL);
   }
 };
@@ -45,10 +45,10 @@ class SeveralExitDp {
   double solve(const ObjectSet& r, int a) {
     if (r.empty()) return 0;
     if (polls_++ % 1024 == 0) {
-      if (term_.expired()) throw Stop{T1Status::Timeout};
-      if (!term_.memoryAllows(memo_.size() * kBytesPerState)) throw Stop{T1Status::OutOfMemory};
+      if (term_.expired()) throw ExitDpStop{T1Status::Timeout};
+      if (!term_.memoryAllows(memo_.size() * kBytesPerState)) throw ExitDpStop{T1Status::OutOfMemory};
     }
-    const State key{r, a};
+    const ExitDpState key{r, a};
     if (auto it = memo_.find(key); it != memo_.end()) return it->second.cost;
     Entry e;
     r.forEach([&](int o) {
@@ -83,13 +83,13 @@ class SeveralExitDp {
     double cost = INFINITY;
     int object = -1, exit = -1;  // the first trip of an optimal completion
   };
-  static constexpr std::size_t kBytesPerState = sizeof(State) + sizeof(Entry) + 3 * sizeof(void*);
+  static constexpr std::size_t kBytesPerState = sizeof(ExitDpState) + sizeof(Entry) + 3 * sizeof(void*);
 
   MotionCostCache& motion_;
   const Termination& term_;
   double fixed_ = 0, speed_ = 1;
   int exits_ = 1;
-  std::unordered_map<State, Entry, StateHash> memo_;
+  std::unordered_map<ExitDpState, Entry, ExitDpStateHash> memo_;
   std::uint64_t polls_ = 0;
 };
 
@@ -115,7 +115,7 @@ T1Outcome solveSingleRobotExits(MotionCostCache& motion, const Termination& term
     dp.recover(all, 0, s);
     s.states = dp.states();
     out.solution = std::move(s);
-  } catch (const Stop& stop) {
+  } catch (const ExitDpStop& stop) {
     out.status = stop.status;
   } catch (const std::bad_alloc&) {
     out.status = T1Status::OutOfMemory;

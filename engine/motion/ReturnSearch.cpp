@@ -12,12 +12,12 @@ namespace mrcr {
 
 namespace {
 
-struct Open {
+struct ReturnOpen {
   double key;   // dist + straight-line distance to the goal
   double dist;
   int vertex;
   int parent;   // the edge parent -> vertex is tested when popped
-  bool operator>(const Open& o) const { return key > o.key; }
+  bool operator>(const ReturnOpen& o) const { return key > o.key; }
 };
 
 }  // namespace
@@ -34,12 +34,12 @@ ReturnPath searchReturn(const VisibilityGraph& graph, const Vec2& grasp, const O
   }
   ++query;
 
-  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+  std::priority_queue<ReturnOpen, std::vector<ReturnOpen>, std::greater<>> open;
   double best = std::numeric_limits<double>::infinity();
   int best_from = -1;
   open.push({(grasp - graph.vertex(home).position).norm(), 0.0, home, -1});
   while (!open.empty()) {
-    const Open top = open.top();
+    const ReturnOpen top = open.top();
     open.pop();
     if (top.key >= best) break;
     const int u = top.vertex;
