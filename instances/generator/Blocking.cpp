@@ -10,7 +10,14 @@ std::vector<MotionResult> startReachability(const MotionOracle& oracle) {
   const ObjectSet all = ObjectSet::firstN(n);
   std::vector<MotionResult> start;
   start.reserve(n);
-  for (int o = 0; o < n; ++o) start.push_back(oracle.compute(o, all));
+  for (int o = 0; o < n; ++o) {
+    MotionResult nearest = oracle.compute(o, all, 0);
+    for (int e = 1; e < oracle.exitCount(); ++e) {
+      MotionResult m = oracle.compute(o, all, e);
+      if (m.reachable && (!nearest.reachable || m.length < nearest.length)) nearest = std::move(m);
+    }
+    start.push_back(std::move(nearest));
+  }
   return start;
 }
 
@@ -20,14 +27,14 @@ double unreachableShare(const std::vector<MotionResult>& start) {
   return static_cast<double>(blocked) / static_cast<double>(start.size());
 }
 
-bool clearableByGreedyRemoval(const MotionOracle& oracle) {
+bool clearableByGreedyRemoval(const MotionOracle& oracle, int exit) {
   ObjectSet present = ObjectSet::firstN(oracle.instance().size());
   // Each round removes everything reachable at once (rather than one object per round): the
   // same answer by monotonicity, with n oracle calls per round instead of per removal.
   while (!present.empty()) {
     ObjectSet reachable;
     present.forEach([&](int o) {
-      if (oracle.compute(o, present).reachable) reachable.set(o);
+      if (oracle.compute(o, present, exit).reachable) reachable.set(o);
     });
     if (reachable.empty()) return false;
     present -= reachable;

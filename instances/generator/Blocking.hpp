@@ -9,7 +9,8 @@
 
 namespace mrcr {
 
-// compute(o, all objects) for every object o: the state at time 0.
+// compute(o, all objects) for every object o: the state at time 0, from the nearest home (MODEL.md
+// "Reachable"; with several exits the shortest reachable answer over the exits, lowest exit on ties).
 std::vector<MotionResult> startReachability(const MotionOracle& oracle);
 
 // Share of objects unreachable at the start (0 for an empty instance).
@@ -19,7 +20,8 @@ double unreachableShare(const std::vector<MotionResult>& start);
 // can eventually be removed. Greedy removal decides it exactly, because removing an object never
 // makes another unreachable: if any removal order clears the room, removing whatever is
 // reachable, round after round, does too.
-bool clearableByGreedyRemoval(const MotionOracle& oracle);
+// `exit`: the home every approach starts from.
+bool clearableByGreedyRemoval(const MotionOracle& oracle, int exit = 0);
 
 // blocked_by(o, S): a smallest-by-inclusion set B of the other present objects whose removal
 // makes o reachable (o reachable given S - B, unreachable given S - B + b for every b in B).
