@@ -170,8 +170,9 @@ std::string executedSection(const std::vector<nlohmann::json>& lines) {
     s.colour = seriesColour(chart.series.size());
     chart.series.push_back(std::move(s));
   }
-  return "<h2 id=\"executed\">Planned against executed</h2>\n<p>Each point is one run; above the diagonal, execution took longer "
-         "than planned.</p>\n<figure>" + svgChart(chart, 520, 360) + "</figure>\n";
+  return "<h2 id=\"executed\">Planned against executed</h2>\n"
+         "<p>Each point is one run; above the diagonal, execution took longer than planned.</p>\n<figure>" +
+         svgChart(chart, 520, 360) + "</figure>\n";
 }
 
 }  // namespace

@@ -14,9 +14,9 @@
 //     position by position, as recorded step by step (each recorded step passed the exact
 //     clearance check, and objects only disappear, so the way back is free of objects and
 //     obstacles); it skips ahead to the earliest recorded position in plain sight, so that it does
-//     not retrace the wandering of the stall. A departing robot retraces its path to its home and leaves the room (outside is
-//     not simulated; the trip restarts later). A returning robot retraces its return to its grasp
-//     point and holds there. Retreating robots move in order of how little they have left to
+//     not retrace the wandering of the stall. A departing robot retraces its path to its home
+//     and leaves the room (outside is not simulated; the trip restarts later). A returning robot
+//     retraces its return to its grasp point and holds there. Retreating robots move in order of how little they have left to
 //     retrace (the one nearest the end of its leg first), so one blocked by another waits for it;
 //   - the priority robot follows its route with ORCA and takes all the avoidance on itself; if it
 //     makes no progress for stall_seconds (pushed behind an object, where its route is out of

@@ -4,7 +4,8 @@
 // way, the one whose planned event (arrival at its grasp point or home) comes later yields. It
 // backs off along its own executed trajectory (free of objects, since objects only disappear)
 // and holds still; one that backs off to its home leaves the room and departs again later.
-// A robot that is picking never yields; one waiting before a lookahead crossing always does. Every stall is recorded for stats.execution.stalls.
+// A robot that is picking never yields; one waiting before a lookahead crossing always does.
+// Every stall is recorded for stats.execution.stalls.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what the engine needs from Debian 12's packages, only if something is missing.
-# Usage: tools/scripts/install-deps.sh [--with-slurm] [--with-plot] [--with-fuzz]
+# Usage: tools/scripts/install-deps.sh [--with-slurm] [--with-plot] [--with-fuzz] [--with-lint]
 set -euo pipefail
 # chromium: the plan viewer's test opens `mrcr view` pages in it, headless (tests/browser).
 pkgs=(g++ cmake ninja-build ccache libtbb-dev libeigen3-dev libboost-dev libboost-graph-dev catch2
@@ -10,6 +10,7 @@ for a in "$@"; do
     --with-slurm) pkgs+=(slurm-wlm munge) ;;
     --with-plot) pkgs+=(python3-matplotlib python3-pandas) ;;
     --with-fuzz) pkgs+=(clang-14 libclang-rt-14-dev) ;;  # libFuzzer + sanitizers: tools/scripts/fuzz.sh
+    --with-lint) pkgs+=(clang-format-14 clang-tidy-14 clang-tools-14) ;;  # tools/scripts/format.sh, lint.sh
     *) echo "install-deps.sh: unknown option $a" >&2; exit 2 ;;
   esac
 done
