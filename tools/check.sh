@@ -3,11 +3,14 @@
 # and TSan, and runs the whole test suite in Release and under ASan+UBSan, the parallel code's
 # tests under TSan (a build of just them: mrcr_parallel_tests), and the Slurm end-to-end test on
 # a single-node cluster it starts itself. Every build treats compiler warnings as errors.
+# First, "Format and lint": the tree must be formatted (tools/scripts/format.sh --check) and the
+# C++ files the change touches must have no clang-tidy finding (tools/scripts/lint.sh; the change
+# is what differs from ${MRCR_LINT_BASE:-HEAD~1}, e.g. MRCR_LINT_BASE=main for a whole branch).
 # After ASan it fuzzes the loaders of every input file for 60 s each (tools/scripts/fuzz.sh).
 # MRCR_SKIP_SLURM=1 skips the Slurm test (e.g. on a laptop without root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-extra=(--with-plot --with-fuzz)
+extra=(--with-plot --with-fuzz --with-lint)
 [ "${MRCR_SKIP_SLURM:-0}" = 1 ] || extra+=(--with-slurm)
 tools/scripts/install-deps.sh "${extra[@]}"
 jobs=$(nproc)
@@ -22,8 +25,12 @@ stage() {
   echo "== [$((SECONDS - start)) s, CPU $cpu s] $*"
 }
 
+stage "Format and lint (clang-format of the tree; clang-tidy of the files changed since ${MRCR_LINT_BASE:-HEAD~1})"
+tools/scripts/format.sh --check
+cmake --preset release >/dev/null  # clang-tidy reads the Release build's compile_commands.json
+tools/scripts/lint.sh build/release
+
 stage "Release build"
-cmake --preset release >/dev/null
 cmake --build --preset release -j"$jobs"
 stage "Release tests"
 ctest --preset release -j"$jobs"
