@@ -20,6 +20,7 @@
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tools/validate/Validator.hpp"
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 
 namespace {
 
@@ -43,7 +44,7 @@ struct Run {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"A* wall time and expansions/s, one thread count against another, same run"};
   std::string ns = "12", kinds = "cluttered,scattered", seeds = "1-2", threads = "1,2", lookahead = "on",
               heuristic = "bounds", exit = "narrow";
@@ -127,3 +128,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

@@ -14,6 +14,7 @@
 #include "engine/planner/Solve.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 
 namespace {
 
@@ -26,7 +27,7 @@ double num(const nlohmann::json& stats, const char* key) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Subset DP throughput and dp-pareto's gain over dp"};
   std::string ns = "12,14,16", kinds = "cluttered", planners = "dp,dp-pareto", threads = "1,2", seeds = "1",
               exit = "narrow", lookahead = "on";
@@ -73,3 +74,5 @@ int main(int argc, char** argv) {
       }
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

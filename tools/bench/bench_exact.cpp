@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 
 extern char** environ;
 
@@ -136,7 +137,7 @@ std::string selfDirectory() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Exact planners' frontier: time to prove, peak memory, states/s, 1 vs 2 threads"};
   std::string ns = "20-26", kinds = "scattered,cluttered", seeds = "1-3", planners = "astar,dp,dp-pareto",
               threads = "1,2", exit = "narrow", mrcr = selfDirectory() + "/mrcr";
@@ -212,3 +213,5 @@ int main(int argc, char** argv) {
   fs::remove_all(work, ec);
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

@@ -13,11 +13,12 @@
 #include "engine/planner/Solve.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
 using mrcr::bench::ints;
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Benchmark mrcr execute (ORCA) on generated rooms planned by greedy"};
   std::string ns = "25,200", robots = "2,5,10,20", seeds = "1-3", exit = "wide", kind = "cluttered";
   double size_small = 10, size_large = 30, step = 0.1;
@@ -89,3 +90,5 @@ int main(int argc, char** argv) {
     }
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

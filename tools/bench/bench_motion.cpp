@@ -20,6 +20,7 @@
 #include "instances/generator/InstanceGenerator.hpp"
 #include "engine/motion/MotionCostCache.hpp"
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 
 namespace {
 
@@ -173,7 +174,7 @@ void dpTable(const std::vector<int>& ns, int seed) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Benchmark the motion-cost oracle and its cache"};
   std::string ns = "10,25,50", seeds = "1-3", dp_ns = "10-14";
   int walks = 40, dp_seed = 1;
@@ -190,3 +191,5 @@ int main(int argc, char** argv) {
   if (!dp_ns.empty()) dpTable(ints(dp_ns), dp_seed);
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

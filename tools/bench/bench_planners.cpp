@@ -16,6 +16,7 @@
 #include "instances/io/InstanceIO.hpp"
 #include "tools/validate/Validator.hpp"
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 
 namespace {
 
@@ -35,7 +36,7 @@ std::string throughput(const nlohmann::json& stats) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Benchmark planners on instances/paper"};
   std::string planners = "greedy,dp,astar,mcts", ns = "5,10,15", kinds = "cluttered,scattered",
               seeds = "1-5", threads = "1,2", dir = std::string(MRCR_BENCH_SOURCE_DIR) + "/instances/paper",
@@ -98,3 +99,5 @@ int main(int argc, char** argv) {
         }
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

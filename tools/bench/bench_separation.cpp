@@ -18,6 +18,7 @@
 #include "engine/timing/SeparationBooking.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
 namespace {
@@ -103,7 +104,7 @@ void bookingSection(const std::string& ks, int trips, double side) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Benchmark separated planning"};
   std::string section = "paper", planners = "greedy,dp", kinds = "cluttered,scattered", ns = "15,25", ks = "2-5",
               seeds = "1-10";
@@ -123,3 +124,5 @@ int main(int argc, char** argv) {
   else bookingSection(ks, trips, side);
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }

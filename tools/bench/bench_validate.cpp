@@ -13,6 +13,7 @@
 #include <ctime>
 
 #include "tools/bench/BenchArgs.hpp"
+#include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
 namespace {
@@ -33,7 +34,7 @@ struct Bench {
 };
 
 // Straight from a to b at speed 1 with a waypoint every `step` seconds, from time t.
-void addStraight(std::vector<Waypoint>& leg, Vec2 a, Vec2 b, double t, double step) {
+void addStraight(std::vector<Waypoint>& leg, const Vec2& a, const Vec2& b, double t, double step) {
   const double length = (b - a).norm();
   const int pieces = std::max(1, static_cast<int>(std::ceil(length / step)));
   for (int i = leg.empty() ? 0 : 1; i <= pieces; ++i)
@@ -82,7 +83,7 @@ Bench build(int robots, int trips, double step) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   CLI::App app{"Validator CPU time on dense executed-size plans"};
   std::string robots = "5,20", trips = "500,2000";
   double step = 0.05;
@@ -111,3 +112,5 @@ int main(int argc, char** argv) {
     }
   return 0;
 }
+
+int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
