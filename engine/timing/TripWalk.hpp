@@ -43,7 +43,8 @@ inline OutboundGeometry outboundGeometry(const std::vector<Vec2>& path, const st
   double arc = 0;
   std::size_t w = 0;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const Vec2 a = path[i - 1], b = path[i];
+    const Vec2& a = path[i - 1];
+    const Vec2& b = path[i];
     const double len = (b - a).norm();
     for (; w < waits.size() && waits[w].arc < arc + len; ++w) {
       const double s = waits[w].arc - arc;
