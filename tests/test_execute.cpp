@@ -49,7 +49,7 @@ HeadOn headOnCorridor() {
 }
 
 // An object near a corner, and the grasp point diagonally off the corner facing (sx, sy).
-Vec2 cornerGrasp(Instance& in, Vec2 c, double sx, double sy) {
+Vec2 cornerGrasp(Instance& in, const Vec2& c, double sx, double sy) {
   addBox(in, c.x(), c.y(), 0.4, 0.2);
   return c + Vec2(sx * 0.2, sy * 0.1) + 0.35 / std::sqrt(2.0) * Vec2(sx, sy);
 }

@@ -13,7 +13,7 @@
 
 namespace mrcr::test {
 
-inline Object box(int id, Vec2 center, double length, double width, double yaw = 0) {
+inline Object box(int id, const Vec2& center, double length, double width, double yaw = 0) {
   return makeObject(id, center, length, width, yaw);
 }
 

@@ -17,7 +17,7 @@ inline Instance emptyInstance(double width = 10, double height = 10) {
   return inst;
 }
 
-inline Object makeObject(int id, Vec2 center, double length, double width, double yaw = 0) {
+inline Object makeObject(int id, const Vec2& center, double length, double width, double yaw = 0) {
   Object o;
   o.id = id;
   o.center = center;
@@ -27,7 +27,7 @@ inline Object makeObject(int id, Vec2 center, double length, double width, doubl
   return o;
 }
 
-inline void addObject(Instance& inst, Vec2 center, double length, double width, double yaw = 0) {
+inline void addObject(Instance& inst, const Vec2& center, double length, double width, double yaw = 0) {
   inst.objects.push_back(makeObject(inst.size(), center, length, width, yaw));
 }
 
