@@ -33,40 +33,57 @@ if [ ${#changed[@]} -eq 0 ]; then
   exit 0
 fi
 
-root=$(pwd -P)
-# The build's translation units, relative to the source root.
-mapfile -t units < <(python3 -c '
-import json, os, sys
-root = sys.argv[2]
-for e in json.load(open(sys.argv[1])):
-    f = os.path.normpath(os.path.join(e["directory"], e["file"]))
-    if f.startswith(root + "/"):
-        print(f[len(root) + 1:])
-' "$db" "$root" | sort -u)
-declare -A compiled=()
-for u in "${units[@]}"; do compiled[$u]=1; done
-
-selected=()
-declare -A chosen=()
-for f in "${changed[@]}"; do
-  unit=
-  case "$f" in
-    *.cpp)
-      if [ -n "${compiled[$f]:-}" ]; then unit=$f
-      else echo "lint.sh: skipped $f: the build in $build does not compile it"; fi ;;
-    *.hpp)
-      for u in "${units[@]}"; do
-        if grep -qF "#include \"$f\"" "$u"; then unit=$u; break; fi
-      done
-      if [ -z "$unit" ]; then echo "lint.sh: skipped $f: no file the build compiles includes it"
-      else echo "lint.sh: $f through $unit"; fi ;;
-  esac
-  if [ -n "$unit" ] && [ -z "${chosen[$unit]:-}" ]; then
-    chosen[$unit]=1
-    selected+=("$unit")
-  fi
-done
-if [ ${#selected[@]} -eq 0 ]; then
+# The translation units: each changed .cpp that the build compiles; for a changed .hpp, the
+# first compiled .cpp (by name) that includes it, directly or through other project headers.
+mapfile -t selected < <(python3 - "$db" "${changed[@]}" <<'PY'
+import json, os, re, sys
+db, changed = sys.argv[1], sys.argv[2:]
+root = os.getcwd()
+units = sorted({os.path.relpath(os.path.normpath(os.path.join(e["directory"], e["file"])), root)
+                for e in json.load(open(db))})
+units = [u for u in units if not u.startswith("..")]
+include = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
+includers = {}  # project file -> the project files that include it directly
+def scan(f):
+    try:
+        text = open(f, encoding="utf-8", errors="replace").read()
+    except OSError:
+        return
+    for h in include.findall(text):
+        includers.setdefault(h, set()).add(f)
+for d in ("engine", "heuristics", "parallel", "instances", "experiments", "tests", "tools"):
+    for dirpath, _, names in os.walk(d):
+        for n in names:
+            if n.endswith((".cpp", ".hpp")):
+                scan(os.path.join(dirpath, n))
+compiled = set(units)
+chosen = []
+for f in changed:
+    unit = None
+    if f.endswith(".cpp"):
+        if f in compiled:
+            unit = f
+        else:
+            print(f"lint.sh: skipped {f}: the build does not compile it", file=sys.stderr)
+    else:
+        seen, frontier = {f}, [f]
+        while frontier and unit is None:
+            reached = sorted(set().union(*(includers.get(h, set()) for h in frontier)) - seen)
+            hits = [u for u in reached if u in compiled]
+            if hits:
+                unit = hits[0]
+            seen.update(reached)
+            frontier = [h for h in reached if h.endswith(".hpp")]
+        if unit is None:
+            print(f"lint.sh: skipped {f}: no file the build compiles includes it", file=sys.stderr)
+        else:
+            print(f"lint.sh: {f} through {unit}", file=sys.stderr)
+    if unit and unit not in chosen:
+        chosen.append(unit)
+print("\n".join(chosen))
+PY
+)
+if [ ${#selected[@]} -eq 0 ] || [ -z "${selected[0]}" ]; then
   echo "lint.sh: none of the ${#changed[@]} changed C++ files is compiled by the build: nothing linted"
   exit 0
 fi
@@ -79,6 +96,7 @@ if [ -f "$build/build.ninja" ]; then
 fi
 
 echo "lint.sh: clang-tidy on ${#selected[@]} files (changed since $base): ${selected[*]}"
+root=$(pwd -P)
 regex=$(printf '%s\n' "${selected[@]}" | sed 's/[.[\*^$()+?{}|]/\\&/g; s|^|^'"$root"'/|; s|$|$|' | paste -sd'|')
 jobs=$(nproc)
 if ! run-clang-tidy-14 -quiet -p "$build" -j "$jobs" "$regex"; then
