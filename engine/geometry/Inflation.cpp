@@ -17,12 +17,12 @@ std::vector<Vec2> inflatedRectangle(const Object& object, double radius, int arc
   const Vec2 local_corners[4] = {{-a, -b}, {a, -b}, {a, b}, {-a, b}};
   const double arc_start[4] = {std::numbers::pi, 1.5 * std::numbers::pi, 0.0, 0.5 * std::numbers::pi};
   std::vector<Vec2> polygon;
-  polygon.reserve(4 * arc_segments);
+  polygon.reserve(4 * static_cast<std::size_t>(arc_segments));
   for (int k = 0; k < 4; ++k) {
     for (int j = 0; j < arc_segments; ++j) {
       const double phi = arc_start[k] + (j + 0.5) * alpha;
       const Vec2 local = local_corners[k] + vertex_reach * Vec2(std::cos(phi), std::sin(phi));
-      polygon.push_back(object.center + local.x() * axis + local.y() * normal);
+      polygon.emplace_back(object.center + local.x() * axis + local.y() * normal);
     }
   }
   return polygon;

@@ -17,18 +17,19 @@ GraspTarget::GraspTarget(const Object& object, int self, double inner, double ou
     const Vec2 e = to - from;
     const Vec2 outward = Vec2(e.y(), -e.x()).normalized();  // corners are counter-clockwise
     for (int i = 0; i < samples_per_side; ++i)
-      local.push_back(from + e * ((i + 0.5) / samples_per_side) + outer_ * outward);
+      local.emplace_back(from + e * ((i + 0.5) / samples_per_side) + outer_ * outward);
     // The midpoint of the corner arc around `to`, at 45 degrees to both sides.
-    local.push_back(to + outer_ * Vec2(to.x() > 0 ? 1 : -1, to.y() > 0 ? 1 : -1).normalized());
+    local.emplace_back(to + outer_ * Vec2(to.x() > 0 ? 1 : -1, to.y() > 0 ? 1 : -1).normalized());
   }
   std::vector<Vec2> world;
+  world.reserve(local.size());
   for (const Vec2& l : local) world.push_back(rect_.toWorld(l));
   // Ends of free arcs: the curve's crossings with the edges of every polygon that can reach it.
   const auto crossings = [&](const Vec2& a, const Vec2& b, std::vector<Vec2>& out) {
     double t0 = 0, t1 = 0;
     if (!rect_.lineInterval(a, b - a, outer_, t0, t1)) return;
     for (double t : {t0, t1})
-      if (t >= 0 && t <= 1) out.push_back(a + t * (b - a));
+      if (t >= 0 && t <= 1) out.emplace_back(a + t * (b - a));
   };
   // The curve lies within `reach` of the centre, so polygons whose box misses that square cannot
   // cross it; ascending indices keep the candidates in the order of an exhaustive loop.
@@ -41,7 +42,8 @@ GraspTarget::GraspTarget(const Object& object, int self, double inner, double ou
     for (int i = 0; i < p.size(); ++i) crossings(p.vertices()[i], p.vertices()[(i + 1) % p.size()], world);
   }
   // ... and with the edges of the free box, put exactly on them (the box test is exact).
-  const Vec2 lo = graph.freeBoxLow(), hi = graph.freeBoxHigh();
+  const Vec2& lo = graph.freeBoxLow();
+  const Vec2& hi = graph.freeBoxHigh();
   for (int axis = 0; axis < 2; ++axis)
     for (double wall : {lo[axis], hi[axis]}) {
       Vec2 a = lo, b = hi;
