@@ -23,6 +23,7 @@ constexpr double kPairMargin = 1e-7;
 
 std::vector<Vec2> positions(const std::vector<Waypoint>& w) {
   std::vector<Vec2> out;
+  out.reserve(w.size());
   for (const Waypoint& x : w) out.push_back(x.p);
   return out;
 }

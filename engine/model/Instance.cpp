@@ -44,7 +44,7 @@ Vec2 Instance::exitCenter(int e) const {
 
 Vec2 Instance::home(int e) const {
   const double r = robot.radius;
-  const Vec2 c = exitCenter(e);
+  Vec2 c = exitCenter(e);  // not const, so that the last return can move it
   switch (exits.at(e).side) {
     case Side::South: return {c.x(), r};
     case Side::North: return {c.x(), height - r};
