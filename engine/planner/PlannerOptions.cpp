@@ -191,6 +191,8 @@ PlannerOptions parsePlannerOptions(const std::string& planner, const OptionSchem
     for (const auto& s : schema)
       if (s.name == key) spec = &s;
     const std::string option = "--option " + shownText(key, 60);
+    // NOLINTBEGIN(performance-inefficient-string-concatenation): each message below is built
+    // once, on the way to a throw that ends the loop.
     if (!spec) {
       if (schema.empty()) throw InputError(option + ": planner " + planner + " takes no options");
       std::vector<std::string> known;
@@ -199,6 +201,7 @@ PlannerOptions parsePlannerOptions(const std::string& planner, const OptionSchem
     }
     if (const std::string want = problem(*spec, value); !want.empty())
       throw InputError(option + ": planner " + planner + " expects " + want + ", got " + shown(value));
+    // NOLINTEND(performance-inefficient-string-concatenation)
     if (spec->check)
       if (const std::string why = spec->check(value.get<std::string>()); !why.empty()) throw InputError(why);
     // A double given as an integer ("exploration=1") is stored as the double it means.

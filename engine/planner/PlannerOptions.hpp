@@ -15,6 +15,9 @@ enum class OptionType { Bool, Int, Double, String, Enum };
 
 const char* toString(OptionType t);
 
+// The implicitly declared constructors are noexcept because those of every member (std::string,
+// nlohmann::json, std::vector, std::function) are: bugprone-exception-escape is wrong here.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct OptionSpec {
   std::string name;
   OptionType type = OptionType::String;
