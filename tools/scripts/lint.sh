@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Runs clang-tidy-14 (checks: the top-level .clang-tidy; every finding is an error) on the C++ files
+# a change touches; tools/check.sh runs it in its stage "Format and lint".
+# Usage: tools/scripts/lint.sh [build-dir]        (default build/release, configured: it needs
+#                                                   the build's compile_commands.json)
+# The change: the files that differ between the commit ${MRCR_LINT_BASE:-HEAD~1} and the working
+# tree (so on a branch, MRCR_LINT_BASE=main lints everything the branch changed; untracked files
+# are not part of it until they are added). On a shallow clone without that commit nothing is
+# linted, and the script says so.
+# Which translation units: every changed .cpp that the build compiles; for a changed .hpp, one
+# .cpp of the build that includes it (the first by name), whose run reports the header's findings
+# (.clang-tidy's HeaderFilterRegex); a header no compiled file includes is skipped, with a note.
+# The whole tree takes about two CPU hours (some 40 s a file), too long for the gate; run it with
+#   run-clang-tidy-14 -p build/release -j2 '/(engine|heuristics|parallel|instances|experiments|tests|tools)/'
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build/release}
+base=${MRCR_LINT_BASE:-HEAD~1}
+db="$build/compile_commands.json"
+[ -f "$db" ] || { echo "lint.sh: no $db (configure first: cmake --preset release)" >&2; exit 2; }
+command -v clang-tidy-14 >/dev/null && command -v run-clang-tidy-14 >/dev/null ||
+  { echo "lint.sh: clang-tidy-14 or run-clang-tidy-14 not found (tools/scripts/install-deps.sh --with-lint)" >&2; exit 2; }
+if ! git rev-parse -q --verify "$base^{commit}" >/dev/null; then
+  echo "lint.sh: no commit $base here (a shallow clone?): no change to lint, nothing linted"
+  exit 0
+fi
+
+mapfile -t changed < <(git diff --name-only --diff-filter=d "$base" -- \
+  'engine/*' 'heuristics/*' 'parallel/*' 'instances/*' 'experiments/*' 'tests/*' 'tools/*' |
+  grep -E '\.(cpp|hpp)$' || true)
+if [ ${#changed[@]} -eq 0 ]; then
+  echo "lint.sh: no C++ file changed since $base: nothing to lint"
+  exit 0
+fi
+
+# The translation units: each changed .cpp that the build compiles; for a changed .hpp, the
+# first compiled .cpp (by name) that includes it, directly or through other project headers.
+mapfile -t selected < <(python3 - "$db" "${changed[@]}" <<'PY'
+import json, os, re, sys
+db, changed = sys.argv[1], sys.argv[2:]
+root = os.getcwd()
+units = sorted({os.path.relpath(os.path.normpath(os.path.join(e["directory"], e["file"])), root)
+                for e in json.load(open(db))})
+units = [u for u in units if not u.startswith("..")]
+include = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
+includers = {}  # project file -> the project files that include it directly
+def scan(f):
+    try:
+        text = open(f, encoding="utf-8", errors="replace").read()
+    except OSError:
+        return
+    for h in include.findall(text):
+        includers.setdefault(h, set()).add(f)
+for d in ("engine", "heuristics", "parallel", "instances", "experiments", "tests", "tools"):
+    for dirpath, _, names in os.walk(d):
+        for n in names:
+            if n.endswith((".cpp", ".hpp")):
+                scan(os.path.join(dirpath, n))
+compiled = set(units)
+chosen = []
+for f in changed:
+    unit = None
+    if f.endswith(".cpp"):
+        if f in compiled:
+            unit = f
+        else:
+            print(f"lint.sh: skipped {f}: the build does not compile it", file=sys.stderr)
+    else:
+        seen, frontier = {f}, [f]
+        while frontier and unit is None:
+            reached = sorted(set().union(*(includers.get(h, set()) for h in frontier)) - seen)
+            hits = [u for u in reached if u in compiled]
+            if hits:
+                unit = hits[0]
+            seen.update(reached)
+            frontier = [h for h in reached if h.endswith(".hpp")]
+        if unit is None:
+            print(f"lint.sh: skipped {f}: no file the build compiles includes it", file=sys.stderr)
+        else:
+            print(f"lint.sh: {f} through {unit}", file=sys.stderr)
+    if unit and unit not in chosen:
+        chosen.append(unit)
+print("\n".join(chosen))
+PY
+)
+if [ ${#selected[@]} -eq 0 ] || [ -z "${selected[0]}" ]; then
+  echo "lint.sh: none of the ${#changed[@]} changed C++ files is compiled by the build: nothing linted"
+  exit 0
+fi
+
+# Headers CMake generates (build/*/generated, e.g. the viewer's embedded page) must exist for
+# clang-tidy to parse the units that include them; they are cheap to make.
+if [ -f "$build/build.ninja" ]; then
+  mapfile -t generated < <(ninja -C "$build" -t targets all 2>/dev/null | sed -n 's/^\(generated\/[^:]*\): .*/\1/p')
+  [ ${#generated[@]} -eq 0 ] || ninja -C "$build" "${generated[@]}" >/dev/null
+fi
+
+echo "lint.sh: clang-tidy on ${#selected[@]} files (changed since $base): ${selected[*]}"
+root=$(pwd -P)
+regex=$(printf '%s\n' "${selected[@]}" | sed 's/[.[\*^$()+?{}|]/\\&/g; s|^|^'"$root"'/|; s|$|$|' | paste -sd'|')
+jobs=$(nproc)
+if ! run-clang-tidy-14 -quiet -p "$build" -j "$jobs" "$regex"; then
+  echo "lint.sh: clang-tidy found problems (above); fix them or, where a finding is wrong, say why:" \
+       "// NOLINT(check-name): reason" >&2
+  exit 1
+fi
+echo "lint.sh: no findings"
