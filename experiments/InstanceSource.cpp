@@ -18,7 +18,9 @@ fs::path instancePath(const RunSpec& run, const InstanceSource& source) {
 }
 
 void prepareInstances(const std::vector<RunSpec>& runs, const InstanceSource& source) {
-  constexpr double kGenerateLimitS = 120;  // generous: generation takes well under a second
+  // Generous: rooms of the paper's sizes take well under a second, but a room of n = 2000
+  // objects takes minutes (the generator's feasibility checks grow with n).
+  constexpr double kGenerateLimitS = 3600;
   std::set<fs::path> done;
   Supervisor supervisor;
   // `generate` writes its instance atomically (AtomicFile.hpp): a run killed meanwhile leaves at
@@ -37,10 +39,15 @@ void prepareInstances(const std::vector<RunSpec>& runs, const InstanceSource& so
     fs::create_directories(source.generated_dir);
     const std::string stem = instanceStem(run);
     const fs::path log = source.generated_dir / (stem + ".generate.log");
-    supervisor.start({source.solver, "generate", "--kind", run.kind, "--objects",
-                      std::to_string(run.objects), "--seed", std::to_string(run.seed), "--exit",
-                      run.exit, "-o", target.string()},
-                     log, ChildLimits{kGenerateLimitS, 1, std::nullopt});
+    std::vector<std::string> command = {source.solver, "generate", "--kind", run.kind, "--objects",
+                                        std::to_string(run.objects), "--seed", std::to_string(run.seed),
+                                        "--exit", run.exit, "-o", target.string()};
+    // Room dimensions only when not the generator's defaults: a generator without one of these
+    // options still makes the plain rooms, and the file of a plain room stays the same bytes.
+    if (run.size != 10) command.insert(command.end(), {"--size", roomSideText(run.size)});
+    if (run.obstacles != 0) command.insert(command.end(), {"--obstacles", std::to_string(run.obstacles)});
+    if (run.exit_count != 1) command.insert(command.end(), {"--exits", std::to_string(run.exit_count)});
+    supervisor.start(command, log, ChildLimits{kGenerateLimitS, 1, std::nullopt});
     std::vector<std::pair<Supervisor::Ticket, ChildResult>> ended;
     while (ended.empty()) ended = supervisor.wait(std::chrono::milliseconds(1000));
     const ChildResult& result = ended.front().second;

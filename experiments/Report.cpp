@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <tuple>
 
+#include "experiments/RunGrid.hpp"
+
 namespace mrcr::runner {
 namespace {
 
@@ -18,10 +20,22 @@ std::string settingSuffix(const nlohmann::json& line) {
   return suffix;
 }
 
+// A room that is not the generator's default, as a suffix of the kind: "" for the paper's room,
+// " w20 m8 e2" for side 20 m, 8 obstacles, 2 exits (RunSpec::size, obstacles, exit_count; results
+// from before these dimensions have none of the keys). Rooms that differ are different cells.
+std::string roomSuffix(const nlohmann::json& line) {
+  std::string suffix;
+  if (const auto it = line.find("size"); it != line.end() && it->is_number() && it->get<double>() != 10)
+    suffix += " w" + roomSideText(it->get<double>());
+  if (const int m = line.value("obstacles", 0); m != 0) suffix += " m" + std::to_string(m);
+  if (const int e = line.value("exit_count", 1); e != 1) suffix += " e" + std::to_string(e);
+  return suffix;
+}
+
 ReportCell cellOf(const nlohmann::json& line) {
   // A planner setting's label (PlannerSpec::label) names its lines; plain runs have none.
   const std::string planner = line.value("label", line.value("planner", "?")) + settingSuffix(line);
-  return {line.value("kind", "?"),      line.value("exit", "?"),  planner,
+  return {line.value("kind", "?") + roomSuffix(line), line.value("exit", "?"), planner,
           line.value("lookahead", true), line.value("robots", 0), line.value("objects", 0)};
 }
 

@@ -2,6 +2,7 @@
 #include "experiments/RunGrid.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <map>
 
 #include "engine/model/InputError.hpp"
@@ -23,6 +24,17 @@ nlohmann::json runParameters(const RunSpec& run) {
   if (run.label != run.planner) p["label"] = run.label;
   if (run.separation) p["separation"] = "on";
   if (run.execute != "none") p["execute"] = run.execute;
+  if (run.size != 10) p["size"] = run.size;
+  if (run.obstacles != 0) p["obstacles"] = run.obstacles;
+  if (run.exit_count != 1) p["exit_count"] = run.exit_count;
+  return p;
+}
+
+nlohmann::json runColumns(const RunSpec& run) {
+  nlohmann::json p = runParameters(run);
+  p["size"] = run.size;
+  p["obstacles"] = run.obstacles;
+  p["exit_count"] = run.exit_count;
   return p;
 }
 
@@ -41,30 +53,36 @@ std::vector<RunSpec> expandGrid(const SweepConfig& config) {
     grid.push_back(std::move(run));
   };
   for (const FamilySpec& family : config.families)
-    for (const std::string& exit : family.exits)
-      for (int n : family.objects)
-        for (int k : config.robots)
-          for (const PlannerSpec& planner : config.planners)
-            for (bool lookahead : planner.lookahead)
-              for (bool separation : config.separation)
-                for (const std::string& execute : config.execute)
-                  for (int seed : family.seeds)
-                    for (int rep = 1; rep <= config.repetitions; ++rep) {
-                      RunSpec run;
-                      run.kind = family.kind;
-                      run.objects = n;
-                      run.seed = seed;
-                      run.exit = exit;
-                      run.robots = k;
-                      run.planner = planner.name;
-                      run.label = planner.label;
-                      run.options = planner.options;
-                      run.lookahead = lookahead;
-                      run.separation = separation;
-                      run.execute = execute;
-                      run.rep = rep;
-                      add(std::move(run));
-                    }
+    for (double size : family.sizes)
+      for (int obstacles : family.obstacles)
+        for (int exit_count : family.exit_counts)
+          for (const std::string& exit : family.exits)
+            for (int n : family.objects)
+              for (int k : config.robots)
+                for (const PlannerSpec& planner : config.planners)
+                  for (bool lookahead : planner.lookahead)
+                    for (bool separation : config.separation)
+                      for (const std::string& execute : config.execute)
+                        for (int seed : family.seeds)
+                          for (int rep = 1; rep <= config.repetitions; ++rep) {
+                            RunSpec run;
+                            run.kind = family.kind;
+                            run.objects = n;
+                            run.seed = seed;
+                            run.exit = exit;
+                            run.size = size;
+                            run.obstacles = obstacles;
+                            run.exit_count = exit_count;
+                            run.robots = k;
+                            run.planner = planner.name;
+                            run.label = planner.label;
+                            run.options = planner.options;
+                            run.lookahead = lookahead;
+                            run.separation = separation;
+                            run.execute = execute;
+                            run.rep = rep;
+                            add(std::move(run));
+                          }
   return grid;
 }
 
@@ -75,9 +93,19 @@ std::string sweepId(const std::vector<RunSpec>& grid) {
   return canonicalId(ids);
 }
 
+std::string roomSideText(double side) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, side).ptr;
+  return std::string(text, end);
+}
+
 std::string instanceStem(const RunSpec& run) {
-  return run.kind + "-n" + std::to_string(run.objects) + "-s" + std::to_string(run.seed) +
-         (run.exit == "wide" ? "-wide" : "");
+  std::string stem = run.kind + "-n" + std::to_string(run.objects) + "-s" + std::to_string(run.seed) +
+                     (run.exit == "wide" ? "-wide" : "");
+  if (run.size != 10) stem += "-w" + roomSideText(run.size);
+  if (run.obstacles != 0) stem += "-m" + std::to_string(run.obstacles);
+  if (run.exit_count != 1) stem += "-e" + std::to_string(run.exit_count);
+  return stem;
 }
 
 std::string Shard::label() const {

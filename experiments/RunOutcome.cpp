@@ -221,7 +221,7 @@ void applyExecutedValidation(RunVerdict& verdict, const ChildResult& validate, c
 nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const fs::path& instance,
                           const RunVerdict& verdict, const ChildResult& solve) {
   nlohmann::json line = {{"sweep", sweep_id}, {"run", run.id}};
-  line.update(runParameters(run));
+  line.update(runColumns(run));
   line["instance"] = instance.string();
   line["status"] = toString(verdict.status);
   const nlohmann::json& plan = verdict.plan;

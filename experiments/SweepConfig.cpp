@@ -14,14 +14,46 @@ namespace mrcr::runner {
 namespace fs = std::filesystem;
 namespace {
 
+// One integer or an integer list (JsonFields::integerList): a room dimension is often fixed.
+std::vector<int> integers(const JsonFields& f, int min, int max) {
+  return f.json().is_number() ? std::vector<int>{f.asInteger(min, max)} : f.integerList(min, max);
+}
+
+// Room sides in m: one number or a non-empty list of distinct numbers in [4, 1000], the range
+// `mrcr generate --size` accepts (tools/cli/cmd_generate.cpp), so that no generation is refused.
+std::vector<double> roomSizes(const JsonFields& f) {
+  constexpr double kMin = 4, kMax = 1000;
+  auto one = [&](const JsonFields& v) {
+    const double side = v.asNumber(0, kMax);
+    if (side < kMin) v.fail("expected a room side in [4, 1000] m, got " + JsonFields::shown(v.json()));
+    return side;
+  };
+  if (f.json().is_number()) return {one(f)};
+  std::vector<double> out;
+  for (const JsonFields& v : f.elements()) {
+    out.push_back(one(v));
+    if (std::count(out.begin(), out.end(), out.back()) > 1) v.fail("listed twice");
+  }
+  return out;
+}
+
 FamilySpec parseFamily(const JsonFields& f) {
-  f.rejectUnknown({"kind", "objects", "seeds", "exit"});
+  f.rejectUnknown({"kind", "objects", "seeds", "exit", "size", "obstacles", "exit_count"});
   FamilySpec family;
   family.kind = f.field("kind").choice({"cluttered", "scattered", "pile"});
   family.objects = f.field("objects").integerList(1);  // as `mrcr generate --objects`
   family.seeds = f.field("seeds").integerList(0);
   family.exits = f.has("exit") ? f.field("exit").choices({"narrow", "wide"})
                                : std::vector<std::string>{"narrow"};
+  if (auto s = f.optional("size")) family.sizes = roomSizes(*s);
+  if (auto m = f.optional("obstacles")) family.obstacles = integers(*m, 0, 256);  // as `generate --obstacles`
+  if (auto e = f.optional("exit_count")) {
+    family.exit_counts = integers(*e, 1, 8);  // as `generate --exits` (up to 8 exits on the walls)
+    // The one place that knows this build's generator makes rooms of one exit only: delete this
+    // check once `mrcr generate --exits N` exists (InstanceSource.cpp already passes it on).
+    for (int count : family.exit_counts)
+      if (count != 1) e->fail("this build's generator supports only 1 exit");
+  }
   return family;
 }
 
@@ -124,7 +156,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
   constexpr double kMaxRuns = 10'000'000;
   double instances = 0, settings = 0;
   for (const FamilySpec& f : config.families)
-    instances += double(f.objects.size()) * double(f.seeds.size()) * double(f.exits.size());
+    instances += double(f.objects.size()) * double(f.seeds.size()) * double(f.exits.size()) *
+                 double(f.sizes.size() * f.obstacles.size() * f.exit_counts.size());
   for (const PlannerSpec& p : config.planners) settings += double(p.lookahead.size());
   if (const double runs = instances * settings * double(config.robots.size()) *
                            double(config.separation.size() * config.execute.size()) * config.repetitions; runs > kMaxRuns)

@@ -11,13 +11,18 @@
 
 namespace mrcr::runner {
 
-// Instances of one generator kind: every (exit, n, seed) combination. Such an instance is read
-// from the bundled directory when it is there, otherwise generated (InstanceSource.hpp).
+// Instances of one generator kind: every (room size, obstacles, exit count, exit width, n, seed)
+// combination. Such an instance is read from the bundled directory when it is there, otherwise
+// generated (InstanceSource.hpp). The room dimensions are `mrcr generate`'s options of the same
+// meaning; their defaults are the generator's, so a config without them is the paper's room.
 struct FamilySpec {
   std::string kind;                 // "cluttered" | "scattered" (the paper's Fig. 7) | "pile" (earlier releases' cluttered)
   std::vector<int> objects;         // n values
   std::vector<int> seeds;
-  std::vector<std::string> exits;   // "narrow" | "wide" (MODEL.md, defaults of the generator)
+  std::vector<std::string> exits;   // key "exit": the exit WIDTH, "narrow" | "wide" (MODEL.md, defaults of the generator)
+  std::vector<double> sizes = {10};     // key "size": side of the square room in m (`generate --size`)
+  std::vector<int> obstacles = {0};     // key "obstacles": static obstacles M (`generate --obstacles`)
+  std::vector<int> exit_counts = {1};   // key "exit_count": exits E on the walls (`generate --exits`)
 };
 
 struct PlannerSpec {

@@ -52,6 +52,19 @@ def load(paths):
     if "execute" in frame:
         frame["label"] = frame["label"] + frame["execute"].map(
             lambda e: f" +{e}" if isinstance(e, str) and e != "none" else "")
+    # A room that is not the generator's default is its own family (as in `mrcr report`:
+    # "cluttered w20 m8 e2"); results from before these dimensions have none of the columns.
+    def room_suffix(row):
+        suffix = ""
+        size = row.get("size")
+        if isinstance(size, (int, float)) and size == size and size != 10:
+            suffix += f" w{size:g}"
+        for key, default, tag in (("obstacles", 0, "m"), ("exit_count", 1, "e")):
+            value = row.get(key)
+            if isinstance(value, (int, float)) and value == value and value != default:
+                suffix += f" {tag}{int(value)}"
+        return suffix
+    frame["kind"] = frame["kind"] + frame.apply(room_suffix, axis=1)
     # The planner's own computation time when it reported one (as `mrcr report` does).
     frame["seconds"] = [
         s.get("wall_s", w) if isinstance(s, dict) else w for s, w in zip(frame["stats"], frame["wall_s"])

@@ -45,7 +45,7 @@ PlannerCheck plannerCheck() {
 int listRuns(const std::vector<RunSpec>& runs) {
   for (const RunSpec& run : runs) {
     nlohmann::json line = {{"run", run.id}, {"index", run.index}};
-    line.update(runParameters(run));
+    line.update(runColumns(run));
     std::cout << line.dump() << "\n";
   }
   return 0;
