@@ -117,7 +117,7 @@ TEST_CASE("room dimension mistakes are one line naming the file and field", "[sw
 TEST_CASE("the scaling configs expand; their exit counts wait for the generator's --exits", "[sweep]") {
   const std::map<std::string, std::pair<std::size_t, std::size_t>> runs = {
       // (runs, runs with one exit only)
-      {"scaling", {(3 * 2 * 4 + 2 * 2 * 4 + 1 * 2 * 4 + 1) * 4 * 2, (3 * 2 + 2 * 2 + 1 * 2 + 1) * 4 * 2}},
+      {"scaling", {(3 * 2 * 4 + 2 * 2 * 4 + 2 * 2 * 4 + 1) * 4, (3 * 2 + 2 * 2 + 2 * 2 + 1) * 4}},
       {"scaling-cluster", {7 * 10 * 3 * 4 * 6 * 3, 7 * 10 * 3 * 6 * 3}}};
   for (const auto& [name, count] : runs) {
     INFO(name);
