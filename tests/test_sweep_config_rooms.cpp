@@ -129,11 +129,19 @@ TEST_CASE("the scaling configs expand; their exit counts wait for the generator'
       if (family.contains("exit_count")) exit_counts = std::max(exit_counts, family["exit_count"].size());
     }
     CHECK(exit_counts == 4);  // 1 to 4 exits
+    // CHECK would catch the exception itself: the grid is expanded outside it.
+    std::string refused;
+    std::size_t size = 0;
     try {
-      CHECK(expandGrid(parseSweepConfig(document, path, base, nullptr)).size() == count.first);
+      size = expandGrid(parseSweepConfig(document, path, base, nullptr)).size();
     } catch (const mrcr::InputError& e) {
+      refused = e.what();
+    }
+    if (refused.empty()) {
+      CHECK(size == count.first);
+    } else {
       // The gate of SweepConfig.cpp (parseFamily) while the generator makes one exit only.
-      CHECK(std::string(e.what()).find("exit_count: this build's generator supports only 1 exit") != std::string::npos);
+      CHECK(refused.find("exit_count: this build's generator supports only 1 exit") != std::string::npos);
     }
     for (json& family : document["families"]) family.erase("exit_count");
     const SweepConfig one_exit = parseSweepConfig(document, path, base, nullptr);
