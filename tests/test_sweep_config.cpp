@@ -91,7 +91,7 @@ TEST_CASE("config mistakes name the file and the key", "[sweep]") {
 
   j = validConfig();
   j["families"][0]["seedz"] = j["families"][0]["seeds"];
-  CHECK(errorOf(j) == "t.json: families[0].seedz: unknown field (known here: kind, objects, seeds, exit)");
+  CHECK(errorOf(j) == "t.json: families[0].seedz: unknown field (known here: kind, objects, seeds, exit, size, obstacles, exit_count)");
 
   j = validConfig();
   j.erase("robots");
