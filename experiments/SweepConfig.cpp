@@ -47,13 +47,8 @@ FamilySpec parseFamily(const JsonFields& f) {
                                : std::vector<std::string>{"narrow"};
   if (auto s = f.optional("size")) family.sizes = roomSizes(*s);
   if (auto m = f.optional("obstacles")) family.obstacles = integers(*m, 0, 256);  // as `generate --obstacles`
-  if (auto e = f.optional("exit_count")) {
+  if (auto e = f.optional("exit_count"))
     family.exit_counts = integers(*e, 1, 8);  // as `generate --exits` (up to 8 exits on the walls)
-    // The one place that knows this build's generator makes rooms of one exit only: delete this
-    // check once `mrcr generate --exits N` exists (InstanceSource.cpp already passes it on).
-    for (int count : family.exit_counts)
-      if (count != 1) e->fail("this build's generator supports only 1 exit");
-  }
   return family;
 }
 

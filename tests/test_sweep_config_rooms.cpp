@@ -106,15 +106,14 @@ TEST_CASE("room dimension mistakes are one line naming the file and field", "[sw
   CHECK(with("obstacles", -1).rfind("rooms.json: families[0].obstacles: ", 0) == 0);
   CHECK(with("obstacles", json::array({1, "two"})).rfind("rooms.json: families[0].obstacles[1]: ", 0) == 0);
   CHECK(with("exit_count", 0).rfind("rooms.json: families[0].exit_count: ", 0) == 0);
-  CHECK(with("exit_count", json::array({1, 2})) ==
-        "rooms.json: families[0].exit_count: this build's generator supports only 1 exit");
+  CHECK(with("exit_count", json::array({1, 9})).rfind("rooms.json: families[0].exit_count[1]: ", 0) == 0);
   // `exit` stays the width; a misspelt count is an unknown field, not a silent default.
   CHECK(with("exits", 2).rfind("rooms.json: families[0].exits: unknown field", 0) == 0);
-  for (const std::string& message : {with("size", 3), with("exit_count", 2), with("exits", 2)})
+  for (const std::string& message : {with("size", 3), with("exit_count", 9), with("exits", 2)})
     CHECK(message.find('\n') == std::string::npos);
 }
 
-TEST_CASE("the scaling configs expand; their exit counts wait for the generator's --exits", "[sweep]") {
+TEST_CASE("the scaling configs expand, 1 to 4 exits", "[sweep]") {
   const std::map<std::string, std::pair<std::size_t, std::size_t>> runs = {
       // (runs, runs with one exit only)
       {"scaling", {(3 * 2 * 4 + 2 * 2 * 4 + 2 * 2 * 4 + 1) * 4, (3 * 2 + 2 * 2 + 2 * 2 + 1) * 4}},
@@ -129,20 +128,7 @@ TEST_CASE("the scaling configs expand; their exit counts wait for the generator'
       if (family.contains("exit_count")) exit_counts = std::max(exit_counts, family["exit_count"].size());
     }
     CHECK(exit_counts == 4);  // 1 to 4 exits
-    // CHECK would catch the exception itself: the grid is expanded outside it.
-    std::string refused;
-    std::size_t size = 0;
-    try {
-      size = expandGrid(parseSweepConfig(document, path, base, nullptr)).size();
-    } catch (const mrcr::InputError& e) {
-      refused = e.what();
-    }
-    if (refused.empty()) {
-      CHECK(size == count.first);
-    } else {
-      // The gate of SweepConfig.cpp (parseFamily) while the generator makes one exit only.
-      CHECK(refused.find("exit_count: this build's generator supports only 1 exit") != std::string::npos);
-    }
+    CHECK(expandGrid(parseSweepConfig(document, path, base, nullptr)).size() == count.first);
     for (json& family : document["families"]) family.erase("exit_count");
     const SweepConfig one_exit = parseSweepConfig(document, path, base, nullptr);
     CHECK(one_exit.name == name);

@@ -102,8 +102,8 @@ std::string generatedInstanceName(const GeneratorOptions& options) {
          std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
          (options.exit == ExitWidth::Wide ? "-wide" : "") +
          (options.size != 10 ? "-w" + formatSize(options.size) : std::string()) +
-         (options.exits != 1 ? "-e" + std::to_string(options.exits) : std::string()) +
-         (options.obstacles > 0 ? "-m" + std::to_string(options.obstacles) : std::string());
+         (options.obstacles > 0 ? "-m" + std::to_string(options.obstacles) : std::string()) +
+         (options.exits != 1 ? "-e" + std::to_string(options.exits) : std::string());
 }
 
 GeneratedInstance generateInstance(const GeneratorOptions& options) {

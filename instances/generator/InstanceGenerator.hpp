@@ -55,8 +55,8 @@ Exit exitPlacement(int e, double width, double height, ExitWidth kind);
 LayoutKind layoutKindFromString(const std::string& s);
 ExitWidth exitWidthFromString(const std::string& s);
 
-// "cluttered-n12-s3", plus "-wide" for the wide exit, "-w30" for a 30 m room, "-e4" for 4 exits
-// and "-m4" for four static obstacles; "pile-n12-s3" for
+// "cluttered-n12-s3", plus "-wide" for the wide exit, "-w30" for a 30 m room, "-m4" for four
+// static obstacles and "-e4" for 4 exits (the sweeps' file names, RunGrid.cpp); "pile-n12-s3" for
 // kind pile (whose rooms equal those that earlier releases named "cluttered-n12-s3", name aside).
 std::string layoutKindName(LayoutKind kind);
 std::string generatedInstanceName(const GeneratorOptions& options);
