@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-SweepConfig parse(const json& j) {
+SweepConfig parseRoomsConfig(const json& j) {
   return parseSweepConfig(j, "rooms.json", ".", [](const std::string& name) { return name == "greedy"; });
 }
 
@@ -28,9 +28,9 @@ json withFamily(const json& family) {
   return json{{"families", json::array({family})}, {"robots", {2}}, {"planners", {"greedy"}}};
 }
 
-std::string errorOf(const json& family) {
+std::string roomsConfigError(const json& family) {
   try {
-    parse(withFamily(family));
+    parseRoomsConfig(withFamily(family));
   } catch (const mrcr::InputError& e) {
     return e.what();
   }
@@ -40,7 +40,7 @@ std::string errorOf(const json& family) {
 }  // namespace
 
 TEST_CASE("room size and obstacles are grid axes with their own ids and instance files", "[sweep]") {
-  const auto grid = expandGrid(parse(withFamily(json::parse(
+  const auto grid = expandGrid(parseRoomsConfig(withFamily(json::parse(
       R"({"kind": "scattered", "objects": [5], "seeds": [1, 2], "size": [10, 12.5], "obstacles": [0, 3]})"))));
   REQUIRE(grid.size() == 2 * 2 * 2);
   std::set<std::string> ids, stems;
@@ -66,8 +66,8 @@ TEST_CASE("default room dimensions leave run ids and instance stems as they were
   explicitDefaults["size"] = 10;
   explicitDefaults["obstacles"] = json::array({0});
   explicitDefaults["exit_count"] = 1;
-  const auto a = expandGrid(parse(withFamily(plain)));
-  const auto b = expandGrid(parse(withFamily(explicitDefaults)));
+  const auto a = expandGrid(parseRoomsConfig(withFamily(plain)));
+  const auto b = expandGrid(parseRoomsConfig(withFamily(explicitDefaults)));
   REQUIRE(a.size() == 1);
   REQUIRE(b.size() == 1);
   CHECK(a[0].id == b[0].id);
@@ -84,7 +84,7 @@ TEST_CASE("default room dimensions leave run ids and instance stems as they were
 }
 
 TEST_CASE("a room with obstacles is a different run than the same room without", "[sweep]") {
-  const auto grid = expandGrid(parse(withFamily(json::parse(
+  const auto grid = expandGrid(parseRoomsConfig(withFamily(json::parse(
       R"({"kind": "cluttered", "objects": [6], "seeds": [4], "obstacles": 2, "size": 14})"))));
   REQUIRE(grid.size() == 1);
   CHECK(runParameters(grid[0])["obstacles"] == 2);
@@ -97,7 +97,7 @@ TEST_CASE("room dimension mistakes are one line naming the file and field", "[sw
   auto with = [&](const char* key, const json& value) {
     json family = base;
     family[key] = value;
-    return errorOf(family);
+    return roomsConfigError(family);
   };
   CHECK(with("size", 3) == "rooms.json: families[0].size: expected a room side in [4, 1000] m, got 3");
   CHECK(with("size", json::array({12, 12})) == "rooms.json: families[0].size[1]: listed twice");
