@@ -13,8 +13,8 @@
 namespace mrcr::runner {
 
 struct SpawnedChild {
-  pid_t pid = -1;     // also the process group id: the child leads its own group
-  int pidfd = -1;     // readable once the child has exited
+  pid_t pid = -1;  // also the process group id: the child leads its own group
+  int pidfd = -1;  // readable once the child has exited
 };
 
 // Runs argv[0] (a path) with `argv`. The child leads a new process group, reads /dev/null,

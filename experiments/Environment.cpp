@@ -116,8 +116,7 @@ void recordSidecar(const fs::path& path, const SweepConfig& config, const Sideca
   sidecar["runs_total"] = info.runs_total;
   sidecar["runs_in_slice"] = info.runs_in_slice;
   sidecar["sessions"].push_back(currentEnvironment());
-  writeFileAtomically(path.string(),
-                      sidecar.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  writeFileAtomically(path.string(), sidecar.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace mrcr::runner

@@ -39,9 +39,12 @@ void prepareInstances(const std::vector<RunSpec>& runs, const InstanceSource& so
     fs::create_directories(source.generated_dir);
     const std::string stem = instanceStem(run);
     const fs::path log = source.generated_dir / (stem + ".generate.log");
-    std::vector<std::string> command = {source.solver, "generate", "--kind", run.kind, "--objects",
-                                        std::to_string(run.objects), "--seed", std::to_string(run.seed),
-                                        "--exit", run.exit, "-o", target.string()};
+    std::vector<std::string> command = {source.solver, "generate",
+                                        "--kind",      run.kind,
+                                        "--objects",   std::to_string(run.objects),
+                                        "--seed",      std::to_string(run.seed),
+                                        "--exit",      run.exit,
+                                        "-o",          target.string()};
     // Room dimensions only when not the generator's defaults: a generator without one of these
     // options still makes the plain rooms, and the file of a plain room stays the same bytes.
     if (run.size != 10) command.insert(command.end(), {"--size", roomSideText(run.size)});

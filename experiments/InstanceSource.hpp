@@ -14,7 +14,7 @@ namespace mrcr::runner {
 struct InstanceSource {
   std::optional<std::filesystem::path> bundled_dir;
   std::filesystem::path generated_dir;
-  std::string solver;          // the mrcr executable that runs `generate`
+  std::string solver;  // the mrcr executable that runs `generate`
 };
 
 // The file `run` reads: bundled if present, else its place in generated_dir.

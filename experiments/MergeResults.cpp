@@ -18,8 +18,7 @@ void writeAtomically(const fs::path& path, const std::string& text) {
 }
 
 // The shards' sidecars as one: the first one's config, every shard's sessions.
-std::optional<nlohmann::json> mergeSidecars(const std::vector<fs::path>& inputs,
-                                            const std::string& sweep_id) {
+std::optional<nlohmann::json> mergeSidecars(const std::vector<fs::path>& inputs, const std::string& sweep_id) {
   std::optional<nlohmann::json> merged;
   for (const fs::path& input : inputs) {
     const fs::path path = sidecarOf(input);
@@ -28,8 +27,8 @@ std::optional<nlohmann::json> mergeSidecars(const std::vector<fs::path>& inputs,
     if (!sidecar.is_object() || !sidecar.contains("sweep") || !sidecar["sweep"].is_string())
       throw InputError(path.string() + ": not a sweep sidecar (no \"sweep\" id)");
     if (sidecar.value("sweep", "") != sweep_id)
-      throw InputError(path.string() + ": belongs to sweep " + sidecar.value("sweep", "?") +
-                       ", the results to sweep " + sweep_id);
+      throw InputError(path.string() + ": belongs to sweep " + sidecar.value("sweep", "?") + ", the results to sweep " +
+                       sweep_id);
     if (!merged) {
       merged = sidecar;
       (*merged)["shard"] = nullptr;
@@ -56,8 +55,7 @@ MergeSummary mergeResults(const std::vector<fs::path>& inputs, const fs::path& o
   MergeSummary summary;
   std::map<std::string, std::pair<nlohmann::json, std::string>> by_run;  // run -> (line, where)
   for (const fs::path& input : inputs) {
-    if (fs::exists(out) && fs::equivalent(input, out))
-      throw InputError(input.string() + ": is also the output file");
+    if (fs::exists(out) && fs::equivalent(input, out)) throw InputError(input.string() + ": is also the output file");
     ResultFile file = readResultFile(input);
     if (file.torn_bytes > 0) summary.torn_files.push_back(input.string());
     std::size_t number = 0;
@@ -67,8 +65,8 @@ MergeSummary mergeResults(const std::vector<fs::path>& inputs, const fs::path& o
       const std::string sweep = line["sweep"];
       if (summary.sweep_id.empty()) summary.sweep_id = sweep;
       if (sweep != summary.sweep_id)
-        throw InputError(where + ": belongs to sweep " + sweep + ", the files before it to sweep " +
-                         summary.sweep_id + " (results of different sweeps cannot be merged)");
+        throw InputError(where + ": belongs to sweep " + sweep + ", the files before it to sweep " + summary.sweep_id +
+                         " (results of different sweeps cannot be merged)");
       const std::string run = line["run"];
       if (auto it = by_run.find(run); it != by_run.end())
         throw InputError(where + ": run " + run + " is also in " + it->second.second);

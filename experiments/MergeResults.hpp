@@ -13,13 +13,12 @@ namespace mrcr::runner {
 struct MergeSummary {
   std::string sweep_id;
   std::size_t runs = 0;
-  std::optional<std::size_t> runs_total;   // from the sidecars, when they are there
-  std::vector<std::string> torn_files;     // inputs whose torn last line was left out
+  std::optional<std::size_t> runs_total;  // from the sidecars, when they are there
+  std::vector<std::string> torn_files;    // inputs whose torn last line was left out
 };
 
 // Throws InputError naming the file and line of the first conflict. Writes `out` atomically.
-MergeSummary mergeResults(const std::vector<std::filesystem::path>& inputs,
-                          const std::filesystem::path& out);
+MergeSummary mergeResults(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out);
 
 // "<dir>/<stem>.sweep.json" for "<dir>/<stem>.jsonl".
 std::filesystem::path sidecarOf(const std::filesystem::path& results);

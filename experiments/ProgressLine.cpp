@@ -8,15 +8,17 @@
 namespace mrcr::runner {
 
 ProgressLine::ProgressLine(std::string name, std::size_t total, std::size_t already_done)
-    : name_(std::move(name)), total_(total), already_done_(already_done),
-      enabled_(::isatty(STDERR_FILENO) == 1) {}
+    : name_(std::move(name)), total_(total), already_done_(already_done), enabled_(::isatty(STDERR_FILENO) == 1) {}
 
 std::string ProgressLine::duration(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   char text[32];
-  if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(text, sizeof text, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60)
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%lds", s);
   return text;
 }
 
@@ -35,8 +37,8 @@ void ProgressLine::update(std::size_t done, std::size_t failures, std::size_t ru
     left.assign(1, '~');
     left += duration(elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done));
   }
-  std::fprintf(stderr, "\r\033[K%s: %zu/%zu runs, %zu failed, %zu running, %s elapsed, %s left",
-               name_.c_str(), done, total_, failures, running, duration(elapsed).c_str(), left.c_str());
+  std::fprintf(stderr, "\r\033[K%s: %zu/%zu runs, %zu failed, %zu running, %s elapsed, %s left", name_.c_str(), done,
+               total_, failures, running, duration(elapsed).c_str(), left.c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

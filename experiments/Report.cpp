@@ -35,8 +35,12 @@ std::string roomSuffix(const nlohmann::json& line) {
 ReportCell cellOf(const nlohmann::json& line) {
   // A planner setting's label (PlannerSpec::label) names its lines; plain runs have none.
   const std::string planner = line.value("label", line.value("planner", "?")) + settingSuffix(line);
-  return {line.value("kind", "?") + roomSuffix(line), line.value("exit", "?"), planner,
-          line.value("lookahead", true), line.value("robots", 0), line.value("objects", 0)};
+  return {line.value("kind", "?") + roomSuffix(line),
+          line.value("exit", "?"),
+          planner,
+          line.value("lookahead", true),
+          line.value("robots", 0),
+          line.value("objects", 0)};
 }
 
 std::string otherStatuses(const std::map<std::string, int>& counts) {
@@ -50,9 +54,7 @@ bool solvedWithMakespan(const nlohmann::json& line) {
   return line.value("status", "") == "solved" && line["makespan"].is_number();
 }
 
-bool isNumber(const nlohmann::json& line, const char* key) {
-  return line.contains(key) && line[key].is_number();
-}
+bool isNumber(const nlohmann::json& line, const char* key) { return line.contains(key) && line[key].is_number(); }
 
 }  // namespace
 
@@ -100,8 +102,8 @@ ReportTables reportTables(const std::vector<nlohmann::json>& lines) {
     if (!solvedWithMakespan(line)) continue;
     if (line["ratio"].is_number()) s.ratios.push_back(line["ratio"].get<double>());
     s.seconds.push_back(computationSeconds(line));
-    paired[{c.kind, c.exit, c.planner, c.lookahead, c.objects, line.value("seed", 0), line.value("rep", 1)}]
-          [c.robots] = line["makespan"].get<double>();
+    paired[{c.kind, c.exit, c.planner, c.lookahead, c.objects, line.value("seed", 0), line.value("rep", 1)}][c.robots] =
+        line["makespan"].get<double>();
   }
   ReportTables tables;
   for (auto& [c, row] : cells) tables.rows.push_back(std::move(row));
@@ -113,8 +115,7 @@ ReportTables reportTables(const std::vector<nlohmann::json>& lines) {
     if (one == by_k.end()) continue;
     for (const auto& [k, makespan] : by_k)
       if (k != 1 && makespan > 0)
-        speedups[{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), k,
-                  std::get<4>(key)}]
+        speedups[{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), k, std::get<4>(key)}]
             .push_back(one->second / makespan);
   }
   for (auto& [c, values] : speedups) tables.speedups.push_back({c, std::move(values)});
@@ -129,25 +130,24 @@ std::string markdownReport(const std::vector<nlohmann::json>& lines) {
       "|---|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const ReportRow& s : tables.rows) {
     const ReportCell& c = s.cell;
-    out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") +
-           " | " + std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " +
-           std::to_string(s.runs) + " | " + std::to_string(s.solved()) + " | " +
-           meanAndSpread(s.ratios, "%.3f ± %.3f") + " | " + meanAndSpread(s.seconds, "%.3g ± %.2g") +
-           " | " + otherStatuses(s.statuses) + " |\n";
+    out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") + " | " +
+           std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " + std::to_string(s.runs) + " | " +
+           std::to_string(s.solved()) + " | " + meanAndSpread(s.ratios, "%.3f ± %.3f") + " | " +
+           meanAndSpread(s.seconds, "%.3g ± %.2g") + " | " + otherStatuses(s.statuses) + " |\n";
   }
   out += executionTable(lines);
   if (!tables.speedups.empty()) {
-    out += "\nSpeed-up over one robot (makespan with k = 1 / makespan with k, same instances):\n\n"
-           "| kind | exit | planner | lookahead | k | n | pairs | speed-up (mean ± sd) |\n"
-           "|---|---|---|---|---:|---:|---:|---:|\n";
+    out +=
+        "\nSpeed-up over one robot (makespan with k = 1 / makespan with k, same instances):\n\n"
+        "| kind | exit | planner | lookahead | k | n | pairs | speed-up (mean ± sd) |\n"
+        "|---|---|---|---|---:|---:|---:|---:|\n";
     for (const auto& [c, values] : tables.speedups)
-      out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") +
-             " | " + std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " +
-             std::to_string(values.size()) + " | " + meanAndSpread(values, "%.2f ± %.2f") + " |\n";
+      out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") + " | " +
+             std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " + std::to_string(values.size()) +
+             " | " + meanAndSpread(values, "%.2f ± %.2f") + " |\n";
   }
   return out;
 }
-
 
 std::string executionTable(const std::vector<nlohmann::json>& lines) {
   struct Stats {
@@ -179,9 +179,9 @@ std::string executionTable(const std::vector<nlohmann::json>& lines) {
   for (const auto& [c, s] : cells)
     out += "| " + c.kind + " | " + c.exit + " | " + c.planner + " | " + (c.lookahead ? "on" : "off") + " | " +
            std::to_string(c.robots) + " | " + std::to_string(c.objects) + " | " + std::to_string(s.planned.size()) +
-           " | " + meanAndSpread(s.planned, "%.1f ± %.1f") + " | " + meanAndSpread(s.executed, "%.1f ± %.1f") +
-           " | " + meanAndSpread(s.slowdown, "%.3f ± %.3f") + " | " + meanAndSpread(s.separation, "%.3f ± %.3f") +
-           " | " + meanAndSpread(s.stalls, "%.1f ± %.1f") + " | " + std::to_string(s.retimed) + " |\n";
+           " | " + meanAndSpread(s.planned, "%.1f ± %.1f") + " | " + meanAndSpread(s.executed, "%.1f ± %.1f") + " | " +
+           meanAndSpread(s.slowdown, "%.3f ± %.3f") + " | " + meanAndSpread(s.separation, "%.3f ± %.3f") + " | " +
+           meanAndSpread(s.stalls, "%.1f ± %.1f") + " | " + std::to_string(s.retimed) + " |\n";
   return out;
 }
 

@@ -42,8 +42,8 @@ struct SpeedupRow {
 };
 
 struct ReportTables {
-  std::vector<ReportRow> rows;         // in ReportCell order
-  std::vector<SpeedupRow> speedups;    // empty when k = 1 was not run
+  std::vector<ReportRow> rows;       // in ReportCell order
+  std::vector<SpeedupRow> speedups;  // empty when k = 1 was not run
 };
 
 ReportTables reportTables(const std::vector<nlohmann::json>& lines);

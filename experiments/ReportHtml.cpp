@@ -25,7 +25,6 @@ th { background: #f2f2f2; } pre { background: #f6f6f6; padding: 8px; font-size: 
 .figures { display: flex; flex-wrap: wrap; gap: 12px; } figure { margin: 0; }
 )css";
 
-
 std::string cellText(const std::string& s, bool numeric = false) {
   return std::string(numeric ? "<td class=\"n\">" : "<td>") + escapeXml(s) + "</td>";
 }
@@ -84,9 +83,10 @@ std::string sourcesSection(const std::vector<ReportSource>& sources) {
 }
 
 std::string tablesSection(const ReportTables& t) {
-  std::string out = "<h2 id=\"tables\">Runs per cell</h2>\n<table><tr><th>kind</th><th>exit</th><th>planner</th><th>lookahead</th>"
-                    "<th>k</th><th>n</th><th>runs</th><th>solved</th><th>ratio (mean ± sd)</th>"
-                    "<th>time s (mean ± sd)</th><th>other statuses</th></tr>\n";
+  std::string out =
+      "<h2 id=\"tables\">Runs per cell</h2>\n<table><tr><th>kind</th><th>exit</th><th>planner</th><th>lookahead</th>"
+      "<th>k</th><th>n</th><th>runs</th><th>solved</th><th>ratio (mean ± sd)</th>"
+      "<th>time s (mean ± sd)</th><th>other statuses</th></tr>\n";
   for (const ReportRow& r : t.rows) {
     std::string others;
     for (const auto& [status, count] : r.statuses)
@@ -96,19 +96,21 @@ std::string tablesSection(const ReportTables& t) {
            cellText(std::to_string(c.robots), true) + cellText(std::to_string(c.objects), true) +
            cellText(std::to_string(r.runs), true) + cellText(std::to_string(r.solved()), true) +
            cellText(meanAndSpread(r.ratios, "%.3f ± %.3f"), true) +
-           cellText(meanAndSpread(r.seconds, "%.3g ± %.2g"), true) + cellText(others.empty() ? "-" : others) + "</tr>\n";
+           cellText(meanAndSpread(r.seconds, "%.3g ± %.2g"), true) + cellText(others.empty() ? "-" : others) +
+           "</tr>\n";
   }
   out += "</table>\n";
   if (t.speedups.empty()) return out;
-  out += "<h2>Speed-up over one robot</h2>\n<p>makespan with k = 1 / makespan with k, on the same instances</p>\n"
-         "<table><tr><th>kind</th><th>exit</th><th>planner</th><th>lookahead</th><th>k</th><th>n</th>"
-         "<th>pairs</th><th>speed-up (mean ± sd)</th></tr>\n";
+  out +=
+      "<h2>Speed-up over one robot</h2>\n<p>makespan with k = 1 / makespan with k, on the same instances</p>\n"
+      "<table><tr><th>kind</th><th>exit</th><th>planner</th><th>lookahead</th><th>k</th><th>n</th>"
+      "<th>pairs</th><th>speed-up (mean ± sd)</th></tr>\n";
   for (const SpeedupRow& s : t.speedups) {
     const ReportCell& c = s.cell;
     out += "<tr>" + cellText(c.kind) + cellText(c.exit) + cellText(c.planner) + cellText(c.lookahead ? "on" : "off") +
            cellText(std::to_string(c.robots), true) + cellText(std::to_string(c.objects), true) +
-           cellText(std::to_string(s.speedups.size()), true) + cellText(meanAndSpread(s.speedups, "%.2f ± %.2f"), true) +
-           "</tr>\n";
+           cellText(std::to_string(s.speedups.size()), true) +
+           cellText(meanAndSpread(s.speedups, "%.2f ± %.2f"), true) + "</tr>\n";
   }
   return out + "</table>\n";
 }
@@ -127,10 +129,18 @@ std::string figuresSection(const ReportTables& t) {
   std::string out = "<h2 id=\"figures\">Figures</h2>\n<div class=\"figures\">\n";
   for (const auto& [group, bySeries] : groups) {
     const auto& [kind, exit, k] = group;
-    Chart ratio{kind + ", " + exit + " exit, k = " + std::to_string(k) + ": makespan / T1", "n (objects)",
-                "optimality ratio", false, false, {}};
-    Chart time{kind + ", " + exit + " exit, k = " + std::to_string(k) + ": computation time", "n (objects)",
-               "time (s)", true, false, {}};
+    Chart ratio{kind + ", " + exit + " exit, k = " + std::to_string(k) + ": makespan / T1",
+                "n (objects)",
+                "optimality ratio",
+                false,
+                false,
+                {}};
+    Chart time{kind + ", " + exit + " exit, k = " + std::to_string(k) + ": computation time",
+               "n (objects)",
+               "time (s)",
+               true,
+               false,
+               {}};
     for (const auto& [series, rows] : bySeries) {
       const std::string name = series.first + (series.second ? "" : " (no lookahead)");
       const std::string colour = seriesColour(colourOf[series.first]);
@@ -182,8 +192,8 @@ bool hasExecutedMakespan(const nlohmann::json& line, double& makespan) {
     makespan = it->get<double>();
     return true;
   }
-  if (const auto it = line.find("executed"); it != line.end() && it->is_object() && it->contains("makespan") &&
-                                             (*it)["makespan"].is_number()) {
+  if (const auto it = line.find("executed");
+      it != line.end() && it->is_object() && it->contains("makespan") && (*it)["makespan"].is_number()) {
     makespan = (*it)["makespan"].get<double>();
     return true;
   }
@@ -199,8 +209,9 @@ std::string htmlReport(const std::vector<nlohmann::json>& lines, const std::vect
          "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" + escapeXml(title) + "</h1>\n<p>" +
          std::to_string(lines.size()) +
          " runs. Ratio = makespan / T1, the single-robot optimum (paper Sec. V); mean ± sample sd over the solved "
-         "runs.</p>\n" + sourcesSection(sources) + figuresSection(tables) + executedSection(lines) +
-         tablesSection(tables) + "</body>\n</html>\n";
+         "runs.</p>\n" +
+         sourcesSection(sources) + figuresSection(tables) + executedSection(lines) + tablesSection(tables) +
+         "</body>\n</html>\n";
 }
 
 }  // namespace mrcr::runner

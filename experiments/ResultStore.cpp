@@ -59,13 +59,12 @@ ResultFile readResultFile(const fs::path& path) {
       file.torn_bytes = text.size() - start;
       break;
     }
-    if (!line.is_object() || !line.contains("run") || !line["run"].is_string() ||
-        !line.contains("sweep") || !line["sweep"].is_string())
+    if (!line.is_object() || !line.contains("run") || !line["run"].is_string() || !line.contains("sweep") ||
+        !line["sweep"].is_string())
       throw InputError(where + ": not a result line (no \"run\" and \"sweep\" ids)");
     const std::string run = line["run"];
     if (auto [it, fresh] = line_of_run.emplace(run, number); !fresh)
-      throw InputError(where + ": run " + run + " is already recorded at line " +
-                       std::to_string(it->second));
+      throw InputError(where + ": run " + run + " is already recorded at line " + std::to_string(it->second));
     file.lines.push_back(std::move(line));
     start = end + 1;
     file.valid_bytes = start;
@@ -73,8 +72,7 @@ ResultFile readResultFile(const fs::path& path) {
   return file;
 }
 
-ResultStore::ResultStore(const fs::path& path, const std::string& sweep_id)
-    : path_(path), sweep_id_(sweep_id) {
+ResultStore::ResultStore(const fs::path& path, const std::string& sweep_id) : path_(path), sweep_id_(sweep_id) {
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throwIoErrno("cannot open " + path.string());

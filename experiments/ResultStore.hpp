@@ -17,7 +17,7 @@ namespace mrcr::runner {
 // without "run"/"sweep" or a run recorded twice is an InputError naming the file and line.
 struct ResultFile {
   std::vector<nlohmann::json> lines;
-  std::size_t valid_bytes = 0;   // the file's length up to the end of the last complete line
+  std::size_t valid_bytes = 0;  // the file's length up to the end of the last complete line
   std::size_t torn_bytes = 0;
 };
 ResultFile readResultFile(const std::filesystem::path& path);

@@ -11,11 +11,9 @@
 namespace mrcr::runner {
 
 nlohmann::json runParameters(const RunSpec& run) {
-  nlohmann::json p = {{"kind", run.kind},           {"objects", run.objects},
-                      {"seed", run.seed},           {"exit", run.exit},
-                      {"robots", run.robots},       {"planner", run.planner},
-                      {"lookahead", run.lookahead}, {"threads", run.threads},
-                      {"rep", run.rep}};
+  nlohmann::json p = {{"kind", run.kind},           {"objects", run.objects}, {"seed", run.seed},
+                      {"exit", run.exit},           {"robots", run.robots},   {"planner", run.planner},
+                      {"lookahead", run.lookahead}, {"threads", run.threads}, {"rep", run.rep}};
   p["time_limit_s"] = run.time_limit_s ? nlohmann::json(*run.time_limit_s) : nlohmann::json();
   p["memory_limit_mb"] = run.memory_limit_mb ? nlohmann::json(*run.memory_limit_mb) : nlohmann::json();
   // Only when used, so that adding these keys did not change the ids of plain runs (a resumed
@@ -108,9 +106,7 @@ std::string instanceStem(const RunSpec& run) {
   return stem;
 }
 
-std::string Shard::label() const {
-  return "shard-" + std::to_string(index) + "-of-" + std::to_string(count);
-}
+std::string Shard::label() const { return "shard-" + std::to_string(index) + "-of-" + std::to_string(count); }
 
 Shard parseShard(const std::string& text) {
   const auto slash = text.find('/');

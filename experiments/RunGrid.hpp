@@ -15,23 +15,23 @@ struct RunSpec {
   std::string kind;
   int objects = 0;
   int seed = 0;
-  std::string exit;                 // exit width, "narrow" | "wide"
-  double size = 10;                 // room side in m (FamilySpec::sizes)
-  int obstacles = 0;                // FamilySpec::obstacles
-  int exit_count = 1;               // FamilySpec::exit_counts
+  std::string exit;    // exit width, "narrow" | "wide"
+  double size = 10;    // room side in m (FamilySpec::sizes)
+  int obstacles = 0;   // FamilySpec::obstacles
+  int exit_count = 1;  // FamilySpec::exit_counts
   int robots = 1;
   std::string planner;
-  std::string label;                // PlannerSpec::label
+  std::string label;  // PlannerSpec::label
   nlohmann::json options = nlohmann::json::object();
   bool lookahead = true;
-  bool separation = false;          // SweepConfig::separation
-  std::string execute = "none";     // SweepConfig::execute
+  bool separation = false;       // SweepConfig::separation
+  std::string execute = "none";  // SweepConfig::execute
   std::optional<double> time_limit_s;
   std::optional<int> memory_limit_mb;
   int threads = 1;
-  int rep = 1;                      // repetition, also the planner's --seed
-  std::size_t index = 0;            // position in the grid
-  std::string id;                   // canonicalId(runParameters(*this))
+  int rep = 1;            // repetition, also the planner's --seed
+  std::size_t index = 0;  // position in the grid
+  std::string id;         // canonicalId(runParameters(*this))
 };
 
 // The parameters that define a run, as they appear in every result line. Their canonical text
@@ -42,8 +42,8 @@ nlohmann::json runParameters(const RunSpec& run);
 // defaults, which runParameters leaves out: the columns of every result line and of `--list`.
 nlohmann::json runColumns(const RunSpec& run);
 
-// Expands families x sizes x obstacles x exit counts x exits x n x k x planners x lookahead x separation x execute x seeds x
-// repetitions, in that nesting order. Throws InputError when two grid points are the same run.
+// Expands families x sizes x obstacles x exit counts x exits x n x k x planners x lookahead x separation x execute x
+// seeds x repetitions, in that nesting order. Throws InputError when two grid points are the same run.
 std::vector<RunSpec> expandGrid(const SweepConfig& config);
 
 // Hash of the grid's run ids: two configs that expand to the same runs are the same sweep.
@@ -63,7 +63,7 @@ struct Shard {
   int index = 0;
   int count = 1;
   bool whole() const { return count == 1; }
-  std::string label() const;        // "shard-2-of-8"
+  std::string label() const;  // "shard-2-of-8"
 };
 Shard parseShard(const std::string& text);  // "I/N"; throws InputError
 std::vector<RunSpec> shardSlice(const std::vector<RunSpec>& grid, const Shard& shard);

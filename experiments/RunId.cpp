@@ -9,7 +9,7 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV offset basis
   for (unsigned char c : bytes) {
     hash ^= c;
-    hash *= 0x100000001b3ull;                  // FNV prime
+    hash *= 0x100000001b3ull;  // FNV prime
   }
   return hash;
 }

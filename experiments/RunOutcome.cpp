@@ -12,13 +12,13 @@ namespace mrcr::runner {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kExitOutOfMemory = 3;     // tools/cli/main.cpp: std::bad_alloc
-constexpr double kValidateLimitS = 600; // the validator is polynomial; this only catches a hang
+constexpr int kExitOutOfMemory = 3;      // tools/cli/main.cpp: std::bad_alloc
+constexpr double kValidateLimitS = 600;  // the validator is polynomial; this only catches a hang
 
 std::string describeEnd(const ChildResult& r, const std::string& what, const fs::path& log) {
-  std::string text = r.signal ? what + " killed by signal " + std::to_string(r.signal) + " (" +
-                                    ::strsignal(r.signal) + ")"
-                              : what + " exited with code " + std::to_string(r.exit_code);
+  std::string text = r.signal
+                         ? what + " killed by signal " + std::to_string(r.signal) + " (" + ::strsignal(r.signal) + ")"
+                         : what + " exited with code " + std::to_string(r.exit_code);
   if (const std::string line = logExcerpt(log); !line.empty()) text += ": " + line;
   return text;
 }
@@ -63,18 +63,30 @@ bool isFailure(RunStatus status) { return status == RunStatus::Crash || status =
 
 RunFiles runFiles(const fs::path& runs_dir, const RunSpec& run) {
   const fs::path dir = runs_dir / run.id;
-  return {dir,          dir / "plan.json",   dir / "solve.log",           dir / "validate.log",
-          dir / "executed.json", dir / "execute.log", dir / "validate-executed.log"};
+  return {dir,
+          dir / "plan.json",
+          dir / "solve.log",
+          dir / "validate.log",
+          dir / "executed.json",
+          dir / "execute.log",
+          dir / "validate-executed.log"};
 }
 
-std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& run,
-                                      const fs::path& instance, const RunFiles& files) {
-  std::vector<std::string> argv = {solver, "solve", instance.string(),
-                                   "--robots", std::to_string(run.robots),
-                                   "--planner", run.planner,
-                                   "--lookahead", run.lookahead ? "on" : "off",
-                                   "--threads", std::to_string(run.threads),
-                                   "--seed", std::to_string(run.rep)};
+std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& run, const fs::path& instance,
+                                      const RunFiles& files) {
+  std::vector<std::string> argv = {solver,
+                                   "solve",
+                                   instance.string(),
+                                   "--robots",
+                                   std::to_string(run.robots),
+                                   "--planner",
+                                   run.planner,
+                                   "--lookahead",
+                                   run.lookahead ? "on" : "off",
+                                   "--threads",
+                                   std::to_string(run.threads),
+                                   "--seed",
+                                   std::to_string(run.rep)};
   // Only when on, so that a solver without the option still runs the paper's model.
   if (run.separation) argv.insert(argv.end(), {"--separation", "on"});
   if (run.time_limit_s) {
@@ -97,8 +109,7 @@ ChildLimits solveLimits(const RunSpec& run, double grace_s) {
   return limits;
 }
 
-std::vector<std::string> validateCommand(const std::string& solver, const fs::path& instance,
-                                         const RunFiles& files) {
+std::vector<std::string> validateCommand(const std::string& solver, const fs::path& instance, const RunFiles& files) {
   return {solver, "sweep-validate", instance.string(), files.plan.string()};
 }
 
@@ -110,7 +121,7 @@ ChildLimits validateLimits(const RunSpec& run) {
 
 std::vector<std::string> executeCommand(const std::string& solver, const RunSpec& run, const fs::path& instance,
                                         const RunFiles& files) {
-  return {solver, "execute", instance.string(), files.plan.string(), "-o", files.executed.string(),
+  return {solver,     "execute",  instance.string(), files.plan.string(), "-o", files.executed.string(),
           "--method", run.execute};
 }
 
@@ -128,8 +139,8 @@ RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files, std::opti
   // its budget is out_of_memory even when it finished before the next poll.
   if (memory_bytes && solve.peak_rss_bytes > *memory_bytes && solve.stopped_by != StopReason::WallTime) {
     verdict.status = RunStatus::OutOfMemory;
-    verdict.error = "peak resident size " + std::to_string(solve.peak_rss_bytes >> 20) +
-                    " MiB over the budget of " + std::to_string(*memory_bytes >> 20) + " MiB";
+    verdict.error = "peak resident size " + std::to_string(solve.peak_rss_bytes >> 20) + " MiB over the budget of " +
+                    std::to_string(*memory_bytes >> 20) + " MiB";
     return verdict;
   }
   if (solve.stopped_by == StopReason::WallTime) {
@@ -152,8 +163,10 @@ RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files, std::opti
   }
   verdict.plan = *plan;
   const std::string status = (*plan)["status"];
-  if (status == "infeasible") verdict.status = RunStatus::Infeasible;
-  else if (status == "out_of_memory") verdict.status = RunStatus::OutOfMemory;
+  if (status == "infeasible")
+    verdict.status = RunStatus::Infeasible;
+  else if (status == "out_of_memory")
+    verdict.status = RunStatus::OutOfMemory;
   else if (status == "solved" || status == "timeout") {
     verdict.status = status == "solved" ? RunStatus::Solved : RunStatus::Timeout;
     verdict.needs_validation = true;
@@ -173,24 +186,22 @@ void applyValidation(RunVerdict& verdict, const ChildResult& validate, const Run
     return;
   }
   verdict.status = RunStatus::Crash;
-  verdict.error = validate.stopped_by == StopReason::None
-                      ? describeEnd(validate, "validator", files.validate_log)
-                      : std::string("validator stopped at its limits");
+  verdict.error = validate.stopped_by == StopReason::None ? describeEnd(validate, "validator", files.validate_log)
+                                                          : std::string("validator stopped at its limits");
 }
 
 void planExecution(RunVerdict& verdict, const RunSpec& run) {
   const bool checked = verdict.status == RunStatus::Solved || verdict.status == RunStatus::Timeout;
-  verdict.needs_execution = run.execute != "none" && checked && verdict.plan.is_object() &&
-                            verdict.plan["trips"].get<std::size_t>() > 0;
+  verdict.needs_execution =
+      run.execute != "none" && checked && verdict.plan.is_object() && verdict.plan["trips"].get<std::size_t>() > 0;
 }
 
 void applyExecution(RunVerdict& verdict, const ChildResult& execute, const RunFiles& files) {
   verdict.needs_execution = false;
   if (execute.stopped_by != StopReason::None || execute.signal != 0 || execute.exit_code != 0) {
     verdict.status = RunStatus::Crash;
-    verdict.error = execute.stopped_by != StopReason::None
-                        ? std::string("execute stopped at its limits")
-                        : describeEnd(execute, "execute", files.execute_log);
+    verdict.error = execute.stopped_by != StopReason::None ? std::string("execute stopped at its limits")
+                                                           : describeEnd(execute, "execute", files.execute_log);
     return;
   }
   std::string why;
@@ -235,8 +246,7 @@ nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const
   line["lower_bound"] = has_plan ? plan["lower_bound"] : nlohmann::json();
   line["T1"] = has_plan ? plan["single_robot_optimum"] : nlohmann::json();
   line["ratio"] = nlohmann::json();
-  if (has_makespan && line["T1"].is_number() && line["T1"].get<double>() > 0 &&
-      line["makespan"].is_number())
+  if (has_makespan && line["T1"].is_number() && line["T1"].get<double>() > 0 && line["makespan"].is_number())
     line["ratio"] = line["makespan"].get<double>() / line["T1"].get<double>();
   // Planned beside executed (docs/experiments.md "Results"): the plan's makespan, the executed
   // plan's, the smallest centre distance of two robots inside (the execution's when there is
@@ -250,12 +260,11 @@ nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const
   const bool executed = has_makespan && verdict.executed.is_object();
   line["planned_makespan"] = line["makespan"];
   line["executed_makespan"] = executed ? verdict.executed["makespan"] : nlohmann::json();
-  line["min_separation"] = executed ? field(verdict.executed, "execution", "min_separation")
-                                    : has_makespan ? field(plan, "separation", "min_separation")
-                                                   : nlohmann::json();
+  line["min_separation"] = executed       ? field(verdict.executed, "execution", "min_separation")
+                           : has_makespan ? field(plan, "separation", "min_separation")
+                                          : nlohmann::json();
   line["stalls"] = executed ? field(verdict.executed, "execution", "stalls") : nlohmann::json();
-  line["execution_resolution"] =
-      executed ? field(verdict.executed, "execution", "resolution") : nlohmann::json();
+  line["execution_resolution"] = executed ? field(verdict.executed, "execution", "resolution") : nlohmann::json();
   line["wall_s"] = solve.wall_s;
   line["peak_rss_mb"] = static_cast<double>(solve.peak_rss_bytes) / (1024.0 * 1024.0);
   line["exit_code"] = solve.signal ? nlohmann::json() : nlohmann::json(solve.exit_code);

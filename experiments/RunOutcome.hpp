@@ -38,25 +38,25 @@ std::vector<std::string> solveCommand(const std::string& solver, const RunSpec& 
 // The planner is told the limits and should stop by itself; the runner's SIGTERM comes one
 // grace after the time limit, for a planner that does not.
 ChildLimits solveLimits(const RunSpec& run, double grace_s);
-std::vector<std::string> validateCommand(const std::string& solver,
-                                         const std::filesystem::path& instance, const RunFiles& files);
+std::vector<std::string> validateCommand(const std::string& solver, const std::filesystem::path& instance,
+                                         const RunFiles& files);
 ChildLimits validateLimits(const RunSpec& run);
 // `mrcr execute INSTANCE PLAN -o EXECUTED --method METHOD`, then the executed plan's validation.
 std::vector<std::string> executeCommand(const std::string& solver, const RunSpec& run,
                                         const std::filesystem::path& instance, const RunFiles& files);
-std::vector<std::string> validateExecutedCommand(const std::string& solver,
-                                                 const std::filesystem::path& instance, const RunFiles& files);
+std::vector<std::string> validateExecutedCommand(const std::string& solver, const std::filesystem::path& instance,
+                                                 const RunFiles& files);
 ChildLimits executeLimits(const RunSpec& run, double grace_s);
 
 // What is known about a run once its solve process has ended.
 struct RunVerdict {
   RunStatus status = RunStatus::Crash;
-  bool needs_validation = false;       // status is provisional until the validator has spoken
-  std::optional<std::string> error;    // why it crashed / is invalid
-  nlohmann::json plan;                 // the plan's summary fields (no trips); null if none
-  bool needs_execution = false;        // valid, with trips, and the run executes its plans
+  bool needs_validation = false;     // status is provisional until the validator has spoken
+  std::optional<std::string> error;  // why it crashed / is invalid
+  nlohmann::json plan;               // the plan's summary fields (no trips); null if none
+  bool needs_execution = false;      // valid, with trips, and the run executes its plans
   bool needs_executed_validation = false;
-  nlohmann::json executed;             // the executed plan's summary fields; null if none
+  nlohmann::json executed;  // the executed plan's summary fields; null if none
 };
 // `memory_bytes`: the run's budget; a solve whose peak resident size passed it is out_of_memory.
 RunVerdict judgeSolve(const ChildResult& solve, const RunFiles& files,
@@ -68,8 +68,7 @@ void applyExecution(RunVerdict& verdict, const ChildResult& execute, const RunFi
 void applyExecutedValidation(RunVerdict& verdict, const ChildResult& validate, const RunFiles& files);
 
 // The JSON Lines record of a finished run (docs/experiments.md "Results").
-nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run,
-                          const std::filesystem::path& instance, const RunVerdict& verdict,
-                          const ChildResult& solve);
+nlohmann::json resultLine(const std::string& sweep_id, const RunSpec& run, const std::filesystem::path& instance,
+                          const RunVerdict& verdict, const ChildResult& solve);
 
 }  // namespace mrcr::runner

@@ -4,16 +4,16 @@
 #include <cmath>
 
 #include "engine/model/InputError.hpp"
-#include "instances/io/AtomicFile.hpp"
 #include "experiments/RunGrid.hpp"
 #include "experiments/Sweep.hpp"
+#include "instances/io/AtomicFile.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kPerRunOverheadS = 60;   // start-up, T1, validation: generous on purpose
-constexpr int kRunnerMemoryMb = 512;      // the sweep process itself, plus the validator's headroom
+constexpr double kPerRunOverheadS = 60;  // start-up, T1, validation: generous on purpose
+constexpr int kRunnerMemoryMb = 512;     // the sweep process itself, plus the validator's headroom
 
 std::string shellQuote(const std::string& s) {
   std::string out = "'";
@@ -33,8 +33,8 @@ std::string slurmTaskTime(const SweepConfig& config, std::size_t runs_per_task, 
   const double rounds = std::ceil(static_cast<double>(runs_per_task) / jobs_per_task);
   const long total = static_cast<long>(std::ceil(rounds * per_run)) + 300;  // 5 min of slack
   char text[32];
-  std::snprintf(text, sizeof text, "%ld-%02ld:%02ld:%02ld", total / 86400, (total % 86400) / 3600,
-                (total % 3600) / 60, total % 60);
+  std::snprintf(text, sizeof text, "%ld-%02ld:%02ld:%02ld", total / 86400, (total % 86400) / 3600, (total % 3600) / 60,
+                total % 60);
   return text;
 }
 
@@ -54,9 +54,8 @@ SlurmScripts emitSlurm(const SweepConfig& config, std::size_t runs, const SlurmO
   for (const std::string& arg : options.sbatch_args) extra += "#SBATCH " + arg + "\n";
 
   std::string array = "#!/bin/bash\n";
-  array += "# Sweep " + config.name + ": " + std::to_string(runs) + " runs in " +
-           std::to_string(scripts.tasks) + " array tasks (at most " +
-           std::to_string(scripts.runs_per_task) + " runs each); task I runs shard I/" +
+  array += "# Sweep " + config.name + ": " + std::to_string(runs) + " runs in " + std::to_string(scripts.tasks) +
+           " array tasks (at most " + std::to_string(scripts.runs_per_task) + " runs each); task I runs shard I/" +
            std::to_string(scripts.tasks) + ".\n# Written by `mrcr sweep --emit-slurm`; " +
            "a requeued task resumes its shard.\n";
   array += "#SBATCH --job-name=mrcr-" + config.name + "\n";
@@ -64,10 +63,9 @@ SlurmScripts emitSlurm(const SweepConfig& config, std::size_t runs, const SlurmO
   array += "#SBATCH --ntasks=1\n";
   array += "#SBATCH --cpus-per-task=" + std::to_string(config.threads * options.jobs_per_task) + "\n";
   if (config.memory_limit_mb)
-    array += "#SBATCH --mem=" +
-             std::to_string(options.jobs_per_task * (*config.memory_limit_mb) + kRunnerMemoryMb) + "M\n";
-  if (const std::string time = slurmTaskTime(config, scripts.runs_per_task, options.jobs_per_task);
-      !time.empty())
+    array +=
+        "#SBATCH --mem=" + std::to_string(options.jobs_per_task * (*config.memory_limit_mb) + kRunnerMemoryMb) + "M\n";
+  if (const std::string time = slurmTaskTime(config, scripts.runs_per_task, options.jobs_per_task); !time.empty())
     array += "#SBATCH --time=" + time + "\n";
   array += "#SBATCH --output=" + logs + "/sweep-%A_%a.log\n" + extra;
   array += "set -euo pipefail\n";

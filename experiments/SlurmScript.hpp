@@ -13,9 +13,9 @@ namespace mrcr::runner {
 
 struct SlurmOptions {
   std::filesystem::path script_dir;
-  std::filesystem::path config;       // absolute
-  std::filesystem::path out_dir;      // absolute; on a file system the nodes share
-  std::string mrcr;                   // absolute path of the mrcr executable
+  std::filesystem::path config;   // absolute
+  std::filesystem::path out_dir;  // absolute; on a file system the nodes share
+  std::string mrcr;               // absolute path of the mrcr executable
   int max_array = 1000;
   int jobs_per_task = 1;
   std::vector<std::string> sbatch_args;  // extra "#SBATCH" options, e.g. --partition=short

@@ -17,8 +17,7 @@ namespace mrcr::runner {
 namespace {
 
 std::chrono::steady_clock::duration seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(s));
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
 }
 
 }  // namespace
@@ -33,8 +32,8 @@ Supervisor::~Supervisor() {
   }
 }
 
-Supervisor::Ticket Supervisor::start(const std::vector<std::string>& argv,
-                                     const std::filesystem::path& log, const ChildLimits& limits) {
+Supervisor::Ticket Supervisor::start(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                                     const ChildLimits& limits) {
   // The kernel's limit sits kKernelHeadroom above the budget: the process image, the thread
   // stacks and the allocator's slack count towards RLIMIT_DATA but not all towards the resident
   // size that the budget is about; past the budget the polling (and judgeSolve's check of the
@@ -102,8 +101,7 @@ std::optional<ChildResult> Supervisor::reap(Child& child) {
   return result;
 }
 
-std::vector<std::pair<Supervisor::Ticket, ChildResult>> Supervisor::wait(
-    std::chrono::milliseconds max_wait) {
+std::vector<std::pair<Supervisor::Ticket, ChildResult>> Supervisor::wait(std::chrono::milliseconds max_wait) {
   std::vector<std::pair<Ticket, ChildResult>> ended;
   if (!children_.empty()) {
     std::vector<pollfd> fds;
@@ -114,8 +112,7 @@ std::vector<std::pair<Supervisor::Ticket, ChildResult>> Supervisor::wait(
       for (const auto& deadline : {child.term_at, child.kill_at})
         if (deadline)
           timeout = std::min(timeout, std::max(std::chrono::milliseconds(0),
-                                               std::chrono::ceil<std::chrono::milliseconds>(
-                                                   *deadline - now)));
+                                               std::chrono::ceil<std::chrono::milliseconds>(*deadline - now)));
     }
     ::poll(fds.data(), fds.size(), static_cast<int>(timeout.count()));  // EINTR: a signal; fine
   } else {

@@ -18,19 +18,19 @@
 namespace mrcr::runner {
 
 struct ChildLimits {
-  std::optional<double> wall_s;               // SIGTERM to the group after this long
-  double grace_s = 5;                         // then SIGKILL after this much more
-  std::optional<std::int64_t> memory_bytes;   // SIGKILL when the group's RSS exceeds it
+  std::optional<double> wall_s;              // SIGTERM to the group after this long
+  double grace_s = 5;                        // then SIGKILL after this much more
+  std::optional<std::int64_t> memory_bytes;  // SIGKILL when the group's RSS exceeds it
 };
 
 enum class StopReason { None, WallTime, Memory, Shutdown };
 
 struct ChildResult {
-  int exit_code = -1;                         // when the child exited by itself
-  int signal = 0;                             // when a signal ended it
-  StopReason stopped_by = StopReason::None;   // the runner's doing, if any
+  int exit_code = -1;                        // when the child exited by itself
+  int signal = 0;                            // when a signal ended it
+  StopReason stopped_by = StopReason::None;  // the runner's doing, if any
   double wall_s = 0;
-  std::int64_t peak_rss_bytes = 0;            // max of polled group RSS and wait4's ru_maxrss
+  std::int64_t peak_rss_bytes = 0;  // max of polled group RSS and wait4's ru_maxrss
 };
 
 class Supervisor {
@@ -42,8 +42,7 @@ class Supervisor {
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
 
-  Ticket start(const std::vector<std::string>& argv, const std::filesystem::path& log,
-               const ChildLimits& limits);
+  Ticket start(const std::vector<std::string>& argv, const std::filesystem::path& log, const ChildLimits& limits);
   // Blocks until a child ends, `max_wait` passes or a signal handler runs; returns the children
   // that ended (their process groups have been SIGKILLed, so no straggler outlives its run).
   std::vector<std::pair<Ticket, ChildResult>> wait(std::chrono::milliseconds max_wait);

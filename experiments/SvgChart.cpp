@@ -28,7 +28,10 @@ std::vector<double> linearTicks(double lo, double hi) {
   const double raw = (hi - lo) / 6, p = std::pow(10.0, std::floor(std::log10(raw)));
   double step = 10 * p;
   for (double m : {1.0, 2.0, 5.0})
-    if (m * p >= raw) { step = m * p; break; }
+    if (m * p >= raw) {
+      step = m * p;
+      break;
+    }
   std::vector<double> ticks;
   for (double t = std::ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) ticks.push_back(t);
   return ticks;
@@ -42,8 +45,8 @@ std::string tickText(double v) {
 }  // namespace
 
 const char* seriesColour(std::size_t index) {
-  static constexpr const char* colours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7", "#56b4e9",
-                                            "#d55e00", "#000000", "#f0e442"};
+  static constexpr const char* colours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7",
+                                            "#56b4e9", "#d55e00", "#000000", "#f0e442"};
   return colours[index % std::size(colours)];
 }
 
@@ -57,8 +60,8 @@ std::string svgChart(const Chart& chart, double width, double height) {
       x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
       y0 = std::min(y0, usable(p.y - p.sd) ? p.y - p.sd : p.y), y1 = std::max(y1, p.y + p.sd);
     }
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
-                    num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" + num(height) +
+                    "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
                     "\" font-family=\"sans-serif\" font-size=\"11\">\n<text x=\"" + num(kLeft) +
                     "\" y=\"15\" font-size=\"12\" font-weight=\"bold\">" + escapeXml(chart.title) + "</text>\n";
   if (!(x0 <= x1)) return svg + "<text x=\"" + num(kLeft) + "\" y=\"60\">no data</text>\n</svg>\n";
@@ -101,7 +104,8 @@ std::string svgChart(const Chart& chart, double width, double height) {
   for (std::size_t i = 0; i < chart.series.size(); ++i) {
     const ChartSeries& s = chart.series[i];
     std::vector<ChartPoint> points;
-    std::copy_if(s.points.begin(), s.points.end(), std::back_inserter(points), [&](const ChartPoint& p) { return usable(p.y); });
+    std::copy_if(s.points.begin(), s.points.end(), std::back_inserter(points),
+                 [&](const ChartPoint& p) { return usable(p.y); });
     std::sort(points.begin(), points.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; });
     if (!chart.scatter && points.size() > 1) {
       std::string line;
@@ -115,8 +119,8 @@ std::string svgChart(const Chart& chart, double width, double height) {
         svg += "<line x1=\"" + num(X(p.x)) + "\" x2=\"" + num(X(p.x)) + "\" y1=\"" + num(Y(lo)) + "\" y2=\"" +
                num(Y(p.y + p.sd)) + "\" stroke=\"" + s.colour + "\"/>\n";
       }
-      svg += "<circle cx=\"" + num(X(p.x)) + "\" cy=\"" + num(Y(p.y)) + "\" r=\"3\" fill=\"" + s.colour +
-             "\"><title>" + escapeXml(s.name) + ": " + tickText(p.x) + ", " + num(p.y, "%.4g") +
+      svg += "<circle cx=\"" + num(X(p.x)) + "\" cy=\"" + num(Y(p.y)) + "\" r=\"3\" fill=\"" + s.colour + "\"><title>" +
+             escapeXml(s.name) + ": " + tickText(p.x) + ", " + num(p.y, "%.4g") +
              (p.sd > 0 ? " ± " + num(p.sd, "%.2g") : std::string()) + "</title></circle>\n";
     }
     const double ly = kTop + 8 + 16 * static_cast<double>(i);

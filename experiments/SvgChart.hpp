@@ -23,8 +23,8 @@ struct ChartSeries {
 
 struct Chart {
   std::string title, x_label, y_label;
-  bool log_y = false;     // decades on y (computation time); values <= 0 are left out
-  bool scatter = false;   // markers only, plus the diagonal y = x
+  bool log_y = false;    // decades on y (computation time); values <= 0 are left out
+  bool scatter = false;  // markers only, plus the diagonal y = x
   std::vector<ChartSeries> series;
 };
 

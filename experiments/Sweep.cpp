@@ -8,13 +8,13 @@
 #include <csignal>
 #include <cstdlib>
 
+#include "experiments/ChildProcess.hpp"
 #include "experiments/Environment.hpp"
 #include "experiments/InstanceSource.hpp"
 #include "experiments/ProgressLine.hpp"
 #include "experiments/ResultStore.hpp"
 #include "experiments/RunOutcome.hpp"
 #include "experiments/Supervisor.hpp"
-#include "experiments/ChildProcess.hpp"
 
 namespace mrcr::runner {
 namespace fs = std::filesystem;
@@ -60,8 +60,7 @@ struct ActiveRun {
 
 SweepLayout sweepLayout(const fs::path& out_dir, const Shard& shard) {
   const std::string stem = shard.whole() ? "results" : "results." + shard.label();
-  return {out_dir / (stem + ".jsonl"), out_dir / (stem + ".sweep.json"), out_dir / "instances",
-          out_dir / "runs"};
+  return {out_dir / (stem + ".jsonl"), out_dir / (stem + ".sweep.json"), out_dir / "instances", out_dir / "runs"};
 }
 
 std::string sweepSolver() {
@@ -87,8 +86,7 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
   summary.torn_bytes_cut = store.cutTornBytes();
   try {
     recordSidecar(layout.sidecar, config,
-                  {summary.sweep_id, options.shard.whole() ? "" : options.shard.label(), grid.size(),
-                   slice.size()});
+                  {summary.sweep_id, options.shard.whole() ? "" : options.shard.label(), grid.size(), slice.size()});
   } catch (...) {
     // A sidecar that is not this sweep's (or not a sidecar): leave no empty results file beside it.
     std::error_code ignored;
@@ -99,7 +97,6 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
   for (const RunSpec& run : slice)
     if (!store.recorded(run.id)) pending.push_back(run);
   summary.recorded_before = slice.size() - pending.size();
-
 
   StopSignals stop;
   Supervisor supervisor;
@@ -127,8 +124,8 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
       a.files = runFiles(layout.runs_dir, a.run);
       fs::remove_all(a.files.dir);  // what an interrupted earlier attempt left
       fs::create_directories(a.files.dir);
-      const auto ticket = supervisor.start(solveCommand(options.solver, a.run, a.instance, a.files),
-                                           a.files.solve_log, solveLimits(a.run, config.grace_s));
+      const auto ticket = supervisor.start(solveCommand(options.solver, a.run, a.instance, a.files), a.files.solve_log,
+                                           solveLimits(a.run, config.grace_s));
       active.emplace(ticket, std::move(a));
     }
     if (active.empty()) break;
@@ -169,15 +166,12 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
           applyExecution(a.verdict, result, a.files);
           if (a.verdict.needs_executed_validation) {
             if (stopping) continue;
-            next_stage(ActiveRun::Stage::ValidateExecuted,
-                       validateExecutedCommand(options.solver, a.instance, a.files),
+            next_stage(ActiveRun::Stage::ValidateExecuted, validateExecutedCommand(options.solver, a.instance, a.files),
                        a.files.validate_executed_log, validateLimits(a.run));
             continue;
           }
           break;
-        case ActiveRun::Stage::ValidateExecuted:
-          applyExecutedValidation(a.verdict, result, a.files);
-          break;
+        case ActiveRun::Stage::ValidateExecuted: applyExecutedValidation(a.verdict, result, a.files); break;
       }
       record(a);
     }

@@ -16,7 +16,7 @@ struct SweepOptions {
   std::filesystem::path out_dir;
   Shard shard;
   int jobs = 1;
-  std::string solver;                 // the mrcr executable that runs solve/validate/generate
+  std::string solver;  // the mrcr executable that runs solve/validate/generate
 };
 
 // Where a sweep (or one shard) keeps its results, sidecar, generated instances and run files.
@@ -28,12 +28,12 @@ SweepLayout sweepLayout(const std::filesystem::path& out_dir, const Shard& shard
 struct SweepSummary {
   std::string sweep_id;
   std::filesystem::path results;
-  std::size_t runs = 0;               // in this shard
-  std::size_t recorded_before = 0;    // skipped: recorded by an earlier session
-  std::size_t ran = 0;                // recorded by this session
+  std::size_t runs = 0;             // in this shard
+  std::size_t recorded_before = 0;  // skipped: recorded by an earlier session
+  std::size_t ran = 0;              // recorded by this session
   std::size_t torn_bytes_cut = 0;
   std::map<std::string, std::size_t> statuses;  // this session's runs
-  int interrupted_by = 0;             // the signal that stopped the sweep, 0 if it finished
+  int interrupted_by = 0;                       // the signal that stopped the sweep, 0 if it finished
 };
 
 SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options);

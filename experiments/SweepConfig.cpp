@@ -1,9 +1,9 @@
 // Parsing of the sweep config schema (docs/experiments.md "Config").
 #include "experiments/SweepConfig.hpp"
 
-#include "engine/model/InputError.hpp"
 #include <algorithm>
 #include <cctype>
+#include "engine/model/InputError.hpp"
 
 #include "engine/model/ObjectSet.hpp"
 #include "engine/planner/Solve.hpp"
@@ -43,8 +43,7 @@ FamilySpec parseFamily(const JsonFields& f) {
   family.kind = f.field("kind").choice({"cluttered", "scattered", "pile"});
   family.objects = f.field("objects").integerList(1);  // as `mrcr generate --objects`
   family.seeds = f.field("seeds").integerList(0);
-  family.exits = f.has("exit") ? f.field("exit").choices({"narrow", "wide"})
-                               : std::vector<std::string>{"narrow"};
+  family.exits = f.has("exit") ? f.field("exit").choices({"narrow", "wide"}) : std::vector<std::string>{"narrow"};
   if (auto s = f.optional("size")) family.sizes = roomSizes(*s);
   if (auto m = f.optional("obstacles")) family.obstacles = integers(*m, 0, 256);  // as `generate --obstacles`
   if (auto e = f.optional("exit_count"))
@@ -56,15 +55,15 @@ FamilySpec parseFamily(const JsonFields& f) {
 // component of plain characters, so it can neither leave the output folder nor break a script.
 bool plainName(const std::string& name) {
   return !name.empty() && name.size() <= 100 && name != "." && name != ".." &&
-         std::all_of(name.begin(), name.end(), [](unsigned char c) {
-           return std::isalnum(c) || c == '-' || c == '_' || c == '.';
-         });
+         std::all_of(name.begin(), name.end(),
+                     [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_' || c == '.'; });
 }
 
 std::string parseName(const JsonFields& f) {
   const std::string name = f.asString();
-  if (!plainName(name)) f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
-                     JsonFields::shown(f.json()));
+  if (!plainName(name))
+    f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
+           JsonFields::shown(f.json()));
   return name;
 }
 
@@ -112,18 +111,15 @@ PlannerSpec parsePlanner(const JsonFields& f, const PlannerCheck& isKnownPlanner
 }  // namespace
 
 SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& source,
-                             const std::filesystem::path& base_dir,
-                             const PlannerCheck& isKnownPlanner,
+                             const std::filesystem::path& base_dir, const PlannerCheck& isKnownPlanner,
                              const PlannerOptionsCheck& checkOptions) {
   const JsonFields root = JsonFields::value(document, source, "");
-  root.rejectUnknown({"name", "description", "families", "robots", "planners", "time_limit_s",
-                      "memory_limit_mb", "threads", "repetitions", "grace_s", "instances_dir",
-                      "separation", "execute"});
+  root.rejectUnknown({"name", "description", "families", "robots", "planners", "time_limit_s", "memory_limit_mb",
+                      "threads", "repetitions", "grace_s", "instances_dir", "separation", "execute"});
   SweepConfig config;
   config.source = source;
   config.document = document;
-  config.name = root.has("name") ? parseName(root.field("name"))
-                                 : std::filesystem::path(source).stem().string();
+  config.name = root.has("name") ? parseName(root.field("name")) : std::filesystem::path(source).stem().string();
   if (!root.has("name") && !plainName(config.name))
     root.fail("the file's name is not a plain sweep name (letters, digits, '-', '_', '.'): give a \"name\"");
   if (auto d = root.optional("description")) d->asString();
@@ -133,8 +129,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
     config.planners.push_back(parsePlanner(f, isKnownPlanner, checkOptions));
     for (std::size_t i = 0; i + 1 < config.planners.size(); ++i)
       if (config.planners[i].label == config.planners.back().label)
-        f.fail("planner label \"" + config.planners.back().label + "\" is also planners[" +
-               std::to_string(i) + "]: give each setting its own \"label\"");
+        f.fail("planner label \"" + config.planners.back().label + "\" is also planners[" + std::to_string(i) +
+               "]: give each setting its own \"label\"");
   }
   if (auto s = root.optional("separation")) {
     config.separation.clear();
@@ -155,7 +151,8 @@ SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& 
                  double(f.sizes.size() * f.obstacles.size() * f.exit_counts.size());
   for (const PlannerSpec& p : config.planners) settings += double(p.lookahead.size());
   if (const double runs = instances * settings * double(config.robots.size()) *
-                           double(config.separation.size() * config.execute.size()) * config.repetitions; runs > kMaxRuns)
+                          double(config.separation.size() * config.execute.size()) * config.repetitions;
+      runs > kMaxRuns)
     root.fail("the grid has " + std::to_string(static_cast<long long>(runs)) + " runs, more than " +
               std::to_string(static_cast<long long>(kMaxRuns)));
   if (auto dir = root.optional("instances_dir")) {

@@ -16,28 +16,29 @@ namespace mrcr::runner {
 // generated (InstanceSource.hpp). The room dimensions are `mrcr generate`'s options of the same
 // meaning; their defaults are the generator's, so a config without them is the paper's room.
 struct FamilySpec {
-  std::string kind;                 // "cluttered" | "scattered" (the paper's Fig. 7) | "pile" (earlier releases' cluttered)
-  std::vector<int> objects;         // n values
+  std::string kind;          // "cluttered" | "scattered" (the paper's Fig. 7) | "pile" (earlier releases' cluttered)
+  std::vector<int> objects;  // n values
   std::vector<int> seeds;
-  std::vector<std::string> exits;   // key "exit": the exit WIDTH, "narrow" | "wide" (MODEL.md, defaults of the generator)
-  std::vector<double> sizes = {10};     // key "size": side of the square room in m (`generate --size`)
-  std::vector<int> obstacles = {0};     // key "obstacles": static obstacles M (`generate --obstacles`)
-  std::vector<int> exit_counts = {1};   // key "exit_count": exits E on the walls (`generate --exits`)
+  std::vector<std::string>
+      exits;  // key "exit": the exit WIDTH, "narrow" | "wide" (MODEL.md, defaults of the generator)
+  std::vector<double> sizes = {10};    // key "size": side of the square room in m (`generate --size`)
+  std::vector<int> obstacles = {0};    // key "obstacles": static obstacles M (`generate --obstacles`)
+  std::vector<int> exit_counts = {1};  // key "exit_count": exits E on the walls (`generate --exits`)
 };
 
 struct PlannerSpec {
   std::string name;
-  std::string label;                // how results, reports and plots call it; defaults to name
-  std::vector<bool> lookahead;      // paper Sec. IV "With Lookahead"; each value is a grid axis
+  std::string label;                                  // how results, reports and plots call it; defaults to name
+  std::vector<bool> lookahead;                        // paper Sec. IV "With Lookahead"; each value is a grid axis
   nlohmann::json options = nlohmann::json::object();  // `mrcr solve --option KEY=VALUE` each
 };
 
 struct SweepConfig {
-  std::string source;               // the file as named on the command line, for messages
-  nlohmann::json document;          // the file as read, kept in the sidecar
-  std::string name;                 // defaults to the file's stem
+  std::string source;       // the file as named on the command line, for messages
+  nlohmann::json document;  // the file as read, kept in the sidecar
+  std::string name;         // defaults to the file's stem
   std::vector<FamilySpec> families;
-  std::vector<int> robots;          // k values
+  std::vector<int> robots;  // k values
   std::vector<PlannerSpec> planners;
   // Grid axes of how plans are made and used (docs/experiments.md "Config"):
   // `separation`: "off" plans in the paper's model, "on" re-times each plan so that robots inside
@@ -48,9 +49,9 @@ struct SweepConfig {
   std::vector<std::string> execute = {"none"};
   std::optional<double> time_limit_s;
   std::optional<int> memory_limit_mb;
-  int threads = 1;                  // per run
-  int repetitions = 1;              // planner seeds 1..repetitions
-  double grace_s = 5;               // SIGTERM at limit + grace, SIGKILL one more grace later
+  int threads = 1;                                     // per run
+  int repetitions = 1;                                 // planner seeds 1..repetitions
+  double grace_s = 5;                                  // SIGTERM at limit + grace, SIGKILL one more grace later
   std::optional<std::filesystem::path> instances_dir;  // resolved against the config's folder
 };
 
@@ -64,8 +65,7 @@ using PlannerOptionsCheck = std::function<void(const std::string& planner, const
 // The whole config is checked here, before a sweep creates anything: a value that would make
 // every run fail (robots: [65], a planner option the planner refuses) is a config error.
 SweepConfig parseSweepConfig(const nlohmann::json& document, const std::string& source,
-                             const std::filesystem::path& base_dir,
-                             const PlannerCheck& isKnownPlanner,
+                             const std::filesystem::path& base_dir, const PlannerCheck& isKnownPlanner,
                              const PlannerOptionsCheck& checkOptions = nullptr);
 // Reads `path`; malformed JSON is reported with its line and column.
 SweepConfig loadSweepConfig(const std::string& path, const PlannerCheck& isKnownPlanner,

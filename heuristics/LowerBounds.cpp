@@ -26,7 +26,8 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
     // (a return need not retrace), so each leg costs at least the least of these over the homes.
     double shortest = std::numeric_limits<double>::infinity();
     for (int e = 0; e < in.exitCount(); ++e)
-      shortest = std::min({shortest, oracle.minimalLength(o, e), std::max(0.0, in.objects[o].distanceTo(in.home(e)) - grasp)});
+      shortest =
+          std::min({shortest, oracle.minimalLength(o, e), std::max(0.0, in.objects[o].distanceTo(in.home(e)) - grasp)});
     const double travel = 2 * shortest / in.robot.max_speed;
     minTravel_.push_back(travel);
     minTrip_.push_back(travel + in.robot.pick_time + in.robot.drop_time);

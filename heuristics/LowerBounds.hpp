@@ -8,8 +8,8 @@
 #pragma once
 #include <vector>
 
-#include "engine/timing/DecisionState.hpp"
 #include "engine/motion/MotionCostCache.hpp"
+#include "engine/timing/DecisionState.hpp"
 
 namespace mrcr {
 

@@ -97,8 +97,7 @@ double PartitionBound::operator()(const DecisionState& s) const {
   s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
   double total = 0;
   for (double x : p) total += x;
-  const SplitValue value{s.release[0], s.release[1], total,
-                         bounds_.exitCapacity() == 1 ? bounds_.dropTime() : 0.0};
+  const SplitValue value{s.release[0], s.release[1], total, bounds_.exitCapacity() == 1 ? bounds_.dropTime() : 0.0};
   // The two one-sided splits: one robot takes every remaining trip.
   double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
   best = std::min(best, m <= kEnumerateAll ? enumerateAll(p, value) : meetInTheMiddle(p, value));

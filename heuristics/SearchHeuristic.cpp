@@ -15,11 +15,17 @@ const std::vector<HeuristicInfo>& heuristicRegistry() {
                                 [p = PartitionBound(b)](const DecisionState& s) { return p(s); }};
        }},
       {"machines", "parallel-machine, exit and last-drop bounds over minimal trip times, given release times",
-       [](const TripTimeBounds& b) { return SearchHeuristic{[&b](const DecisionState& s) { return b.remaining(s); }, {}}; }},
+       [](const TripTimeBounds& b) {
+         return SearchHeuristic{[&b](const DecisionState& s) { return b.remaining(s); }, {}};
+       }},
       {"paper", "the paper's H(s): unfinished work plus remaining minimal travel, over k (Sec. IV-A)",
-       [](const TripTimeBounds& b) { return SearchHeuristic{[&b](const DecisionState& s) { return b.paperHeuristic(s); }, {}}; }},
+       [](const TripTimeBounds& b) {
+         return SearchHeuristic{[&b](const DecisionState& s) { return b.paperHeuristic(s); }, {}};
+       }},
       {"blind", "the makespan so far (no estimate of the remaining work)",
-       [](const TripTimeBounds&) { return SearchHeuristic{[](const DecisionState& s) { return s.makespan; }, {}}; }},
+       [](const TripTimeBounds&) {
+         return SearchHeuristic{[](const DecisionState& s) { return s.makespan; }, {}};
+       }},
   };
   return registry;
 }

@@ -25,10 +25,10 @@
 namespace mrcr {
 
 struct SingleRobotSolution {
-  double t1 = 0;              // the optimum (seconds)
-  std::vector<int> order;     // an optimal removal order (object indices)
-  std::vector<int> exits;     // several exits: the return exit of each trip of `order`; else empty
-  std::uint64_t states = 0;   // memoised DP states
+  double t1 = 0;             // the optimum (seconds)
+  std::vector<int> order;    // an optimal removal order (object indices)
+  std::vector<int> exits;    // several exits: the return exit of each trip of `order`; else empty
+  std::uint64_t states = 0;  // memoised DP states
 };
 
 enum class T1Status { Solved, Timeout, OutOfMemory, Infeasible, TooLarge };

@@ -58,8 +58,8 @@ class DecisionSuccessors {
 
   // Applies `action` to `s` exactly as expand() does (plan recovery).
   struct Step {
-    bool available = false;          // false: the action is not a successor of the state
-    std::optional<TripPlan> trip;    // the committed trip (none for kIdle)
+    bool available = false;        // false: the action is not a successor of the state
+    std::optional<TripPlan> trip;  // the committed trip (none for kIdle)
   };
   Step step(DecisionState& s, int action) const {
     const int robot = s.nextRobot();

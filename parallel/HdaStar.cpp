@@ -16,7 +16,6 @@
 namespace mrcr {
 namespace {
 
-
 double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -52,8 +51,8 @@ struct Mailbox {
 
 struct Worker {
   StateTable table;
-  std::vector<OpenEntry> open;                   // a heap under ExpandLater
-  std::vector<std::vector<std::uint64_t>> out;   // per destination worker
+  std::vector<OpenEntry> open;                  // a heap under ExpandLater
+  std::vector<std::vector<std::uint64_t>> out;  // per destination worker
   std::vector<std::size_t> outStates;
   Mailbox box;
   std::size_t reportedBytes = 0;
@@ -71,8 +70,13 @@ class Search {
  public:
   Search(const DecisionSuccessors& successors, const StateCodec& codec, const SearchHeuristic& heuristic,
          const SearchSettings& settings, const Termination& termination)
-      : successors_(successors), codec_(codec), heuristic_(heuristic), settings_(settings),
-        term_(termination), workers_(settings.threads), incumbent_(settings.incumbent),
+      : successors_(successors),
+        codec_(codec),
+        heuristic_(heuristic),
+        settings_(settings),
+        term_(termination),
+        workers_(settings.threads),
+        incumbent_(settings.incumbent),
         busy_(settings.threads) {
     for (auto& w : workers_) {
       w.out.resize(workers_.size());
@@ -128,9 +132,7 @@ class Search {
   }
 
  private:
-  int owner(std::uint64_t hash) const {
-    return static_cast<int>(((hash >> 32) * workers_.size()) >> 32);
-  }
+  int owner(std::uint64_t hash) const { return static_cast<int>(((hash >> 32) * workers_.size()) >> 32); }
 
   void pushOpen(Worker& w, OpenEntry e) {
     w.open.push_back(e);
@@ -158,8 +160,8 @@ class Search {
   }
 
   // Stores a state this worker owns, unless it is a duplicate, pruned, or over the budget.
-  void receive(Worker& w, const std::uint64_t* words, std::uint32_t length, double f,
-               std::uint64_t parent, std::uint64_t hash, int action) {
+  void receive(Worker& w, const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
+               std::uint64_t hash, int action) {
     if (f >= incumbent_.load(std::memory_order_relaxed)) {
       ++w.pruned;
       return;
@@ -216,8 +218,8 @@ class Search {
       for (std::size_t i = 0; i < batch.size();) {
         const auto length = static_cast<std::uint32_t>(batch[i] & 0xFFFFFFFFu);
         const int action = static_cast<std::int32_t>(batch[i] >> 32);
-        receive(w, batch.data() + i + kRecordHeader, length, std::bit_cast<double>(batch[i + 1]),
-                batch[i + 2], batch[i + 3], action);
+        receive(w, batch.data() + i + kRecordHeader, length, std::bit_cast<double>(batch[i + 1]), batch[i + 2],
+                batch[i + 3], action);
         i += kRecordHeader + length;
       }
     }
@@ -233,7 +235,8 @@ class Search {
   }
 
   // Expands the decoded state `s` of entry `e`.
-  void expand(int me, const OpenEntry& e, const DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
+  void expand(int me, const OpenEntry& e, const DecisionState& s, DecisionState& child,
+              std::vector<std::uint64_t>& enc) {
     Worker& w = workers_[me];
     ++w.expanded;
     const std::uint64_t parent = nodeRef(me, e.id);
@@ -396,21 +399,20 @@ class Search {
   const Termination& term_;
   std::vector<Worker> workers_;
   std::atomic<double> incumbent_;
-  std::atomic<std::int64_t> busy_;       // busy workers + batches in flight
+  std::atomic<std::int64_t> busy_;  // busy workers + batches in flight
   std::atomic<bool> stop_{false};
-  bool serialPhase_ = false;             // warmUp() is running: no thread but the caller's
-  std::atomic<int> end_{-1};             // SearchOutcome::End; -1 while running
+  bool serialPhase_ = false;  // warmUp() is running: no thread but the caller's
+  std::atomic<int> end_{-1};  // SearchOutcome::End; -1 while running
   std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
   std::mutex goalMutex_;
   Goal goal_;
-  double lost_ = std::numeric_limits<double>::infinity();                   // guarded by goalMutex_
+  double lost_ = std::numeric_limits<double>::infinity();  // guarded by goalMutex_
 };
 
 }  // namespace
 
-SearchOutcome hdaStar(const DecisionSuccessors& successors, const StateCodec& codec,
-                      const SearchHeuristic& heuristic, const DecisionState& root,
-                      const SearchSettings& settings, const Termination& termination) {
+SearchOutcome hdaStar(const DecisionSuccessors& successors, const StateCodec& codec, const SearchHeuristic& heuristic,
+                      const DecisionState& root, const SearchSettings& settings, const Termination& termination) {
   SearchSettings s = settings;
   s.threads = std::max(1, s.threads);
   s.batchStates = std::max<std::size_t>(1, s.batchStates);

@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "engine/model/Termination.hpp"
+#include "heuristics/SearchHeuristic.hpp"
 #include "parallel/DecisionSuccessors.hpp"
 #include "parallel/StateCodec.hpp"
-#include "heuristics/SearchHeuristic.hpp"
 
 namespace mrcr {
 
@@ -41,29 +41,28 @@ struct SearchOutcome {
   // A bound on the optimum of the graph when the search stopped early: the least f still open or
   // in flight (infinity when exhausted; then the incumbent is optimal).
   double openBound = std::numeric_limits<double>::infinity();
-  double rootBound = 0;    // h(root)
+  double rootBound = 0;  // h(root)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, stored = 0, batches = 0;
   std::uint64_t refined = 0;  // states whose f SearchHeuristic::refine recomputed
   std::vector<std::uint64_t> expandedPerThread;
   // CPU seconds each worker thread ran (threads > 1, after the warm-up): on a machine shared with
   // other jobs, the largest of them is what the search would take on free cores.
   std::vector<double> cpuPerThread;
-  std::size_t peakBytes = 0;   // most bytes held by tables, open lists and mailboxes at once
+  std::size_t peakBytes = 0;  // most bytes held by tables, open lists and mailboxes at once
   double seconds = 0;
 };
 
 struct SearchSettings {
   int threads = 1;
   double incumbent = std::numeric_limits<double>::infinity();  // makespan of a known plan
-  std::size_t batchStates = 32;   // states per message batch (HDA*: one lock per batch)
+  std::size_t batchStates = 32;                                // states per message batch (HDA*: one lock per batch)
   // With threads > 1: states expanded serially (best first over all workers' lists) before the
   // threads start; a search that ends sooner never starts them. 0: parallel from the root.
   std::uint64_t warmupExpansions = 2000;
 };
 
 // Runs the search from `root` (not a goal) until exhausted, expired or out of memory budget.
-SearchOutcome hdaStar(const DecisionSuccessors& successors, const StateCodec& codec,
-                      const SearchHeuristic& heuristic, const DecisionState& root,
-                      const SearchSettings& settings, const Termination& termination);
+SearchOutcome hdaStar(const DecisionSuccessors& successors, const StateCodec& codec, const SearchHeuristic& heuristic,
+                      const DecisionState& root, const SearchSettings& settings, const Termination& termination);
 
 }  // namespace mrcr

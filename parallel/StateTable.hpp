@@ -22,10 +22,10 @@ namespace mrcr {
 class StateTable {
  public:
   struct Node {
-    std::uint64_t offset;   // first word in the arena (chunk << kChunkBits | word in chunk)
-    std::uint32_t length;   // words
-    std::int32_t action;    // the decision that produced it (DecisionSuccessors)
-    std::uint64_t parent;   // the producing node (a worker-qualified reference), kNoParent at the root
+    std::uint64_t offset;  // first word in the arena (chunk << kChunkBits | word in chunk)
+    std::uint32_t length;  // words
+    std::int32_t action;   // the decision that produced it (DecisionSuccessors)
+    std::uint64_t parent;  // the producing node (a worker-qualified reference), kNoParent at the root
   };
   static constexpr std::uint64_t kNoParent = ~std::uint64_t{0};
   static constexpr std::uint32_t kPresent = ~std::uint32_t{0};
@@ -33,8 +33,8 @@ class StateTable {
   StateTable() : slots_(kInitialSlots, kEmpty) {}
 
   // Stores the state unless an equal one is stored; returns its new index, or kPresent.
-  std::uint32_t insert(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash,
-                       std::uint64_t parent, int action) {
+  std::uint32_t insert(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash, std::uint64_t parent,
+                       int action) {
     if (2 * (size_ + 1) > slots_.size()) grow();
     const std::uint64_t tag = hash & 0xFFFFFFFFu;
     const std::size_t mask = slots_.size() - 1;
@@ -42,7 +42,8 @@ class StateTable {
       const std::uint64_t slot = slots_[i];
       if (slot == kEmpty) {
         const auto id = static_cast<std::uint32_t>(size_);
-        if ((size_ & (kNodesPerChunk - 1)) == 0) nodeChunks_.push_back(std::make_unique_for_overwrite<Node[]>(kNodesPerChunk));
+        if ((size_ & (kNodesPerChunk - 1)) == 0)
+          nodeChunks_.push_back(std::make_unique_for_overwrite<Node[]>(kNodesPerChunk));
         nodeAt(id) = {store(words, length), length, action, parent};
         ++size_;
         slots_[i] = (tag << 32) | id;
@@ -80,9 +81,9 @@ class StateTable {
   // ObjectSet::kInlineBits objects (PlannerCapabilities::max_objects).
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static constexpr std::size_t kInitialSlots = 1 << 12;
-  static constexpr int kChunkBits = 15;                      // 256 KiB of words per chunk
+  static constexpr int kChunkBits = 15;  // 256 KiB of words per chunk
   static constexpr std::size_t kChunkWords = std::size_t{1} << kChunkBits;
-  static constexpr int kNodeBits = 13;                       // 192 KiB of nodes per chunk
+  static constexpr int kNodeBits = 13;  // 192 KiB of nodes per chunk
   static constexpr std::size_t kNodesPerChunk = std::size_t{1} << kNodeBits;
 
   Node& nodeAt(std::uint32_t id) { return nodeChunks_[id >> kNodeBits][id & (kNodesPerChunk - 1)]; }
@@ -113,7 +114,7 @@ class StateTable {
   }
 
   std::vector<std::unique_ptr<std::uint64_t[]>> arena_;
-  std::size_t used_ = 0;   // words used in the last arena chunk
+  std::size_t used_ = 0;  // words used in the last arena chunk
   std::vector<std::unique_ptr<Node[]>> nodeChunks_;
   std::size_t size_ = 0;
   std::vector<std::uint64_t> slots_;

@@ -7,12 +7,12 @@
 #include <numeric>
 
 #include "engine/model/InputError.hpp"
-#include "parallel/DecisionSuccessors.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "parallel/DecisionSuccessors.hpp"
 #include "tests/support/BruteForce.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
-#include "tests/support/GeneratedRooms.hpp"
 
 using namespace mrcr;
 
@@ -104,8 +104,8 @@ TEST_CASE("astar under a small memory budget says out_of_memory, with or without
   CHECK(seeded.stats.at("stopped_by") == "memory");
   CHECK(seeded.stats.at("best_makespan").get<double>() > 0);
   CHECK(seeded.trips.empty());
-  const Plan bare = test::solveValidated(
-      in, {.planner = "astar", .memory_mb = 0.01, .options = {{"incumbent", "none"}}});
+  const Plan bare =
+      test::solveValidated(in, {.planner = "astar", .memory_mb = 0.01, .options = {{"incumbent", "none"}}});
   CHECK(bare.status == PlanStatus::OutOfMemory);
   CHECK(bare.trips.empty());
 }

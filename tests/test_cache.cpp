@@ -5,8 +5,8 @@
 #include <thread>
 #include <vector>
 
-#include "instances/generator/InstanceGenerator.hpp"
 #include "engine/motion/MotionCostCache.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
@@ -60,9 +60,8 @@ TEST_CASE("concurrent cached answers equal fresh computations", "[cache][paralle
   const std::vector<Query> again = queries;
   queries.insert(queries.end(), again.begin(), again.end());
   std::vector<const MotionResult*> answers(queries.size());
-  forEachConcurrently(queries.size(), [&](std::size_t i) {
-    answers[i] = &cache.query(queries[i].o, queries[i].present);
-  });
+  forEachConcurrently(queries.size(),
+                      [&](std::size_t i) { answers[i] = &cache.query(queries[i].o, queries[i].present); });
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const MotionResult fresh = oracle.compute(queries[i].o, queries[i].present);
     REQUIRE(answers[i]->reachable == fresh.reachable);
@@ -82,9 +81,9 @@ TEST_CASE("concurrent cached answers equal fresh computations", "[cache][paralle
 
 TEST_CASE("a cached answer serves sets that differ outside its care mask", "[cache]") {
   Instance inst = test::emptyInstance();
-  test::addObject(inst, {5, 3}, 0.6, 0.3);   // 0: near home
-  test::addObject(inst, {8.5, 9}, 0.6, 0.3); // 1: far behind the target
-  test::addObject(inst, {1, 9}, 0.6, 0.3);   // 2: far away
+  test::addObject(inst, {5, 3}, 0.6, 0.3);    // 0: near home
+  test::addObject(inst, {8.5, 9}, 0.6, 0.3);  // 1: far behind the target
+  test::addObject(inst, {1, 9}, 0.6, 0.3);    // 2: far away
   const MotionOracle oracle(inst);
   MotionCostCache cache(oracle);
   const MotionResult& first = cache.query(0, ObjectSet::firstN(3));
@@ -117,9 +116,8 @@ TEST_CASE("concurrent cached answers are exact on a cluttered room where most se
   const std::vector<Query> again = queries;
   queries.insert(queries.end(), again.begin(), again.end());
   std::vector<const MotionResult*> answers(queries.size());
-  forEachConcurrently(queries.size(), [&](std::size_t i) {
-    answers[i] = &cache.query(queries[i].o, queries[i].present);
-  });
+  forEachConcurrently(queries.size(),
+                      [&](std::size_t i) { answers[i] = &cache.query(queries[i].o, queries[i].present); });
   int unreachable = 0;
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const MotionResult fresh = oracle.compute(queries[i].o, queries[i].present);

@@ -80,9 +80,11 @@ TEST_CASE("every bad instance gives exit code 2, one line naming file and field,
 TEST_CASE("bad options give exit code 2 and one line, and generate writes nothing", "[cli]") {
   test::TempDir tmp;
   const fs::path output = tmp.path / "gen.json";
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"--kind", "cluttered", "--objects", "0"}, {"--kind", "heaps", "--objects", "5"},
-           {"--objects", "5", "--exit", "huge"}, {"--objects", "many"}}) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"--kind", "cluttered", "--objects", "0"},
+                                             {"--kind", "heaps", "--objects", "5"},
+                                             {"--objects", "5", "--exit", "huge"},
+                                             {"--objects", "many"}}) {
     std::vector<std::string> command{"generate"};
     command.insert(command.end(), args.begin(), args.end());
     command.insert(command.end(), {"-o", output.string()});
@@ -102,15 +104,18 @@ TEST_CASE("bad options give exit code 2 and one line, and generate writes nothin
 TEST_CASE("generate is deterministic and prints the unreachable share", "[cli]") {
   test::TempDir tmp;
   const fs::path a = tmp.path / "a.json", b = tmp.path / "b.json";
-  const auto first = test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "5", "-o", a.string()});
-  const auto second = test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "5", "-o", b.string()});
+  const auto first =
+      test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "5", "-o", a.string()});
+  const auto second =
+      test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "5", "-o", b.string()});
   REQUIRE(first.exit_code == 0);
   REQUIRE(second.exit_code == 0);
   CHECK(test::readWhole(a) == test::readWhole(b));
   CHECK_THAT(first.out, Contains("unreachable at the start ("));
   CHECK_THAT(first.out, Contains("%)"));
   // A different seed gives a different room; the file loads.
-  const auto other = test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "6", "-o", b.string()});
+  const auto other =
+      test::runCli({"generate", "--kind", "cluttered", "--objects", "12", "--seed", "6", "-o", b.string()});
   REQUIRE(other.exit_code == 0);
   CHECK(test::readWhole(a) != test::readWhole(b));
   CHECK(loadInstance(b.string()).size() == 12);

@@ -128,8 +128,10 @@ TEST_CASE("execute: livelocks by an exit home of the Fig. 9 rooms complete by th
     int robots;
     const char* planner;
   };
-  const Case cases[] = {{"scattered-n10-s4-wide", 2, "mcts"},  {"scattered-n10-s6-wide", 5, "greedy"},
-                        {"scattered-n10-s6-wide", 5, "mcts"},  {"scattered-n20-s9-wide", 2, "mcts"},
+  const Case cases[] = {{"scattered-n10-s4-wide", 2, "mcts"},
+                        {"scattered-n10-s6-wide", 5, "greedy"},
+                        {"scattered-n10-s6-wide", 5, "mcts"},
+                        {"scattered-n20-s9-wide", 2, "mcts"},
                         {"scattered-n20-s8-wide", 2, "mcts"}};
   for (const Case& c : cases) {
     const Instance in = loadInstance(std::string(MRCR_SOURCE_DIR) + "/instances/paper/" + c.room + ".json");
@@ -180,8 +182,8 @@ TEST_CASE("execute: closest approach and the allowed fraction of a step", "[exec
 
 TEST_CASE("execute: collinear equal-speed steps merge, turns and waits stay", "[execute]") {
   std::vector<Waypoint> steps;
-  for (int i = 0; i <= 10; ++i) steps.push_back({Vec2(0.1 * i, 0), 0.1 * i});      // straight at 1 m/s
-  for (int i = 1; i <= 5; ++i) steps.push_back({Vec2(1, 0), 1 + 0.1 * i});         // a wait
+  for (int i = 0; i <= 10; ++i) steps.push_back({Vec2(0.1 * i, 0), 0.1 * i});       // straight at 1 m/s
+  for (int i = 1; i <= 5; ++i) steps.push_back({Vec2(1, 0), 1 + 0.1 * i});          // a wait
   for (int i = 1; i <= 5; ++i) steps.push_back({Vec2(1, 0.1 * i), 1.5 + 0.1 * i});  // a turn north
   const std::vector<Waypoint> merged = mergeCollinear(steps);
   REQUIRE(merged.size() == 4);

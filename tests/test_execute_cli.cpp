@@ -33,7 +33,8 @@ TEST_CASE("execute writes a separated plan that validate accepts; same seed, sam
   const nlohmann::json j = nlohmann::json::parse(test::readWhole(a));
   CHECK(j.at("separated") == true);
   const auto& x = j.at("stats").at("execution");
-  for (const char* key : {"method", "source_planner", "planned_makespan", "executed_makespan", "min_separation", "steps", "stalls"})
+  for (const char* key :
+       {"method", "source_planner", "planned_makespan", "executed_makespan", "min_separation", "steps", "stalls"})
     CHECK(x.contains(key));
   CHECK_FALSE(x.contains("wall_s"));
   REQUIRE(runCli({"execute", kDefault, plan, "-o", b, "--no-wall-time"}).exit_code == 0);

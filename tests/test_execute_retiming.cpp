@@ -11,8 +11,8 @@
 #include "instances/generator/InstanceGenerator.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/ExecuteHelpers.hpp"
-#include "tests/support/SolveHelpers.hpp"
 #include "tests/support/GeneratedRooms.hpp"
+#include "tests/support/SolveHelpers.hpp"
 
 using namespace mrcr;
 using namespace mrcr::test;

@@ -232,7 +232,8 @@ TEST_CASE("planners without several exits refuse them by name, with the count", 
   st.planner = "crp-dp";
   st.request.robots = 2;
   st.t1_time_share = 0;
-  CHECK_THROWS_WITH(solveInstance(wide, st), Catch::Contains("planner crp-dp handles at most 16 objects with several exits"));
+  CHECK_THROWS_WITH(solveInstance(wide, st),
+                    Catch::Contains("planner crp-dp handles at most 16 objects with several exits"));
 }
 
 TEST_CASE("solve reports T1 with several exits, or why it did not", "[exits]") {

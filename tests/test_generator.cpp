@@ -208,9 +208,9 @@ TEST_CASE("cluttered rooms differ from seed to seed; pile rooms do not", "[gener
     deepest = std::max(deepest, s.chain_depth);
     tripMeans.push_back(s.trip_mean);
   }
-  CHECK(clusters.size() >= 2);         // the pile count is drawn
-  CHECK(farthest - nearest >= 2.0);    // piles near the exit and far from it
-  CHECK(deepest >= 2);                 // real chains: o1 behind o2 behind o3
+  CHECK(clusters.size() >= 2);           // the pile count is drawn
+  CHECK(farthest - nearest >= 2.0);      // piles near the exit and far from it
+  CHECK(deepest >= 2);                   // real chains: o1 behind o2 behind o3
   CHECK(spreadOf(tripMeans).cv >= 0.1);  // rooms whose trips cost differently
   // The old layout: always the far band, so trips cost alike.
   std::vector<double> pileTrips;

@@ -45,12 +45,12 @@ TEST_CASE("convex polygon interior tests allow sliding and touching", "[geometry
   CHECK_FALSE(square.containsStrictly({1.0, 0.5}, tol));
   CHECK_FALSE(square.containsStrictly({2.0, 0.5}, tol));
   CHECK(square.segmentEntersInterior({-1, 0.5}, {2, 0.5}, tol));
-  CHECK(square.segmentEntersInterior({0.5, 0.5}, {3, 3}, tol));  // starts inside
-  CHECK_FALSE(square.segmentEntersInterior({-1, 0}, {2, 0}, tol));  // slides along an edge
-  CHECK_FALSE(square.segmentEntersInterior({0, 0}, {1, 0}, tol));   // is an edge
-  CHECK_FALSE(square.segmentEntersInterior({-1, 1}, {1, -1}, tol)); // touches a vertex
-  CHECK_FALSE(square.segmentEntersInterior({1, 1}, {3, 0}, tol));   // leaves from a vertex
-  CHECK(square.segmentEntersInterior({0, 0}, {1, 1}, tol));         // diagonal chord
+  CHECK(square.segmentEntersInterior({0.5, 0.5}, {3, 3}, tol));      // starts inside
+  CHECK_FALSE(square.segmentEntersInterior({-1, 0}, {2, 0}, tol));   // slides along an edge
+  CHECK_FALSE(square.segmentEntersInterior({0, 0}, {1, 0}, tol));    // is an edge
+  CHECK_FALSE(square.segmentEntersInterior({-1, 1}, {1, -1}, tol));  // touches a vertex
+  CHECK_FALSE(square.segmentEntersInterior({1, 1}, {3, 0}, tol));    // leaves from a vertex
+  CHECK(square.segmentEntersInterior({0, 0}, {1, 1}, tol));          // diagonal chord
   CHECK_FALSE(square.segmentEntersInterior({-1, 2}, {3, 2}, tol));
 }
 
@@ -81,7 +81,8 @@ TEST_CASE("first entry into a rounded rectangle along a polyline", "[geometry]")
   }
   SECTION("starting inside and single points") {
     CHECK(*firstEntryArcLength({{5, 4.2}, {5, 0}}, o, r) == 0.0);
-    CHECK(*firstEntryArcLength({{5, 1}, {5, 1}, {5, 2}, {5, 5}}, o, r) == Approx(3.0).margin(1e-12));  // enters at y = 4.5 - r
+    CHECK(*firstEntryArcLength({{5, 1}, {5, 1}, {5, 2}, {5, 5}}, o, r) ==
+          Approx(3.0).margin(1e-12));  // enters at y = 4.5 - r
     CHECK(*firstEntryArcLength({{5, 4.2}}, o, r) == 0.0);
     CHECK_FALSE(firstEntryArcLength({{1, 1}}, o, r));
   }
@@ -107,8 +108,10 @@ TEST_CASE("first entry into a rounded rectangle along a polyline", "[geometry]")
           if (entry && !entered && at >= *entry) {
             entered = true;
             const Vec2 q = line[i] + d * ((*entry - walked) / d.norm());
-            if (*entry > 0) REQUIRE(rot.distanceTo(q) == Approx(radius).margin(1e-9));
-            else REQUIRE(rot.distanceTo(q) < radius);
+            if (*entry > 0)
+              REQUIRE(rot.distanceTo(q) == Approx(radius).margin(1e-9));
+            else
+              REQUIRE(rot.distanceTo(q) < radius);
           }
         }
         walked += d.norm();

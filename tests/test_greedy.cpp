@@ -26,8 +26,7 @@ Plan solveValid(const Instance& in, const std::string& planner, int k, bool look
 
 }  // namespace
 
-TEST_CASE("greedy on the paper's Fig. 3: lookahead goes straight through a bar being lifted",
-          "[greedy]") {
+TEST_CASE("greedy on the paper's Fig. 3: lookahead goes straight through a bar being lifted", "[greedy]") {
   // A long bar across the room (x 1..9 at y = 3) and a box behind it. Robot 0 takes the bar
   // (closest); robot 1 gets the box. Without lookahead it detours around the bar's end (about
   // 10 m); with lookahead it drives straight, waits before the bar's footprint until the lift
@@ -48,14 +47,13 @@ TEST_CASE("greedy on the paper's Fig. 3: lookahead goes straight through a bar b
   };
   const Trip onBar = tripOf(on, bar), onBox = tripOf(on, box), offBox = tripOf(off, box);
   CHECK(onBar.robot != onBox.robot);
-  CHECK(onBox.path.front().t < onBar.lift);   // left before the bar was gone
-  CHECK(onBox.path.back().t > onBar.lift);    // and reached the box after the lift
+  CHECK(onBox.path.front().t < onBar.lift);  // left before the bar was gone
+  CHECK(onBox.path.back().t > onBar.lift);   // and reached the box after the lift
   CHECK(onBox.path.back().t < offBox.path.back().t);
   CHECK(on.makespan < off.makespan);
 }
 
-TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both lookahead settings",
-          "[greedy]") {
+TEST_CASE("greedy plans are valid on generated instances for k = 1..4, both lookahead settings", "[greedy]") {
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile, LayoutKind::Scattered})
     for (std::uint64_t seed : {1u, 2u}) {
       const Instance in = generateInstance({kind, 12, seed, ExitWidth::Narrow}).instance;

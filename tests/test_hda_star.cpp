@@ -24,8 +24,8 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
         const int warmup = incumbent[0] == 'n' ? 0 : 25;
         INFO(in.name << " lookahead " << lookahead << " incumbent " << incumbent << " warmup " << warmup);
         const nlohmann::json options = {{"incumbent", incumbent}, {"batch", 4}, {"warmup", warmup}};
-        const Plan serial = test::solveValidated(
-            in, {.planner = "astar", .lookahead = lookahead, .threads = 1, .options = options});
+        const Plan serial =
+            test::solveValidated(in, {.planner = "astar", .lookahead = lookahead, .threads = 1, .options = options});
         REQUIRE(serial.status == PlanStatus::Solved);
         for (const int threads : {2, 3}) {
           const Plan parallel = test::solveValidated(
@@ -42,8 +42,8 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
 
 TEST_CASE("hda*: a memory stop under two threads says out_of_memory and keeps its bounds", "[parallel][astar]") {
   const Instance in = generateInstance({LayoutKind::Pile, 9, 6, ExitWidth::Narrow}).instance;
-  const Plan p = test::solveValidated(
-      in, {.planner = "astar", .threads = 2, .memory_mb = 0.05, .options = {{"warmup", 0}}});
+  const Plan p =
+      test::solveValidated(in, {.planner = "astar", .threads = 2, .memory_mb = 0.05, .options = {{"warmup", 0}}});
   CHECK(p.status == PlanStatus::OutOfMemory);
   CHECK(p.stats.at("stopped_by") == "memory");
   CHECK(p.trips.empty());

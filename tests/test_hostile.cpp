@@ -21,8 +21,8 @@
 #include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
-using nlohmann::json;
 using Catch::Matchers::Contains;
+using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
@@ -208,7 +208,7 @@ TEST_CASE("a writer killed mid-write leaves a temporary that the next write remo
   const std::string target = dir / "out.json";
   const pid_t child = ::fork();
   if (child == 0) {
-    const struct rlimit small {16, 16};
+    const struct rlimit small { 16, 16 };
     ::setrlimit(RLIMIT_FSIZE, &small);  // the write past 16 bytes ends the process (SIGXFSZ)
     writeFileAtomically(target, std::string(1 << 20, 'x'));
     std::_Exit(0);
@@ -227,11 +227,16 @@ TEST_CASE("hostile command-line numbers are refused naming the option", "[hostil
   test::TempDir dir;
   test::writeWhole(dir / "in.json", randomValidInstance().dump());
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"--t1", "12abc"}, "--t1"},          {{"--t1", "-5"}, "--t1"},
-      {{"--memory-limit", "nan"}, "--memory-limit"}, {{"--time-limit", "inf"}, "--time-limit"},
-      {{"--time-limit", "-1"}, "--time-limit"},      {{"--robots", "99999999999999999999"}, "--robots"},
-      {{"--robots", "65"}, "--robots"},              {{"--threads", "0"}, "--threads"},
-      {{"--seed", "-1"}, "--seed"},                  {{"--robots", "2x"}, "--robots"},
+      {{"--t1", "12abc"}, "--t1"},
+      {{"--t1", "-5"}, "--t1"},
+      {{"--memory-limit", "nan"}, "--memory-limit"},
+      {{"--time-limit", "inf"}, "--time-limit"},
+      {{"--time-limit", "-1"}, "--time-limit"},
+      {{"--robots", "99999999999999999999"}, "--robots"},
+      {{"--robots", "65"}, "--robots"},
+      {{"--threads", "0"}, "--threads"},
+      {{"--seed", "-1"}, "--seed"},
+      {{"--robots", "2x"}, "--robots"},
   };
   for (const auto& [extra, option] : cases) {
     std::vector<std::string> args = {"solve", dir / "in.json", "-o", dir / "plan.json"};
@@ -247,8 +252,8 @@ TEST_CASE("hostile command-line numbers are refused naming the option", "[hostil
 TEST_CASE("astar stopped by its memory budget says out_of_memory", "[hostile]") {
   test::TempDir dir;
   test::writeWhole(dir / "in.json", instanceToJson(test::randomCluttered(10, 4)).dump());
-  const auto r = test::runCli({"solve", dir / "in.json", "--planner", "astar", "--memory-limit", "0.01", "-o",
-                               dir / "plan.json"});
+  const auto r =
+      test::runCli({"solve", dir / "in.json", "--planner", "astar", "--memory-limit", "0.01", "-o", dir / "plan.json"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json plan = json::parse(test::readWhole(dir / "plan.json"));
@@ -334,7 +339,9 @@ TEST_CASE("hostile results files are refused naming file and line", "[hostile]")
   h.write("deep.jsonl", good + "\n" + deepArray(100000) + "\n" + good + "\n");
   auto r = h.mrcr({"report", "deep.jsonl"});
   expectRefused({r.exit_code, r.out, r.err}, {"deep.jsonl:2", "nested deeper"});
-  h.write("dup.jsonl", R"({"sweep": "s", "run": "r1", "run": "r2"})" "\n" + good + "\n");
+  h.write("dup.jsonl", R"({"sweep": "s", "run": "r1", "run": "r2"})"
+                       "\n" +
+                           good + "\n");
   r = h.mrcr({"report", "dup.jsonl"});
   expectRefused({r.exit_code, r.out, r.err}, {"dup.jsonl:1", "duplicate key \"run\""});
   r = h.mrcr({"merge", "-o", "merged.jsonl", "deep.jsonl"});

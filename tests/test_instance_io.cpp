@@ -2,6 +2,7 @@
 // input is rejected with one line that names the file and the field or object; valid files
 // (several exits, static obstacles) load with their defaults and survive a save/load round trip
 // unchanged.
+#include <unistd.h>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <climits>
@@ -9,11 +10,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "engine/model/InputError.hpp"
-#include "tests/support/TempFiles.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "tests/support/TempFiles.hpp"
 
 using namespace mrcr;
 namespace fs = std::filesystem;
@@ -178,9 +178,8 @@ TEST_CASE("wrong types and bad values are errors naming the field", "[instance_i
 
 TEST_CASE("non-positive sizes, speeds and times are errors naming the field", "[instance_io]") {
   const std::vector<std::pair<std::string, double>> fields = {
-      {"/workspace/width", 0},   {"/workspace/height", -3}, {"/robot/radius", 0},
-      {"/robot/max_speed", -1},  {"/robot/pick_time", 0},   {"/robot/drop_time", -0.5},
-      {"/robot/reach", 0},       {"/exits/0/width", 0},
+      {"/workspace/width", 0}, {"/workspace/height", -3},  {"/robot/radius", 0}, {"/robot/max_speed", -1},
+      {"/robot/pick_time", 0}, {"/robot/drop_time", -0.5}, {"/robot/reach", 0},  {"/exits/0/width", 0},
   };
   for (const auto& [pointer, value] : fields) {
     nlohmann::json j = validInstance();
@@ -251,8 +250,7 @@ TEST_CASE("several exits load in file order with their own capacities", "[instan
   CHECK(in.exits[2].capacity == 3);
   CHECK(in.startExit(5) == 1);
   CHECK(in.home(2) == Vec2(0.3, 4.0));
-  CHECK(formatInstance(loadInstance(writeText(tmp, formatInstance(in), "again.json"))) ==
-        formatInstance(in));
+  CHECK(formatInstance(loadInstance(writeText(tmp, formatInstance(in), "again.json"))) == formatInstance(in));
 }
 
 TEST_CASE("two exits whose gaps overlap on one wall are an error naming both", "[instance_io]") {
@@ -307,13 +305,12 @@ TEST_CASE("static obstacles load, round-trip and are written only when present",
   const std::string text = formatInstance(in);
   CHECK_THAT(text, Contains("\"obstacles\": [\n    {\"center\":[6.0,2.0]"));
   CHECK(formatInstance(loadInstance(writeText(tmp, text, "again.json"))) == text);
-  CHECK_THAT(formatInstance(loadInstance(writeText(tmp, validInstance().dump(), "none.json"))),
-             !Contains("obstacles"));
+  CHECK_THAT(formatInstance(loadInstance(writeText(tmp, validInstance().dump(), "none.json"))), !Contains("obstacles"));
 }
 
 TEST_CASE("bundled instance files round-trip byte for byte", "[instance_io]") {
-  for (const char* name : {"instances/default.json", "instances/obstacles.json", "instances/paper/cluttered-n10-s1.json",
-                           "instances/paper/scattered-n10-s1-wide.json"}) {
+  for (const char* name : {"instances/default.json", "instances/obstacles.json",
+                           "instances/paper/cluttered-n10-s1.json", "instances/paper/scattered-n10-s1-wide.json"}) {
     const std::string path = std::string(MRCR_SOURCE_DIR) + "/" + name;
     std::ifstream file(path, std::ios::binary);
     REQUIRE(file);

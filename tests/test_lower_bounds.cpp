@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <numeric>
 
-#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/timing/TimingModel.hpp"
 #include "heuristics/LowerBounds.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/BruteForce.hpp"
 #include "tests/support/Rooms.hpp"

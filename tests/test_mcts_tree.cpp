@@ -5,9 +5,9 @@
 
 #include <vector>
 
+#include "engine/motion/MotionCostCache.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "engine/planners/MctsTree.hpp"
-#include "engine/motion/MotionCostCache.hpp"
 #include "tests/support/BruteForce.hpp"
 #include "tests/support/RandomRooms.hpp"
 

@@ -103,12 +103,12 @@ TEST_CASE("a detour around one box matches the tangent-and-arc length", "[motion
 
 TEST_CASE("an object in a pocket is reachable only once the mouth is removed", "[motion]") {
   Instance inst = test::emptyInstance();
-  test::addObject(inst, {5, 6}, 0.4, 0.4);     // 0: target
-  test::addObject(inst, {4, 6}, 0.2, 2.0);     // 1: left wall
-  test::addObject(inst, {6, 6}, 0.2, 2.0);     // 2: right wall
-  test::addObject(inst, {5, 7.25}, 2.2, 0.2);  // 3: back wall
-  test::addObject(inst, {5, 4.7}, 2.2, 0.2);   // 4: mouth
-  test::addObject(inst, {1.5, 2.5}, 0.5, 0.3); // 5: unrelated
+  test::addObject(inst, {5, 6}, 0.4, 0.4);      // 0: target
+  test::addObject(inst, {4, 6}, 0.2, 2.0);      // 1: left wall
+  test::addObject(inst, {6, 6}, 0.2, 2.0);      // 2: right wall
+  test::addObject(inst, {5, 7.25}, 2.2, 0.2);   // 3: back wall
+  test::addObject(inst, {5, 4.7}, 2.2, 0.2);    // 4: mouth
+  test::addObject(inst, {1.5, 2.5}, 0.5, 0.3);  // 5: unrelated
   const MotionOracle oracle(inst);
   const ObjectSet all = ObjectSet::firstN(6);
   const MotionResult blocked = oracle.compute(0, all);
@@ -181,12 +181,12 @@ TEST_CASE("a band reached through a corridor as narrow as the robot", "[motion]"
   // south whose robot-centre width is only x in [5.09, 5.11]; the band's free part is that 2 cm
   // window at y = 4.4, reached up the corridor wall's flat side.
   Instance inst = test::emptyInstance();
-  test::addObject(inst, {5, 5}, 0.4, 0.4);                // 0: target, x and y in [4.8, 5.2]
-  test::addObject(inst, {4.195, 3.875}, 1.19, 1.75);      // 1: corridor wall, x in [3.6, 4.79]
-  test::addObject(inst, {5.905, 3.875}, 0.99, 1.75);      // 2: corridor wall, x in [5.41, 6.4]
-  test::addObject(inst, {4.175, 5.4}, 1.15, 1.2);         // 3: west of the target
-  test::addObject(inst, {5.825, 5.4}, 1.15, 1.2);         // 4: east of the target
-  test::addObject(inst, {5.0, 5.625}, 0.4, 0.75);         // 5: north of the target
+  test::addObject(inst, {5, 5}, 0.4, 0.4);            // 0: target, x and y in [4.8, 5.2]
+  test::addObject(inst, {4.195, 3.875}, 1.19, 1.75);  // 1: corridor wall, x in [3.6, 4.79]
+  test::addObject(inst, {5.905, 3.875}, 0.99, 1.75);  // 2: corridor wall, x in [5.41, 6.4]
+  test::addObject(inst, {4.175, 5.4}, 1.15, 1.2);     // 3: west of the target
+  test::addObject(inst, {5.825, 5.4}, 1.15, 1.2);     // 4: east of the target
+  test::addObject(inst, {5.0, 5.625}, 0.4, 0.75);     // 5: north of the target
   const MotionOracle oracle(inst);
   const ObjectSet all = ObjectSet::firstN(inst.size());
   const MotionResult m = oracle.compute(0, all);

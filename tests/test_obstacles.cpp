@@ -15,8 +15,8 @@
 #include "instances/io/InstanceChecks.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "instances/io/ObjectGeometry.hpp"
-#include "tests/support/RunCli.hpp"
 #include "tests/support/Rooms.hpp"
+#include "tests/support/RunCli.hpp"
 #include "tests/support/TempFiles.hpp"
 #include "tools/validate/Validator.hpp"
 
@@ -51,8 +51,7 @@ TEST_CASE("paths go around a static obstacle: the detour of hand-computed length
   const double heading_out = angleOf(a - home) + std::asin(r / to_a);  // disc A on the right
   const double heading_in = angleOf(t - b) - std::asin(r / to_t);      // leaving disc B
   const double hand = std::sqrt(to_a * to_a - r * r) + r * (heading_out - std::numbers::pi / 2) + 0.2 +
-                      r * (std::numbers::pi / 2 - heading_in) + std::sqrt(to_t * to_t - r * r) -
-                      (r + in.robot.reach);
+                      r * (std::numbers::pi / 2 - heading_in) + std::sqrt(to_t * to_t - r * r) - (r + in.robot.reach);
   const MotionOracle oracle(in);
   const MotionResult m = oracle.compute(0, ObjectSet().with(0));
   REQUIRE(m.reachable);

@@ -1,15 +1,15 @@
 // mrcr-plan/1 files (engine/plan/PlanJson, MODEL.md "Plan file"): round trip at full precision,
 // field order, atomic save, and structural errors that name the file and the field.
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "engine/model/InputError.hpp"
-#include "tests/support/TempFiles.hpp"
 #include "engine/plan/PlanJson.hpp"
 #include "tests/support/PlanBuilders.hpp"
+#include "tests/support/TempFiles.hpp"
 
 using namespace mrcr;
 namespace fs = std::filesystem;
@@ -18,9 +18,9 @@ namespace {
 
 Plan samplePlan() {
   const Instance in = test::smallInstance({test::box(10, {5, 3}, 1.0, 0.4), test::box(20, {7, 1}, 0.4, 0.4)});
-  std::vector<Trip> trips{test::makeTrip(in, 0, 10, {in.home(0), {5, 2.45}}, 0.0),
-                          test::makeTrip(in, 1, 20, {in.home(0), {6.2, 0.7}, {6.45, 1.0}}, 0.1 + 0.2,
-                                         {{1, 1.0 / 3.0}})};
+  std::vector<Trip> trips{
+      test::makeTrip(in, 0, 10, {in.home(0), {5, 2.45}}, 0.0),
+      test::makeTrip(in, 1, 20, {in.home(0), {6.2, 0.7}, {6.45, 1.0}}, 0.1 + 0.2, {{1, 1.0 / 3.0}})};
   test::queueDrops(trips, in.robot.drop_time);
   Plan p = test::makePlan(in, 2, std::move(trips));
   p.planner = "dp";
@@ -99,9 +99,9 @@ TEST_CASE("plan file fields come in MODEL.md order, one trip per line", "[plan_j
   savePlan(samplePlan(), file.string());
   const std::string text = test::readWhole(file);
   std::size_t at = 0;
-  for (const char* key : {"format", "instance", "robots", "planner", "status", "makespan", "lower_bound",
-                          "single_robot_optimum", "stats", "trips", "robot", "object", "exit", "grasp",
-                          "path", "lift", "return", "drop"}) {
+  for (const char* key :
+       {"format", "instance", "robots", "planner", "status", "makespan", "lower_bound", "single_robot_optimum", "stats",
+        "trips", "robot", "object", "exit", "grasp", "path", "lift", "return", "drop"}) {
     const std::size_t found = text.find(std::string("\"").append(key).append("\""), at);
     INFO(key);
     REQUIRE(found != std::string::npos);
@@ -112,8 +112,7 @@ TEST_CASE("plan file fields come in MODEL.md order, one trip per line", "[plan_j
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 10 + 2 + 2);
 }
 
-TEST_CASE("plan JSON: the separated claim round-trips beside status; absent reads as false",
-          "[plan_json]") {
+TEST_CASE("plan JSON: the separated claim round-trips beside status; absent reads as false", "[plan_json]") {
   Plan p = samplePlan();
   test::TempDir tmp;
   const std::string file = (tmp.path / "plan.json").string();
@@ -160,12 +159,12 @@ TEST_CASE("plan structural errors name the file and the field", "[plan_json]") {
     return parseError(j.dump());
   };
   CHECK(parseError(good.dump()) == "(no error)");
-  CHECK(broken([](auto& j) { j["trips"][1]["path"][2] = {1.0, 2.0}; }) ==
-        "plan.json: trips[1].path[2]: expected [x, y, t]");
+  CHECK(broken([](auto& j) {
+          j["trips"][1]["path"][2] = {1.0, 2.0};
+        }) == "plan.json: trips[1].path[2]: expected [x, y, t]");
   CHECK(broken([](auto& j) { j["trips"][0]["return"][0][2] = "soon"; }) ==
         "plan.json: trips[0].return[0]: expected [x, y, t]");
-  CHECK(broken([](auto& j) { j["trips"][0].erase("lift"); }) ==
-        "plan.json: trips[0].lift: missing required field");
+  CHECK(broken([](auto& j) { j["trips"][0].erase("lift"); }) == "plan.json: trips[0].lift: missing required field");
   CHECK(broken([](auto& j) { j["trips"][0]["robot"] = 1.5; }) ==
         "plan.json: trips[0].robot: expected an integer, got a fractional number");
   CHECK(broken([](auto& j) { j["trips"][0]["drop"] = {1.0}; }) ==
@@ -177,8 +176,7 @@ TEST_CASE("plan structural errors name the file and the field", "[plan_json]") {
         "return, drop)");
   CHECK(broken([](auto& j) { j["format"] = "mrcr-plan/2"; }) ==
         "plan.json: format: expected \"mrcr-plan/1\", got \"mrcr-plan/2\"");
-  CHECK(broken([](auto& j) { j["status"] = "done"; }) ==
-        "plan.json: status: unknown plan status 'done'");
+  CHECK(broken([](auto& j) { j["status"] = "done"; }) == "plan.json: status: unknown plan status 'done'");
   CHECK(broken([](auto& j) { j.erase("makespan"); }) == "plan.json: makespan: missing required field");
   CHECK(broken([](auto& j) { j["trips"] = 3; }) == "plan.json: trips: expected an array, got number");
   CHECK(broken([](auto& j) { j["stats"] = 3; }) == "plan.json: stats: expected an object, got number");

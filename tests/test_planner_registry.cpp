@@ -166,7 +166,8 @@ TEST_CASE("every planner registers itself, by name, with its options checked in 
   CHECK_THROWS_WITH(checkPlannerOptions("greedy", {{"a", 1}}), "--option a: planner greedy takes no options");
   CHECK_THROWS_WITH(checkPlannerOptions("astar", {{"incumbent", "greedy,bogus"}}),
                     Catch::StartsWith("--option incumbent: unknown planner 'bogus'"));
-  CHECK_THROWS_WITH(checkPlannerOptions("astar", {{"incumbent", "astar"}}), "--option incumbent: astar cannot seed itself");
+  CHECK_THROWS_WITH(checkPlannerOptions("astar", {{"incumbent", "astar"}}),
+                    "--option incumbent: astar cannot seed itself");
   CHECK_NOTHROW(checkPlannerOptions("astar", {{"incumbent", "greedy,crp-dp"}, {"heuristic", "paper"}}));
   CHECK_THROWS_AS(RegisterPlanner({"greedy", "a second greedy", {}, {}, [] { return std::unique_ptr<Planner>(); }}),
                   std::logic_error);
@@ -265,8 +266,10 @@ TEST_CASE("the README's planners table is the registry's", "[registry]") {
   bool inTable = false;
   std::map<std::string, std::string> optionCells;
   for (std::string line; std::getline(readme, line);) {
-    if (line == "## Planners") inTable = true;
-    else if (inTable && line.rfind("#", 0) == 0) break;  // the next section: other tables
+    if (line == "## Planners")
+      inTable = true;
+    else if (inTable && line.rfind("#", 0) == 0)
+      break;  // the next section: other tables
     if (!inTable) continue;
     if (const auto row = plannerRow(line)) {
       rows.insert(row->first);

@@ -16,9 +16,9 @@
 
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
-#include "tests/support/TestInstances.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/ReferenceMotion.hpp"
+#include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
 
@@ -36,8 +36,8 @@ void compareOn(const Instance& inst, const MotionOracle& oracle, const test::Ref
   present.forEach([&](int o) {
     const MotionResult m = oracle.compute(o, present);
     const bool reference_reachable = std::isfinite(expected[o]);
-    INFO(inst.name << ": object " << o << " with " << present.count() << " present; oracle "
-                   << m.length << ", reference " << expected[o]);
+    INFO(inst.name << ": object " << o << " with " << present.count() << " present; oracle " << m.length
+                   << ", reference " << expected[o]);
     REQUIRE(m.reachable == reference_reachable);
     if (!m.reachable) {
       ++tally.unreachable;
@@ -71,10 +71,10 @@ TEST_CASE("the reference keeps clearance r and matches a hand-computed detour", 
   CHECK(got <= expected * 1.001);
   // A target nobody can reach: boxed in on every side against the west wall.
   Instance boxed = test::emptyInstance();
-  test::addObject(boxed, {0.5, 5}, 0.4, 0.4);   // 0: target
+  test::addObject(boxed, {0.5, 5}, 0.4, 0.4);     // 0: target
   test::addObject(boxed, {0.55, 5.5}, 1.1, 0.2);  // 1: north
   test::addObject(boxed, {0.55, 4.5}, 1.1, 0.2);  // 2: south
-  test::addObject(boxed, {1.2, 5}, 0.2, 1.2);   // 3: east
+  test::addObject(boxed, {1.2, 5}, 0.2, 1.2);     // 3: east
   const test::ReferenceMotion walled(boxed);
   const std::vector<double> d = walled.distances(ObjectSet::firstN(4));
   CHECK(std::isinf(d[0]));
@@ -115,18 +115,17 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
   CHECK(tally.reachable > 100);
   CHECK(tally.unreachable > 10);
   WARN("oracle vs reference: " << tally.reachable << " reachable, " << tally.unreachable
-                               << " unreachable answers agree; worst length difference "
-                               << 100 * tally.worst_relative << "%");
+                               << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative
+                               << "%");
 }
 
 TEST_CASE("oracle and reference agree around static obstacles", "[motion][reference][obstacles]") {
   // The reference knows objects only: it gets the obstacles as extra objects (indices n..n+m-1)
   // that stand in every set, which is what the model makes them (MODEL.md "Static obstacles").
   std::vector<Instance> rooms;
-  for (const auto& [kind, n, seed, m] : {std::tuple{LayoutKind::Cluttered, 12, 1001, 4},
-                                         std::tuple{LayoutKind::Cluttered, 15, 1002, 6},
-                                         std::tuple{LayoutKind::Scattered, 15, 1003, 5},
-                                         std::tuple{LayoutKind::Pile, 12, 1004, 3}}) {
+  for (const auto& [kind, n, seed, m] :
+       {std::tuple{LayoutKind::Cluttered, 12, 1001, 4}, std::tuple{LayoutKind::Cluttered, 15, 1002, 6},
+        std::tuple{LayoutKind::Scattered, 15, 1003, 5}, std::tuple{LayoutKind::Pile, 12, 1004, 3}}) {
     GeneratorOptions g{kind, n, static_cast<std::uint64_t>(seed), ExitWidth::Narrow};
     g.obstacles = m;
     rooms.push_back(generateInstance(g).instance);
@@ -168,5 +167,6 @@ TEST_CASE("oracle and reference agree around static obstacles", "[motion][refere
   }
   CHECK(tally.reachable > 50);
   WARN("with obstacles: " << tally.reachable << " reachable, " << tally.unreachable
-                          << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative << "%");
+                          << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative
+                          << "%");
 }

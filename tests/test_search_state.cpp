@@ -8,11 +8,11 @@
 #include <numeric>
 #include <vector>
 
+#include "engine/motion/MotionCostCache.hpp"
 #include "engine/motion/MotionOracle.hpp"
+#include "engine/timing/TimingModel.hpp"
 #include "parallel/StateCodec.hpp"
 #include "parallel/StateTable.hpp"
-#include "engine/timing/TimingModel.hpp"
-#include "engine/motion/MotionCostCache.hpp"
 #include "tests/support/RandomRooms.hpp"
 
 using namespace mrcr;
@@ -156,8 +156,8 @@ TEST_CASE("StateTable: stores each distinct encoding once, across chunk and inde
     const auto& w = states[i];
     const auto len = static_cast<std::uint32_t>(w.size());
     const std::size_t mayGrow = table.insertGrowthBytes(len);
-    const std::uint32_t id = table.insert(w.data(), len, StateCodec::hash(w.data(), len), i ? i - 1 : StateTable::kNoParent,
-                                          static_cast<int>(i % 100));
+    const std::uint32_t id = table.insert(w.data(), len, StateCodec::hash(w.data(), len),
+                                          i ? i - 1 : StateTable::kNoParent, static_cast<int>(i % 100));
     REQUIRE(id == i);
     CHECK(table.bytes() <= bytes + mayGrow);
     bytes = table.bytes();

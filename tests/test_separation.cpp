@@ -148,8 +148,7 @@ TEST_CASE("every planner writes valid separated plans in the corridor", "[separa
     }
 }
 
-TEST_CASE("separation keeps every planner's sequence and makes its plan valid on random rooms",
-          "[separation]") {
+TEST_CASE("separation keeps every planner's sequence and makes its plan valid on random rooms", "[separation]") {
   for (std::uint64_t seed : {1, 2, 3})
     for (int k = 2; k <= 5; ++k)
       for (const char* planner : {"greedy", "crp-dp", "dp", "dp-pareto", "astar", "mcts"}) {

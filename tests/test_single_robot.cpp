@@ -23,7 +23,10 @@ double bruteForceT1(MotionCostCache& cache) {
     double total = 0;
     for (int o : order) {
       const MotionResult& m = cache.query(o, s);
-      if (!m.reachable) { total = INFINITY; break; }
+      if (!m.reachable) {
+        total = INFINITY;
+        break;
+      }
       total += 2 * m.length / in.robot.max_speed + in.robot.pick_time + in.robot.drop_time;
       s.reset(o);
     }

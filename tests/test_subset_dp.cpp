@@ -9,15 +9,15 @@
 #include <numeric>
 
 #include "engine/planner/Solve.hpp"
-#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDp.hpp"
 #include "engine/planners/SubsetDpRebuild.hpp"
 #include "engine/planners/SubsetNumbering.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tools/validate/Validator.hpp"
-#include "tests/support/GeneratedRooms.hpp"
 
 using namespace mrcr;
 
@@ -38,8 +38,8 @@ void requireValid(const Instance& in, const Plan& plan) {
   CHECK(plan.makespan == Approx(r.makespan).epsilon(1e-12));
 }
 
-SolveOutcome solveWith(const Instance& in, const std::string& planner, int robots, bool lookahead,
-                       int threads = 1, double memoryMb = 0, nlohmann::json options = nlohmann::json::object()) {
+SolveOutcome solveWith(const Instance& in, const std::string& planner, int robots, bool lookahead, int threads = 1,
+                       double memoryMb = 0, nlohmann::json options = nlohmann::json::object()) {
   SolveSettings st;
   st.planner = planner;
   st.request.robots = robots;
@@ -58,7 +58,7 @@ double bruteForceModelOptimum(MotionCostCache& cache, int robots) {
   const SubPlanModel model(robots, in.exits[0].capacity, in.robot.max_speed, in.robot.pick_time, in.robot.drop_time);
   double best = INFINITY;
   std::function<void(const ObjectSet&, const std::vector<SubPlanTime>&)> go = [&](const ObjectSet& left,
-                                                                                const std::vector<SubPlanTime>& v) {
+                                                                                  const std::vector<SubPlanTime>& v) {
     if (left.empty()) {
       best = std::min<double>(best, model.makespan(v.data()));
       return;
@@ -161,8 +161,10 @@ TEST_CASE("dp and dp-pareto plans validate on generated instances", "[subset_dp]
           REQUIRE(out.plan.status == PlanStatus::Solved);
           requireValid(in, out.plan);
           CHECK(out.plan.stats.at("layers") == 9);
-          if (planner == "dp") dpMakespan = out.plan.makespan;
-          else CHECK(out.plan.makespan <= dpMakespan * (1 + 1e-12));  // never worse than dp
+          if (planner == "dp")
+            dpMakespan = out.plan.makespan;
+          else
+            CHECK(out.plan.makespan <= dpMakespan * (1 + 1e-12));  // never worse than dp
         }
       }
     }

@@ -80,8 +80,7 @@ TEST_CASE("shards partition the grid deterministically", "[sweep]") {
   }
   CHECK(seen.size() == grid.size());
   CHECK(std::set<std::string>(seen.begin(), seen.end()).size() == grid.size());
-  for (const char* bad : {"5/5", "-1/5", "1", "a/b", "1/0", "1/5x"})
-    CHECK_THROWS_AS(parseShard(bad), mrcr::InputError);
+  for (const char* bad : {"5/5", "-1/5", "1", "a/b", "1/0", "1/5x"}) CHECK_THROWS_AS(parseShard(bad), mrcr::InputError);
 }
 
 TEST_CASE("config mistakes name the file and the key", "[sweep]") {
@@ -91,7 +90,9 @@ TEST_CASE("config mistakes name the file and the key", "[sweep]") {
 
   j = validConfig();
   j["families"][0]["seedz"] = j["families"][0]["seeds"];
-  CHECK(errorOf(j) == "t.json: families[0].seedz: unknown field (known here: kind, objects, seeds, exit, size, obstacles, exit_count)");
+  CHECK(
+      errorOf(j) ==
+      "t.json: families[0].seedz: unknown field (known here: kind, objects, seeds, exit, size, obstacles, exit_count)");
 
   j = validConfig();
   j.erase("robots");
@@ -166,8 +167,8 @@ TEST_CASE("planner options and labels make distinct settings of one planner", "[
 }
 
 TEST_CASE("the paper's sweep configs parse and expand", "[sweep]") {
-  const std::map<std::string, std::size_t> runs = {{"fig8", 2 * 11 * 10 * 6}, {"fig9", 4 * 10 * 5 * 2},
-                                                   {"fig10", 11 * 10 * 4 * 2}};
+  const std::map<std::string, std::size_t> runs = {
+      {"fig8", 2 * 11 * 10 * 6}, {"fig9", 4 * 10 * 5 * 2}, {"fig10", 11 * 10 * 4 * 2}};
   for (const auto& [name, count] : runs) {
     INFO(name);
     // Any planner name: dp, dp-pareto and astar register in their own files.

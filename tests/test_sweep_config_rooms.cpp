@@ -84,8 +84,8 @@ TEST_CASE("default room dimensions leave run ids and instance stems as they were
 }
 
 TEST_CASE("a room with obstacles is a different run than the same room without", "[sweep]") {
-  const auto grid = expandGrid(parseRoomsConfig(withFamily(json::parse(
-      R"({"kind": "cluttered", "objects": [6], "seeds": [4], "obstacles": 2, "size": 14})"))));
+  const auto grid = expandGrid(parseRoomsConfig(
+      withFamily(json::parse(R"({"kind": "cluttered", "objects": [6], "seeds": [4], "obstacles": 2, "size": 14})"))));
   REQUIRE(grid.size() == 1);
   CHECK(runParameters(grid[0])["obstacles"] == 2);
   CHECK(runParameters(grid[0])["size"] == 14);

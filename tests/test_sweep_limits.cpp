@@ -39,8 +39,7 @@ TEST_CASE("limits and checks give each run its status", "[sweep]") {
   CHECK(summary["ran"] == 5);
 
   std::map<std::string, json> by_planner;
-  for (const json& line : mrcr::test::resultLines(h.dir() / "out/results.jsonl"))
-    by_planner[line["planner"]] = line;
+  for (const json& line : mrcr::test::resultLines(h.dir() / "out/results.jsonl")) by_planner[line["planner"]] = line;
   REQUIRE(by_planner.size() == 5);
 
   const json& solved = by_planner["greedy"];

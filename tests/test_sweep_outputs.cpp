@@ -35,16 +35,17 @@ TEST_CASE("a results file: torn last line cut, damage elsewhere refused", "[swee
   CHECK_THROWS_WITH(ResultStore(path, "s2"), Catch::Contains("holds results of sweep s1"));
 
   h.write("bad.jsonl", "{\"sweep\":\"s\",\"run\":\"a\"}\nnot json\n{\"sweep\":\"s\",\"run\":\"b\"}\n");
-  CHECK_THROWS_WITH(readResultFile(h.dir() / "bad.jsonl"), Catch::Contains("bad.jsonl:2: not a JSON line: line 1, column 2: malformed JSON") &&
-                                                           Catch::EndsWith("(the file is damaged: remove that line)"));
+  CHECK_THROWS_WITH(readResultFile(h.dir() / "bad.jsonl"),
+                    Catch::Contains("bad.jsonl:2: not a JSON line: line 1, column 2: malformed JSON") &&
+                        Catch::EndsWith("(the file is damaged: remove that line)"));
 }
 
 TEST_CASE("the report gives mean and spread per cell and the speed-up over one robot", "[sweep]") {
   std::vector<json> lines;
   auto line = [&](int k, int seed, const char* status, double makespan, double t1, double wall) {
-    json j = {{"kind", "cluttered"}, {"exit", "narrow"}, {"planner", "greedy"}, {"lookahead", true},
-              {"robots", k}, {"objects", 10}, {"seed", seed}, {"rep", 1}, {"status", status},
-              {"makespan", makespan}, {"ratio", makespan / t1}, {"stats", {{"wall_s", wall}}}};
+    json j = {{"kind", "cluttered"}, {"exit", "narrow"},     {"planner", "greedy"},    {"lookahead", true},
+              {"robots", k},         {"objects", 10},        {"seed", seed},           {"rep", 1},
+              {"status", status},    {"makespan", makespan}, {"ratio", makespan / t1}, {"stats", {{"wall_s", wall}}}};
     if (std::string(status) != "solved") j["makespan"] = nullptr, j["ratio"] = nullptr;
     lines.push_back(j);
   };
@@ -56,8 +57,11 @@ TEST_CASE("the report gives mean and spread per cell and the speed-up over one r
   const std::string report = markdownReport(lines);
   INFO(report);
   // k = 2: ratios 0.6 and 0.55 -> mean 0.575, sd 0.035; the timeout is counted, not averaged.
-  CHECK_THAT(report, Catch::Contains("| cluttered | narrow | greedy | on | 2 | 10 | 3 | 2 | 0.575 ± 0.035 | 0.5 ± 0 | 1 timeout |"));
-  CHECK_THAT(report, Catch::Contains("| cluttered | narrow | greedy | on | 1 | 10 | 2 | 2 | 1.000 ± 0.000 | 2 ± 1.4 | - |"));
+  CHECK_THAT(
+      report,
+      Catch::Contains("| cluttered | narrow | greedy | on | 2 | 10 | 3 | 2 | 0.575 ± 0.035 | 0.5 ± 0 | 1 timeout |"));
+  CHECK_THAT(report,
+             Catch::Contains("| cluttered | narrow | greedy | on | 1 | 10 | 2 | 2 | 1.000 ± 0.000 | 2 ± 1.4 | - |"));
   // Speed-up: 100/60 = 1.667 and 120/66 = 1.818 -> 1.74 ± 0.11.
   CHECK_THAT(report, Catch::Contains("| cluttered | narrow | greedy | on | 2 | 10 | 2 | 1.74 ± 0.11 |"));
 }
@@ -67,7 +71,8 @@ TEST_CASE("the Slurm scripts group runs into at most max-array tasks", "[sweep]"
   const SweepConfig config = parseSweepConfig(json::parse(R"({
     "name": "fig", "families": [{"kind": "scattered", "objects": [5], "seeds": [1]}],
     "robots": [1], "planners": ["greedy"], "time_limit_s": 60, "memory_limit_mb": 1000
-  })"), "fig.json", ".", nullptr);
+  })"),
+                                              "fig.json", ".", nullptr);
   SlurmOptions options;
   options.script_dir = h.dir() / "slurm";
   options.config = "/abs/fig.json";
@@ -96,16 +101,28 @@ TEST_CASE("tools/plot_results.py turns results into PNG and PDF figures", "[swee
     for (int n : {5, 6})
       for (int seed : {1, 2}) {
         const double makespan = 100.0 * n / k + seed;
-        lines += json{{"sweep", "s"}, {"run", std::to_string(k * 100 + n * 10 + seed)},
-                      {"kind", "cluttered"}, {"exit", "narrow"}, {"planner", "greedy"},
-                      {"lookahead", k == 2}, {"robots", k}, {"objects", n}, {"seed", seed}, {"rep", 1},
-                      {"status", "solved"}, {"makespan", makespan}, {"T1", nullptr},
-                      {"wall_s", 0.1}, {"stats", {{"wall_s", 0.01 * n}}}}.dump() + "\n";
+        lines += json{{"sweep", "s"},
+                      {"run", std::to_string(k * 100 + n * 10 + seed)},
+                      {"kind", "cluttered"},
+                      {"exit", "narrow"},
+                      {"planner", "greedy"},
+                      {"lookahead", k == 2},
+                      {"robots", k},
+                      {"objects", n},
+                      {"seed", seed},
+                      {"rep", 1},
+                      {"status", "solved"},
+                      {"makespan", makespan},
+                      {"T1", nullptr},
+                      {"wall_s", 0.1},
+                      {"stats", {{"wall_s", 0.01 * n}}}}
+                     .dump() +
+                 "\n";
       }
   h.write("r.jsonl", lines);
   const std::string command = std::string(MRCR_SOURCE_DIR) + "/tools/plot_results.py " +
-                              (h.dir() / "r.jsonl").string() + " -o " + (h.dir() / "fig").string() +
-                              " > " + (h.dir() / "plot.log").string() + " 2>&1";
+                              (h.dir() / "r.jsonl").string() + " -o " + (h.dir() / "fig").string() + " > " +
+                              (h.dir() / "plot.log").string() + " 2>&1";
   const int status = std::system(command.c_str());
   INFO(mrcr::test::readWhole(h.dir() / "plot.log"));
   REQUIRE(status == 0);

@@ -41,8 +41,8 @@ TEST_CASE("a sweep killed with -9 resumes with no run lost or repeated", "[sweep
   // a run is in flight (test-slow runs take 0.3 s, so one always is).
   std::vector<std::string> argv = {"/usr/bin/env"};
   for (const auto& [key, value] : h.env()) argv.push_back(key + "=" + value);
-  argv.insert(argv.end(), {MRCR_CLI, "sweep", (h.dir() / "resume.json").string(), "-o",
-                           (h.dir() / "out").string(), "--jobs", "1"});
+  argv.insert(argv.end(),
+              {MRCR_CLI, "sweep", (h.dir() / "resume.json").string(), "-o", (h.dir() / "out").string(), "--jobs", "1"});
   const auto child = mrcr::runner::spawnInOwnGroup(argv, h.dir() / "first.log");
   while (completeLines(results) < 3) {
     int status = 0;

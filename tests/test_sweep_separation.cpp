@@ -33,7 +33,8 @@ TEST_CASE("a sweep with separation off and on validates separated plans and repo
       continue;
     }
     ++separated;
-    const json plan = json::parse(mrcr::test::readWhole(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "plan.json"));
+    const json plan =
+        json::parse(mrcr::test::readWhole(h.dir() / "out" / "runs" / line["run"].get<std::string>() / "plan.json"));
     CHECK(plan["separated"] == true);
     CHECK(line["stats"]["separation"]["unseparated_makespan"].is_number());
     REQUIRE(line["min_separation"].is_number());

@@ -17,8 +17,8 @@ const char* kConfig = R"({
 
 // What must agree between two records of the same run.
 json outcome(const json& line) {
-  return {line["status"], line["makespan"], line["T1"], line["lower_bound"], line["ratio"],
-          line["planner"], line["robots"], line["objects"], line["seed"]};
+  return {line["status"],  line["makespan"], line["T1"],      line["lower_bound"], line["ratio"],
+          line["planner"], line["robots"],   line["objects"], line["seed"]};
 }
 
 }  // namespace

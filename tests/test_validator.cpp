@@ -9,20 +9,18 @@
 #include "tools/validate/Validator.hpp"
 
 using namespace mrcr;
-using test::kindsOf;
-using test::lines;
 using mrcr::test::box;
 using mrcr::test::makeTrip;
+using test::kindsOf;
+using test::lines;
 
 namespace {
-
 
 // Object A (id 10) stands in the way of B (id 20) behind it; C (id 30) is off to the side.
 // Robot 0 takes A straight, then C; robot 1 takes B around A (with a wait) while A is still
 // there. The exit has capacity 1 and robot 1's drop queues behind robot 0's second one.
 struct Scenario {
-  Instance in = test::smallInstance({box(10, {5, 3}, 1.0, 0.4), box(20, {5, 6}, 0.4, 0.4),
-                                     box(30, {7, 1}, 0.4, 0.4)});
+  Instance in = test::smallInstance({box(10, {5, 3}, 1.0, 0.4), box(20, {5, 6}, 0.4, 0.4), box(30, {7, 1}, 0.4, 0.4)});
   Vec2 home = in.home(0);
   std::vector<Vec2> path_a{home, {5, 2.45}};
   std::vector<Vec2> return_a;  // empty: retrace path_a
@@ -78,8 +76,7 @@ TEST_CASE("validator rejects a collision with a present object", "[validator]") 
   CHECK(v.time < 4.15);
 }
 
-TEST_CASE("validator lookahead: crossing an object's place is valid only after its lift",
-          "[validator]") {
+TEST_CASE("validator lookahead: crossing an object's place is valid only after its lift", "[validator]") {
   Scenario s;
   s.path_b = {s.home, {5, 5.45}};  // straight through A, which robot 0 lifts at t = 4.15
   s.waits_b.clear();
@@ -257,8 +254,7 @@ TEST_CASE("validator rejects an unknown object id", "[validator]") {
   const Scenario s;
   Plan p = s.build();
   p.trips[2].object = 99;
-  CHECK(kindsOf(check(s, p)) ==
-        std::set{ViolationKind::UnknownObject, ViolationKind::ObjectNever});
+  CHECK(kindsOf(check(s, p)) == std::set{ViolationKind::UnknownObject, ViolationKind::ObjectNever});
 }
 
 TEST_CASE("validator rejects a grasp out of reach", "[validator]") {
@@ -314,8 +310,7 @@ TEST_CASE("validator rejects waypoint times that go back", "[validator]") {
   CHECK(kindsOf(check(s, p)) == std::set{ViolationKind::TimeOrder});
 }
 
-TEST_CASE("validator rejects a negative departure and a robot index out of range",
-          "[validator]") {
+TEST_CASE("validator rejects a negative departure and a robot index out of range", "[validator]") {
   Scenario s;
   s.depart_b = -1.0;
   CHECK(kindsOf(check(s, s.build())) == std::set{ViolationKind::NegativeTime});
@@ -366,8 +361,7 @@ TEST_CASE("validator rejects trips in a plan whose status says there is none", "
   }
 }
 
-TEST_CASE("validator checks no trips of infeasible plans or timeouts without trips",
-          "[validator]") {
+TEST_CASE("validator checks no trips of infeasible plans or timeouts without trips", "[validator]") {
   const Scenario s;
   Plan p = s.build();
   p.status = PlanStatus::Infeasible;

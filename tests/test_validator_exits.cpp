@@ -10,13 +10,12 @@
 #include "tools/validate/Validator.hpp"
 
 using namespace mrcr;
+using test::box;
 using test::kindsOf;
 using test::lines;
-using test::box;
 using test::makeTrip;
 
 namespace {
-
 
 // A south exit (0, home S) and a north exit (1, home N); A, B, C in a row across the middle.
 // Robot 0 starts at S, carries A straight on to N (through A's own place) and then takes C from
@@ -24,8 +23,7 @@ namespace {
 // exit.
 struct TwoExits {
   Instance in = [] {
-    Instance i = test::smallInstance({box(1, {5, 5}, 0.4, 0.4), box(2, {2, 5}, 0.4, 0.4),
-                                      box(3, {8, 5}, 0.4, 0.4)});
+    Instance i = test::smallInstance({box(1, {5, 5}, 0.4, 0.4), box(2, {2, 5}, 0.4, 0.4), box(3, {8, 5}, 0.4, 0.4)});
     i.exits.push_back(Exit{Side::North, 5.0, 1.0, 1});
     return i;
   }();
@@ -61,8 +59,7 @@ TEST_CASE("validator accepts trips between two exits, returning to either", "[va
   CHECK(r.valid());
 }
 
-TEST_CASE("validator: a robot's first trip departs from its start exit, robot mod E",
-          "[validator]") {
+TEST_CASE("validator: a robot's first trip departs from its start exit, robot mod E", "[validator]") {
   TwoExits s;
   s.robots = 3;
   s.robot_b = 2;  // robot 2 starts at exit 0, but trip 1 departs from N
@@ -73,8 +70,7 @@ TEST_CASE("validator: a robot's first trip departs from its start exit, robot mo
   CHECK_THAT(r.violations[0].detail, Catch::Contains("of exit 0 where the robot is (its start exit"));
 }
 
-TEST_CASE("validator: a later trip departs from the exit of the robot's previous trip",
-          "[validator]") {
+TEST_CASE("validator: a later trip departs from the exit of the robot's previous trip", "[validator]") {
   TwoExits s;
   s.start_c = s.S;  // robot 0 dropped A at exit 1 but leaves for C from exit 0
   s.return_c = {{8, 4.45}, s.N};

@@ -25,9 +25,9 @@ TEST_CASE("segment to rectangle: crossing, grazing and corner cases", "[validato
   const Rectangle r(test::box(0, {0, 0}, 2.0, 1.0));  // [-1, 1] x [-0.5, 0.5]
   auto crossing = r.closestApproach({-3, 0}, {3, 0});
   CHECK(crossing.distance == 0);
-  CHECK(crossing.s == Approx(2.0 / 6.0));  // first touches the rectangle at x = -1
+  CHECK(crossing.s == Approx(2.0 / 6.0));                                 // first touches the rectangle at x = -1
   CHECK(r.closestApproach({-3, 0.8}, {3, 0.8}).distance == Approx(0.3));  // parallel above
-  auto corner = r.closestApproach({2, 0}, {0, 2});                         // past (1, 0.5)
+  auto corner = r.closestApproach({2, 0}, {0, 2});                        // past (1, 0.5)
   CHECK(corner.distance == Approx(0.5 / std::sqrt(2.0)));
   CHECK(corner.s == Approx(0.375));
   CHECK(r.closestApproach({1.5, 0}, {1.5, 0}).distance == Approx(0.5));  // a point

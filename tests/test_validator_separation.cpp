@@ -62,7 +62,6 @@ double sampledMinimum(const Plan& p, double until, int samples) {
   return best;
 }
 
-
 }  // namespace
 
 TEST_CASE("separation: the closest approach between waypoints, exactly", "[validator][separation]") {
@@ -79,12 +78,10 @@ TEST_CASE("separation: the closest approach between waypoints, exactly", "[valid
   CHECK(measureSeparation(p, 0.5 - 1e-9).below_limit.empty());
 }
 
-TEST_CASE("separation: a waiting robot and a passing one, on different segment breaks",
-          "[validator][separation]") {
+TEST_CASE("separation: a waiting robot and a passing one, on different segment breaks", "[validator][separation]") {
   // Robot 1 waits at (5, 1) from t=2 to t=8 and then leaves; robot 0 passes it at t=5 at 0.3.
   const Plan p = planOf({movingTrip(0, {{{2, 1.3}, 2}, {{8, 1.3}, 8}}, {{{8, 1.3}, 8}}),
-                         movingTrip(1, {{{5, 4}, 0}, {{5, 1}, 2}, {{5, 1}, 8}},
-                                    {{{5, 1}, 8}, {{5, 4}, 10}})});
+                         movingTrip(1, {{{5, 4}, 0}, {{5, 1}, 2}, {{5, 1}, 8}}, {{{5, 1}, 8}, {{5, 4}, 10}})});
   const SeparationMeasure m = measureSeparation(p, 0);
   REQUIRE(m.closest);
   CHECK(m.closest->distance == Approx(0.3));
@@ -111,8 +108,7 @@ TEST_CASE("separation counts only robots inside at the same instant", "[validato
   CHECK_FALSE(measureSeparation(p, 0.6).closest);
 }
 
-TEST_CASE("separation equals the minimum over dense sampling of random timed polylines",
-          "[validator][separation]") {
+TEST_CASE("separation equals the minimum over dense sampling of random timed polylines", "[validator][separation]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coord(0, 4), gap(0.2, 0.7);
   for (int trial = 0; trial < 40; ++trial) {
@@ -138,10 +134,8 @@ TEST_CASE("separation equals the minimum over dense sampling of random timed pol
   }
 }
 
-TEST_CASE("validator reports the smallest robot distance and checks a separation claim",
-          "[validator][separation]") {
-  const Instance in = test::smallInstance({test::box(10, {5, 3}, 1.0, 0.4),
-                                           test::box(30, {7, 1}, 0.4, 0.4)});
+TEST_CASE("validator reports the smallest robot distance and checks a separation claim", "[validator][separation]") {
+  const Instance in = test::smallInstance({test::box(10, {5, 3}, 1.0, 0.4), test::box(30, {7, 1}, 0.4, 0.4)});
   const Vec2 home = in.home(0);
   std::vector<Trip> trips{test::makeTrip(in, 0, 10, {home, {5, 2.45}}, 0.0),
                           test::makeTrip(in, 1, 30, {home, {6.45, 1.0}}, 0.0)};
@@ -197,8 +191,7 @@ TEST_CASE("validator says when no two robots are inside at once", "[validator][s
   CHECK(describeSeparation(r, p) == "no two robots inside at once");
 }
 
-TEST_CASE("separation of 20 robots and 2000 dense trips agrees with the lanes they keep",
-          "[validator][separation]") {
+TEST_CASE("separation of 20 robots and 2000 dense trips agrees with the lanes they keep", "[validator][separation]") {
   // Robot i shuttles up and down its own lane x = 0.5 + 0.45 i with a waypoint every 0.05 s;
   // neighbours' lanes are 0.45 apart and they run 0.01 s apart, so they are exactly 0.45 apart
   // once per trip, when they meet at the same height just after the turn at the top.

@@ -94,8 +94,9 @@ TEST_CASE("render --time draws robots where the plan has them and only present o
   const std::string text = test::readWhole(svg);
   CHECK_THAT(text, Catch::Contains("<title>robot " + std::to_string(trip["robot"].get<int>()) + ", travelling out"));
   // after the makespan every object is gone and everybody is idle outside
-  REQUIRE(runCli({"render", s.instance, s.plan, "--time", std::to_string(plan["makespan"].get<double>() + 1), "-o", svg})
-              .exit_code == 0);
+  REQUIRE(
+      runCli({"render", s.instance, s.plan, "--time", std::to_string(plan["makespan"].get<double>() + 1), "-o", svg})
+          .exit_code == 0);
   const std::string after = test::readWhole(svg);
   CHECK_THAT(after, !Catch::Contains("<polygon") && Catch::Contains("r0 idle") && Catch::Contains("r1 idle"));
 }

@@ -22,10 +22,12 @@ void writeResults(const std::string& path, bool executed) {
       for (int n : {5, 6})
         for (int seed : {1, 2}) {
           const double makespan = 100.0 * n / k + seed;
-          nlohmann::json row = {{"kind", "cluttered"}, {"exit", "narrow"}, {"planner", planner},
-                                {"lookahead", true},   {"robots", k},      {"objects", n},
-                                {"seed", seed},        {"status", "solved"}, {"makespan", makespan},
-                                {"ratio", makespan / (100.0 * n + seed)},    {"wall_s", 0.01 * n}};
+          nlohmann::json row = {{"kind", "cluttered"},  {"exit", "narrow"},
+                                {"planner", planner},   {"lookahead", true},
+                                {"robots", k},          {"objects", n},
+                                {"seed", seed},         {"status", "solved"},
+                                {"makespan", makespan}, {"ratio", makespan / (100.0 * n + seed)},
+                                {"wall_s", 0.01 * n}};
           row["sweep"] = "abc";
           row["run"] = planner + "-" + std::to_string(k) + "-" + std::to_string(n) + "-" + std::to_string(seed);
           if (executed) row["executed_makespan"] = makespan * 1.1;
@@ -40,7 +42,9 @@ TEST_CASE("report --html writes config, environment, tables and figures in one f
   const std::string results = dir / "results.jsonl", page = dir / "report.html";
   writeResults(results, false);
   std::ofstream(dir / "results.sweep.json")
-      << nlohmann::json{{"format", "mrcr-sweep/1"}, {"name", "demo-sweep"}, {"sweep", "abc"},
+      << nlohmann::json{{"format", "mrcr-sweep/1"},
+                        {"name", "demo-sweep"},
+                        {"sweep", "abc"},
                         {"config", {{"name", "demo-sweep"}, {"robots", {1, 2}}}},
                         {"sessions", {{{"git_revision", "0123abcd"}, {"compiler", "GCC 12"}}}}}
              .dump();

@@ -28,11 +28,14 @@ void checkExecutable(const Instance& in, const Plan& plan, const ExecutionOption
   for (std::size_t i = 0; i < plan.trips.size(); ++i) {
     const Trip& t = plan.trips[i];
     const std::string at = src + ": trips[" + std::to_string(i) + "]";
-    if (t.robot < 0 || t.robot >= plan.robots) throw InputError(at + ": robot " + std::to_string(t.robot) + " out of range");
+    if (t.robot < 0 || t.robot >= plan.robots)
+      throw InputError(at + ": robot " + std::to_string(t.robot) + " out of range");
     const int o = in.indexOfId(t.object);
     if (o < 0) throw InputError(at + ": object " + std::to_string(t.object) + " is not in the instance");
-    if (!seen.insert(t.object).second) throw InputError(at + ": object " + std::to_string(t.object) + " is lifted twice");
-    if (t.exit < 0 || t.exit >= in.exitCount()) throw InputError(at + ": exit " + std::to_string(t.exit) + " out of range");
+    if (!seen.insert(t.object).second)
+      throw InputError(at + ": object " + std::to_string(t.object) + " is lifted twice");
+    if (t.exit < 0 || t.exit >= in.exitCount())
+      throw InputError(at + ": exit " + std::to_string(t.exit) + " out of range");
     if (t.path.empty() || t.ret.empty()) throw InputError(at + ": path and return need waypoints");
     const double reach = in.objects[o].distanceTo(t.grasp);
     if (!(reach >= r - 1e-6 && reach <= r + in.robot.reach + 1e-6))
@@ -81,16 +84,17 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
   }
   nlohmann::json stalls = nlohmann::json::array();
   for (const StallRecord& s : sim.stalls) stalls.push_back(s.toJson());
-  nlohmann::json exec = {{"method", options.method},
-                         {"source_planner", plan.planner},
-                         {"planned_makespan", plan.makespan},
-                         {"executed_makespan", e.makespan},
-                         {"min_separation", std::isfinite(min_separation) ? nlohmann::json(min_separation) : nlohmann::json(nullptr)},
-                         {"steps", sim.steps},
-                         {"time_step", options.time_step},
-                         {"seed", options.seed},
-                         {"home_zone_order", options.home_zone_order},
-                         {"stalls", stalls}};
+  nlohmann::json exec = {
+      {"method", options.method},
+      {"source_planner", plan.planner},
+      {"planned_makespan", plan.makespan},
+      {"executed_makespan", e.makespan},
+      {"min_separation", std::isfinite(min_separation) ? nlohmann::json(min_separation) : nlohmann::json(nullptr)},
+      {"steps", sim.steps},
+      {"time_step", options.time_step},
+      {"seed", options.seed},
+      {"home_zone_order", options.home_zone_order},
+      {"stalls", stalls}};
   exec["resolution"] = retimed ? "separated re-timing" : "reactive";
   if (retimed) {
     // What triggered the last resort, and the separated timing's own figures; its wall-time
@@ -101,16 +105,14 @@ ExecutionOutcome executePlan(const Instance& instance, const Plan& plan, const E
       separation.erase("retime_wall_s");
     }
     const StallRecord& s = *sim.abandoned;
-    exec["separated_retiming"] = {{"robots", s.robots},
-                                  {"place", {s.place.x(), s.place.y()}},
-                                  {"stall_time", s.time},
-                                  {"abandoned_at", sim.abandoned_at},
-                                  {"reason", s.resolution},
-                                  {"reactive_steps", sim.steps},
+    exec["separated_retiming"] = {{"robots", s.robots},      {"place", {s.place.x(), s.place.y()}},
+                                  {"stall_time", s.time},    {"abandoned_at", sim.abandoned_at},
+                                  {"reason", s.resolution},  {"reactive_steps", sim.steps},
                                   {"separation", separation}};
   }
   // The reactive run and, after a last resort, the re-timing.
-  if (options.record_wall_time) exec["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.record_wall_time)
+    exec["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   e.stats = {{"execution", exec}, {"source_stats", plan.stats}};
   return out;
 }

@@ -8,7 +8,8 @@ namespace mrcr {
 
 HomeZoneOrder::HomeZoneOrder(const Instance& instance, const ExecutionOptions& options)
     : enabled_(options.home_zone_order), radius_(options.home_zone_radius), hold_(options.home_zone_hold) {
-  for (std::size_t e = 0; e < instance.exits.size(); ++e) zones_.push_back(Zone{instance.home(static_cast<int>(e)), {}, -1, {}, false});
+  for (std::size_t e = 0; e < instance.exits.size(); ++e)
+    zones_.push_back(Zone{instance.home(static_cast<int>(e)), {}, -1, {}, false});
 }
 
 void HomeZoneOrder::ask(int exit, const RobotAgent& a, double t) {

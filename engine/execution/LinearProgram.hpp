@@ -31,7 +31,6 @@ void linearProgram3(const std::vector<OrcaLine>& lines, std::size_t obstacle_lin
                     double max_speed, Vec2& result);
 
 // Both, as ORCA calls them.
-Vec2 solveOrca(const std::vector<OrcaLine>& lines, std::size_t obstacle_lines, double max_speed,
-               const Vec2& preferred);
+Vec2 solveOrca(const std::vector<OrcaLine>& lines, std::size_t obstacle_lines, double max_speed, const Vec2& preferred);
 
 }  // namespace mrcr

@@ -49,8 +49,10 @@ double ObstacleMap::boxFraction(const Vec2& a, const Vec2& b) const {
   double s = 1;
   const Vec2 d = b - a;
   for (int axis = 0; axis < 2; ++axis) {
-    if (d[axis] < 0 && a[axis] + d[axis] < box_lo_[axis]) s = std::min(s, std::max(0.0, (box_lo_[axis] - a[axis]) / d[axis]));
-    if (d[axis] > 0 && a[axis] + d[axis] > box_hi_[axis]) s = std::min(s, std::max(0.0, (box_hi_[axis] - a[axis]) / d[axis]));
+    if (d[axis] < 0 && a[axis] + d[axis] < box_lo_[axis])
+      s = std::min(s, std::max(0.0, (box_lo_[axis] - a[axis]) / d[axis]));
+    if (d[axis] > 0 && a[axis] + d[axis] > box_hi_[axis])
+      s = std::min(s, std::max(0.0, (box_hi_[axis] - a[axis]) / d[axis]));
   }
   return s;
 }

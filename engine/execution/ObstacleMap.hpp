@@ -59,7 +59,7 @@ class ObstacleMap {
 
   double radius_;
   Vec2 box_lo_, box_hi_;
-  int objects_;                        // rectangles [0, objects_) are objects, the rest static
+  int objects_;  // rectangles [0, objects_) are objects, the rest static
   std::vector<OrientedRect> rects_;
   std::vector<std::array<Vec2, 4>> corners_;
   std::vector<Box> bounds_;

@@ -117,7 +117,8 @@ void addObstacleLines(const OrcaAgent& agent, const std::vector<ObstacleEdge>& e
       lines.push_back({right_cutoff + radius * inv_tau * w, Vec2(w.y(), -w.x())});
       continue;
     }
-    const double d_cutoff = (t < 0 || t > 1 || single_vertex) ? kInf : (vel - (left_cutoff + t * cutoff_vec)).squaredNorm();
+    const double d_cutoff =
+        (t < 0 || t > 1 || single_vertex) ? kInf : (vel - (left_cutoff + t * cutoff_vec)).squaredNorm();
     const double d_left = t_left < 0 ? kInf : (vel - (left_cutoff + t_left * left_leg)).squaredNorm();
     const double d_right = t_right < 0 ? kInf : (vel - (right_cutoff + t_right * right_leg)).squaredNorm();
     if (d_cutoff <= d_left && d_cutoff <= d_right) {
@@ -158,9 +159,11 @@ void addRobotLine(const OrcaAgent& agent, const OrcaNeighbour& other, double tim
       // Project on a leg.
       const double leg = std::sqrt(dist_sq - combined_sq);
       if (det(rel_pos, w) > 0)
-        line.direction = Vec2(rel_pos.x() * leg - rel_pos.y() * combined, rel_pos.x() * combined + rel_pos.y() * leg) / dist_sq;
+        line.direction =
+            Vec2(rel_pos.x() * leg - rel_pos.y() * combined, rel_pos.x() * combined + rel_pos.y() * leg) / dist_sq;
       else
-        line.direction = -Vec2(rel_pos.x() * leg + rel_pos.y() * combined, -rel_pos.x() * combined + rel_pos.y() * leg) / dist_sq;
+        line.direction =
+            -Vec2(rel_pos.x() * leg + rel_pos.y() * combined, -rel_pos.x() * combined + rel_pos.y() * leg) / dist_sq;
       u = rel_vel.dot(line.direction) * line.direction - rel_vel;
     }
   } else {

@@ -24,20 +24,20 @@ struct Breadcrumb {
 
 struct RobotAgent {
   int id = 0;
-  std::vector<int> trips;  // the plan's trip indices of this robot, in departure order
-  std::size_t current = 0; // the trip under way or next
-  int exit = 0;            // the exit it is at (outside) or last departed from
+  std::vector<int> trips;   // the plan's trip indices of this robot, in departure order
+  std::size_t current = 0;  // the trip under way or next
+  int exit = 0;             // the exit it is at (outside) or last departed from
   Phase phase = Phase::Outside;
   Vec2 p{0, 0};
-  Vec2 velocity{0, 0};     // of the last step, for ORCA
-  double ready_at = 0;     // outside: earliest departure
+  Vec2 velocity{0, 0};                                        // of the last step, for ORCA
+  double ready_at = 0;                                        // outside: earliest departure
   double left_at = -std::numeric_limits<double>::infinity();  // last arrival home
   double pick_until = 0;
   double planned_event = 0;  // planned time of its next event: earlier goes first
 
   TripFollower follower;
-  std::vector<Waypoint> leg;         // the current leg, one waypoint per step
-  std::vector<Breadcrumb> crumbs;    // for backing off
+  std::vector<Waypoint> leg;        // the current leg, one waypoint per step
+  std::vector<Breadcrumb> crumbs;   // for backing off
   bool waiting_for_object = false;  // before a lookahead crossing whose object is present
   bool waiting_for_goal = false;    // its grasp point or home is taken by another robot
   // ...by a robot that is picking there or still advancing on its own route, so that the wait
@@ -54,13 +54,13 @@ struct RobotAgent {
   double advanced_at = 0;  // when the route itself last got shorter (waits excluded)
 
   YieldMode yield = YieldMode::None;
-  double backed = 0;        // distance backed off so far
-  double backoff_since = 0; // when backing off began
-  double backoff_until = 0; // backing off ends by then even when blocked
+  double backed = 0;            // distance backed off so far
+  double backoff_since = 0;     // when backing off began
+  double backoff_until = 0;     // backing off ends by then even when blocked
   bool backoff_failed = false;  // its last back-off was blocked: the other one yields next time
   double hold_until = 0;
-  int stall_record = -1;    // the stall this robot is resolving (index into the records)
-  int retreat_to = 0;       // retreating: the index in `leg` of the position it heads for
+  int stall_record = -1;  // the stall this robot is resolving (index into the records)
+  int retreat_to = 0;     // retreating: the index in `leg` of the position it heads for
 
   bool inside() const { return phase == Phase::Path || phase == Phase::Pick || phase == Phase::Return; }
   bool moving() const { return phase == Phase::Path || phase == Phase::Return; }

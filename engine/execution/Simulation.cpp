@@ -27,7 +27,6 @@ std::vector<Vec2> positions(const std::vector<Waypoint>& w) {
   return out;
 }
 
-
 }  // namespace
 
 Simulation::Simulation(const Instance& instance, const Plan& plan, const ExecutionOptions& options)
@@ -189,7 +188,8 @@ void Simulation::chooseMotions(long step, double t) {
 
     lines.clear();
     const OrcaAgent self{a.p, a.velocity, orca_radius};
-    const double own_radius = std::min(obstacle_radius, a.follower.own() >= 0 ? a.follower.ownClearance() - 1e-9 : obstacle_radius);
+    const double own_radius =
+        std::min(obstacle_radius, a.follower.own() >= 0 ? a.follower.ownClearance() - 1e-9 : obstacle_radius);
     map_.edgesNear(a.p, opt_.time_horizon_obstacles * in_.robot.max_speed + obstacle_radius, obstacle_radius,
                    a.phase == Phase::Path ? a.follower.own() : -1, own_radius, edges);
     addObstacleLines(self, edges, opt_.time_horizon_obstacles, lines);
@@ -344,11 +344,13 @@ std::string Simulation::unfinished() const {
   char buf[160];
   for (const RobotAgent& a : robots_) {
     if (a.phase == Phase::Done) continue;
-    const char* doing = a.phase == Phase::Path ? "on its path to object" : a.phase == Phase::Return ? "returning object" :
-                        a.phase == Phase::Pick ? "picking object" : "waiting to depart for object";
+    const char* doing = a.phase == Phase::Path     ? "on its path to object"
+                        : a.phase == Phase::Return ? "returning object"
+                        : a.phase == Phase::Pick   ? "picking object"
+                                                   : "waiting to depart for object";
     const Vec2 at = a.phase == Phase::Outside ? in_.home(a.exit) : a.p;
-    std::snprintf(buf, sizeof buf, "%srobot %d at (%.3f, %.3f) %s %d", s.empty() ? "" : ", ", a.id, at.x(), at.y(), doing,
-                  plan_.trips[a.trips[a.current]].object);
+    std::snprintf(buf, sizeof buf, "%srobot %d at (%.3f, %.3f) %s %d", s.empty() ? "" : ", ", a.id, at.x(), at.y(),
+                  doing, plan_.trips[a.trips[a.current]].object);
     s += buf;
   }
   return s;

@@ -32,9 +32,9 @@ namespace mrcr {
 
 struct SimulationResult {
   bool completed = false;
-  std::string failure;              // why not, naming robots and places
-  std::vector<Trip> trips;          // executed, in the plan's trip order
-  double min_separation = 0;        // smallest centre distance of two robots inside (inf if never)
+  std::string failure;        // why not, naming robots and places
+  std::vector<Trip> trips;    // executed, in the plan's trip order
+  double min_separation = 0;  // smallest centre distance of two robots inside (inf if never)
   long steps = 0;
   std::vector<StallRecord> stalls;
   // When the reactive run was abandoned (ExecutionOptions::retime_seconds or the time bound): the
@@ -89,7 +89,7 @@ class Simulation {
   // Per robot, for the step being made.
   std::vector<Vec2> move_;
   std::vector<Preference> pref_;
-  std::vector<bool> exact_;   // lands exactly on pref_.landing
+  std::vector<bool> exact_;  // lands exactly on pref_.landing
   double min_separation_;
 
   // Completion fallback: the robot with priority (-1: none), its record, the last arrival and

@@ -16,8 +16,8 @@
 //     obstacles); it skips ahead to the earliest recorded position in plain sight, so that it does
 //     not retrace the wandering of the stall. A departing robot retraces its path to its home
 //     and leaves the room (outside is not simulated; the trip restarts later). A returning robot
-//     retraces its return to its grasp point and holds there. Retreating robots move in order of how little they have left to
-//     retrace (the one nearest the end of its leg first), so one blocked by another waits for it;
+//     retraces its return to its grasp point and holds there. Retreating robots move in order of how little they have
+//     left to retrace (the one nearest the end of its leg first), so one blocked by another waits for it;
 //   - the priority robot follows its route with ORCA and takes all the avoidance on itself; if it
 //     makes no progress for stall_seconds (pushed behind an object, where its route is out of
 //     sight), it too retraces its leg, until a waypoint of its route is in sight again;
@@ -78,7 +78,8 @@ void Simulation::startFallback(double t) {
                   (a.phase == Phase::Path ? " (to its home, leaving the room)" : " (to its grasp point)");
   }
   char text[200];
-  std::snprintf(text, sizeof text, "fallback after %.3g s without an arrival: robot %d (%s) has priority and proceeds alone",
+  std::snprintf(text, sizeof text,
+                "fallback after %.3g s without an arrival: robot %d (%s) has priority and proceeds alone",
                 opt_.fallback_seconds, p.id, p.phase == Phase::Return ? "returning" : "departing");
   record.resolution = text;
   if (!retreating.empty()) record.resolution += "; robots " + retreating + " retrace their trajectories";
@@ -184,10 +185,12 @@ std::optional<StallRecord> Simulation::persistentStall(double t, double t_max) {
   }
   char text[240];
   if (timed_out)
-    std::snprintf(text, sizeof text, "execution did not complete by t = %.1f s (bound: %.3g x planned makespan + %.3g s): ",
-                  t, opt_.max_time_factor, opt_.max_time_extra);
+    std::snprintf(text, sizeof text,
+                  "execution did not complete by t = %.1f s (bound: %.3g x planned makespan + %.3g s): ", t,
+                  opt_.max_time_factor, opt_.max_time_extra);
   else
-    std::snprintf(text, sizeof text, "stall at (%.3f, %.3f) since t = %.1f s persisted (no arrival for %.3g s, to t = %.1f s): ",
+    std::snprintf(text, sizeof text,
+                  "stall at (%.3f, %.3f) since t = %.1f s persisted (no arrival for %.3g s, to t = %.1f s): ",
                   record.place.x(), record.place.y(), record.time, opt_.retime_seconds, t);
   record.resolution = text + unfinished();
   return record;
@@ -200,7 +203,8 @@ void Simulation::priorityProgress(RobotAgent& a, double t) {
   a.progress_at = t;
   // Said once per fallback: the priority robot may retrace several times.
   const char* text = "; the priority robot retraced its leg until its route was in sight";
-  if (stalls_.records()[fallback_record_].resolution.find(text) == std::string::npos) stalls_.note(fallback_record_, text);
+  if (stalls_.records()[fallback_record_].resolution.find(text) == std::string::npos)
+    stalls_.note(fallback_record_, text);
 }
 
 }  // namespace mrcr

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/execution/SimulationDetail.hpp"
 #include "engine/execution/Simulation.hpp"
+#include "engine/execution/SimulationDetail.hpp"
 
 namespace mrcr {
 

@@ -6,7 +6,10 @@
 namespace mrcr {
 
 nlohmann::json StallRecord::toJson() const {
-  return {{"robots", robots}, {"time", time}, {"place", {place.x(), place.y()}}, {"yielder", yielder},
+  return {{"robots", robots},
+          {"time", time},
+          {"place", {place.x(), place.y()}},
+          {"yielder", yielder},
           {"resolution", resolution}};
 }
 
@@ -53,12 +56,14 @@ void StallResolver::check(std::vector<RobotAgent>& robots, int i, double now) {
       else if (b.waiting_for_object || b_later)
         yielder = b.id;
     }
-    std::snprintf(text, sizeof text, "robot %d yields to robot %d: backs off up to %.3g m along its trajectory, then holds %.3g s",
+    std::snprintf(text, sizeof text,
+                  "robot %d yields to robot %d: backs off up to %.3g m along its trajectory, then holds %.3g s",
                   yielder, yielder == a.id ? b.id : a.id, options_.backoff_distance, options_.hold_seconds);
     b.resetProgress(now);
   } else {
-    std::snprintf(text, sizeof text, "no robot in its way: robot %d backs off up to %.3g m along its trajectory, then holds %.3g s",
-                  a.id, options_.backoff_distance, options_.hold_seconds);
+    std::snprintf(text, sizeof text,
+                  "no robot in its way: robot %d backs off up to %.3g m along its trajectory, then holds %.3g s", a.id,
+                  options_.backoff_distance, options_.hold_seconds);
   }
   a.resetProgress(now);
   record.yielder = yielder;

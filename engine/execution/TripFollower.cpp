@@ -48,8 +48,7 @@ Preference TripFollower::prefer(const Vec2& p, const ObstacleMap& map, double dt
   const int last = static_cast<int>(route_.size()) - 1;
   // Reached the waypoint, or the one after it is in plain sight: aim further (string pulling).
   for (int skips = 0; next_ < last && skips < 4; ++skips) {
-    if ((route_[next_] - p).norm() <= 1e-9 ||
-        map.segmentClear(p, route_[next_ + 1], clearance, own_, own_clearance_))
+    if ((route_[next_] - p).norm() <= 1e-9 || map.segmentClear(p, route_[next_ + 1], clearance, own_, own_clearance_))
       ++next_;
     else
       break;
@@ -83,7 +82,7 @@ Preference TripFollower::prefer(const Vec2& p, const ObstacleMap& map, double dt
   if ((back - p).norm() > 1e-9 && map.segmentClear(p, back, clearance, own_, own_clearance_))
     return towards(p, back, dt, speed);
   Preference pref = towards(p, target, dt, speed);  // ORCA's obstacle lines slide it round
-  pref.lands = false;  // the landing would go through the corner
+  pref.lands = false;                               // the landing would go through the corner
   pref.final_approach = next_ == last;
   return pref;
 }

@@ -96,8 +96,7 @@ bool OrientedRect::lineInterval(const Vec2& p, const Vec2& d, double offset, dou
   return t0 < t1;
 }
 
-std::optional<double> firstEntryArcLength(const std::vector<Vec2>& polyline, const Object& object,
-                                          double radius) {
+std::optional<double> firstEntryArcLength(const std::vector<Vec2>& polyline, const Object& object, double radius) {
   // {dist < radius} is the union of two open boxes (the rectangle stretched along each axis) and
   // four open corner discs; it is convex, so a segment meets it in one interval whose start is the
   // smallest start among the pieces.

@@ -42,7 +42,6 @@ class OrientedRect {
 // Arc length along `polyline` of the first point whose distance to the object's rectangle is
 // < radius (the infimum, so the point itself is at distance == radius unless the polyline starts
 // inside); nullopt if the polyline never comes that close.
-std::optional<double> firstEntryArcLength(const std::vector<Vec2>& polyline, const Object& object,
-                                          double radius);
+std::optional<double> firstEntryArcLength(const std::vector<Vec2>& polyline, const Object& object, double radius);
 
 }  // namespace mrcr

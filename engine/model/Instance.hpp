@@ -16,9 +16,9 @@ const char* toString(Side s);
 
 struct Exit {
   Side side = Side::South;
-  double offset = 5.0;   // centre of the gap along its wall
+  double offset = 5.0;  // centre of the gap along its wall
   double width = 1.0;
-  int capacity = 1;      // robots dropping at the same instant
+  int capacity = 1;  // robots dropping at the same instant
 };
 
 struct RobotSpec {
@@ -26,14 +26,14 @@ struct RobotSpec {
   double max_speed = 1.0;
   double pick_time = 5.0;
   double drop_time = 5.0;
-  double reach = 0.1;    // gripper reach g: grasp when dist(centre, rectangle) in [r, r+g]
+  double reach = 0.1;  // gripper reach g: grasp when dist(centre, rectangle) in [r, r+g]
 };
 
 // An oriented rectangle lying on the floor.
 struct Object {
   int id = 0;
   Vec2 center{0, 0};
-  double length = 0;     // along the yaw direction
+  double length = 0;  // along the yaw direction
   double width = 0;
   double yaw = 0;
   // Corners in counter-clockwise order.
@@ -44,8 +44,8 @@ struct Object {
 
 struct Instance {
   std::string name;
-  double width = 10;     // W
-  double height = 10;    // H
+  double width = 10;   // W
+  double height = 10;  // H
   std::vector<Exit> exits;
   RobotSpec robot;
   std::vector<Object> objects;

@@ -57,15 +57,27 @@ class ObjectSet {
     for (int w = 0; n > 0; ++w, n -= 64) s.setWord(w, n >= 64 ? ~0ULL : ((1ULL << n) - 1));
     return s;
   }
-  static ObjectSet fromMask(std::uint64_t m) { ObjectSet s; s.w_[0] = m; return s; }
+  static ObjectSet fromMask(std::uint64_t m) {
+    ObjectSet s;
+    s.w_[0] = m;
+    return s;
+  }
 
   bool test(int i) const { return (word(i >> 6) >> (i & 63)) & 1ULL; }
   void set(int i) { mutableWord(i >> 6) |= 1ULL << (i & 63); }
   void reset(int i) {
     if ((i >> 6) < words()) mutableWord(i >> 6) &= ~(1ULL << (i & 63));
   }
-  ObjectSet with(int i) const { ObjectSet s = *this; s.set(i); return s; }
-  ObjectSet without(int i) const { ObjectSet s = *this; s.reset(i); return s; }
+  ObjectSet with(int i) const {
+    ObjectSet s = *this;
+    s.set(i);
+    return s;
+  }
+  ObjectSet without(int i) const {
+    ObjectSet s = *this;
+    s.reset(i);
+    return s;
+  }
 
   int count() const {
     int c = 0;
@@ -74,32 +86,52 @@ class ObjectSet {
     return c;
   }
   bool empty() const {
-    for (auto w : w_) if (w) return false;
-    for (std::uint32_t i = 0; i < extra_; ++i) if (ext_[i]) return false;
+    for (auto w : w_)
+      if (w) return false;
+    for (std::uint32_t i = 0; i < extra_; ++i)
+      if (ext_[i]) return false;
     return true;
   }
   bool containsAll(const ObjectSet& o) const {
-    for (int i = 0; i < kInlineWords; ++i) if (o.w_[i] & ~w_[i]) return false;
-    for (std::uint32_t i = 0; i < o.extra_; ++i) if (o.ext_[i] & ~extraWord(i)) return false;
+    for (int i = 0; i < kInlineWords; ++i)
+      if (o.w_[i] & ~w_[i]) return false;
+    for (std::uint32_t i = 0; i < o.extra_; ++i)
+      if (o.ext_[i] & ~extraWord(i)) return false;
     return true;
   }
   bool intersects(const ObjectSet& o) const {
-    for (int i = 0; i < kInlineWords; ++i) if (w_[i] & o.w_[i]) return true;
-    for (std::uint32_t i = 0, m = std::min(extra_, o.extra_); i < m; ++i) if (ext_[i] & o.ext_[i]) return true;
+    for (int i = 0; i < kInlineWords; ++i)
+      if (w_[i] & o.w_[i]) return true;
+    for (std::uint32_t i = 0, m = std::min(extra_, o.extra_); i < m; ++i)
+      if (ext_[i] & o.ext_[i]) return true;
     return false;
   }
   std::uint64_t low64() const { return w_[0]; }
   // Raw 64-bit words, for compact encodings (parallel/StateCodec.hpp). Reading past the
   // stored words gives 0; writing past them grows the set.
   int words() const { return kInlineWords + static_cast<int>(extra_); }
-  std::uint64_t word(int w) const { return w < kInlineWords ? w_[w] : extraWord(static_cast<std::uint32_t>(w - kInlineWords)); }
+  std::uint64_t word(int w) const {
+    return w < kInlineWords ? w_[w] : extraWord(static_cast<std::uint32_t>(w - kInlineWords));
+  }
   void setWord(int w, std::uint64_t bits) {
     if (w < kInlineWords || bits || w < words()) mutableWord(w) = bits;
   }
 
-  ObjectSet operator&(const ObjectSet& o) const { ObjectSet s = *this; s &= o; return s; }
-  ObjectSet operator|(const ObjectSet& o) const { ObjectSet s = *this; s |= o; return s; }
-  ObjectSet operator-(const ObjectSet& o) const { ObjectSet s = *this; s -= o; return s; }
+  ObjectSet operator&(const ObjectSet& o) const {
+    ObjectSet s = *this;
+    s &= o;
+    return s;
+  }
+  ObjectSet operator|(const ObjectSet& o) const {
+    ObjectSet s = *this;
+    s |= o;
+    return s;
+  }
+  ObjectSet operator-(const ObjectSet& o) const {
+    ObjectSet s = *this;
+    s -= o;
+    return s;
+  }
   ObjectSet& operator&=(const ObjectSet& o) {
     for (int i = 0; i < kInlineWords; ++i) w_[i] &= o.w_[i];
     for (std::uint32_t i = 0; i < extra_; ++i) ext_[i] &= o.extraWord(i);
@@ -124,7 +156,8 @@ class ObjectSet {
   }
 
   // Calls f(i) for every member in increasing order.
-  template <class F> void forEach(F&& f) const {
+  template <class F>
+  void forEach(F&& f) const {
     for (int w = 0; w < kInlineWords; ++w)
       for (std::uint64_t b = w_[w]; b; b &= b - 1) f(w * 64 + std::countr_zero(b));
     for (std::uint32_t w = 0; w < extra_; ++w)
@@ -133,7 +166,10 @@ class ObjectSet {
 
   std::size_t hash() const {
     std::uint64_t h = 0x9E3779B97F4A7C15ULL;
-    const auto mix = [&h](std::uint64_t w) { h ^= w + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2); h *= 0xBF58476D1CE4E5B9ULL; };
+    const auto mix = [&h](std::uint64_t w) {
+      h ^= w + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+      h *= 0xBF58476D1CE4E5B9ULL;
+    };
     for (auto w : w_) mix(w);
     std::uint32_t used = extra_;
     while (used > 0 && ext_[used - 1] == 0) --used;  // trailing zeros: equal sets, equal hashes
@@ -169,10 +205,12 @@ class ObjectSet {
   }
 
   std::array<std::uint64_t, kInlineWords> w_{};
-  std::uint32_t extra_ = 0;                 // words in ext_
-  std::unique_ptr<std::uint64_t[]> ext_;    // objects kInlineBits and up
+  std::uint32_t extra_ = 0;               // words in ext_
+  std::unique_ptr<std::uint64_t[]> ext_;  // objects kInlineBits and up
 };
 
-struct ObjectSetHash { std::size_t operator()(const ObjectSet& s) const { return s.hash(); } };
+struct ObjectSetHash {
+  std::size_t operator()(const ObjectSet& s) const { return s.hash(); }
+};
 
 }  // namespace mrcr

@@ -37,9 +37,7 @@ class Termination {
   }
 
   const Limits& limits() const { return limits_; }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   // The least time left of this one and its ancestors.
   double remaining() const {
     const double own = limits_.time_s - elapsed();

@@ -31,30 +31,36 @@ struct Scratch {
     ++query;
   }
   bool settled(int v) const { return stamp[v] == query; }
-  void settle(int v, int p) { parent[v] = p; stamp[v] = query; }
+  void settle(int v, int p) {
+    parent[v] = p;
+    stamp[v] = query;
+  }
 };
 
 struct Open {
-  double key;   // dist + lower bound of the rest
+  double key;  // dist + lower bound of the rest
   double dist;
   int vertex;
-  int parent;   // the edge parent -> vertex is tested when popped
+  int parent;  // the edge parent -> vertex is tested when popped
   bool operator>(const Open& o) const { return key > o.key; }
 };
 
 struct Candidate {
   double length = std::numeric_limits<double>::infinity();
-  int from = -1;    // last vertex of the path
+  int from = -1;  // last vertex of the path
   Vec2 grasp{0, 0};
   void offer(double l, int v, const Vec2& p) {
-    if (l < length) { length = l; from = v; grasp = p; }
+    if (l < length) {
+      length = l;
+      from = v;
+      grasp = p;
+    }
   }
 };
 
 }  // namespace
 
-Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present,
-                        int home) {
+Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int home) {
   thread_local Scratch scratch;
   scratch.reset(graph.vertexCount());
   Approach result;
@@ -81,7 +87,7 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
 
     if (target.inBand(pu)) {  // a usable vertex in the band is itself a grasp point
       best.offer(du, u, pu);
-      continue;               // going on from here can only be longer
+      continue;  // going on from here can only be longer
     }
     const Vec2 closest = target.closestOuterPoint(pu);
     const double to_closest = (closest - pu).norm();

@@ -12,13 +12,12 @@ struct Approach {
   bool reachable = false;
   double length = 0;
   Vec2 grasp{0, 0};
-  std::vector<Vec2> path;   // home, ..., grasp
-  std::vector<int> settled; // every vertex the search settled (all reachable ones when unreachable)
+  std::vector<Vec2> path;    // home, ..., grasp
+  std::vector<int> settled;  // every vertex the search settled (all reachable ones when unreachable)
 };
 
 // `present` must contain the target object itself: it is an obstacle to its own approach.
 // `home`: the graph vertex the path starts from (VisibilityGraph::homeVertex(exit)).
-Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present,
-                        int home);
+Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int home);
 
 }  // namespace mrcr

@@ -76,8 +76,8 @@ ObjectSet pathCare(const VisibilityGraph& graph, const Vec2& a, const Vec2& b, d
 namespace {
 
 // Does a shortest path from home reach some point of polygon j's boundary? (See CareMask.hpp.)
-bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present,
-                       const std::vector<int>& settled, int j, const Vec2& box_lo, const Vec2& box_hi) {
+bool boundaryReachable(const VisibilityGraph& graph, const ObjectSet& present, const std::vector<int>& settled, int j,
+                       const Vec2& box_lo, const Vec2& box_hi) {
   const auto corner_seen = [&](const Vec2& c) {
     if ((c.array() < box_lo.array() - kCertificateTolerance).any() ||
         (c.array() > box_hi.array() + kCertificateTolerance).any())

@@ -48,9 +48,9 @@ class ReachableCare {
 
  private:
   struct PerObject {
-    double focus_slack = 0;       // R_o
-    std::vector<double> keys;     // sorted: |c_j - home| + |c_j - c_o| - 2 rho_j
-    std::vector<int> objects;     // objects[k]: the j of keys[k]
+    double focus_slack = 0;    // R_o
+    std::vector<double> keys;  // sorted: |c_j - home| + |c_j - c_o| - 2 rho_j
+    std::vector<int> objects;  // objects[k]: the j of keys[k]
   };
   void build(int o) const;
 

@@ -1,15 +1,15 @@
 // GraspTarget: where a robot may stand to pick one object (paper Sec. II-B grasp planner;
 // MODEL.md "Gripper reach"). The target region is the band of points whose distance to the
 // rectangle lies in [r + m, r + g - m] (m = clearance margin, so rounding never leaves [r, r+g]),
-// inside the free box and outside every other present polygon (objects and static obstacles). A shortest path to the band ends
-// on its outer curve, at a point of one of these kinds (the candidates offered to the search):
+// inside the free box and outside every other present polygon (objects and static obstacles). A shortest path to the
+// band ends on its outer curve, at a point of one of these kinds (the candidates offered to the search):
 //  - the point of the curve closest to the path's last bend u (a settled vertex);
 //  - where a ray from u continuing one of the edges of u's polygon first meets the curve (the
 //    closest point is hidden behind u's own polygon, so the path leaves u as steeply as it can);
 //  - an end of a free arc of the curve: where the curve crosses another object's polygon or the
-//    edge of the free box (or a static obstacle's polygon). These are fixed points, like the samples below, so their freedom in a
-//    set S is a mask test. Without them a target whose band is free only in a narrow window
-//    between neighbours came out unreachable (found by tests/test_reference_motion.cpp);
+//    edge of the free box (or a static obstacle's polygon). These are fixed points, like the samples below, so their
+//    freedom in a set S is a mask test. Without them a target whose band is free only in a narrow window between
+//    neighbours came out unreachable (found by tests/test_reference_motion.cpp);
 //  - fixed samples on the curve (per side and at the corners), kept as a cheap safety net.
 #pragma once
 #include <optional>

@@ -55,7 +55,7 @@ const Blocked* findBlocked(const Blocked* head, const ObjectSet& present) {
 }
 
 struct MemoEntry {
-  std::uint64_t cache = 0;   // the serial of the cache the answer belongs to; 0: empty
+  std::uint64_t cache = 0;  // the serial of the cache the answer belongs to; 0: empty
   int object = -1;
   ObjectSet present;
   const MotionResult* answer = nullptr;
@@ -85,7 +85,9 @@ struct ReturnKeyHash {
 
 struct MotionCostCache::Impl {
   Impl(int n, int exit_count)
-      : exits(exit_count), per_object(std::size_t(n) * exit_count), serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {}
+      : exits(exit_count),
+        per_object(std::size_t(n) * exit_count),
+        serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {}
   ~Impl() {
     for (ObjectLevels& levels : per_object) release(levels);
     for (auto& entry : returns) release(*entry.second);

@@ -42,7 +42,7 @@ class MotionCostCache {
 
   struct Stats {
     std::uint64_t hits = 0, misses = 0;
-    double miss_seconds = 0;        // total time spent computing misses
+    double miss_seconds = 0;  // total time spent computing misses
     std::uint64_t entries = 0;
     double hitRate() const { return hits + misses ? double(hits) / double(hits + misses) : 0.0; }
   };

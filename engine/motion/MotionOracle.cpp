@@ -38,7 +38,7 @@ struct MotionOracle::Impl {
   std::vector<std::unique_ptr<ReachableCare>> care;  // per exit (the ellipses' focus is the home)
   std::vector<GraspTarget> targets;
   std::unique_ptr<std::atomic<double>[]> minimal_length;  // per (object, exit); NaN until first asked
-  ObjectSet objects;    // bits 0..n-1
+  ObjectSet objects;                                      // bits 0..n-1
   ObjectSet obstacles;  // bits n..n+m-1: the graph's polygons of the static obstacles, always present
 };
 

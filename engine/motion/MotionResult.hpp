@@ -13,7 +13,7 @@ struct MotionResult {
   bool reachable = false;
   double length = std::numeric_limits<double>::infinity();  // d(o, S) in metres, home -> grasp
   Vec2 grasp{0, 0};
-  std::vector<Vec2> path;   // home, ..., grasp; empty when unreachable
+  std::vector<Vec2> path;  // home, ..., grasp; empty when unreachable
   // Cache key: this answer holds for every present set S' with (S' & care) == (S & care).
   ObjectSet care;
 };

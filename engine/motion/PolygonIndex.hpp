@@ -33,7 +33,8 @@ class PolygonIndex {
   // (rather than collecting every candidate) is most of their cost.
   template <class Hit>
   bool anyNearSegment(const Vec2& a, const Vec2& b, Hit&& hit) const {
-    return anyNearSegmentImpl(a, b, [](void* f, int j) { return (*static_cast<Hit*>(f))(j); }, &hit);
+    return anyNearSegmentImpl(
+        a, b, [](void* f, int j) { return (*static_cast<Hit*>(f))(j); }, &hit);
   }
 
  private:

@@ -13,10 +13,10 @@ namespace mrcr {
 namespace {
 
 struct ReturnOpen {
-  double key;   // dist + straight-line distance to the goal
+  double key;  // dist + straight-line distance to the goal
   double dist;
   int vertex;
-  int parent;   // the edge parent -> vertex is tested when popped
+  int parent;  // the edge parent -> vertex is tested when popped
   bool operator>(const ReturnOpen& o) const { return key > o.key; }
 };
 

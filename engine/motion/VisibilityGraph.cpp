@@ -24,8 +24,7 @@ bool tangentFor(const VisibilityGraph::Vertex& x, const Vec2& d, double norm) {
 
 }  // namespace
 
-VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments,
-                                 bool exhaustive)
+VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments, bool exhaustive)
     : box_lo_(instance.robot.radius, instance.robot.radius),
       box_hi_(instance.width - instance.robot.radius, instance.height - instance.robot.radius),
       object_count_(instance.size()) {
@@ -93,8 +92,7 @@ bool VisibilityGraph::pointFree(const Vec2& p, const ObjectSet& present) const {
   return true;
 }
 
-bool VisibilityGraph::segmentFree(const Vec2& a, const Vec2& b, const ObjectSet& present,
-                                  double tolerance) const {
+bool VisibilityGraph::segmentFree(const Vec2& a, const Vec2& b, const ObjectSet& present, double tolerance) const {
   return !index_->anyNearSegment(
       a, b, [&](int j) { return present.test(j) && polygons_[j].segmentEntersInterior(a, b, tolerance); });
 }
@@ -167,8 +165,7 @@ const std::vector<VisibilityGraph::Edge>& VisibilityGraph::edgesFrom(int v) cons
   if (edges) return *edges;
   auto built = std::make_unique<const std::vector<Edge>>(buildEdges(v));
   const std::vector<Edge>* expected = nullptr;
-  if (edges_[v].compare_exchange_strong(expected, built.get(), std::memory_order_acq_rel))
-    return *built.release();
+  if (edges_[v].compare_exchange_strong(expected, built.get(), std::memory_order_acq_rel)) return *built.release();
   return *expected;
 }
 

@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "engine/geometry/ConvexPolygon.hpp"
-#include "engine/motion/PolygonIndex.hpp"
 #include "engine/model/Instance.hpp"
 #include "engine/model/ObjectSet.hpp"
+#include "engine/motion/PolygonIndex.hpp"
 
 namespace mrcr {
 
@@ -39,7 +39,7 @@ class VisibilityGraph {
 
   struct Vertex {
     Vec2 position{0, 0};
-    int owner = -1;          // polygon index (object, or obstacle from objectCount() on); -1 for a home
+    int owner = -1;            // polygon index (object, or obstacle from objectCount() on); -1 for a home
     int prev = -1, next = -1;  // neighbouring vertices on the owner's polygon
     bool in_free_box = false;
     std::vector<int> covered_by;  // polygons that strictly contain this vertex (few)
@@ -86,8 +86,7 @@ class VisibilityGraph {
   // Point in the free box and outside every present polygon.
   bool pointFree(const Vec2& p, const ObjectSet& present) const;
   // The segment enters no present polygon (deeper than `tolerance`).
-  bool segmentFree(const Vec2& a, const Vec2& b, const ObjectSet& present,
-                   double tolerance = kTolerance) const;
+  bool segmentFree(const Vec2& a, const Vec2& b, const ObjectSet& present, double tolerance = kTolerance) const;
   // Polygons whose bounding box meets the box [lo, hi], ascending, into `out` (a superset of
   // those that reach into the box).
   void polygonsNear(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const;

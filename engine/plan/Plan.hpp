@@ -17,10 +17,10 @@ struct Waypoint {
 
 struct Trip {
   int robot = 0;
-  int object = 0;                 // file id
+  int object = 0;  // file id
   int exit = 0;
   Vec2 grasp{0, 0};
-  std::vector<Waypoint> path;     // home -> grasp, timed (waits are repeated points)
+  std::vector<Waypoint> path;  // home -> grasp, timed (waits are repeated points)
   double lift = 0;
   // grasp -> home of `exit` ("return" in the file); need not retrace `path` (MODEL.md "A trip").
   std::vector<Waypoint> ret;

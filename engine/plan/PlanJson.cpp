@@ -74,10 +74,11 @@ Trip tripOf(const JsonFields& f) {
 
 Plan planOf(const json& j, const std::string& source) {
   const JsonFields f(j, source, "");
-  f.rejectUnknown({"format", "instance", "robots", "planner", "status", "separated", "makespan",
-                   "lower_bound", "single_robot_optimum", "stats", "trips"});
+  f.rejectUnknown({"format", "instance", "robots", "planner", "status", "separated", "makespan", "lower_bound",
+                   "single_robot_optimum", "stats", "trips"});
   const std::string format = f.string("format");
-  if (format != kPlanFormat) f.fail("format", "expected \"" + std::string(kPlanFormat) + "\", got \"" + shownText(format) + "\"");
+  if (format != kPlanFormat)
+    f.fail("format", "expected \"" + std::string(kPlanFormat) + "\", got \"" + shownText(format) + "\"");
   Plan p;
   p.instance = f.string("instance");
   p.robots = f.intValue("robots");
@@ -134,8 +135,7 @@ std::string planToText(const Plan& plan) {
       continue;
     }
     out << "[";
-    for (std::size_t i = 0; i < item.value().size(); ++i)
-      out << (i ? ",\n    " : "\n    ") << item.value()[i].dump();
+    for (std::size_t i = 0; i < item.value().size(); ++i) out << (i ? ",\n    " : "\n    ") << item.value()[i].dump();
     out << "\n  ]";
   }
   out << "\n}\n";
@@ -146,9 +146,7 @@ std::string planToText(const Plan& plan) {
 
 nlohmann::json planToJson(const Plan& plan) { return nlohmann::json(planToOrderedJson(plan)); }
 
-Plan planFromJson(const nlohmann::json& j, const std::string& source) {
-  return planOf(j, source);
-}
+Plan planFromJson(const nlohmann::json& j, const std::string& source) { return planOf(j, source); }
 
 Plan loadPlan(const std::string& path) { return planFromJson(loadJsonFile(path), path); }
 

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/plan/Plan.hpp"
-#include "engine/planner/PlannerOptions.hpp"
 #include "engine/model/Termination.hpp"
 #include "engine/motion/MotionCostCache.hpp"
+#include "engine/plan/Plan.hpp"
+#include "engine/planner/PlannerOptions.hpp"
 
 namespace mrcr {
 
@@ -29,39 +29,39 @@ struct Problem {
 };
 
 struct SolveRequest {
-  int robots = 2;                 // k
-  bool lookahead = true;          // paper Sec. IV "With Lookahead"
-  std::uint64_t seed = 1;         // for randomised planners (mcts)
+  int robots = 2;          // k
+  bool lookahead = true;   // paper Sec. IV "With Lookahead"
+  std::uint64_t seed = 1;  // for randomised planners (mcts)
   Limits limits;
   nlohmann::json options = nlohmann::json::object();  // as given; checked against the planner's schema
 };
 
 struct SolveResult {
   PlanStatus status = PlanStatus::Solved;
-  std::vector<Trip> trips;        // in dispatch order; object fields are file ids
-  double makespan = 0;            // largest drop_end of `trips`
-  double lower_bound = 0;         // the planner's own proven bound, 0 if none
+  std::vector<Trip> trips;                          // in dispatch order; object fields are file ids
+  double makespan = 0;                              // largest drop_end of `trips`
+  double lower_bound = 0;                           // the planner's own proven bound, 0 if none
   nlohmann::json stats = nlohmann::json::object();  // statsJson of the planner's typed stats
-  std::string message;            // why infeasible / out of memory / timed out
+  std::string message;                              // why infeasible / out of memory / timed out
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
   // `options` holds every declared option, given or defaulted (runPlanner checks them).
-  virtual SolveResult solve(const Problem& problem, const SolveRequest& request,
-                            const PlannerOptions& options, const Termination& termination) = 0;
+  virtual SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
+                            const Termination& termination) = 0;
 };
 
 // What a planner guarantees and supports, for `mrcr planners` and for solveInstance's checks.
 struct PlannerCapabilities {
-  bool exact = false;       // status solved means no plan of the model's decision epochs is shorter
-  bool threads = false;     // uses --threads > 1 (TBB or its own workers)
-  bool seeded = false;      // randomised: the plan depends on --seed
+  bool exact = false;    // status solved means no plan of the model's decision epochs is shorter
+  bool threads = false;  // uses --threads > 1 (TBB or its own workers)
+  bool seeded = false;   // randomised: the plan depends on --seed
   // Exits an instance may have (MODEL.md "Instance"); 0 for no limit. A planner whose search or
   // cost model assumes one home keeps 1 and is refused several.
   int max_exits = 1;
-  bool separation = true;   // its trips may be re-timed by --separation on (MODEL.md "Robot-robot separation")
+  bool separation = true;  // its trips may be re-timed by --separation on (MODEL.md "Robot-robot separation")
   // The most objects it takes; 0 for no limit. The exact planners keep fixed-width encodings on
   // their hot paths (engine/model/ObjectSet.hpp) and refuse wider instances.
   int max_objects = 0;

@@ -25,9 +25,7 @@ std::string joined(const std::vector<std::string>& names, const char* sep) {
 }
 
 // The value as the user wrote it, bounded: the message is one line whatever was given.
-std::string shown(const nlohmann::json& v) {
-  return shownText(v.is_string() ? v.get<std::string>() : v.dump(), 60);
-}
+std::string shown(const nlohmann::json& v) { return shownText(v.is_string() ? v.get<std::string>() : v.dump(), 60); }
 
 std::string rangeWords(const OptionSpec& s, const char* what) {
   const bool low = std::isfinite(s.min), high = std::isfinite(s.max);
@@ -40,26 +38,25 @@ std::string rangeWords(const OptionSpec& s, const char* what) {
 // Why `v` is not a value of `s` ("" when it is), in the words "planner P expects ...".
 std::string problem(const OptionSpec& s, const nlohmann::json& v) {
   switch (s.type) {
-    case OptionType::Bool:
-      return v.is_boolean() ? "" : "true or false";
+    case OptionType::Bool: return v.is_boolean() ? "" : "true or false";
     case OptionType::Int: {
       // Read as long long (PlannerOptions::integer): larger unsigned values are out of range.
-      const bool fits = v.is_number_integer() &&
-                        !(v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(LLONG_MAX));
+      const bool fits =
+          v.is_number_integer() &&
+          !(v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(LLONG_MAX));
       const bool ok = fits && double(v.get<long long>()) >= s.min && double(v.get<long long>()) <= s.max;
       return ok ? "" : rangeWords(s, "an integer");
     }
     case OptionType::Double: {
-      const bool ok = v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= s.min &&
-                      v.get<double>() <= s.max;
+      const bool ok =
+          v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= s.min && v.get<double>() <= s.max;
       return ok ? "" : rangeWords(s, "a finite number");
     }
     case OptionType::Enum:
       for (const auto& c : s.choices)
         if (v.is_string() && v.get<std::string>() == c) return "";
       return joined(s.choices, " or ");
-    case OptionType::String:
-      return v.is_string() ? "" : "a string";
+    case OptionType::String: return v.is_string() ? "" : "a string";
   }
   return "?";
 }
@@ -140,7 +137,8 @@ std::string OptionSpec::rangeText() const {
     case OptionType::Bool: return "true|false";
     case OptionType::Int:
     case OptionType::Double: {
-      const std::string lo = std::isfinite(min) ? shortNumber(min) : "", hi = std::isfinite(max) ? shortNumber(max) : "";
+      const std::string lo = std::isfinite(min) ? shortNumber(min) : "",
+                        hi = std::isfinite(max) ? shortNumber(max) : "";
       return lo.empty() && hi.empty() ? "any" : lo + ".." + hi;
     }
     case OptionType::Enum: return joined(choices, "|");

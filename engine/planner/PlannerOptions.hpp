@@ -65,7 +65,6 @@ class PlannerOptions {
 
 // Checks `given` (a JSON object, as `--option` builds it) against `schema`; throws InputError
 // "--option KEY: ..." naming the option and what planner `planner` expects.
-PlannerOptions parsePlannerOptions(const std::string& planner, const OptionSchema& schema,
-                                   const nlohmann::json& given);
+PlannerOptions parsePlannerOptions(const std::string& planner, const OptionSchema& schema, const nlohmann::json& given);
 
 }  // namespace mrcr

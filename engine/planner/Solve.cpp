@@ -8,9 +8,9 @@
 
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Feasibility.hpp"
-#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/timing/SeparatedReplay.hpp"
 #include "heuristics/LowerBounds.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 
 namespace mrcr {
 namespace {
@@ -24,7 +24,8 @@ std::string fmt(double x, int digits = 2) {
 void checkRequest(const Instance& in, const SolveSettings& st, const PlannerCapabilities& can) {
   const auto& r = st.request;
   if (r.robots < 1 || r.robots > kMaxRobots)
-    throw InputError("--robots: must be between 1 and " + std::to_string(kMaxRobots) + ", got " + std::to_string(r.robots));
+    throw InputError("--robots: must be between 1 and " + std::to_string(kMaxRobots) + ", got " +
+                     std::to_string(r.robots));
   if (r.limits.threads < 1) throw InputError("--threads: must be at least 1");
   if (!(r.limits.time_s > 0)) throw InputError("--time-limit: must be positive");
   if (!(r.limits.memory_mb >= 0)) throw InputError("--memory-limit: must not be negative");
@@ -34,10 +35,11 @@ void checkRequest(const Instance& in, const SolveSettings& st, const PlannerCapa
     for (const PlannerInfo& p : plannerRegistry())
       if (p.capabilities.max_exits == 0 || p.capabilities.max_exits >= in.exitCount())
         supported += (supported.empty() ? "" : ", ") + p.name;
-    throw InputError(in.name + ": exits: planner " + st.planner + " supports " +
-                     (can.max_exits == 1 ? std::string("exactly one exit") : "at most " + std::to_string(can.max_exits) + " exits") +
-                     ", this instance has " + std::to_string(in.exitCount()) +
-                     (supported.empty() ? std::string() : "; planners that take them: " + supported));
+    throw InputError(
+        in.name + ": exits: planner " + st.planner + " supports " +
+        (can.max_exits == 1 ? std::string("exactly one exit") : "at most " + std::to_string(can.max_exits) + " exits") +
+        ", this instance has " + std::to_string(in.exitCount()) +
+        (supported.empty() ? std::string() : "; planners that take them: " + supported));
   }
   if (can.max_objects > 0 && in.size() > can.max_objects)
     throw InputError(in.name + ": planner " + st.planner + " handles at most " + std::to_string(can.max_objects) +
@@ -145,8 +147,8 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   plan.stats["wall_s"] = wall;
   plan.stats["total_wall_s"] = total.elapsed();
   const auto cs = cache.stats();
-  plan.stats["motion_cache"] = {{"hits", cs.hits}, {"misses", cs.misses},
-                                {"miss_s", cs.miss_seconds}, {"entries", cs.entries}};
+  plan.stats["motion_cache"] = {
+      {"hits", cs.hits}, {"misses", cs.misses}, {"miss_s", cs.miss_seconds}, {"entries", cs.entries}};
   if (t1 > 0 && !plan.trips.empty()) plan.stats["ratio"] = plan.makespan / t1;
   out.message = r.message;
 

@@ -37,15 +37,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "instances/io/JsonFile.hpp"
+#include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
-#include "engine/model/InputError.hpp"
-#include "parallel/DecisionSuccessors.hpp"
-#include "parallel/StateCodec.hpp"
 #include "heuristics/LowerBounds.hpp"
 #include "heuristics/SearchHeuristic.hpp"
+#include "instances/io/JsonFile.hpp"
+#include "parallel/DecisionSuccessors.hpp"
 #include "parallel/HdaStar.hpp"
+#include "parallel/StateCodec.hpp"
 
 namespace mrcr {
 namespace {
@@ -80,7 +80,8 @@ struct AStarOptions {
 
   static OptionSchema schema() {
     return {
-        OptionSpec::oneOf("heuristic", "bounds", heuristicNames(), "admissible estimate (heuristics/SearchHeuristic.hpp)"),
+        OptionSpec::oneOf("heuristic", "bounds", heuristicNames(),
+                          "admissible estimate (heuristics/SearchHeuristic.hpp)"),
         OptionSpec::text("incumbent", "greedy", "comma-separated planners whose best plan seeds the search, or none",
                          incumbentProblem),
         OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
@@ -208,17 +209,18 @@ class AStarPlanner final : public Planner {
       case SearchOutcome::End::Timeout:
       case SearchOutcome::End::OutOfMemory: {
         const bool memory = out.end == SearchOutcome::End::OutOfMemory;
-        result.lower_bound = std::max(out.rootBound, havePlan ? std::min(result.makespan, out.openBound) : out.openBound);
+        result.lower_bound =
+            std::max(out.rootBound, havePlan ? std::min(result.makespan, out.openBound) : out.openBound);
         if (!std::isfinite(result.lower_bound)) result.lower_bound = out.rootBound;
         if (memory) {
           // The status says what stopped the search (MODEL.md "Plan file": out_of_memory carries
           // no checked trips). The best plan's makespan stays in the stats.
           result.status = PlanStatus::OutOfMemory;
           if (havePlan) bestMakespan = result.makespan;
-          result.message = "memory budget reached; " +
-                           (havePlan ? "the best plan so far (from " + source + ", makespan " +
-                                           std::to_string(result.makespan) + ") is not returned"
-                                     : std::string("no plan found"));
+          result.message =
+              "memory budget reached; " + (havePlan ? "the best plan so far (from " + source + ", makespan " +
+                                                          std::to_string(result.makespan) + ") is not returned"
+                                                    : std::string("no plan found"));
           result.trips.clear();
           result.makespan = 0;
         } else {

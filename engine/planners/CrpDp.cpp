@@ -8,8 +8,8 @@
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
-#include "heuristics/SingleRobotOptimum.hpp"
 #include "engine/timing/TimingModel.hpp"
+#include "heuristics/SingleRobotOptimum.hpp"
 
 namespace mrcr {
 namespace {

@@ -35,8 +35,7 @@ bool GreedyRule::decide(DecisionState& state, std::vector<Trip>& trips) {
       auto tp = model_.plan(state, robot, o);
       ++evaluated_;
       if (!tp || (!model_.lookahead() && tp->depart > t0)) continue;
-      if (!best || tp->arrive < best->arrive || (tp->arrive == best->arrive && o < best->object))
-        best = std::move(tp);
+      if (!best || tp->arrive < best->arrive || (tp->arrive == best->arrive && o < best->object)) best = std::move(tp);
     }
     if (best) {
       trips.push_back(model_.materialize(*best));

@@ -6,15 +6,15 @@
 // (least d(o, S)) and is busy for 2 d(o, S) / v + pick + drop, S being the objects still
 // unassigned. With several exits the robot goes out from the home of the exit it is at and comes
 // back to the exit nearest the object, the way back estimated by that home's d(o, S) (the return
-// from the grasp point itself would cost a second search per step). Ignored, on purpose, to keep a rollout at a few cached distance look-ups per step:
-// robot-robot interaction, lookahead waits, the waits for lifts that lookahead off imposes, and
-// queueing at the exit. The result is an estimate, not a bound; the planner's committed trips
-// are always timed exactly by TimingModel.
+// from the grasp point itself would cost a second search per step). Ignored, on purpose, to keep a rollout at a few
+// cached distance look-ups per step: robot-robot interaction, lookahead waits, the waits for lifts that lookahead off
+// imposes, and queueing at the exit. The result is an estimate, not a bound; the planner's committed trips are always
+// timed exactly by TimingModel.
 #pragma once
 #include <vector>
 
-#include "engine/timing/DecisionState.hpp"
 #include "engine/motion/MotionCostCache.hpp"
+#include "engine/timing/DecisionState.hpp"
 
 namespace mrcr {
 
@@ -34,7 +34,7 @@ class InteractionFreeRollout {
   std::vector<int> byMinLength_;   // objects by minLength_, ascending (ties: lower index)
   int exits_ = 1;
   double speed_ = 1;
-  double handling_ = 0;            // pick + drop
+  double handling_ = 0;  // pick + drop
 };
 
 }  // namespace mrcr

@@ -62,7 +62,8 @@ struct MctsOptions {
   static OptionSchema schema() {
     return {
         OptionSpec::integer("iterations", 32, 0, 1'000'000'000, "least select/expand/rollout rounds per decision"),
-        OptionSpec::number("exploration", 1.0, 0, std::numeric_limits<double>::infinity(), "UCB constant c of UCB = q + c sqrt(ln N / n)"),
+        OptionSpec::number("exploration", 1.0, 0, std::numeric_limits<double>::infinity(),
+                           "UCB constant c of UCB = q + c sqrt(ln N / n)"),
         OptionSpec::integer("levels", 3, 1, 1'000'000'000, "tree levels below the root before a commit"),
         OptionSpec::flag("incumbent", true, "return the greedy plan when it is shorter"),
     };
@@ -75,8 +76,8 @@ struct MctsOptions {
 };
 
 struct MctsStats {
-  double mcts_makespan = 0;              // the committed tree plan, greedy completion included
-  std::string returned = "mcts";         // "mcts" | "greedy": the plan returned
+  double mcts_makespan = 0;               // the committed tree plan, greedy completion included
+  std::string returned = "mcts";          // "mcts" | "greedy": the plan returned
   std::optional<double> greedy_makespan;  // the incumbent's, when it is on and complete
   std::uint64_t iterations = 0, rollouts = 0, nodes = 0, peak_nodes = 0, commits = 0;
   std::uint64_t greedy_decisions = 0;        // decisions made by the greedy rule after the tree
@@ -107,8 +108,7 @@ class MctsPlanner final : public Planner {
     const MctsOptions opt(options);
     const TimingModel model(problem.motion, request.lookahead);
     const InteractionFreeRollout rollout(problem.motion);
-    MctsTree tree(model, rollout, model.initialState(request.robots),
-                  opt.exploration, request.seed);
+    MctsTree tree(model, rollout, model.initialState(request.robots), opt.exploration, request.seed);
 
     SolveResult result;
     std::uint64_t commits = 0, timeLimited = 0, peakNodes = 0;

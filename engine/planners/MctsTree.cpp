@@ -22,8 +22,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-MctsTree::MctsTree(const TimingModel& model, const InteractionFreeRollout& rollout,
-                   const DecisionState& root, double exploration, std::uint64_t seed)
+MctsTree::MctsTree(const TimingModel& model, const InteractionFreeRollout& rollout, const DecisionState& root,
+                   double exploration, std::uint64_t seed)
     : model_(model), rollout_(rollout), exploration_(exploration), rng_(seed) {
   Node r;
   r.state = root;
@@ -218,8 +218,8 @@ std::size_t MctsTree::bytesAfterExpansion() const {
   // A node's own size plus its state's and trip's vectors (release times, pending lifts, drop
   // bookings and path waits: each at most about one entry per robot).
   const std::size_t k = rootState().robots();
-  const std::size_t perNode = sizeof(Node) + k * (sizeof(double) + sizeof(PendingLift) +
-                                                  sizeof(DropBooking) + sizeof(PathWait));
+  const std::size_t perNode =
+      sizeof(Node) + k * (sizeof(double) + sizeof(PendingLift) + sizeof(DropBooking) + sizeof(PathWait));
   const std::size_t after = nodes_.size() + rootState().unassigned.count();
   return 2 * after * perNode;  // vector growth may double the capacity
 }

@@ -76,12 +76,12 @@ class MctsTree {
  private:
   struct Node {
     DecisionState state;
-    TripPlan trip;           // the edge from the parent (unused at the root)
+    TripPlan trip;  // the edge from the parent (unused at the root)
     int parent = -1;
     int firstChild = 0, childCount = 0;  // children are contiguous in nodes_
-    int depth = 0;           // objects assigned in `state`
+    int depth = 0;                       // objects assigned in `state`
     std::uint32_t visits = 0;
-    double sum = 0;          // of the rollout makespans below (and at) this node
+    double sum = 0;              // of the rollout makespans below (and at) this node
     double best = 0, worst = 0;  // least / greatest of them
     bool expanded = false;
     bool exhausted = false;  // complete, dead, or every child exhausted

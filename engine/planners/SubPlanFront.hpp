@@ -35,8 +35,11 @@ inline constexpr std::uint8_t kNoSubPlan = 0xFF;  // SubPlanBack::object of an e
 class SubPlanModel {
  public:
   SubPlanModel(int robots, int exitCapacity, double speed, double pick, double drop)
-      : k_(robots), exitSlots_(exitCapacity > 1 && exitCapacity < robots ? exitCapacity : 0),
-        singleDrop_(exitCapacity <= 1), speed_(speed), pick_(static_cast<SubPlanTime>(pick)),
+      : k_(robots),
+        exitSlots_(exitCapacity > 1 && exitCapacity < robots ? exitCapacity : 0),
+        singleDrop_(exitCapacity <= 1),
+        speed_(speed),
+        pick_(static_cast<SubPlanTime>(pick)),
         drop_(static_cast<SubPlanTime>(drop)) {}
 
   int robots() const { return k_; }
@@ -57,8 +60,10 @@ class SubPlanModel {
   int extend(const SubPlanTime* from, int slot, SubPlanTime trip, SubPlanTime* out) const {
     const SubPlanTime home = from[slot] + trip;
     SubPlanTime start = home;
-    if (exitSlots_) start = std::max(home, from[k_]);
-    else if (singleDrop_) start = std::max(home, from[k_ - 1]);
+    if (exitSlots_)
+      start = std::max(home, from[k_]);
+    else if (singleDrop_)
+      start = std::max(home, from[k_ - 1]);
     const SubPlanTime end = start + drop_;
     const int pos = insertReplacing(from, k_, slot, end, out);
     // The drop that ended first leaves the last-c window (every new drop ends after it).
@@ -99,8 +104,11 @@ class SubPlanModel {
 class SubPlanFront {
  public:
   SubPlanFront(const SubPlanModel& model, int capacity)
-      : model_(model), stride_(model.stride()), capacity_(capacity),
-        values_(static_cast<std::size_t>(capacity) * stride_), backs_(capacity) {}
+      : model_(model),
+        stride_(model.stride()),
+        capacity_(capacity),
+        values_(static_cast<std::size_t>(capacity) * stride_),
+        backs_(capacity) {}
 
   void clear() {
     size_ = 0;

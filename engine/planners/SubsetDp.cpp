@@ -13,11 +13,11 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/motion/TsanHandOff.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDpLayer.hpp"
 #include "engine/planners/SubsetDpMotion.hpp"
 #include "engine/planners/SubsetNumbering.hpp"
-#include "engine/motion/TsanHandOff.hpp"
 
 namespace mrcr {
 namespace {
@@ -31,17 +31,15 @@ std::string gib(double bytes) {
   return s.str();
 }
 
-int strideFor(int robots, int exitCapacity) {
-  return SubPlanModel(robots, exitCapacity, 1, 0, 0).stride();
-}
+int strideFor(int robots, int exitCapacity) { return SubPlanModel(robots, exitCapacity, 1, 0, 0).stride(); }
 
 double memoryNeed(int n, int robots, int exitCapacity, int frontCap) {
   if (n > kMaxSubsetDpObjects) return std::numeric_limits<double>::infinity();
   const SubsetNumbering numbering(n);
   const double subsets = std::ldexp(1.0, n);
   const double chunks = std::ceil(subsets / SubsetDpLayer::kChunk) + n + 1;
-  double bytes = subsets * sizeof(SubPlanBack) + chunks * sizeof(SubsetDpLayer::Chunk) +
-                 (n + 1) * sizeof(SubsetDpLayer);
+  double bytes =
+      subsets * sizeof(SubPlanBack) + chunks * sizeof(SubsetDpLayer::Chunk) + (n + 1) * sizeof(SubsetDpLayer);
   if (frontCap > 1) bytes += (subsets + chunks) * sizeof(std::uint32_t);
   double widest = 0;  // two live layers of release vectors
   for (int m = 0; m <= n; ++m)
@@ -57,10 +55,14 @@ struct ChunkStats {
 class SubsetDpRunner {
  public:
   SubsetDpRunner(MotionCostCache& motion, const SubsetDpSettings& settings, const Termination& term)
-      : instance_(motion.instance()), settings_(settings), term_(term), n_(instance_.size()),
-        model_(settings.robots, instance_.exits.at(0).capacity, instance_.robot.max_speed,
-               instance_.robot.pick_time, instance_.robot.drop_time),
-        numbering_(std::min(n_, kMaxSubsetDpObjects)), memo_(motion, settings.motion),
+      : instance_(motion.instance()),
+        settings_(settings),
+        term_(term),
+        n_(instance_.size()),
+        model_(settings.robots, instance_.exits.at(0).capacity, instance_.robot.max_speed, instance_.robot.pick_time,
+               instance_.robot.drop_time),
+        numbering_(std::min(n_, kMaxSubsetDpObjects)),
+        memo_(motion, settings.motion),
         full_(n_ >= 64 ? ~0ULL : (1ULL << n_) - 1) {}
 
   SubsetDpRun run() {
@@ -109,11 +111,13 @@ class SubsetDpRunner {
       const SubsetDpLayer& prev = layers_[m - 1];
       if (cap > 1) {  // fronts grow beyond the up-front bound: project this layer before building it
         const double perSubset = double(prev.entries()) / double(prev.size());
-        const double projected = double(bytes) + double(numbering_.layerSize(m)) *
-            (sizeof(std::uint32_t) + perSubset * (sizeof(SubPlanBack) + model_.stride() * sizeof(SubPlanTime)));
+        const double projected =
+            double(bytes) +
+            double(numbering_.layerSize(m)) *
+                (sizeof(std::uint32_t) + perSubset * (sizeof(SubPlanBack) + model_.stride() * sizeof(SubPlanTime)));
         if (!term_.memoryAllows(static_cast<std::size_t>(projected)))
-          return refuse(out, "subset DP: fronts would outgrow the memory budget of " + gib(budget) +
-                                 " at layer " + std::to_string(m) + " (about " + gib(projected) + ")");
+          return refuse(out, "subset DP: fronts would outgrow the memory budget of " + gib(budget) + " at layer " +
+                                 std::to_string(m) + " (about " + gib(projected) + ")");
       }
       layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap);
       std::vector<ChunkStats> chunkStats(layers_[m].chunkCount());
@@ -125,8 +129,10 @@ class SubsetDpRunner {
                           const TsanHandOff::Body body(handOff);
                           for (std::size_t c = range.begin(); c != range.end(); ++c) {
                             if (stopped.load(std::memory_order_relaxed)) return;
-                            if (cap == 1) computeChunk<false>(m, c, chunkStats[c], stopped);
-                            else computeChunk<true>(m, c, chunkStats[c], stopped);
+                            if (cap == 1)
+                              computeChunk<false>(m, c, chunkStats[c], stopped);
+                            else
+                              computeChunk<true>(m, c, chunkStats[c], stopped);
                           }
                         });
       handOff.join();

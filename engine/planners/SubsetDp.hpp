@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "engine/model/Termination.hpp"
-#include "engine/planners/SubsetDpMotion.hpp"
 #include "engine/motion/MotionCostCache.hpp"
+#include "engine/planners/SubsetDpMotion.hpp"
 
 namespace mrcr {
 
@@ -42,15 +42,15 @@ struct SubsetDpSettings {
 enum class SubsetDpStatus { Solved, Timeout, OutOfMemory, Infeasible };
 
 struct SubsetDpStats {
-  std::uint64_t states = 0;            // subsets of the completed layers
-  std::uint64_t feasible_states = 0;   // of them, subsets some valid order removes first
-  std::uint64_t sub_plans = 0;         // sub-plans stored (front entries)
-  std::uint64_t capped_fronts = 0;     // subsets whose front was cut to front_cap
+  std::uint64_t states = 0;           // subsets of the completed layers
+  std::uint64_t feasible_states = 0;  // of them, subsets some valid order removes first
+  std::uint64_t sub_plans = 0;        // sub-plans stored (front entries)
+  std::uint64_t capped_fronts = 0;    // subsets whose front was cut to front_cap
   int max_front = 0;
-  int layers = 0;                      // popcount layers completed (n when solved)
-  std::size_t memory_bytes = 0;        // peak bytes of the DP table
-  std::size_t memory_need = 0;         // the bound checked before allocating
-  std::uint64_t motion_answers = 0;    // blocker-tree nodes (or exact answers) of all threads
+  int layers = 0;                    // popcount layers completed (n when solved)
+  std::size_t memory_bytes = 0;      // peak bytes of the DP table
+  std::size_t memory_need = 0;       // the bound checked before allocating
+  std::uint64_t motion_answers = 0;  // blocker-tree nodes (or exact answers) of all threads
   double seconds = 0;
 };
 

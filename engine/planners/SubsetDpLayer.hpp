@@ -25,9 +25,9 @@ class SubsetDpLayer {
   static constexpr std::uint64_t kChunk = 1ULL << kChunkBits;
 
   struct Chunk {
-    std::vector<std::uint32_t> start;   // capacity > 1: entries of local subset i are [start[i], start[i+1])
+    std::vector<std::uint32_t> start;  // capacity > 1: entries of local subset i are [start[i], start[i+1])
     std::vector<SubPlanBack> backs;
-    std::vector<SubPlanTime> values;    // stride floats per entry
+    std::vector<SubPlanTime> values;  // stride floats per entry
   };
 
   SubsetDpLayer(std::uint64_t size, int stride, int capacity)

@@ -74,8 +74,7 @@ class SubsetDpMotion {
 
  private:
   // The objects other than o whose inflated polygon `path` enters, in order along it.
-  void pathBlockers(int o, const std::vector<Vec2>& path, std::vector<std::int8_t>& order,
-                    std::uint64_t& mask) const;
+  void pathBlockers(int o, const std::vector<Vec2>& path, std::vector<std::int8_t>& order, std::uint64_t& mask) const;
 
   MotionCostCache& cache_;
   DpMotionMode mode_;

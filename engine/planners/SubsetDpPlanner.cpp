@@ -50,10 +50,10 @@ struct DpPlannerStats {
   int front_cap = 1;
   std::string motion;
   SubsetDpStats dp;
-  std::optional<double> dp_estimate;             // solved: the DP's own makespan (best of the front)
-  std::optional<std::size_t> full_set_front;     // solved: sub-plans of the full set rebuilt
-  std::optional<std::size_t> dp_prefix;          // timeout: steps of the deepest layer's best sub-plan
-  std::optional<std::string> rebuild;            // which sub-plan and robot choice became the plan
+  std::optional<double> dp_estimate;          // solved: the DP's own makespan (best of the front)
+  std::optional<std::size_t> full_set_front;  // solved: sub-plans of the full set rebuilt
+  std::optional<std::size_t> dp_prefix;       // timeout: steps of the deepest layer's best sub-plan
+  std::optional<std::string> rebuild;         // which sub-plan and robot choice became the plan
   template <class F>
   void fields(F&& f) const {
     f("front_cap", front_cap);
@@ -127,9 +127,7 @@ class SubsetDpPlanner final : public Planner {
       if (completeGreedily(model, greedy)) keepShorter(best, std::move(greedy), "greedy");
     };
     switch (run.status) {
-      case SubsetDpStatus::OutOfMemory:
-        result.status = PlanStatus::OutOfMemory;
-        return finish();
+      case SubsetDpStatus::OutOfMemory: result.status = PlanStatus::OutOfMemory; return finish();
       case SubsetDpStatus::Infeasible:
         // solveInstance has checked that every object can be reached: the DP's approximate d
         // must have cut the last valid order. Say so and return the greedy plan.
@@ -144,8 +142,9 @@ class SubsetDpPlanner final : public Planner {
         for (std::size_t c = 0; c < run.candidates.size(); ++c)
           offer(run.candidates[c].steps, "front entry " + std::to_string(c));
         // The DP's own makespan: the least over the full set's front (entry 0 for dp).
-        stats.dp_estimate = std::min_element(run.candidates.begin(), run.candidates.end(),
-                                                       [](auto& a, auto& b) { return a.estimate < b.estimate; })->estimate;
+        stats.dp_estimate = std::min_element(run.candidates.begin(), run.candidates.end(), [](auto& a, auto& b) {
+                              return a.estimate < b.estimate;
+                            })->estimate;
         stats.full_set_front = run.candidates.size();
         break;
       case SubsetDpStatus::Timeout:

@@ -12,8 +12,7 @@ namespace {
 // The robot of each step as the DP's float timeline sees it (RobotChoice::DpRobot).
 std::vector<int> dpRobots(MotionCostCache& motion, int robots, const std::vector<SubsetDpStep>& steps) {
   const Instance& in = motion.instance();
-  const SubPlanModel model(robots, in.exits.at(0).capacity, in.robot.max_speed, in.robot.pick_time,
-                           in.robot.drop_time);
+  const SubPlanModel model(robots, in.exits.at(0).capacity, in.robot.max_speed, in.robot.pick_time, in.robot.drop_time);
   std::vector<SubPlanTime> v(model.stride(), 0), next(model.stride());
   std::vector<int> bySlot(robots);
   std::iota(bySlot.begin(), bySlot.end(), 0);
@@ -44,8 +43,8 @@ int robotOfRank(const DecisionState& state, int slot) {
 
 RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vector<SubsetDpStep>& steps,
                            RobotChoice choice) {
-  const std::vector<int> fixed = choice == RobotChoice::DpRobot ? dpRobots(model.motion(), robots, steps)
-                                                                : std::vector<int>{};
+  const std::vector<int> fixed =
+      choice == RobotChoice::DpRobot ? dpRobots(model.motion(), robots, steps) : std::vector<int>{};
   RebuiltPlan plan{{}, DecisionState::initial(robots, model.instance().size()), 0};
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (choice == RobotChoice::DpRobot && i >= fixed.size()) break;

@@ -19,11 +19,11 @@ namespace mrcr {
 enum class RobotChoice { SlotRank, DpRobot };
 
 struct RebuiltPlan {
-  std::vector<Trip> trips;  // in the DP's order (each robot's trips in time order)
-  DecisionState state;      // after the last trip
-  std::size_t replayed = 0; // steps replayed: all of them, unless the timing model found the
-                            // next object unreachable (the DP's d is approximate, see
-                            // SubsetDpMotion.hpp); the caller then completes greedily
+  std::vector<Trip> trips;   // in the DP's order (each robot's trips in time order)
+  DecisionState state;       // after the last trip
+  std::size_t replayed = 0;  // steps replayed: all of them, unless the timing model found the
+                             // next object unreachable (the DP's d is approximate, see
+                             // SubsetDpMotion.hpp); the caller then completes greedily
 };
 
 // Replays `steps`, a removal order the DP found valid, as far as the timing model agrees.

@@ -41,7 +41,8 @@ class SubsetNumbering {
     std::uint64_t mask = 0;
     int c = n_;
     for (int i = m; i >= 1; --i) {
-      do --c; while (binom(c, i) > r);
+      do --c;
+      while (binom(c, i) > r);
       r -= binom(c, i);
       mask |= 1ULL << c;
     }

@@ -73,10 +73,8 @@ std::optional<TimeInterval> conflictingStarts(const TimedSegment& p, const Timed
     hi = std::max(hi, s);
   };
   // The parallelogram t in [q.t0, q.t1], t - s in [p.t0, p.t1], corners in order.
-  const std::array<std::array<double, 2>, 4> corner = {{{q.t0 - p.t1, q.t0},
-                                                        {q.t0 - p.t0, q.t0},
-                                                        {q.t1 - p.t0, q.t1},
-                                                        {q.t1 - p.t1, q.t1}}};
+  const std::array<std::array<double, 2>, 4> corner = {
+      {{q.t0 - p.t1, q.t0}, {q.t0 - p.t0, q.t0}, {q.t1 - p.t0, q.t1}, {q.t1 - p.t1, q.t1}}};
   std::array<double, 2> x{};
   for (int i = 0; i < 4; ++i) {
     const auto& c0 = corner[i];

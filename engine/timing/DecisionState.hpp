@@ -31,10 +31,10 @@ struct DropBooking {
 };
 
 struct DecisionState {
-  std::vector<double> release;        // per robot
-  ObjectSet unassigned;               // O_NA
-  std::vector<PendingLift> pending;   // assigned, maybe still standing
-  std::vector<DropBooking> drops;     // bookings (of every exit) that may still matter
+  std::vector<double> release;       // per robot
+  ObjectSet unassigned;              // O_NA
+  std::vector<PendingLift> pending;  // assigned, maybe still standing
+  std::vector<DropBooking> drops;    // bookings (of every exit) that may still matter
   // Per robot, the exit it is at; empty with one exit (every robot at exit 0), so that one-exit
   // states are as small, and compare and encode, as they always did.
   std::vector<int> at_exit;
@@ -56,8 +56,7 @@ struct DecisionState {
   // ties go to the lower exit first, so that robots equal in (release, exit), the only things
   // a future depends on, are the ones that may swap (A*'s state codec sorts robots by them).
   int nextRobot() const {
-    if (at_exit.empty())
-      return static_cast<int>(std::min_element(release.begin(), release.end()) - release.begin());
+    if (at_exit.empty()) return static_cast<int>(std::min_element(release.begin(), release.end()) - release.begin());
     int best = 0;
     for (int i = 1; i < robots(); ++i)
       if (release[i] < release[best] || (release[i] == release[best] && at_exit[i] < at_exit[best])) best = i;

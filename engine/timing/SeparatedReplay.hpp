@@ -14,7 +14,7 @@
 namespace mrcr {
 
 struct SeparatedPlan {
-  std::vector<Trip> trips;       // same order, objects, robots and exits as the input
+  std::vector<Trip> trips;  // same order, objects, robots and exits as the input
   double makespan = 0;
   // unseparated_makespan (the same sequence replayed without separation), separated_makespan,
   // added_s, waits, fallbacks, min_separation, booking_us_per_trip, retime_wall_s

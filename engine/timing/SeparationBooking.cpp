@@ -28,8 +28,7 @@ bool farApart(const TimedSegment& p, const TimedSegment& q, double d) {
 
 }  // namespace
 
-SeparationBooking::SeparationBooking(const RobotSpec& robot)
-    : robot_(robot), clearance_(2 * robot.radius + kMargin) {}
+SeparationBooking::SeparationBooking(const RobotSpec& robot) : robot_(robot), clearance_(2 * robot.radius + kMargin) {}
 
 SeparationBooking::Leg SeparationBooking::makeLeg(const std::vector<Vec2>& points, std::size_t from,
                                                   std::size_t to) const {
@@ -47,7 +46,7 @@ SeparationBooking::Leg SeparationBooking::makeLeg(const std::vector<Vec2>& point
 }
 
 SeparationBooking::Leg SeparationBooking::makeReturn(const std::vector<Vec2>& points,
-                                                    const std::vector<Vec2>* back) const {
+                                                     const std::vector<Vec2>* back) const {
   if (back) {
     // The written return merges repeated points (walkForward); so does its leg.
     std::vector<Vec2> distinct;
@@ -68,8 +67,7 @@ double SeparationBooking::earliestStart(const Leg& leg, double x) const {
     booked_.forEachOverlapping(x, hi + leg.duration, [&](const TimedSegment& q) {
       for (const TimedSegment& p : leg.segments) {
         if (q.t1 < x + p.t0 || q.t0 > hi + p.t1 || farApart(p, q, clearance_)) continue;
-        if (const auto c = conflictingStarts(p, q, clearance_); c && c->hi >= x && c->lo <= hi)
-          conflicts.push_back(*c);
+        if (const auto c = conflictingStarts(p, q, clearance_); c && c->hi >= x && c->lo <= hi) conflicts.push_back(*c);
       }
     });
     std::sort(conflicts.begin(), conflicts.end(), [](auto& a, auto& b) { return a.lo < b.lo; });
@@ -113,9 +111,9 @@ std::optional<TimeInterval> SeparationBooking::standingBlock(const Vec2& p, doub
 struct SeparationBooking::Search {
   const SeparationBooking& booking;
   std::vector<Leg> legs;
-  std::vector<Stop> stops;      // one per leg but the last; the last stop is the grasp point
-  std::vector<double> start;    // per leg, the chosen start
-  std::vector<double> earliest; // per leg, the earliest start it was offered
+  std::vector<Stop> stops;       // one per leg but the last; the last stop is the grasp point
+  std::vector<double> start;     // per leg, the chosen start
+  std::vector<double> earliest;  // per leg, the earliest start it was offered
   int nodes = 0;
 
   enum class Kind { Done, Blocked, OverBudget };
@@ -148,8 +146,9 @@ struct SeparationBooking::Search {
 std::vector<TimedSegment> SeparationBooking::timedSegments(const OutboundGeometry& g, const SeparatedTiming& timing,
                                                            const std::vector<Vec2>* back) const {
   Trip trip;
-  walkOut(g, timing.depart, robot_.max_speed, timing.waits,
-          [&](const Vec2& p, double t) { trip.path.push_back({p, t}); });
+  walkOut(g, timing.depart, robot_.max_speed, timing.waits, [&](const Vec2& p, double t) {
+    trip.path.push_back({p, t});
+  });
   const auto emit = [&](const Vec2& p, double t) { trip.ret.push_back({p, t}); };
   if (back)
     walkForward(*back, timing.lift, robot_.max_speed, emit);
@@ -169,8 +168,7 @@ SeparatedTiming SeparationBooking::retime(const std::vector<Vec2>& path, const s
   for (std::size_t w = 0; w < waits.size(); ++w) {
     const int at = g.waitAt[w];
     if (at < 0) continue;
-    if (search.stops.empty() || search.stops.back().point != at)
-      search.stops.push_back({at, -INFINITY});
+    if (search.stops.empty() || search.stops.back().point != at) search.stops.push_back({at, -INFINITY});
     search.stops.back().earliest = std::max(search.stops.back().earliest, waits[w].until);
   }
   if (search.stops.empty() || search.stops.back().point != grasp) search.stops.push_back({grasp, -INFINITY});
@@ -187,7 +185,8 @@ SeparatedTiming SeparationBooking::retime(const std::vector<Vec2>& path, const s
     SeparatedTiming timing{s.start[0], waits, s.start.back()};
     for (std::size_t w = 0; w < waits.size(); ++w) {
       if (g.waitAt[w] < 0) continue;
-      const auto stop = std::find_if(s.stops.begin(), s.stops.end(), [&](const Stop& st) { return st.point == g.waitAt[w]; });
+      const auto stop =
+          std::find_if(s.stops.begin(), s.stops.end(), [&](const Stop& st) { return st.point == g.waitAt[w]; });
       timing.waits[w].until = s.start[stop - s.stops.begin() + 1];
     }
     // The legs' relative times round differently from the walk of the written waypoints by an

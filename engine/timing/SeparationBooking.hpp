@@ -34,10 +34,10 @@ struct SeparatedTiming {
 };
 
 struct SeparationStats {
-  int trips = 0;             // trips booked
-  int waits = 0;             // stops held longer than the unseparated timing would (departure included)
-  int fallbacks = 0;         // searches over budget that waited for an empty room
-  double wall_s = 0;         // time spent in retime() and book()
+  int trips = 0;                     // trips booked
+  int waits = 0;                     // stops held longer than the unseparated timing would (departure included)
+  int fallbacks = 0;                 // searches over budget that waited for an empty room
+  double wall_s = 0;                 // time spent in retime() and book()
   double min_separation = INFINITY;  // smallest centre distance to a booked robot while both inside
 };
 

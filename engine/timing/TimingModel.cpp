@@ -46,9 +46,9 @@ double TimingModel::earliestDropStart(const DecisionState& state, double t, int 
   return candidates.back();  // unreachable: after the last booking the exit is free
 }
 
-std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object,
-                                            double depart, const ObjectSet& obstacles,
-                                            std::span<const PendingLift> crossed, int exit) const {
+std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object, double depart,
+                                            const ObjectSet& obstacles, std::span<const PendingLift> crossed,
+                                            int exit) const {
   const int from = state.exitOf(robot);
   const MotionResult& m = motion_.query(object, obstacles, from);
   if (!m.reachable) return std::nullopt;
@@ -125,7 +125,8 @@ bool TimingModel::chooseReturn(const DecisionState& state, TripPlan& tp, int exi
   thread_local std::vector<std::pair<double, int>> order;
   order.clear();
   for (int e = exit == kBestExit ? 0 : exit; e <= (exit == kBestExit ? instance_.exitCount() - 1 : exit); ++e)
-    order.emplace_back(earliestDropStart(state, tp.lift + (instance_.home(e) - tp.motion->grasp).norm() / v, e) + drop, e);
+    order.emplace_back(earliestDropStart(state, tp.lift + (instance_.home(e) - tp.motion->grasp).norm() / v, e) + drop,
+                       e);
   std::sort(order.begin(), order.end());
   bool found = false;
   for (const auto& [bound, e] : order) {

@@ -23,22 +23,22 @@
 #include <span>
 #include <vector>
 
+#include "engine/motion/MotionCostCache.hpp"
 #include "engine/motion/MotionResult.hpp"
 #include "engine/plan/Plan.hpp"
 #include "engine/timing/DecisionState.hpp"
 #include "engine/timing/SeparationBooking.hpp"
 #include "engine/timing/TripWalk.hpp"
-#include "engine/motion/MotionCostCache.hpp"
 
 namespace mrcr {
 
 struct TripPlan {
   int robot = 0, object = 0;
-  int from_exit = 0, exit = 0;            // the exit it departs from; the exit it returns to
+  int from_exit = 0, exit = 0;  // the exit it departs from; the exit it returns to
   double depart = 0, arrive = 0, lift = 0, home = 0, drop_start = 0, drop_end = 0;
-  const MotionResult* motion = nullptr;   // path home -> grasp (owned by the cache)
-  const MotionResult* back = nullptr;     // return grasp -> home of `exit`; nullptr: retraced
-  std::vector<PathWait> waits;            // sorted by arc
+  const MotionResult* motion = nullptr;  // path home -> grasp (owned by the cache)
+  const MotionResult* back = nullptr;    // return grasp -> home of `exit`; nullptr: retraced
+  std::vector<PathWait> waits;           // sorted by arc
 };
 
 // plan()'s exit argument: the return exit the trip ends earliest at.
@@ -81,8 +81,7 @@ class TimingModel {
 
  private:
   std::optional<TripPlan> planAt(const DecisionState& state, int robot, int object, double depart,
-                                 const ObjectSet& obstacles, std::span<const PendingLift> crossed,
-                                 int exit) const;
+                                 const ObjectSet& obstacles, std::span<const PendingLift> crossed, int exit) const;
 
   // Arrival, lift, home and drop of a trip whose departure, waits and exits are set (with
   // several exits its return path is looked up here).

@@ -61,8 +61,7 @@ inline OutboundGeometry outboundGeometry(const std::vector<Vec2>& path, const st
 // geometry, by index); calls emit(point, time) for every waypoint (a wait emits its point twice).
 // Returns the arrival time at the last point.
 template <class Emit>
-double walkOut(const OutboundGeometry& g, double depart, double v, const std::vector<PathWait>& waits,
-               Emit&& emit) {
+double walkOut(const OutboundGeometry& g, double depart, double v, const std::vector<PathWait>& waits, Emit&& emit) {
   double t = depart;
   std::size_t w = 0;
   for (std::size_t j = 0; j < g.points.size(); ++j) {

@@ -80,9 +80,9 @@ constexpr double kPileSpread = 1.2;
 constexpr double kWidening = 1.25;
 constexpr int kMaxWidenings = 8;
 // Small rooms (rule 0 of the header).
-constexpr int kSmallRoom = 10;             // n below this is a small room
+constexpr int kSmallRoom = 10;  // n below this is a small room
 constexpr int kMinInSmallPile = 2;
-constexpr double kCornerReach = 2.5;       // m: how close to its far corner the loose object is
+constexpr double kCornerReach = 2.5;  // m: how close to its far corner the loose object is
 
 struct PileSpec {
   int objects = 0;
@@ -168,7 +168,8 @@ bool growPile(const Instance& room, const PileSpec& pile, std::vector<Object>& p
 std::array<Vec2, 4> cornersByDistance(const Instance& room) {
   std::array<Vec2, 4> c{Vec2(0, 0), Vec2(room.width, 0), Vec2(0, room.height), Vec2(room.width, room.height)};
   const Vec2 home = room.home(0);
-  std::stable_sort(c.begin(), c.end(), [&](const Vec2& a, const Vec2& b) { return (a - home).norm() < (b - home).norm(); });
+  std::stable_sort(c.begin(), c.end(),
+                   [&](const Vec2& a, const Vec2& b) { return (a - home).norm() < (b - home).norm(); });
   return c;
 }
 

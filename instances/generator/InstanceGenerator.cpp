@@ -98,8 +98,7 @@ std::string layoutKindName(LayoutKind kind) {
 }
 
 std::string generatedInstanceName(const GeneratorOptions& options) {
-  return layoutKindName(options.kind) + "-n" +
-         std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
+  return layoutKindName(options.kind) + "-n" + std::to_string(options.objects) + "-s" + std::to_string(options.seed) +
          (options.exit == ExitWidth::Wide ? "-wide" : "") +
          (options.size != 10 ? "-w" + formatSize(options.size) : std::string()) +
          (options.obstacles > 0 ? "-m" + std::to_string(options.obstacles) : std::string()) +
@@ -109,13 +108,13 @@ std::string generatedInstanceName(const GeneratorOptions& options) {
 GeneratedInstance generateInstance(const GeneratorOptions& options) {
   if (!(options.size >= 4 && options.size <= 1000))
     throw InputError("--size: must be in [4, 1000] m, got " + formatSize(options.size));
-  if (options.objects < 1)
-    throw InputError("--objects: must be at least 1, got " + std::to_string(options.objects));
+  if (options.objects < 1) throw InputError("--objects: must be at least 1, got " + std::to_string(options.objects));
   if (options.exits < 1 || options.exits > kMaxGeneratedExits)
     throw InputError("--exits: must be in [1, " + std::to_string(kMaxGeneratedExits) + "], got " +
                      std::to_string(options.exits));
   if (options.exits > 4 && options.size < 8)
-    throw InputError("--exits: more than 4 exits need a room of at least 8 m (--size), got " + formatSize(options.size));
+    throw InputError("--exits: more than 4 exits need a room of at least 8 m (--size), got " +
+                     formatSize(options.size));
   if (options.obstacles < 0 || options.obstacles > kMaxGeneratedObstacles)
     throw InputError("--obstacles: must be in [0, " + std::to_string(kMaxGeneratedObstacles) + "], got " +
                      std::to_string(options.obstacles));
@@ -147,8 +146,8 @@ GeneratedInstance generateInstance(const GeneratorOptions& options) {
     out.attempts = attempt;
     return out;
   }
-  throw InputError(generatedInstanceName(options) + ": no feasible layout in " +
-                   std::to_string(kMaxAttempts) + " attempts (too many objects for the room?)");
+  throw InputError(generatedInstanceName(options) + ": no feasible layout in " + std::to_string(kMaxAttempts) +
+                   " attempts (too many objects for the room?)");
 }
 
 }  // namespace mrcr

@@ -41,10 +41,10 @@ Object sampleObject(Xoshiro256& rng, const ShapeRange& shapes, int id, double x,
   return o;
 }
 
-bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const Object& c, double wallMargin, double gap) {
+bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const Object& c, double wallMargin,
+                double gap) {
   for (const Vec2& p : c.corners())
-    if (p.x() < wallMargin || p.x() > room.width - wallMargin || p.y() < wallMargin ||
-        p.y() > room.height - wallMargin)
+    if (p.x() < wallMargin || p.x() > room.width - wallMargin || p.y() < wallMargin || p.y() > room.height - wallMargin)
       return false;
   if (c.distanceTo(room.home(0)) < kHomeKeepOut) return false;
   // Static obstacles (ObstacleLayout.hpp) keep a robot's passage from every object, whatever the

@@ -51,7 +51,8 @@ Object sampleObject(Xoshiro256& rng, const ShapeRange& shapes, int id, double x,
 // Whether `c` may join `placed`: at least `wallMargin` from every wall, clear of the home, at
 // least `gap` from every placed object, and at least max(gap, 2 r + 0.1) from every static
 // obstacle of `room` (none unless --obstacles, so the layouts without them are unchanged).
-bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const Object& c, double wallMargin, double gap);
+bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const Object& c, double wallMargin,
+                double gap);
 
 // By rejection from the square rather than by angle and radius: only exact IEEE arithmetic, so
 // the sampled positions do not depend on a platform's sin and cos.

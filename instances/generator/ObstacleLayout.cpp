@@ -13,7 +13,7 @@ namespace mrcr {
 namespace {
 
 constexpr double kPillarMin = 0.3, kPillarMax = 0.6;               // side (m)
-constexpr double kSegmentThickness = 0.15;                           // m
+constexpr double kSegmentThickness = 0.15;                         // m
 constexpr double kSegmentShareMin = 0.25, kSegmentShareMax = 0.5;  // length / room side
 
 // Distance from the rectangle to each wall: west, east, south, north.
@@ -29,8 +29,7 @@ std::array<double, 4> wallDistances(const Instance& room, const Object& o) {
 }
 
 // Rule 3 of ObstacleLayout.hpp; `foot` is the wall a segment stands on (-1 for a pillar).
-bool fitsObstacle(const Instance& room, const std::vector<Object>& placed, const Object& c, int foot,
-                  double passage) {
+bool fitsObstacle(const Instance& room, const std::vector<Object>& placed, const Object& c, int foot, double passage) {
   const auto walls = wallDistances(room, c);
   for (int w = 0; w < 4; ++w)
     if (walls[w] < (w == foot ? -1e-9 : passage)) return false;  // a foot on the east or north wall may round past it

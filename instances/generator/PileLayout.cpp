@@ -28,7 +28,7 @@ constexpr int kCandidatesPerObject = 300;
 // Piles stand in the far part of the room (away from the south exit): blocked objects are then
 // also far objects, as in the paper's Fig. 7 (left).
 constexpr double kPileRegionLow = 0.8, kPileRegionHigh = 0.95;  // share of the height
-constexpr double kPileRegionSide = 0.15;                         // share of the width kept free
+constexpr double kPileRegionSide = 0.15;                        // share of the width kept free
 // Three or more piles (n > 30) do not fit side by side in that band: each pile beyond the second
 // lowers its bottom edge by this share of the height, down to kPileRegionLowest. One or two piles
 // (every instance of instances/paper) keep the band above.
@@ -40,7 +40,8 @@ double pileRadius(int objects) {
 }
 
 // Centres for piles of the given sizes, far enough apart that a robot passes between piles.
-std::optional<std::vector<Vec2>> samplePileCentres(const Instance& room, const std::vector<int>& sizes, Xoshiro256& rng) {
+std::optional<std::vector<Vec2>> samplePileCentres(const Instance& room, const std::vector<int>& sizes,
+                                                   Xoshiro256& rng) {
   std::vector<Vec2> centres;
   const double extra = static_cast<double>(std::max<std::size_t>(sizes.size(), 2) - 2);
   const double low = std::max(kPileRegionLowest, kPileRegionLow - kPileRegionDrop * extra);
@@ -52,8 +53,8 @@ std::optional<std::vector<Vec2>> samplePileCentres(const Instance& room, const s
       const Vec2 c(x, y);
       done = true;
       for (std::size_t q = 0; q < centres.size() && done; ++q)
-        done = (c - centres[q]).norm() >= pileRadius(sizes[p]) + pileRadius(sizes[q]) +
-                                              kPileShapes.length_max + 2 * room.robot.radius;
+        done = (c - centres[q]).norm() >=
+               pileRadius(sizes[p]) + pileRadius(sizes[q]) + kPileShapes.length_max + 2 * room.robot.radius;
       if (done) centres.push_back(c);
     }
     if (!done) return std::nullopt;

@@ -15,7 +15,8 @@ namespace {
 // so that a link back along it is skipped: the graph of minimal blockers need not be acyclic.
 // (With a cycle the memo may then undercount a chain through it; every value is the length of a
 // real chain.)
-int chainFrom(int o, const std::vector<std::vector<int>>& blockers, std::vector<int>& depth, std::vector<char>& onChain) {
+int chainFrom(int o, const std::vector<std::vector<int>>& blockers, std::vector<int>& depth,
+              std::vector<char>& onChain) {
   if (depth[o] >= 0) return depth[o];
   if (blockers[o].empty()) return depth[o] = 0;
   onChain[o] = 1;

@@ -16,10 +16,10 @@
 // the next write into the same directory (its process is gone: kill(pid, 0) fails with ESRCH),
 // or by removeStaleTemporaries().
 #pragma once
+#include <sys/types.h>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <sys/types.h>
 
 namespace mrcr {
 

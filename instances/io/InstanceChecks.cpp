@@ -46,13 +46,11 @@ void checkExit(const Instance& in, int e, const std::string& source) {
   const std::string where = source + ": exits[" + std::to_string(e) + "]";
   const double r = in.robot.radius;
   if (x.width < 2 * r)
-    throw InputError(where + ".width: " + num(x.width) + " is narrower than a robot (2 r = " +
-                     num(2 * r) + ")");
+    throw InputError(where + ".width: " + num(x.width) + " is narrower than a robot (2 r = " + num(2 * r) + ")");
   const double wall = wallLength(in, x.side);
   if (x.offset - x.width / 2 < 0 || x.offset + x.width / 2 > wall)
-    throw InputError(where + ": the gap [" + num(x.offset - x.width / 2) + ", " +
-                     num(x.offset + x.width / 2) + "] is off the " + toString(x.side) +
-                     " wall [0, " + num(wall) + "]");
+    throw InputError(where + ": the gap [" + num(x.offset - x.width / 2) + ", " + num(x.offset + x.width / 2) +
+                     "] is off the " + toString(x.side) + " wall [0, " + num(wall) + "]");
   if (x.capacity < 1) throw InputError(where + ".capacity: must be at least 1");
 }
 
@@ -81,9 +79,8 @@ void checkExitPair(const Instance& in, int e, int f, const std::string& source) 
   const std::string other = "exits[" + std::to_string(f) + "]";
   if (a.side == b.side) {
     if (ga.lo < gb.hi && gb.lo < ga.hi)
-      throw InputError(where + ": the gap [" + num(ga.lo) + ", " + num(ga.hi) + "] overlaps the gap [" +
-                       num(gb.lo) + ", " + num(gb.hi) + "] of " + other + " on the " +
-                       toString(a.side) + " wall");
+      throw InputError(where + ": the gap [" + num(ga.lo) + ", " + num(ga.hi) + "] overlaps the gap [" + num(gb.lo) +
+                       ", " + num(gb.hi) + "] of " + other + " on the " + toString(a.side) + " wall");
     return;
   }
   if (!adjacent(a.side, b.side)) return;
@@ -95,9 +92,8 @@ void checkExitPair(const Instance& in, int e, int f, const std::string& source) 
   };
   auto reaches = [](const Gap& g, double at) { return g.lo <= at && at <= g.hi; };
   if (reaches(ga, cornerOn(a.side, b.side)) && reaches(gb, cornerOn(b.side, a.side)))
-    throw InputError(where + ": the gap on the " + std::string(toString(a.side)) +
-                     " wall meets the gap of " + other + " on the " + toString(b.side) +
-                     " wall at their common corner");
+    throw InputError(where + ": the gap on the " + std::string(toString(a.side)) + " wall meets the gap of " + other +
+                     " on the " + toString(b.side) + " wall at their common corner");
 }
 
 std::string describeObstacle(int i) { return "obstacles[" + std::to_string(i) + "]"; }

@@ -11,8 +11,8 @@
 #include "engine/model/ObjectSet.hpp"
 #include "instances/io/AtomicFile.hpp"
 #include "instances/io/InstanceChecks.hpp"
-#include "instances/io/JsonFile.hpp"
 #include "instances/io/JsonFields.hpp"
+#include "instances/io/JsonFile.hpp"
 
 namespace mrcr {
 
@@ -26,11 +26,11 @@ constexpr const char* kInstanceFormat = "mrcr-instance/1";
 // pick and drop ends before ~1e16 * 3n s, far below the largest double (1.8e308) for any n a
 // file can hold (MODEL.md "Instance" puts no cap on n).
 // Lengths and speed have a floor so that ratios (capacity = width / 2r) stay representable.
-constexpr double kMinLength = 1e-6, kMaxLength = 1e6;     // workspace, sizes, radius, reach, exit
+constexpr double kMinLength = 1e-6, kMaxLength = 1e6;  // workspace, sizes, radius, reach, exit
 constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e6;
-constexpr double kMaxActionTime = 1e9;                    // pick and drop, in (0, 1e9]
-constexpr std::size_t kMaxObstacles = 256;                // static obstacles per instance
-constexpr int kMaxCapacity = 1'000'000;                   // robots at an exit at once
+constexpr double kMaxActionTime = 1e9;      // pick and drop, in (0, 1e9]
+constexpr std::size_t kMaxObstacles = 256;  // static obstacles per instance
+constexpr int kMaxCapacity = 1'000'000;     // robots at an exit at once
 
 Side parseSide(const JsonFields& f) {
   const std::string s = f.string("side");
@@ -111,29 +111,28 @@ nlohmann::ordered_json toOrderedJson(const Instance& in) {
   using oj = nlohmann::ordered_json;
   oj exits = oj::array();
   for (const Exit& x : in.exits)
-    exits.push_back({{"side", toString(x.side)}, {"offset", x.offset}, {"width", x.width},
-                     {"capacity", x.capacity}});
+    exits.push_back({{"side", toString(x.side)}, {"offset", x.offset}, {"width", x.width}, {"capacity", x.capacity}});
   oj objects = oj::array();
   for (const Object& o : in.objects)
-    objects.push_back({{"id", o.id},
-                       {"center", {o.center.x(), o.center.y()}},
-                       {"size", {o.length, o.width}},
-                       {"yaw", o.yaw}});
+    objects.push_back(
+        {{"id", o.id}, {"center", {o.center.x(), o.center.y()}}, {"size", {o.length, o.width}}, {"yaw", o.yaw}});
   const RobotSpec& r = in.robot;
   oj j = {{"format", kInstanceFormat},
           {"name", in.name},
           {"workspace", {{"width", in.width}, {"height", in.height}}},
           {"exits", exits},
-          {"robot", {{"radius", r.radius}, {"max_speed", r.max_speed}, {"pick_time", r.pick_time},
-                     {"drop_time", r.drop_time}, {"reach", r.reach}}},
+          {"robot",
+           {{"radius", r.radius},
+            {"max_speed", r.max_speed},
+            {"pick_time", r.pick_time},
+            {"drop_time", r.drop_time},
+            {"reach", r.reach}}},
           {"objects", objects}};
   // Only when there are any, so that files without obstacles keep their bytes.
   if (!in.obstacles.empty()) {
     oj obstacles = oj::array();
     for (const Object& o : in.obstacles)
-      obstacles.push_back({{"center", {o.center.x(), o.center.y()}},
-                           {"size", {o.length, o.width}},
-                           {"yaw", o.yaw}});
+      obstacles.push_back({{"center", {o.center.x(), o.center.y()}}, {"size", {o.length, o.width}}, {"yaw", o.yaw}});
     j["obstacles"] = std::move(obstacles);
   }
   return j;
@@ -159,8 +158,7 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
   const nlohmann::json& exits = top.array("exits");
   if (exits.empty()) top.fail("exits", "at least one exit is required");
   for (std::size_t e = 0; e < exits.size(); ++e)
-    in.exits.push_back(parseExit(JsonFields(exits[e], source, "exits[" + std::to_string(e) + "]"),
-                                 in.robot.radius));
+    in.exits.push_back(parseExit(JsonFields(exits[e], source, "exits[" + std::to_string(e) + "]"), in.robot.radius));
 
   const nlohmann::json& objects = top.array("objects");
   for (std::size_t i = 0; i < objects.size(); ++i)
@@ -171,11 +169,11 @@ Instance parseInstance(const nlohmann::json& j, const std::string& source) {
     // A bound that keeps the loader's pairwise obstacle checks and every later consumer's
     // obstacle loops (the validator tests each trip against each obstacle) within reach.
     if (obstacles.size() > kMaxObstacles)
-      top.fail("obstacles", std::to_string(obstacles.size()) + " obstacles, at most " +
-                                std::to_string(kMaxObstacles) + " are supported");
+      top.fail("obstacles", std::to_string(obstacles.size()) + " obstacles, at most " + std::to_string(kMaxObstacles) +
+                                " are supported");
     for (std::size_t i = 0; i < obstacles.size(); ++i)
-      in.obstacles.push_back(parseObstacle(
-          JsonFields(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"), static_cast<int>(i)));
+      in.obstacles.push_back(
+          parseObstacle(JsonFields(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"), static_cast<int>(i)));
   }
 
   checkInstanceRules(in, source);

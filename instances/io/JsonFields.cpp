@@ -93,8 +93,10 @@ double JsonFields::positiveNumber(const char* key) const {
 double JsonFields::numberIn(const char* key, double lo, double hi) const {
   const double x = lo >= 0 ? positiveNumber(key) : number(key);
   char text[96] = {};
-  if (!(x > lo)) std::snprintf(text, sizeof text, "must be greater than %g, got %.17g", lo, x);
-  else if (!(x <= hi)) std::snprintf(text, sizeof text, "must be at most %g, got %.17g", hi, x);
+  if (!(x > lo))
+    std::snprintf(text, sizeof text, "must be greater than %g, got %.17g", lo, x);
+  else if (!(x <= hi))
+    std::snprintf(text, sizeof text, "must be at most %g, got %.17g", hi, x);
   if (text[0]) fail(key, text);
   return x;
 }
@@ -102,8 +104,7 @@ double JsonFields::numberIn(const char* key, double lo, double hi) const {
 long long JsonFields::integer(const char* key) const {
   const nlohmann::json& v = require(key);
   if (!v.is_number_integer())
-    fail(key, std::string("expected an integer, got ") +
-                  (v.is_number() ? "a fractional number" : jsonTypeName(v)));
+    fail(key, std::string("expected an integer, got ") + (v.is_number() ? "a fractional number" : jsonTypeName(v)));
   if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(LLONG_MAX))
     fail(key, "out of range");
   return v.get<long long>();
@@ -143,9 +144,7 @@ const nlohmann::json& JsonFields::array(const char* key) const {
   return v;
 }
 
-JsonFields JsonFields::object(const char* key) const {
-  return JsonFields(require(key), source_, fieldName(key));
-}
+JsonFields JsonFields::object(const char* key) const { return JsonFields(require(key), source_, fieldName(key)); }
 
 JsonFields JsonFields::field(const char* key) const {
   return JsonFields(AnyValue{}, require(key), source_, fieldName(key));
@@ -200,29 +199,28 @@ int JsonFields::asInteger(int min, int max) const {
 
 double JsonFields::asNumber(double min_exclusive, double max) const {
   const nlohmann::json& v = *j_;
-  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= min_exclusive ||
-      v.get<double>() > max) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= min_exclusive || v.get<double>() > max) {
     char bound[64];
-    if (max == std::numeric_limits<double>::max()) std::snprintf(bound, sizeof bound, "> %g", min_exclusive);
-    else std::snprintf(bound, sizeof bound, "in (%g, %g]", min_exclusive, max);
+    if (max == std::numeric_limits<double>::max())
+      std::snprintf(bound, sizeof bound, "> %g", min_exclusive);
+    else
+      std::snprintf(bound, sizeof bound, "in (%g, %g]", min_exclusive, max);
     fail(std::string("expected a number ") + bound + ", got " + shown(v));
   }
   return v.get<double>();
 }
 
 std::string JsonFields::choice(const std::vector<std::string>& choices) const {
-  if (j_->is_string() &&
-      std::find(choices.begin(), choices.end(), j_->get_ref<const std::string&>()) != choices.end())
+  if (j_->is_string() && std::find(choices.begin(), choices.end(), j_->get_ref<const std::string&>()) != choices.end())
     return j_->get<std::string>();
   fail("expected " + quotedAlternatives(choices) + ", got " + shown(*j_));
 }
 
 std::vector<std::string> JsonFields::choices(const std::vector<std::string>& choices) const {
-  const std::string expected = "expected " + quotedAlternatives(choices) + "|[" +
-                               quotedAlternatives(choices) + ", ...], got " + shown(*j_);
+  const std::string expected =
+      "expected " + quotedAlternatives(choices) + "|[" + quotedAlternatives(choices) + ", ...], got " + shown(*j_);
   if (j_->is_string()) {
-    if (std::find(choices.begin(), choices.end(), j_->get_ref<const std::string&>()) == choices.end())
-      fail(expected);
+    if (std::find(choices.begin(), choices.end(), j_->get_ref<const std::string&>()) == choices.end()) fail(expected);
     return {j_->get<std::string>()};
   }
   if (!j_->is_array() || j_->empty()) fail(expected);

@@ -37,9 +37,12 @@ std::size_t depthPosition(const std::string& text, int limit) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
     } else if (c == '"') {
       inString = true;
     } else if (c == '[' || c == '{') {
@@ -91,7 +94,8 @@ class Checker : public nlohmann::json_sax<nlohmann::json> {
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
     position_ = position;
     // An overflowing number is a value of some field: name it ("robot.max_speed: ...").
-    problem_ = ex.id == 406 ? path(true) + ": number out of range: " + description(ex) : "malformed JSON: " + description(ex);
+    problem_ =
+        ex.id == 406 ? path(true) + ": number out of range: " + description(ex) : "malformed JSON: " + description(ex);
     return false;
   }
 
@@ -107,7 +111,8 @@ class Checker : public nlohmann::json_sax<nlohmann::json> {
       if (&f == &frames_.back() && f.object && !withLastKey) break;
       if (f.object) out += (out.empty() ? "" : ".") + f.key;
       // Appended piece by piece: `"[" + std::string&&` trips GCC 12's false -Wrestrict (GCC bug 105651).
-      else ((out += '[') += std::to_string(f.index == 0 ? 0 : f.index - 1)) += ']';
+      else
+        ((out += '[') += std::to_string(f.index == 0 ? 0 : f.index - 1)) += ']';
     }
     return out.empty() ? "top level" : shownText(out, 120);
   }
@@ -152,9 +157,12 @@ std::string shownText(const std::string& text, std::size_t max_chars) {
   std::size_t i = 0;
   for (; i < text.size() && out.size() < max_chars; ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
     else if (c < 0x20 || c == 0x7f) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "\\x%02x", c);

@@ -46,9 +46,7 @@ bool objectsOverlap(const Object& a, const Object& b) {
   return area > kOverlapAreaTolerance;
 }
 
-double objectClearance(const Object& a, const Object& b) {
-  return bg::distance(toPolygon(a), toPolygon(b));
-}
+double objectClearance(const Object& a, const Object& b) { return bg::distance(toPolygon(a), toPolygon(b)); }
 
 bool insideWorkspace(const Object& o, double width, double height) {
   for (const Vec2& c : o.corners())

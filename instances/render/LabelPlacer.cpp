@@ -34,7 +34,9 @@ void LabelPlacer::insert(const Box& box) {
 void LabelPlacer::block(const Box& box) { insert(box); }
 
 std::optional<PlacedLabel> LabelPlacer::place(double ax, double ay, double width, double height) {
-  const auto boxAt = [&](double x, double y) { return Box{x - width / 2, y - height / 2, x + width / 2, y + height / 2}; };
+  const auto boxAt = [&](double x, double y) {
+    return Box{x - width / 2, y - height / 2, x + width / 2, y + height / 2};
+  };
   if (free(boxAt(ax, ay))) {
     insert(boxAt(ax, ay));
     return PlacedLabel{ax, ay, false};

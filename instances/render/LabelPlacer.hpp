@@ -17,8 +17,8 @@ struct Box {
 };
 
 struct PlacedLabel {
-  double x, y;         // centre of the text box
-  bool leader;         // true when moved off its anchor: draw a line from the anchor
+  double x, y;  // centre of the text box
+  bool leader;  // true when moved off its anchor: draw a line from the anchor
 };
 
 class LabelPlacer {

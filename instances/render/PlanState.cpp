@@ -10,8 +10,8 @@ namespace {
 Vec2 positionOnTrip(const Trip& trip, double t) {
   std::vector<Waypoint> points = trip.path;
   points.insert(points.end(), trip.ret.begin(), trip.ret.end());
-  const auto later = std::upper_bound(points.begin(), points.end(), t,
-                                      [](double time, const Waypoint& w) { return time < w.t; });
+  const auto later =
+      std::upper_bound(points.begin(), points.end(), t, [](double time, const Waypoint& w) { return time < w.t; });
   if (later == points.begin()) return points.front().p;
   if (later == points.end()) return points.back().p;
   const Waypoint& a = *(later - 1);
@@ -59,7 +59,9 @@ PlanState planStateAt(const Instance& instance, const Plan& plan, double time) {
       at.position = positionOnTrip(*trip, time);
       at.phase = time < trip->path.back().t ? RobotPhase::Out : time < trip->lift ? RobotPhase::Pick : RobotPhase::Back;
     } else {
-      at.phase = time < trip->drop_start ? RobotPhase::Wait : time < trip->drop_end ? RobotPhase::Drop : RobotPhase::Idle;
+      at.phase = time < trip->drop_start ? RobotPhase::Wait
+                 : time < trip->drop_end ? RobotPhase::Drop
+                                         : RobotPhase::Idle;
     }
     if (trip->lift <= time && time < trip->drop_end) at.carried = instance.indexOfId(trip->object);
   }

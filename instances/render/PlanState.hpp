@@ -15,16 +15,16 @@ const char* toString(RobotPhase phase);
 
 struct RobotAt {
   bool inside = false;
-  Vec2 position{0, 0};   // meaningful when inside
+  Vec2 position{0, 0};  // meaningful when inside
   RobotPhase phase = RobotPhase::Idle;
-  int exit = 0;          // the exit it is at (outside) or heading for (inside)
-  int carried = -1;      // object index it holds (from lift to drop end), or -1
+  int exit = 0;      // the exit it is at (outside) or heading for (inside)
+  int carried = -1;  // object index it holds (from lift to drop end), or -1
 };
 
 struct PlanState {
   double time = 0;
-  std::vector<RobotAt> robots;   // index = robot id
-  std::vector<bool> present;     // index = object index: not lifted yet at `time`
+  std::vector<RobotAt> robots;  // index = robot id
+  std::vector<bool> present;    // index = object index: not lifted yet at `time`
 };
 
 // Every trip's object, robot and exit must fit `instance` (requirePlanOfInstance).

@@ -45,8 +45,8 @@ void drawLabel(std::string& out, double ax, double ay, const svg::PlacedLabel& a
   if (at.leader)
     out += "  <line x1=\"" + fmt(ax) + "\" y1=\"" + fmt(ay) + "\" x2=\"" + fmt(at.x) + "\" y2=\"" + fmt(at.y) +
            "\" stroke=\"#888\" stroke-width=\"0.8\"/>\n";
-  out += "  <rect x=\"" + fmt(at.x - textWidth(s) / 2) + "\" y=\"" + fmt(at.y - 7) + "\" width=\"" +
-         fmt(textWidth(s)) + "\" height=\"14\" fill=\"#fff\" fill-opacity=\"0.8\"/>\n";
+  out += "  <rect x=\"" + fmt(at.x - textWidth(s) / 2) + "\" y=\"" + fmt(at.y - 7) + "\" width=\"" + fmt(textWidth(s)) +
+         "\" height=\"14\" fill=\"#fff\" fill-opacity=\"0.8\"/>\n";
   out += text(at.x, at.y + 4, s, " text-anchor=\"middle\"");
 }
 
@@ -72,7 +72,8 @@ std::string renderSnapshotSvg(const Instance& in, const Plan& plan, double time)
   for (int e = 0; e < in.exitCount(); ++e)
     body += "  <circle cx=\"" + fmt(c.x(in.home(e).x())) + "\" cy=\"" + fmt(c.y(in.home(e).y())) + "\" r=\"" +
             fmt(rPx) + "\" fill=\"none\" stroke=\"#2e8b57\" stroke-dasharray=\"3,2\"/>\n";
-  for (const Object& o : in.obstacles) body += svg::polygon(c, o.corners(), std::string("fill=\"") + kSnapshotObstacleFill + "\"");
+  for (const Object& o : in.obstacles)
+    body += svg::polygon(c, o.corners(), std::string("fill=\"") + kSnapshotObstacleFill + "\"");
   for (int i = 0; i < in.size(); ++i)
     if (state.present[i])
       body += svg::polygon(c, in.objects[i].corners(),
@@ -109,7 +110,8 @@ std::string renderSnapshotSvg(const Instance& in, const Plan& plan, double time)
     svg::Box& b = objectBoxes[i];
     b = {1e300, 1e300, -1e300, -1e300};
     for (const Vec2& p : in.objects[i].corners())
-      b = {std::min(b.x0, c.x(p.x())), std::min(b.y0, c.y(p.y())), std::max(b.x1, c.x(p.x())), std::max(b.y1, c.y(p.y()))};
+      b = {std::min(b.x0, c.x(p.x())), std::min(b.y0, c.y(p.y())), std::max(b.x1, c.x(p.x())),
+           std::max(b.y1, c.y(p.y()))};
     labels.block(b);
   }
   std::vector<int> unlabelled;
@@ -118,8 +120,10 @@ std::string renderSnapshotSvg(const Instance& in, const Plan& plan, double time)
     const std::string s = std::to_string(in.objects[i].id);
     const svg::Box& b = objectBoxes[i];
     const double x = (b.x0 + b.x1) / 2, y = b.y0 - 8;
-    if (const auto placed = labels.place(x, y, textWidth(s), 14)) drawLabel(labelText, x, b.y0, *placed, s);
-    else unlabelled.push_back(i);
+    if (const auto placed = labels.place(x, y, textWidth(s), 14))
+      drawLabel(labelText, x, b.y0, *placed, s);
+    else
+      unlabelled.push_back(i);
   }
 
   // Below the room: the queues outside each exit, then the legend table of unlabelled objects.
@@ -131,21 +135,22 @@ std::string renderSnapshotSvg(const Instance& in, const Plan& plan, double time)
   };
   for (int e = 0; e < in.exitCount(); ++e) {
     double x = c.margin;
-    below += text(x, y, "outside exit " + std::to_string(e) + " (capacity " + std::to_string(in.exits[e].capacity) + "):");
+    below +=
+        text(x, y, "outside exit " + std::to_string(e) + " (capacity " + std::to_string(in.exits[e].capacity) + "):");
     x += 190;
     bool any = false;
     for (RobotPhase phase : {RobotPhase::Drop, RobotPhase::Wait, RobotPhase::Idle})
       for (int r = 0; r < plan.robots; ++r) {
         const RobotAt& at = state.robots[r];
         if (at.inside || at.exit != e || at.phase != phase) continue;
-        const std::string s = withCarried(robotName(r) + " " + toString(phase), " ",
-                                          at.carried >= 0 ? in.objects[at.carried].id : -1);
+        const std::string s =
+            withCarried(robotName(r) + " " + toString(phase), " ", at.carried >= 0 ? in.objects[at.carried].id : -1);
         if (x + textWidth(s) + 20 > widthPx - c.margin) {
           y += kLineHeight;
           x = c.margin + 190;
         }
-        below += "  <circle cx=\"" + fmt(x + 5) + "\" cy=\"" + fmt(y - 4) + "\" r=\"5\" fill=\"" +
-                 svg::robotColour(r) + "\"/>\n" + text(x + 14, y, s);
+        below += "  <circle cx=\"" + fmt(x + 5) + "\" cy=\"" + fmt(y - 4) + "\" r=\"5\" fill=\"" + svg::robotColour(r) +
+                 "\"/>\n" + text(x + 14, y, s);
         x += textWidth(s) + 24;
         any = true;
       }

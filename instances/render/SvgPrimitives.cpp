@@ -33,9 +33,7 @@ std::string escapeXml(const std::string& s) {
   return out;
 }
 
-const char* robotColour(int robot) {
-  return kRobotColours[static_cast<std::size_t>(robot) % std::size(kRobotColours)];
-}
+const char* robotColour(int robot) { return kRobotColours[static_cast<std::size_t>(robot) % std::size(kRobotColours)]; }
 
 void drawWall(std::string& svg, const Canvas& c, const Instance& in, Side side) {
   const bool horizontal = side == Side::South || side == Side::North;

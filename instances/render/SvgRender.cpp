@@ -40,8 +40,8 @@ void drawExitsAndHome(std::string& svg, const Canvas& c, const Instance& in) {
            "\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"3,2\"/>\n";
     // Inside the room, just above the home circle: below the wall it would collide with the legend.
     svg += "  <text x=\"" + fmt(c.x(centre.x())) + "\" y=\"" + fmt(c.y(home.y()) - rPx - 4) +
-           "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#555\">home (exit " + std::to_string(e) +
-           ", capacity " + std::to_string(in.exits[e].capacity) + ")</text>\n";
+           "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#555\">home (exit " + std::to_string(e) + ", capacity " +
+           std::to_string(in.exits[e].capacity) + ")</text>\n";
   }
 }
 
@@ -65,8 +65,8 @@ void drawPaths(std::string& svg, const Canvas& c, const Plan& plan) {
     for (const Waypoint& w : t.path) appendPoint(points, c.point(w.p));
     svg += "  <polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + robotColour(t.robot) +
            "\" stroke-width=\"2\" stroke-opacity=\"0.75\" stroke-linejoin=\"round\"/>\n";
-    svg += "  <circle cx=\"" + fmt(c.x(t.grasp.x())) + "\" cy=\"" + fmt(c.y(t.grasp.y())) +
-           "\" r=\"3\" fill=\"" + robotColour(t.robot) + "\"/>\n";
+    svg += "  <circle cx=\"" + fmt(c.x(t.grasp.x())) + "\" cy=\"" + fmt(c.y(t.grasp.y())) + "\" r=\"3\" fill=\"" +
+           robotColour(t.robot) + "\"/>\n";
   }
 }
 
@@ -81,10 +81,11 @@ std::vector<std::string> drawObjects(std::string& svg, const Canvas& c, const In
     const bool known = !reachable.empty();
     const bool ok = i < static_cast<int>(reachable.size()) && reachable[i];
     const char* fill = !known ? kUnknownFill : ok ? kReachableFill : kBlockedFill;
-    const char* state = !known ? ", reachability not computed" : ok ? ", reachable at the start" : ", blocked at the start";
-    svg += "  <polygon points=\"" + points + "\" fill=\"" + fill +
-           "\" stroke=\"#222\" stroke-width=\"1\"><title>id " + std::to_string(o.id) + state +
-           "</title></polygon>\n";
+    const char* state = !known ? ", reachability not computed"
+                        : ok   ? ", reachable at the start"
+                               : ", blocked at the start";
+    svg += "  <polygon points=\"" + points + "\" fill=\"" + fill + "\" stroke=\"#222\" stroke-width=\"1\"><title>id " +
+           std::to_string(o.id) + state + "</title></polygon>\n";
   }
   svg::LabelPlacer placer({0, 0, c.x(in.width) + c.margin, c.y(0) + c.margin});
   std::vector<std::string> unplaced;
@@ -113,8 +114,7 @@ void drawObstacles(std::string& svg, const Canvas& c, const Instance& in) {
     std::string points;
     for (const Vec2& p : o.corners()) appendPoint(points, c.point(p));
     svg += "  <polygon points=\"" + points + "\" fill=\"" + kObstacleFill +
-           "\" stroke=\"#444\" stroke-width=\"1\"><title>obstacle " + std::to_string(o.id) +
-           "</title></polygon>\n";
+           "\" stroke=\"#444\" stroke-width=\"1\"><title>obstacle " + std::to_string(o.id) + "</title></polygon>\n";
   }
 }
 
@@ -143,8 +143,8 @@ void drawLegend(std::string& svg, const Canvas& c, const Instance& in, bool reac
   if (!unplaced.empty()) {
     std::string list;
     for (const std::string& label : unplaced) list += (list.empty() ? "" : ", ") + label;
-    svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 16) + "\" font-size=\"11\">too dense to label: " +
-           escapeXml(list) + "</text>\n";
+    svg += "  <text x=\"" + fmt(kMargin) + "\" y=\"" + fmt(y + 16) +
+           "\" font-size=\"11\">too dense to label: " + escapeXml(list) + "</text>\n";
     y += 16;
   }
   if (!plan) return;

@@ -25,13 +25,17 @@ nlohmann::json viewerInstanceJson(const Instance& instance) {
                  obstacles = nlohmann::json::array();
   for (int e = 0; e < instance.exitCount(); ++e) {
     const Exit& x = instance.exits[e];
-    exits.push_back({{"side", toString(x.side)}, {"offset", x.offset}, {"width", x.width},
-                     {"capacity", x.capacity}, {"centre", xy(instance.exitCenter(e))}, {"home", xy(instance.home(e))}});
+    exits.push_back({{"side", toString(x.side)},
+                     {"offset", x.offset},
+                     {"width", x.width},
+                     {"capacity", x.capacity},
+                     {"centre", xy(instance.exitCenter(e))},
+                     {"home", xy(instance.home(e))}});
   }
   for (const Object& o : instance.objects) objects.push_back(rectangleJson(o));
   for (const Object& o : instance.obstacles) obstacles.push_back(rectangleJson(o));
-  return {{"name", instance.name},     {"width", instance.width}, {"height", instance.height},
-          {"radius", instance.robot.radius}, {"exits", exits},   {"objects", objects},
+  return {{"name", instance.name},           {"width", instance.width}, {"height", instance.height},
+          {"radius", instance.robot.radius}, {"exits", exits},          {"objects", objects},
           {"obstacles", obstacles}};
 }
 
@@ -45,8 +49,8 @@ nlohmann::json viewerPlanJson(const Instance& instance, const Plan& plan, const 
                      {"lift", t.lift},
                      {"ret", waypointsJson(t.ret)},
                      {"drop", {t.drop_start, t.drop_end}}});
-  return {{"label", label},        {"planner", plan.planner},     {"status", toString(plan.status)},
-          {"robots", plan.robots}, {"makespan", plan.makespan},   {"separated", plan.separated},
+  return {{"label", label},        {"planner", plan.planner},   {"status", toString(plan.status)},
+          {"robots", plan.robots}, {"makespan", plan.makespan}, {"separated", plan.separated},
           {"trips", trips}};
 }
 

@@ -19,8 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::set<std::string> planners = {"greedy", "crp-dp", "mcts", "dp", "dp-pareto", "astar"};
   const mrcr::fuzz::MemFile file(data, size);
   try {
-    (void)mrcr::runner::loadSweepConfig(file.path(),
-                                        [](const std::string& name) { return planners.count(name) > 0; });
+    (void)mrcr::runner::loadSweepConfig(file.path(), [](const std::string& name) { return planners.count(name) > 0; });
   } catch (const mrcr::InputError&) {
     // bad input, reported as it should be
   }

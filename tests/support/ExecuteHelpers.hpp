@@ -58,7 +58,8 @@ inline Plan executeValidated(const Instance& in, const Plan& plan, const Executi
   const auto order = [](const Plan& p, std::map<int, std::vector<int>>& out) {
     std::vector<const Trip*> sorted;
     for (const Trip& t : p.trips) sorted.push_back(&t);
-    std::stable_sort(sorted.begin(), sorted.end(), [](auto a, auto b) { return a->path.front().t < b->path.front().t; });
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](auto a, auto b) { return a->path.front().t < b->path.front().t; });
     for (const Trip* t : sorted) out[t->robot].push_back(t->object);
   };
   order(plan, planned_order);

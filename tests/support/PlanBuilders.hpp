@@ -44,9 +44,8 @@ inline std::vector<Waypoint> timed(const std::vector<Vec2>& points, double start
 // A trip along `points` (home ... grasp) departing at `depart`, lifting after pick_time,
 // returning along `back` (default: `points` reversed) to the home of `exit` and dropping on
 // arrival.
-inline Trip makeTrip(const Instance& in, int robot, int object, const std::vector<Vec2>& points,
-                     double depart, const std::map<int, double>& waits = {},
-                     std::vector<Vec2> back = {}, int exit = 0) {
+inline Trip makeTrip(const Instance& in, int robot, int object, const std::vector<Vec2>& points, double depart,
+                     const std::map<int, double>& waits = {}, std::vector<Vec2> back = {}, int exit = 0) {
   const double v = in.robot.max_speed;
   Trip t;
   t.robot = robot;
@@ -67,8 +66,7 @@ inline Trip makeTrip(const Instance& in, int robot, int object, const std::vecto
 inline void queueDrops(std::vector<Trip>& trips, double drop_time) {
   std::vector<int> order(trips.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return trips[a].ret.back().t < trips[b].ret.back().t; });
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return trips[a].ret.back().t < trips[b].ret.back().t; });
   std::map<int, double> free_at;  // per exit
   for (int i : order) {
     double& free = free_at[trips[i].exit];

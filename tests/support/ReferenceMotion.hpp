@@ -93,8 +93,8 @@ class ReferenceMotion {
     double least = kInfinity;
     for (const Obstacle& ob : obstacles_)
       for (std::size_t i = 0; i < ob.ring.size(); ++i)
-        least = std::min(least, boost::geometry::distance(
-                                    Segment(ob.ring[i], ob.ring[(i + 1) % ob.ring.size()]), ob.rect));
+        least =
+            std::min(least, boost::geometry::distance(Segment(ob.ring[i], ob.ring[(i + 1) % ob.ring.size()]), ob.rect));
     return least;
   }
 

@@ -42,8 +42,7 @@ inline std::string shellQuoted(const std::string& s) {
 class SweepHarness {
  public:
   explicit SweepHarness(const std::string& name)
-      : dir_(std::filesystem::temp_directory_path() /
-             ("mrcr-" + name + "-" + std::to_string(::getpid()))) {
+      : dir_(std::filesystem::temp_directory_path() / ("mrcr-" + name + "-" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
@@ -66,9 +65,11 @@ class SweepHarness {
   void useTestSolver() {
     const auto wrapper = write("test-solver.sh",
                                "#!/bin/sh\n"
-                               "if [ \"$1\" = solve ]; then shift; exec " + shellQuoted(MRCR_CLI) +
+                               "if [ \"$1\" = solve ]; then shift; exec " +
+                                   shellQuoted(MRCR_CLI) +
                                    " sweep-test-solve \"$@\"; fi\n"
-                               "exec " + shellQuoted(MRCR_CLI) + " \"$@\"\n");
+                                   "exec " +
+                                   shellQuoted(MRCR_CLI) + " \"$@\"\n");
     std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
     env_["MRCR_SWEEP_SOLVER"] = wrapper.string();
   }

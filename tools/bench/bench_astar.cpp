@@ -8,8 +8,8 @@
 // Columns: wall and search time; CPU time of the process; the free-core estimate (serial CPU
 // time plus the longest worker thread's CPU time: what the run takes when its threads each get
 // a core, which a machine shared with other jobs does not give them); expansions and their rate.
-#include <CLI/CLI.hpp>
 #include <time.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -18,9 +18,9 @@
 
 #include "engine/planner/Solve.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
-#include "tools/validate/Validator.hpp"
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
+#include "tools/validate/Validator.hpp"
 
 namespace {
 
@@ -63,8 +63,11 @@ static int benchMain(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const std::vector<int> threadCounts = ints(threads);
-  std::map<int, double> total, totalSearch, totalCpu, totalFree;  // threads -> summed best times over instances all counts solved
-  std::printf("| instance | threads | status | valid | wall s | search s | cpu s | free-core s | expanded | expansions/s | makespan |\n");
+  std::map<int, double> total, totalSearch, totalCpu,
+      totalFree;  // threads -> summed best times over instances all counts solved
+  std::printf(
+      "| instance | threads | status | valid | wall s | search s | cpu s | free-core s | expanded | expansions/s | "
+      "makespan |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& kind : split(kinds))
     for (int n : ints(ns))
@@ -86,8 +89,14 @@ static int benchMain(int argc, char** argv) {
             const auto out = mrcr::solveInstance(in, st);
             const double cpu = processCpuSeconds() - cpu0;
             const auto& s = out.plan.stats;
-            Run run{s.value("wall_s", 0.0), s.value("search_s", 0.0), cpu, cpu, s.value("expansions_per_s", 0.0), out.plan.makespan,
-                    s.value("expanded", std::uint64_t{0}), mrcr::toString(out.plan.status),
+            Run run{s.value("wall_s", 0.0),
+                    s.value("search_s", 0.0),
+                    cpu,
+                    cpu,
+                    s.value("expansions_per_s", 0.0),
+                    out.plan.makespan,
+                    s.value("expanded", std::uint64_t{0}),
+                    mrcr::toString(out.plan.status),
                     mrcr::validatePlan(in, out.plan).valid()};
             // What the run would take on free cores: its serial CPU time (process CPU minus the
             // worker threads') plus its longest worker thread.
@@ -121,10 +130,11 @@ static int benchMain(int argc, char** argv) {
     std::printf("\nsummed wall time over instances every thread count solved:\n");
     const double baseSearch = totalSearch.begin()->second, baseFree = totalFree.begin()->second;
     for (const auto& [t, w] : total)
-      std::printf("  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx), cpu %.3f s, "
-                  "free-core estimate %.3f s (speedup %.2fx), over %d thread(s)\n",
-                  t, w, w > 0 ? base / w : 0.0, totalSearch[t], totalSearch[t] > 0 ? baseSearch / totalSearch[t] : 0.0,
-                  totalCpu[t], totalFree[t], totalFree[t] > 0 ? baseFree / totalFree[t] : 0.0, total.begin()->first);
+      std::printf(
+          "  threads %d: wall %.3f s (speedup %.2fx), search %.3f s (speedup %.2fx), cpu %.3f s, "
+          "free-core estimate %.3f s (speedup %.2fx), over %d thread(s)\n",
+          t, w, w > 0 ? base / w : 0.0, totalSearch[t], totalSearch[t] > 0 ? baseSearch / totalSearch[t] : 0.0,
+          totalCpu[t], totalFree[t], totalFree[t] > 0 ? baseFree / totalFree[t] : 0.0, total.begin()->first);
   }
   return 0;
 }

@@ -44,7 +44,9 @@ static int benchMain(int argc, char** argv) {
   app.add_option("--time-limit", limit, "Seconds per solve")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("| planner | kind | n | seed | threads | status | wall s | states | states/s | sub-plans/state | table MB | DP estimate | makespan |\n");
+  std::printf(
+      "| planner | kind | n | seed | threads | status | wall s | states | states/s | sub-plans/state | table MB | DP "
+      "estimate | makespan |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& kind : split(kinds))
     for (const auto& nText : split(ns))

@@ -21,13 +21,13 @@
 //               the search (astar) or DP (dp) time;
 //   vs 1 thread wall-time speedup over the one-thread run of the same room and planner when
 //               both proved; otherwise the ratio of their states per second (marked `rate`).
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -51,8 +51,8 @@ using mrcr::bench::split;
 
 struct ProcessResult {
   int exitCode = -1;
-  double cpu = 0;        // user + system seconds
-  double peakMb = 0;     // ru_maxrss
+  double cpu = 0;     // user + system seconds
+  double peakMb = 0;  // ru_maxrss
 };
 
 // Runs argv[0] with argv, stdout and stderr to `log`; waits for it with wait4 for its rusage.
@@ -93,9 +93,21 @@ Row solve(const std::string& mrcr, const fs::path& room, const std::string& plan
           double limit, double memoryMb, const fs::path& work) {
   const fs::path plan = work / "plan.json", log = work / "solve.log";
   fs::remove(plan);
-  std::vector<std::string> args{mrcr, "solve", room.string(), "-o", plan.string(), "-p", planner,
-                                "--robots", std::to_string(robots), "--t1", "off",
-                                "--threads", std::to_string(threads), "--time-limit", std::to_string(limit)};
+  std::vector<std::string> args{mrcr,
+                                "solve",
+                                room.string(),
+                                "-o",
+                                plan.string(),
+                                "-p",
+                                planner,
+                                "--robots",
+                                std::to_string(robots),
+                                "--t1",
+                                "off",
+                                "--threads",
+                                std::to_string(threads),
+                                "--time-limit",
+                                std::to_string(limit)};
   if (memoryMb > 0) args.insert(args.end(), {"--memory-limit", std::to_string(memoryMb)});
   Row row;
   const auto start = std::chrono::steady_clock::now();
@@ -151,7 +163,8 @@ static int benchMain(int argc, char** argv) {
   app.add_option("--robots", robots, "k")->capture_default_str();
   app.add_option("--exit", exit, "narrow|wide")->capture_default_str();
   app.add_option("--time-limit", limit, "Seconds per solve; a run it cuts is reported as such")->capture_default_str();
-  app.add_option("--memory-limit", memoryMb, "MB per solve (mrcr solve --memory-limit; 0: none)")->capture_default_str();
+  app.add_option("--memory-limit", memoryMb, "MB per solve (mrcr solve --memory-limit; 0: none)")
+      ->capture_default_str();
   app.add_option("--mrcr", mrcr, "The mrcr binary")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -163,8 +176,10 @@ static int benchMain(int argc, char** argv) {
   const fs::path work = fs::temp_directory_path() / ("bench_exact." + std::to_string(getpid()));
   fs::create_directories(work);
 
-  std::printf("| room | planner | threads | status | prove s | cpu s | peak MB | table MB | B/state | states | "
-              "states/s | vs %d thread | makespan |\n", threadCounts.empty() ? 1 : threadCounts.front());
+  std::printf(
+      "| room | planner | threads | status | prove s | cpu s | peak MB | table MB | B/state | states | "
+      "states/s | vs %d thread | makespan |\n",
+      threadCounts.empty() ? 1 : threadCounts.front());
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& kind : split(kinds))
     for (int n : ints(ns))
@@ -202,9 +217,9 @@ static int benchMain(int argc, char** argv) {
             }
             std::string bps = "-";
             if (r.bytesPerState > 0) bps = std::to_string(static_cast<long long>(r.bytesPerState + 0.5));
-            std::printf("| %s | %s | %d | %s | %s | %.2f | %.0f | %.1f | %s | %.0f | %.0f | %s | %.3f |\n", name.c_str(),
-                        planner.c_str(), t, r.status.c_str(), prove.c_str(), r.cpu, r.peakMb, r.tableMb, bps.c_str(),
-                        r.states, r.rate, vs.c_str(), r.makespan);
+            std::printf("| %s | %s | %d | %s | %s | %.2f | %.0f | %.1f | %s | %.0f | %.0f | %s | %.3f |\n",
+                        name.c_str(), planner.c_str(), t, r.status.c_str(), prove.c_str(), r.cpu, r.peakMb, r.tableMb,
+                        bps.c_str(), r.states, r.rate, vs.c_str(), r.makespan);
             std::fflush(stdout);
           }
         }

@@ -34,11 +34,15 @@ static int benchMain(int argc, char** argv) {
   app.add_option("--large-size", size_large, "Room side (m) for n >= --large-from")->capture_default_str();
   app.add_option("--large-from", large_from, "Object count from which the large room is used")->capture_default_str();
   app.add_option("--time-step", step, "Simulation step (s)")->capture_default_str();
-  app.add_option("--home-zone-order", home_zone_order, "Ordered use of each exit's home area (ExecutionOptions)")->capture_default_str();
-  app.add_option("--home-zone-radius", home_zone_radius, "Radius (m) of the home zone (ExecutionOptions)")->capture_default_str();
+  app.add_option("--home-zone-order", home_zone_order, "Ordered use of each exit's home area (ExecutionOptions)")
+      ->capture_default_str();
+  app.add_option("--home-zone-radius", home_zone_radius, "Radius (m) of the home zone (ExecutionOptions)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("| n | size m | k | runs | completed | valid | re-timed | wall s (mean) | wall s (max) | robot-steps/s | executed / planned makespan | stalls (mean) |\n");
+  std::printf(
+      "| n | size m | k | runs | completed | valid | re-timed | wall s (mean) | wall s (max) | robot-steps/s | "
+      "executed / planned makespan | stalls (mean) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : ints(ns))
     for (int k : ints(robots)) {
@@ -78,14 +82,15 @@ static int benchMain(int argc, char** argv) {
         // Robot-steps: each robot inside chooses one velocity per step; approximated by the
         // time the robots spent inside (sum over trips of path + return durations) / step.
         double inside = 0;
-        for (const mrcr::Trip& t : out.plan.trips) inside += t.path.back().t - t.path.front().t + t.ret.back().t - t.ret.front().t;
+        for (const mrcr::Trip& t : out.plan.trips)
+          inside += t.path.back().t - t.path.front().t + t.ret.back().t - t.ret.front().t;
         robot_steps += inside / step / w;
         ratio += out.plan.makespan / plan.makespan;
         stalls += static_cast<double>(x["stalls"].size());
       }
-      std::printf("| %d | %.0f | %d | %d | %d | %d | %d | %.3f | %.3f | %.3g | %.3f | %.1f |\n", n, size, k, runs, completed, valid, retimed,
-                  wall / runs, wall_max, completed ? robot_steps / completed : 0.0, completed ? ratio / completed : 0.0,
-                  completed ? stalls / completed : 0.0);
+      std::printf("| %d | %.0f | %d | %d | %d | %d | %d | %.3f | %.3f | %.3g | %.3f | %.1f |\n", n, size, k, runs,
+                  completed, valid, retimed, wall / runs, wall_max, completed ? robot_steps / completed : 0.0,
+                  completed ? ratio / completed : 0.0, completed ? stalls / completed : 0.0);
       std::fflush(stdout);
     }
   return 0;

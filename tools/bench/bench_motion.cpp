@@ -11,14 +11,14 @@
 // Single thread, timed in CPU time; the cache's concurrency is tested in tests/test_cache.cpp.
 //   bench_motion [--n 10,25,50] [--walks 40] [--seeds 1-3] [--dp-n 10-14] [--arc-segments 6]
 #include <CLI/CLI.hpp>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <sstream>
 #include <unordered_set>
 
-#include "instances/generator/InstanceGenerator.hpp"
 #include "engine/motion/MotionCostCache.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
 
@@ -91,16 +91,17 @@ mrcr::OracleOptions oracleOptions;  // --arc-segments
 
 void walkTable(const std::vector<int>& ns, const std::vector<int>& seeds, int walks) {
   std::printf("## d(o, S) over DP-like walks (cluttered, %d walks per room, single thread)\n\n", walks);
-  std::printf("| n | rooms | queries | oracle us/query | cold us/query | warm us/query | cold hit rate | misses | us/miss | cache entries |\n");
+  std::printf(
+      "| n | rooms | queries | oracle us/query | cold us/query | warm us/query | cold hit rate | misses | us/miss | "
+      "cache entries |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : ns) {
     double oracle_s = 0, cold_s = 0, warm_s = 0, miss_s = 0;  // CPU seconds
     std::uint64_t queries = 0, hits = 0, misses = 0, entries = 0;
     for (int seed : seeds) {
-      const mrcr::Instance inst =
-          mrcr::generateInstance({mrcr::LayoutKind::Cluttered, n, static_cast<std::uint64_t>(seed),
-                                  mrcr::ExitWidth::Narrow})
-              .instance;
+      const mrcr::Instance inst = mrcr::generateInstance({mrcr::LayoutKind::Cluttered, n,
+                                                          static_cast<std::uint64_t>(seed), mrcr::ExitWidth::Narrow})
+                                      .instance;
       const mrcr::MotionOracle oracle(inst, oracleOptions);
       const std::vector<Query> qs = walkQueries(oracle, walks, static_cast<std::uint64_t>(seed));
       {
@@ -136,13 +137,13 @@ void walkTable(const std::vector<int>& ns, const std::vector<int>& seeds, int wa
 
 void dpTable(const std::vector<int>& ns, int seed) {
   std::printf("## Full subset DP over the removal closure (cluttered seed %d, single thread)\n\n", seed);
-  std::printf("| n | sets visited | queries (each (o, S) once) | misses | hit rate | cache entries | us/query | total s |\n");
+  std::printf(
+      "| n | sets visited | queries (each (o, S) once) | misses | hit rate | cache entries | us/query | total s |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int n : ns) {
-    const mrcr::Instance inst =
-        mrcr::generateInstance({mrcr::LayoutKind::Cluttered, n, static_cast<std::uint64_t>(seed),
-                                mrcr::ExitWidth::Narrow})
-            .instance;
+    const mrcr::Instance inst = mrcr::generateInstance({mrcr::LayoutKind::Cluttered, n,
+                                                        static_cast<std::uint64_t>(seed), mrcr::ExitWidth::Narrow})
+                                    .instance;
     const mrcr::MotionOracle oracle(inst, oracleOptions);
     mrcr::MotionCostCache cache(oracle);
     // Layer by layer from the full set down: the next layer is every S - o with o reachable in S.
@@ -163,9 +164,8 @@ void dpTable(const std::vector<int>& ns, int seed) {
     }
     const double seconds = secondsSince(start);
     const auto st = cache.stats();
-    std::printf("| %d | %llu | %llu | %llu | %.4f | %llu | %.2f | %.2f |\n", n,
-                static_cast<unsigned long long>(sets), static_cast<unsigned long long>(queries),
-                static_cast<unsigned long long>(st.misses), st.hitRate(),
+    std::printf("| %d | %llu | %llu | %llu | %.4f | %llu | %.2f | %.2f |\n", n, static_cast<unsigned long long>(sets),
+                static_cast<unsigned long long>(queries), static_cast<unsigned long long>(st.misses), st.hitRate(),
                 static_cast<unsigned long long>(st.entries), 1e6 * seconds / static_cast<double>(queries), seconds);
     std::fflush(stdout);
   }

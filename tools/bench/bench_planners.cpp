@@ -14,9 +14,9 @@
 
 #include "engine/planner/Solve.hpp"
 #include "instances/io/InstanceIO.hpp"
-#include "tools/validate/Validator.hpp"
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
+#include "tools/validate/Validator.hpp"
 
 namespace {
 
@@ -38,9 +38,9 @@ std::string throughput(const nlohmann::json& stats) {
 
 static int benchMain(int argc, char** argv) {
   CLI::App app{"Benchmark planners on instances/paper"};
-  std::string planners = "greedy,dp,astar,mcts", ns = "5,10,15", kinds = "cluttered,scattered",
-              seeds = "1-5", threads = "1,2", dir = std::string(MRCR_BENCH_SOURCE_DIR) + "/instances/paper",
-              exit = "narrow", lookaheads = "on";
+  std::string planners = "greedy,dp,astar,mcts", ns = "5,10,15", kinds = "cluttered,scattered", seeds = "1-5",
+              threads = "1,2", dir = std::string(MRCR_BENCH_SOURCE_DIR) + "/instances/paper", exit = "narrow",
+              lookaheads = "on";
   int robots = 2;
   double limit = 120;
   app.add_option("--planners", planners, "Comma-separated planner names")->capture_default_str();
@@ -55,48 +55,52 @@ static int benchMain(int argc, char** argv) {
   app.add_option("--dir", dir, "Instance folder")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("| planner | kind | n | k | lookahead | threads | solved | valid | wall s (mean) | wall s (max) | makespan (mean) | ratio to T1 (mean) | throughput |\n");
+  std::printf(
+      "| planner | kind | n | k | lookahead | threads | solved | valid | wall s (mean) | wall s (max) | makespan "
+      "(mean) | ratio to T1 (mean) | throughput |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& planner : split(planners))
     for (const auto& kind : split(kinds))
       for (int n : ints(ns))
         for (const auto& lookahead : split(lookaheads))
-        for (int t : ints(threads)) {
-          int solved = 0, runs = 0, valid = 0;
-          double wall = 0, wallMax = 0, makespan = 0, ratio = 0;
-          int ratios = 0;
-          std::string tp;
-          for (int seed : ints(seeds)) {
-            const std::string path = dir + "/" + kind + "-n" + std::to_string(n) + "-s" + std::to_string(seed) +
-                                     (exit == "wide" ? "-wide" : "") + ".json";
-            const mrcr::Instance in = mrcr::loadInstance(path);
-            mrcr::SolveSettings st;
-            st.planner = planner;
-            st.request.robots = robots;
-            st.request.lookahead = lookahead != "off";
-            st.request.limits = {limit, 0, t};
-            st.request.seed = static_cast<std::uint64_t>(seed);
-            const auto out = mrcr::solveInstance(in, st);
-            const auto& p = out.plan;
-            ++runs;
-            if (mrcr::validatePlan(in, p).valid()) ++valid;
-            const double w = p.stats.value("wall_s", 0.0);
-            wall += w;
-            wallMax = std::max(wallMax, w);
-            if (p.status == mrcr::PlanStatus::Solved) {
-              ++solved;
-              makespan += p.makespan;
-              if (p.single_robot_optimum) { ratio += p.makespan / *p.single_robot_optimum; ++ratios; }
+          for (int t : ints(threads)) {
+            int solved = 0, runs = 0, valid = 0;
+            double wall = 0, wallMax = 0, makespan = 0, ratio = 0;
+            int ratios = 0;
+            std::string tp;
+            for (int seed : ints(seeds)) {
+              const std::string path = dir + "/" + kind + "-n" + std::to_string(n) + "-s" + std::to_string(seed) +
+                                       (exit == "wide" ? "-wide" : "") + ".json";
+              const mrcr::Instance in = mrcr::loadInstance(path);
+              mrcr::SolveSettings st;
+              st.planner = planner;
+              st.request.robots = robots;
+              st.request.lookahead = lookahead != "off";
+              st.request.limits = {limit, 0, t};
+              st.request.seed = static_cast<std::uint64_t>(seed);
+              const auto out = mrcr::solveInstance(in, st);
+              const auto& p = out.plan;
+              ++runs;
+              if (mrcr::validatePlan(in, p).valid()) ++valid;
+              const double w = p.stats.value("wall_s", 0.0);
+              wall += w;
+              wallMax = std::max(wallMax, w);
+              if (p.status == mrcr::PlanStatus::Solved) {
+                ++solved;
+                makespan += p.makespan;
+                if (p.single_robot_optimum) {
+                  ratio += p.makespan / *p.single_robot_optimum;
+                  ++ratios;
+                }
+              }
+              if (tp.empty()) tp = throughput(p.stats);
             }
-            if (tp.empty()) tp = throughput(p.stats);
+            std::printf("| %s | %s | %d | %d | %s | %d | %d/%d | %d/%d | %.3f | %.3f | %.2f | %s | %s |\n",
+                        planner.c_str(), kind.c_str(), n, robots, lookahead.c_str(), t, solved, runs, valid, runs,
+                        wall / runs, wallMax, solved ? makespan / solved : 0.0,
+                        ratios ? std::to_string(ratio / ratios).substr(0, 5).c_str() : "-", tp.c_str());
+            std::fflush(stdout);
           }
-          std::printf("| %s | %s | %d | %d | %s | %d | %d/%d | %d/%d | %.3f | %.3f | %.2f | %s | %s |\n",
-                      planner.c_str(), kind.c_str(), n, robots, lookahead.c_str(), t, solved, runs, valid, runs,
-                      wall / runs, wallMax,
-                      solved ? makespan / solved : 0.0,
-                      ratios ? std::to_string(ratio / ratios).substr(0, 5).c_str() : "-", tp.c_str());
-          std::fflush(stdout);
-        }
   return 0;
 }
 

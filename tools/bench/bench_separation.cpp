@@ -26,9 +26,11 @@ namespace {
 using mrcr::bench::ints;
 using mrcr::bench::split;
 
-void paperSection(const std::string& planners, const std::string& kinds, const std::string& ns,
-                  const std::string& ks, const std::string& seeds, double time_limit) {
-  std::printf("| planner | kind | n | k | rooms | planned makespan | separated makespan | added | waits/plan | booking us/trip | valid separated |\n");
+void paperSection(const std::string& planners, const std::string& kinds, const std::string& ns, const std::string& ks,
+                  const std::string& seeds, double time_limit) {
+  std::printf(
+      "| planner | kind | n | k | rooms | planned makespan | separated makespan | added | waits/plan | booking us/trip "
+      "| valid separated |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& planner : split(planners))
     for (const auto& kind : split(kinds))
@@ -58,8 +60,8 @@ void paperSection(const std::string& planners, const std::string& kinds, const s
           }
           if (rooms == 0) continue;
           std::printf("| %s | %s | %d | %d | %d | %.1f | %.1f | %+.1f%% | %.1f | %.1f | %d/%d |\n", planner.c_str(),
-                      kind.c_str(), n, k, rooms, planned / rooms, separated / rooms,
-                      100 * (separated / planned - 1), waits / rooms, us / rooms, valid, rooms);
+                      kind.c_str(), n, k, rooms, planned / rooms, separated / rooms, 100 * (separated / planned - 1),
+                      waits / rooms, us / rooms, valid, rooms);
           std::fflush(stdout);
         }
 }
@@ -85,19 +87,21 @@ void bookingSection(const std::string& ks, int trips, double side) {
       mrcr::Trip trip;
       trip.robot = j;
       const mrcr::OutboundGeometry g = mrcr::outboundGeometry(path, timing.waits);
-      mrcr::walkOut(g, timing.depart, robot.max_speed, timing.waits,
-                    [&](const mrcr::Vec2& p, double t) { trip.path.push_back({p, t}); });
+      mrcr::walkOut(g, timing.depart, robot.max_speed, timing.waits, [&](const mrcr::Vec2& p, double t) {
+        trip.path.push_back({p, t});
+      });
       trip.lift = timing.lift;
-      const double home_t = mrcr::walkBack(g.points, timing.lift, robot.max_speed,
-                                           [&](const mrcr::Vec2& p, double t) { trip.ret.push_back({p, t}); });
+      const double home_t = mrcr::walkBack(g.points, timing.lift, robot.max_speed, [&](const mrcr::Vec2& p, double t) {
+        trip.ret.push_back({p, t});
+      });
       booking.book(trip);
       release[j] = home_t + robot.drop_time;  // exits of unbounded capacity: only the room is shared
       makespan = std::max(makespan, release[j]);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& s = booking.stats();
-    std::printf("| %d | %d | %zu | %.1f | %d | %d | %.0f |\n", k, trips, booking.booked().size(),
-                wall * 1e6 / trips, s.waits, s.fallbacks, makespan);
+    std::printf("| %d | %d | %zu | %.1f | %d | %d | %.0f |\n", k, trips, booking.booked().size(), wall * 1e6 / trips,
+                s.waits, s.fallbacks, makespan);
     std::fflush(stdout);
   }
 }
@@ -120,8 +124,10 @@ static int benchMain(int argc, char** argv) {
   app.add_option("--trips", trips, "booking: trips booked");
   app.add_option("--side", side, "booking: side of the square room (m)");
   CLI11_PARSE(app, argc, argv);
-  if (section == "paper") paperSection(planners, kinds, ns, ks, seeds, time_limit);
-  else bookingSection(ks, trips, side);
+  if (section == "paper")
+    paperSection(planners, kinds, ns, ks, seeds, time_limit);
+  else
+    bookingSection(ks, trips, side);
   return 0;
 }
 

@@ -107,8 +107,7 @@ static int benchMain(int argc, char** argv) {
       const ValidationReport r = validatePlan(b.instance, b.plan);
       const double whole = cpuSeconds() - t0;
       std::printf("| %d | %d | %zu | %.3f | %.3f | %.3f | %s |\n", k, n, waypoints, separation, whole,
-                  m.closest ? m.closest->distance : -1.0,
-                  r.valid() ? "yes" : describe(r.violations.front()).c_str());
+                  m.closest ? m.closest->distance : -1.0, r.valid() ? "yes" : describe(r.violations.front()).c_str());
     }
   return 0;
 }

@@ -27,8 +27,7 @@ inline CLI::Validator realIn(double lo, double hi, bool lo_exclusive = false) {
         const auto [stop, ec] = std::from_chars(text.data(), end, x);
         if (ec != std::errc() || stop != end || !std::isfinite(x))
           return "expected a finite number in " + range + ", got '" + text.substr(0, 40) + "'";
-        if (x < lo || x > hi || (lo_exclusive && x == lo))
-          return "must be in " + range + ", got " + text.substr(0, 40);
+        if (x < lo || x > hi || (lo_exclusive && x == lo)) return "must be in " + range + ", got " + text.substr(0, 40);
         return "";
       },
       "REAL in " + range);

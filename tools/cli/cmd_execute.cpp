@@ -39,9 +39,11 @@ int runExecute(ExecuteArgs& a) {
   mrcr::savePlan(out.plan, a.output);
   const auto& x = out.plan.stats["execution"];
   if (x["resolution"] != "reactive")
-    std::printf("stall persisted (%s); re-timed with separation\n", x["separated_retiming"]["reason"].get<std::string>().c_str());
+    std::printf("stall persisted (%s); re-timed with separation\n",
+                x["separated_retiming"]["reason"].get<std::string>().c_str());
   std::printf("executed (%s) makespan %.6g (planned %.6g), min separation %s, %zu stall(s), %ld steps%s\n",
-              x["resolution"] == "reactive" ? a.options.method.c_str() : "separated re-timing", out.plan.makespan, plan.makespan,
+              x["resolution"] == "reactive" ? a.options.method.c_str() : "separated re-timing", out.plan.makespan,
+              plan.makespan,
               x["min_separation"].is_null() ? "-" : std::to_string(x["min_separation"].get<double>()).c_str(),
               x["stalls"].size(), x["steps"].get<long>(),
               x.contains("wall_s") ? (", " + std::to_string(x["wall_s"].get<double>()) + " s").c_str() : "");
@@ -56,12 +58,15 @@ mrcr::cli::RegisterCommand executeCommand{
       sub.add_option("plan", a->plan, "Plan file to execute (mrcr-plan/1)")->required();
       sub.add_option("-o,--output", a->output, "Executed plan file to write")->required();
       sub.add_option("--method", a->options.method, "Collision avoidance among robots: orca")
-          ->check(CLI::IsMember({"orca"}))->capture_default_str();
-      sub.add_option("--time-step", a->options.time_step, "Simulation step in seconds, in (0, 1]")->capture_default_str();
+          ->check(CLI::IsMember({"orca"}))
+          ->capture_default_str();
+      sub.add_option("--time-step", a->options.time_step, "Simulation step in seconds, in (0, 1]")
+          ->capture_default_str();
       sub.add_option("--seed", a->options.seed, "Seed of the symmetry-breaking perturbation")->capture_default_str();
       sub.add_flag("--no-home-zone-order", a->no_home_zone_order,
                    "Let robots use each exit's home area without taking turns (ExecutionOptions::home_zone_order)");
-      sub.add_flag("--no-wall-time", a->no_wall_time, "Leave wall_s out of stats, so equal inputs write identical files");
+      sub.add_flag("--no-wall-time", a->no_wall_time,
+                   "Leave wall_s out of stats, so equal inputs write identical files");
       return [a] { return runExecute(*a); };
     }};
 

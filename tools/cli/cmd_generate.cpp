@@ -1,14 +1,14 @@
 // `mrcr generate`: writes a random feasible instance (InstanceGenerator.hpp; paper Sec. V) and
 // prints the share of objects unreachable at the start.
 #include <cstdio>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <memory>
 
+#include "engine/model/ObjectSet.hpp"
 #include "instances/generator/Blocking.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "instances/io/InstanceIO.hpp"
-#include "engine/model/ObjectSet.hpp"
 #include "tools/cli/Command.hpp"
 #include "tools/cli/NumberOption.hpp"
 
@@ -38,8 +38,8 @@ int runGenerate(const GenerateArgs& a) {
   mrcr::saveInstance(g.instance, a.output);
   const double share = mrcr::unreachableShare(g.start);
   const int blocked = static_cast<int>(share * g.instance.size() + 0.5);
-  std::printf("%s: %s, %d objects, %d unreachable at the start (%.1f%%)\n", a.output.c_str(),
-              g.instance.name.c_str(), g.instance.size(), blocked, 100.0 * share);
+  std::printf("%s: %s, %d objects, %d unreachable at the start (%.1f%%)\n", a.output.c_str(), g.instance.name.c_str(),
+              g.instance.size(), blocked, 100.0 * share);
   return 0;
 }
 
@@ -53,21 +53,26 @@ mrcr::cli::RegisterCommand generateCommand{
           ->check(CLI::IsMember({"scattered", "cluttered", "pile"}))
           ->capture_default_str();
       sub.add_option("--objects,-n", a->objects, "number of objects")
-          ->check(mrcr::cli::integerIn(1, std::numeric_limits<int>::max()))->capture_default_str();
+          ->check(mrcr::cli::integerIn(1, std::numeric_limits<int>::max()))
+          ->capture_default_str();
       sub.add_option("--seed,-s", a->seed, "random seed (same seed, same file on every machine)")
-          ->check(mrcr::cli::seedValue())->capture_default_str();
+          ->check(mrcr::cli::seedValue())
+          ->capture_default_str();
       sub.add_option("--exit", a->exit, "narrow (width 1, capacity 1) | wide (width 2, capacity 2)")
           ->check(CLI::IsMember({"narrow", "wide"}))
           ->capture_default_str();
       sub.add_option("--size", a->size, "side of the square room in m (more room for large n)")
-          ->check(mrcr::cli::realIn(4, 1000))->capture_default_str();
+          ->check(mrcr::cli::realIn(4, 1000))
+          ->capture_default_str();
       sub.add_option("--exits", a->exits,
                      "number of exits, 1-8, each of the --exit width: wall centres south, north, west, "
                      "east, then south W/4, north 3W/4, west 3H/4, east H/4 (InstanceGenerator.hpp)")
-          ->check(mrcr::cli::integerIn(1, mrcr::kMaxGeneratedExits))->capture_default_str();
+          ->check(mrcr::cli::integerIn(1, mrcr::kMaxGeneratedExits))
+          ->capture_default_str();
       sub.add_option("--obstacles,-m", a->obstacles,
                      "static obstacles: pillars and wall segments leaving corridors (ObstacleLayout.hpp)")
-          ->check(mrcr::cli::integerIn(0, 256))->capture_default_str();
+          ->check(mrcr::cli::integerIn(0, 256))
+          ->capture_default_str();
       sub.add_option("-o,--output", a->output, "instance file to write")->required();
       return [a] { return runGenerate(*a); };
     }};

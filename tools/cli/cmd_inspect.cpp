@@ -65,10 +65,8 @@ std::string toJsonLine(const std::vector<ObjectReport>& reports) {
     const ObjectReport& r = reports[i];
     out += i ? ", " : "";
     out += "{\"id\": " + std::to_string(r.id) + ", \"reachable\": " + (r.reachable ? "true" : "false") +
-           ", \"distance\": " + (r.reachable ? nlohmann::json(r.distance).dump() : "null") +
-           ", \"blocked_by\": [";
-    for (std::size_t k = 0; k < r.blocked_by.size(); ++k)
-      out += (k ? ", " : "") + std::to_string(r.blocked_by[k]);
+           ", \"distance\": " + (r.reachable ? nlohmann::json(r.distance).dump() : "null") + ", \"blocked_by\": [";
+    for (std::size_t k = 0; k < r.blocked_by.size(); ++k) out += (k ? ", " : "") + std::to_string(r.blocked_by[k]);
     out += "]}";
   }
   return out + "]}";
@@ -77,8 +75,8 @@ std::string toJsonLine(const std::vector<ObjectReport>& reports) {
 void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>& reports) {
   int reachable = 0;
   for (const ObjectReport& r : reports) reachable += r.reachable;
-  std::printf("%s: %d objects, %d reachable at the start, %d unreachable\n", instance.name.c_str(),
-              instance.size(), reachable, instance.size() - reachable);
+  std::printf("%s: %d objects, %d reachable at the start, %d unreachable\n", instance.name.c_str(), instance.size(),
+              reachable, instance.size() - reachable);
   // An object over an exit's home blocks every start: say that, not "the walls".
   const std::string covers = mrcr::describeHomeCovers(instance);
   for (const ObjectReport& r : reports) {
@@ -88,7 +86,7 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
     }
     std::string ids;
     for (int b : r.blocked_by) ids += (ids.empty() ? "" : ", ") + std::to_string(b);
-    const std::string why = !ids.empty()      ? "blocked by ids " + ids
+    const std::string why = !ids.empty()     ? "blocked by ids " + ids
                             : covers.empty() ? std::string("blocked by the walls (never reachable)")
                                              : "no robot can leave home" + covers;
     std::printf("  id %3d  unreachable  %s\n", r.id, why.c_str());

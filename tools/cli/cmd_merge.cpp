@@ -24,8 +24,8 @@ int runMerge(const MergeArgs& args) {
   std::cout << nlohmann::json{{"sweep", summary.sweep_id},
                               {"results", args.out},
                               {"runs", summary.runs},
-                              {"runs_total", summary.runs_total ? nlohmann::json(*summary.runs_total)
-                                                                : nlohmann::json()},
+                              {"runs_total",
+                               summary.runs_total ? nlohmann::json(*summary.runs_total) : nlohmann::json()},
                               {"complete", complete}}
                    .dump()
             << "\n";
@@ -38,14 +38,13 @@ int runMerge(const MergeArgs& args) {
   return 0;
 }
 
-mrcr::cli::RegisterCommand mergeCommand{"merge", "join the results files of a sweep's shards", [](CLI::App& sub) {
-                                 auto args = std::make_shared<MergeArgs>();
-                                 sub.add_option("results", args->inputs, "shard results files (.jsonl)")
-                                     ->required();
-                                 sub.add_option("-o,--output", args->out, "merged results file")->required();
-                                 sub.add_flag("--require-complete", args->require_complete,
-                                              "exit 1 unless every run of the sweep is present");
-                                 return [args] { return runMerge(*args); };
-                               }};
+mrcr::cli::RegisterCommand mergeCommand{
+    "merge", "join the results files of a sweep's shards", [](CLI::App& sub) {
+      auto args = std::make_shared<MergeArgs>();
+      sub.add_option("results", args->inputs, "shard results files (.jsonl)")->required();
+      sub.add_option("-o,--output", args->out, "merged results file")->required();
+      sub.add_flag("--require-complete", args->require_complete, "exit 1 unless every run of the sweep is present");
+      return [args] { return runMerge(*args); };
+    }};
 
 }  // namespace

@@ -54,7 +54,8 @@ mrcr::cli::RegisterCommand renderCommand{
       auto a = std::make_shared<RenderArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
       sub.add_option("plan", a->plan, "plan file (mrcr-plan/1) to draw over the instance");
-      sub.add_option("--time,-t", a->time, "draw the plan's state at this time in s: robots, present and carried objects");
+      sub.add_option("--time,-t", a->time,
+                     "draw the plan's state at this time in s: robots, present and carried objects");
       sub.add_option("-o,--output", a->output, "SVG file to write")->required();
       return [a] { return runRender(*a); };
     }};

@@ -44,18 +44,20 @@ int runReport(const ReportArgs& a) {
     for (auto& line : file.lines) lines.push_back(std::move(line));
     if (a.html) sources.push_back({input, readSidecar(mrcr::runner::sidecarOf(input))});
   }
-  if (a.html) mrcr::writeFileAtomically(a.output, mrcr::runner::htmlReport(lines, sources));
-  else std::cout << mrcr::runner::markdownReport(lines);
+  if (a.html)
+    mrcr::writeFileAtomically(a.output, mrcr::runner::htmlReport(lines, sources));
+  else
+    std::cout << mrcr::runner::markdownReport(lines);
   return 0;
 }
 
-mrcr::cli::RegisterCommand reportCommand{"report", "tables of sweep results (mean and spread per cell); --html: a page to send",
-                               [](CLI::App& sub) {
-                                 auto a = std::make_shared<ReportArgs>();
-                                 sub.add_option("results", a->inputs, "results files (.jsonl)")->required();
-                                 sub.add_flag("--html", a->html, "write one self-contained HTML page (needs -o)");
-                                 sub.add_option("-o,--output", a->output, "HTML file to write (with --html)");
-                                 return [a] { return runReport(*a); };
-                               }};
+mrcr::cli::RegisterCommand reportCommand{
+    "report", "tables of sweep results (mean and spread per cell); --html: a page to send", [](CLI::App& sub) {
+      auto a = std::make_shared<ReportArgs>();
+      sub.add_option("results", a->inputs, "results files (.jsonl)")->required();
+      sub.add_flag("--html", a->html, "write one self-contained HTML page (needs -o)");
+      sub.add_option("-o,--output", a->output, "HTML file to write (with --html)");
+      return [a] { return runReport(*a); };
+    }};
 
 }  // namespace

@@ -48,26 +48,30 @@ nlohmann::json parseOptions(const std::vector<std::string>& kvs) {
 }
 
 mrcr::cli::RegisterCommand solveCommand{
-    "solve", "Plan an instance with a planner and write the plan (mrcr-plan/1)",
-    [](CLI::App& sub) {
+    "solve", "Plan an instance with a planner and write the plan (mrcr-plan/1)", [](CLI::App& sub) {
       auto a = std::make_shared<SolveArgs>();
       sub.add_option("instance", a->instance, "Instance file (mrcr-instance/1)")->required();
       sub.add_option("-o,--output", a->output, "Plan file to write")->required();
       sub.add_option("-k,--robots", a->robots, "Number of robots k")
-          ->check(integerIn(1, mrcr::kMaxRobots))->capture_default_str();
+          ->check(integerIn(1, mrcr::kMaxRobots))
+          ->capture_default_str();
       sub.add_option("-p,--planner", a->planner, "Planner (see `mrcr planners`)")->capture_default_str();
       sub.add_option("--lookahead", a->lookahead, "Lookahead (paper Sec. IV): on|off")
-          ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+          ->check(CLI::IsMember({"on", "off"}))
+          ->capture_default_str();
       sub.add_option("--separation", a->separation,
                      "Robot-robot separation (MODEL.md): on re-times the planner's trips so that robots "
                      "inside stay 2r apart; the plan then says separated: true")
-          ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+          ->check(CLI::IsMember({"on", "off"}))
+          ->capture_default_str();
       // Bounds: a year of wall time, a petabyte of memory, a thousand threads; beyond them a
       // value is a typo, not a wish.
       sub.add_option("--time-limit", a->time_limit, "Wall-time limit in seconds (T1 included)")
-          ->check(realIn(0, 3.2e7, true))->capture_default_str();
+          ->check(realIn(0, 3.2e7, true))
+          ->capture_default_str();
       sub.add_option("--memory-limit", a->memory_mb, "Memory budget in MB for planner tables (0: none)")
-          ->check(realIn(0, 1e9))->capture_default_str();
+          ->check(realIn(0, 1e9))
+          ->capture_default_str();
       sub.add_option("--threads", a->threads, "Worker threads")->check(integerIn(1, 1024))->capture_default_str();
       sub.add_option("--seed", a->seed, "Seed of randomised planners")->check(seedValue())->capture_default_str();
       sub.add_option("--option", a->options, "Planner option KEY=VALUE (repeatable)");

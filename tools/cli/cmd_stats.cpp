@@ -79,9 +79,13 @@ void printJson(const std::vector<std::string>& files, const std::vector<mrcr::Ro
   j["rooms"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < rooms.size(); ++i) {
     const mrcr::RoomStats& r = rooms[i];
-    j["rooms"].push_back({{"file", files[i]}, {"name", r.name}, {"objects", r.objects},
-                          {"blocked_share", r.blocked_share}, {"chain_depth", r.chain_depth},
-                          {"trip_mean", r.trip_mean}, {"trip_sd", r.trip_sd}});
+    j["rooms"].push_back({{"file", files[i]},
+                          {"name", r.name},
+                          {"objects", r.objects},
+                          {"blocked_share", r.blocked_share},
+                          {"chain_depth", r.chain_depth},
+                          {"trip_mean", r.trip_mean},
+                          {"trip_sd", r.trip_sd}});
   }
   const std::vector<mrcr::Spread> spread = summarise(rooms);
   nlohmann::ordered_json summary;
@@ -98,12 +102,10 @@ void printTable(const std::vector<mrcr::RoomStats>& rooms) {
                 r.chain_depth, r.trip_mean, r.trip_sd);
   if (rooms.size() < 2) return;
   const std::vector<mrcr::Spread> s = summarise(rooms);
-  std::printf("%-28s %4.1f %7.1f%% %6.2f %9.2fs %8.2fs\n", "mean", s[0].mean, 100 * s[1].mean, s[2].mean,
-              s[3].mean, s[4].mean);
-  std::printf("%-28s %4.1f %7.1f%% %6.2f %9.2fs %8.2fs\n", "sd", s[0].sd, 100 * s[1].sd, s[2].sd, s[3].sd,
-              s[4].sd);
-  std::printf("%-28s %4.2f %8.2f %6.2f %10.3f %9.3f\n", "cv (sd / mean)", s[0].cv, s[1].cv, s[2].cv, s[3].cv,
-              s[4].cv);
+  std::printf("%-28s %4.1f %7.1f%% %6.2f %9.2fs %8.2fs\n", "mean", s[0].mean, 100 * s[1].mean, s[2].mean, s[3].mean,
+              s[4].mean);
+  std::printf("%-28s %4.1f %7.1f%% %6.2f %9.2fs %8.2fs\n", "sd", s[0].sd, 100 * s[1].sd, s[2].sd, s[3].sd, s[4].sd);
+  std::printf("%-28s %4.2f %8.2f %6.2f %10.3f %9.3f\n", "cv (sd / mean)", s[0].cv, s[1].cv, s[2].cv, s[3].cv, s[4].cv);
 }
 
 int runStats(const StatsArgs& a) {
@@ -122,8 +124,7 @@ int runStats(const StatsArgs& a) {
 }
 
 mrcr::cli::RegisterCommand statsCommand{
-    "stats", "Per room: blocked share, longest blocking chain, single-trip cost; spread over rooms",
-    [](CLI::App& sub) {
+    "stats", "Per room: blocked share, longest blocking chain, single-trip cost; spread over rooms", [](CLI::App& sub) {
       auto a = std::make_shared<StatsArgs>();
       sub.add_option("instances", a->inputs, "instance files (mrcr-instance/1) or folders of them")->required();
       sub.add_flag("--json", a->json, "print one line {\"rooms\": [...], \"summary\": {...}}");

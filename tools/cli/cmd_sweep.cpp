@@ -51,8 +51,8 @@ int listRuns(const std::vector<RunSpec>& runs) {
   return 0;
 }
 
-int emitSlurmScripts(const SweepConfig& config, const std::vector<RunSpec>& grid,
-                     const SweepArgs& args, const fs::path& out_dir) {
+int emitSlurmScripts(const SweepConfig& config, const std::vector<RunSpec>& grid, const SweepArgs& args,
+                     const fs::path& out_dir) {
   // Instances are generated here, once, so that array tasks only read them.
   prepareInstances(grid, {config.instances_dir, sweepLayout(out_dir, Shard{}).instances_dir, sweepSolver()});
   SlurmOptions options;

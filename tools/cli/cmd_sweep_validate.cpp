@@ -18,8 +18,7 @@ int runSweepValidate(const std::string& instance_file, const std::string& plan_f
   const mrcr::Plan plan = mrcr::loadPlan(plan_file);
   const mrcr::ValidationReport report = mrcr::validatePlan(instance, plan);
   if (report.valid()) {
-    std::cout << "valid makespan " << report.makespan << ", "
-              << mrcr::describeSeparation(report, plan) << "\n";
+    std::cout << "valid makespan " << report.makespan << ", " << mrcr::describeSeparation(report, plan) << "\n";
     return 0;
   }
   // The runner quotes the last line of this log as the run's error: the first violation.
@@ -30,8 +29,7 @@ int runSweepValidate(const std::string& instance_file, const std::string& plan_f
 }
 
 mrcr::cli::RegisterCommand sweepValidateCommand{
-    "sweep-validate", "(internal) validate one sweep run's plan: exit 0 valid, 1 invalid",
-    [](CLI::App& sub) {
+    "sweep-validate", "(internal) validate one sweep run's plan: exit 0 valid, 1 invalid", [](CLI::App& sub) {
       sub.group("");  // hidden from `mrcr --help`: only the sweep runner calls it
       auto files = std::make_shared<std::pair<std::string, std::string>>();
       sub.add_option("instance", files->first, "instance file")->required();

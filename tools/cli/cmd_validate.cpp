@@ -27,8 +27,7 @@ int runValidate(const ValidateArgs& a) {
   if (report.valid()) {
     if (!a.quiet) {
       if (report.trips_checked)
-        std::printf("valid makespan %.9g, %s\n", report.makespan,
-                    mrcr::describeSeparation(report, plan).c_str());
+        std::printf("valid makespan %.9g, %s\n", report.makespan, mrcr::describeSeparation(report, plan).c_str());
       else
         std::printf("valid %s plan (no trips to check)\n", mrcr::toString(plan.status));
     }
@@ -46,8 +45,7 @@ int runValidate(const ValidateArgs& a) {
 }
 
 mrcr::cli::RegisterCommand validateCommand{
-    "validate", "Check a plan against every rule of the model (independent validator)",
-    [](CLI::App& sub) {
+    "validate", "Check a plan against every rule of the model (independent validator)", [](CLI::App& sub) {
       auto a = std::make_shared<ValidateArgs>();
       sub.add_option("instance", a->instance, "instance file (mrcr-instance/1)")->required();
       sub.add_option("plan", a->plan, "plan file (mrcr-plan/1)")->required();

@@ -28,7 +28,8 @@ int runView(const ViewArgs& a) {
   }
   std::vector<mrcr::LabelledPlan> labelled;
   for (std::size_t i = 0; i < plans.size(); ++i)
-    labelled.push_back({&plans[i], plans[i].planner + " (" + std::filesystem::path(a.plans[i]).filename().string() + ")"});
+    labelled.push_back(
+        {&plans[i], plans[i].planner + " (" + std::filesystem::path(a.plans[i]).filename().string() + ")"});
   mrcr::writeFileAtomically(a.output, mrcr::renderViewerPage(instance, labelled));
   return 0;
 }

@@ -26,9 +26,8 @@ int main(int argc, char** argv) {
   CLI::App app{"mrcr: multi-robot clutter removal planning engine"};
   app.require_subcommand(1);
   // Usage errors get the one line bad input always gets (COMMON rule), not CLI11's two.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "mrcr: error: " + oneLine(e.what()) + " (see --help)\n";
-  });
+  app.failure_message(
+      [](const CLI::App*, const CLI::Error& e) { return "mrcr: error: " + oneLine(e.what()) + " (see --help)\n"; });
   auto& cmds = commands();
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.name < b.name; });
   std::vector<std::function<int()>> actions(cmds.size());

@@ -42,8 +42,7 @@ class CheckContext {
   bool legsPresent(int trip) const;
 
   // Appends a violation of `trip` (-1: of the whole plan), filling in its robot and object.
-  Violation& report(ViolationKind kind, int trip, double time, double measured, double limit,
-                    std::string detail);
+  Violation& report(ViolationKind kind, int trip, double time, double measured, double limit, std::string detail);
   std::vector<Violation> take() { return std::move(violations_); }
 
  private:

@@ -131,17 +131,15 @@ void checkCollisions(CheckContext& ctx) {
     const auto& [trip, leg, o] = key;
     if (o >= n) {
       ctx.report(ViolationKind::Collision, trip, contact.time, contact.clearance, r,
-                 cat("clearance ", contact.clearance, " < r ", r, " to static obstacle ", o - n,
-                     " ", toString(leg)))
+                 cat("clearance ", contact.clearance, " < r ", r, " to static obstacle ", o - n, " ", toString(leg)))
           .static_obstacle = o - n;
       continue;
     }
     const double until = gone(o);
-    const std::string presence =
-        until == kForever ? "never lifted" : cat("present until its lift at t=", until);
+    const std::string presence = until == kForever ? "never lifted" : cat("present until its lift at t=", until);
     ctx.report(ViolationKind::Collision, trip, contact.time, contact.clearance, r,
-               cat("clearance ", contact.clearance, " < r ", r, " to object ", in.objects[o].id,
-                   " (", presence, ") ", toString(leg)))
+               cat("clearance ", contact.clearance, " < r ", r, " to object ", in.objects[o].id, " (", presence, ") ",
+                   toString(leg)))
         .obstacle = in.objects[o].id;
   }
 }

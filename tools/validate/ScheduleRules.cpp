@@ -16,8 +16,8 @@ void checkObjectsLiftedOnce(CheckContext& ctx) {
   for (int i = 0; i < static_cast<int>(plan.trips.size()); ++i) {
     const int obj = ctx.object_index[i];
     if (obj < 0)
-      ctx.report(ViolationKind::UnknownObject, i, Violation::kNone, plan.trips[i].object,
-                 Violation::kNone, cat("object id ", plan.trips[i].object, " is not in the instance"));
+      ctx.report(ViolationKind::UnknownObject, i, Violation::kNone, plan.trips[i].object, Violation::kNone,
+                 cat("object id ", plan.trips[i].object, " is not in the instance"));
     else
       lifted_by[obj].push_back(i);
   }
@@ -28,11 +28,9 @@ void checkObjectsLiftedOnce(CheckContext& ctx) {
           ctx.instance.objects[obj].id;
       continue;
     }
-    std::stable_sort(trips.begin(), trips.end(),
-                     [&](int a, int b) { return plan.trips[a].lift < plan.trips[b].lift; });
+    std::stable_sort(trips.begin(), trips.end(), [&](int a, int b) { return plan.trips[a].lift < plan.trips[b].lift; });
     for (std::size_t k = 1; k < trips.size(); ++k)
-      ctx.report(ViolationKind::ObjectTwice, trips[k], plan.trips[trips[k]].lift,
-                 static_cast<double>(trips.size()), 1,
+      ctx.report(ViolationKind::ObjectTwice, trips[k], plan.trips[trips[k]].lift, static_cast<double>(trips.size()), 1,
                  cat("object already lifted by trip ", trips[0], " at t=", plan.trips[trips[0]].lift));
   }
 }
@@ -69,12 +67,12 @@ void checkRobotSequences(CheckContext& ctx) {
         const Vec2 home = ctx.instance.home(at_exit);
         const double off = (t.path.front().p - home).norm();
         if (off > tol.length)
-          ctx.report(ViolationKind::PathStart, i, departure(i), off, tol.length,
-                     cat("path starts at ", point(t.path.front().p), ", not at home ", point(home),
-                         " of exit ", at_exit, " where the robot is (",
-                         k == 0 ? std::string("its start exit, robot mod E")
-                                : cat("the exit of its trip ", trips[k - 1]),
-                         ")"));
+          ctx.report(
+              ViolationKind::PathStart, i, departure(i), off, tol.length,
+              cat("path starts at ", point(t.path.front().p), ", not at home ", point(home), " of exit ", at_exit,
+                  " where the robot is (",
+                  k == 0 ? std::string("its start exit, robot mod E") : cat("the exit of its trip ", trips[k - 1]),
+                  ")"));
       }
       at_exit = ctx.exitValid(i) ? t.exit : -1;
     }
@@ -98,16 +96,18 @@ void checkExitCapacity(CheckContext& ctx) {
     const int capacity = ctx.instance.exits[e].capacity;
     std::set<int> dropping;
     for (const auto& [time, is_start, trip] : events) {
-      if (!is_start) { dropping.erase(trip); continue; }
+      if (!is_start) {
+        dropping.erase(trip);
+        continue;
+      }
       dropping.insert(trip);
       if (static_cast<int>(dropping.size()) <= capacity) continue;
       std::string others;
       for (int o : dropping)
         if (o != trip) others += cat(others.empty() ? "" : ", ", o);
-      ctx.report(ViolationKind::ExitCapacity, trip, time, static_cast<double>(dropping.size()),
-                 capacity,
-                 cat(dropping.size(), " robots dropping at exit ", e, " (capacity ", capacity,
-                     "): also trips ", others));
+      ctx.report(
+          ViolationKind::ExitCapacity, trip, time, static_cast<double>(dropping.size()), capacity,
+          cat(dropping.size(), " robots dropping at exit ", e, " (capacity ", capacity, "): also trips ", others));
     }
   }
 }

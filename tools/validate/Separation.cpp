@@ -39,8 +39,7 @@ std::vector<Track> tracks(const Plan& plan) {
 
 // The segment holding instant t: the last i with w[i].t <= t, at most the last segment.
 std::size_t segmentAt(const std::vector<Waypoint>& w, double t) {
-  const auto after = std::upper_bound(w.begin(), w.end(), t,
-                                      [](double x, const Waypoint& p) { return x < p.t; });
+  const auto after = std::upper_bound(w.begin(), w.end(), t, [](double x, const Waypoint& p) { return x < p.t; });
   const std::size_t i = after == w.begin() ? 0 : static_cast<std::size_t>(after - w.begin()) - 1;
   return w.size() < 2 ? 0 : std::min(i, w.size() - 2);
 }
@@ -118,9 +117,8 @@ std::optional<RobotApproach> checkSeparation(CheckContext& ctx) {
   if (ctx.plan.separated)
     for (const RobotApproach& a : m.below_limit)
       ctx.report(ViolationKind::Separation, a.trip_a, a.time, a.distance, two_r,
-                 cat("robots ", a.robot_a, " and ", a.robot_b, " (trips ", a.trip_a, " and ",
-                     a.trip_b, ") are ", a.distance, " apart < 2r ", two_r,
-                     " while both inside, in a plan that claims separation"));
+                 cat("robots ", a.robot_a, " and ", a.robot_b, " (trips ", a.trip_a, " and ", a.trip_b, ") are ",
+                     a.distance, " apart < 2r ", two_r, " while both inside, in a plan that claims separation"));
   return m.closest;
 }
 

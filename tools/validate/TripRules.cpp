@@ -28,9 +28,9 @@ void checkLeg(CheckContext& ctx, int trip, const std::vector<Waypoint>& leg, con
 
   for (std::size_t i = 1; i < leg.size(); ++i)
     if (!(leg[i].t >= leg[i - 1].t)) {
-      ctx.report(ViolationKind::TimeOrder, trip, leg[i].t, leg[i].t, leg[i - 1].t,
-                 cat(name, " waypoint ", i, " at t=", leg[i].t, " comes before waypoint ", i - 1,
-                     " at t=", leg[i - 1].t));
+      ctx.report(
+          ViolationKind::TimeOrder, trip, leg[i].t, leg[i].t, leg[i - 1].t,
+          cat(name, " waypoint ", i, " at t=", leg[i].t, " comes before waypoint ", i - 1, " at t=", leg[i - 1].t));
       break;
     }
 
@@ -49,21 +49,22 @@ void checkLeg(CheckContext& ctx, int trip, const std::vector<Waypoint>& leg, con
   }
   if (fastest >= 0)
     ctx.report(ViolationKind::TooFast, trip, leg[fastest].t, worst_speed, v,
-               cat(name, " segment ", fastest, " -> ", fastest + 1, ": speed ", worst_speed,
-                   " > v ", v));
+               cat(name, " segment ", fastest, " -> ", fastest + 1, ": speed ", worst_speed, " > v ", v));
 
   int outside = -1;
   double worst_out = tol.length;
   for (std::size_t i = 0; i < leg.size(); ++i) {
     const Vec2& p = leg[i].p;
     const double out = std::max({r - p.x(), p.x() - (in.width - r), r - p.y(), p.y() - (in.height - r)});
-    if (out > worst_out) { worst_out = out; outside = static_cast<int>(i); }
+    if (out > worst_out) {
+      worst_out = out;
+      outside = static_cast<int>(i);
+    }
   }
   if (outside >= 0)
     ctx.report(ViolationKind::OutsideBox, trip, leg[outside].t, worst_out, 0.0,
                cat(name, " waypoint ", outside, " ", point(leg[outside].p), " is ", worst_out,
-                   " outside [r, W-r] x [r, H-r] = [", r, ", ", in.width - r, "] x [", r, ", ",
-                   in.height - r, "]"));
+                   " outside [r, W-r] x [r, H-r] = [", r, ", ", in.width - r, "] x [", r, ", ", in.height - r, "]"));
 }
 
 }  // namespace
@@ -88,8 +89,7 @@ void checkTrip(CheckContext& ctx, int trip) {
     ctx.report(ViolationKind::RobotIndex, trip, Violation::kNone, t.robot, ctx.plan.robots,
                cat("robot ", t.robot, " is not in [0, ", ctx.plan.robots, ")"));
   if (!ctx.exitValid(trip))
-    ctx.report(ViolationKind::ExitIndex, trip, Violation::kNone, t.exit,
-               static_cast<double>(in.exits.size()),
+    ctx.report(ViolationKind::ExitIndex, trip, Violation::kNone, t.exit, static_cast<double>(in.exits.size()),
                cat("exit ", t.exit, " is not in [0, ", in.exits.size(), ")"));
   if (t.path.empty()) ctx.report(ViolationKind::EmptyLeg, trip, Violation::kNone, 0, 1, "path has no waypoints");
   if (t.ret.empty()) ctx.report(ViolationKind::EmptyLeg, trip, Violation::kNone, 0, 1, "return has no waypoints");
@@ -99,10 +99,9 @@ void checkTrip(CheckContext& ctx, int trip) {
     const double d = Rectangle(in.objects[obj]).distanceTo(t.grasp);
     const double g = in.robot.reach;
     if (d < r - tol.length || d > r + g + tol.length)
-      ctx.report(ViolationKind::GraspReach, trip, t.path.empty() ? t.lift : t.path.back().t, d,
-                 d < r ? r : r + g,
-                 cat("grasp ", point(t.grasp), " is ", d, " from the object, not in [r, r+g] = [",
-                     r, ", ", r + g, "]"));
+      ctx.report(
+          ViolationKind::GraspReach, trip, t.path.empty() ? t.lift : t.path.back().t, d, d < r ? r : r + g,
+          cat("grasp ", point(t.grasp), " is ", d, " from the object, not in [r, r+g] = [", r, ", ", r + g, "]"));
   }
   if (!ctx.legsPresent(trip)) return;
 
@@ -115,8 +114,7 @@ void checkTrip(CheckContext& ctx, int trip) {
     const double end_off = (t.ret.back().p - home).norm();
     if (end_off > tol.length)
       ctx.report(ViolationKind::ReturnEnd, trip, t.ret.back().t, end_off, tol.length,
-                 cat("return ends at ", point(t.ret.back().p), ", not at home ", point(home),
-                     " of exit ", t.exit));
+                 cat("return ends at ", point(t.ret.back().p), ", not at home ", point(home), " of exit ", t.exit));
   }
   const double arrive_off = (t.path.back().p - t.grasp).norm();
   if (arrive_off > tol.length)
@@ -125,25 +123,25 @@ void checkTrip(CheckContext& ctx, int trip) {
 
   const double t_arrive = t.path.back().t, pick = in.robot.pick_time;
   if (!(t.lift >= t_arrive + pick - tol.time))
-    ctx.report(ViolationKind::PickTooShort, trip, t.lift, t.lift - t_arrive, pick,
-               cat("lift at ", t.lift, " is ", t.lift - t_arrive, " after arrival at ", t_arrive,
-                   " < pick_time ", pick));
+    ctx.report(
+        ViolationKind::PickTooShort, trip, t.lift, t.lift - t_arrive, pick,
+        cat("lift at ", t.lift, " is ", t.lift - t_arrive, " after arrival at ", t_arrive, " < pick_time ", pick));
 
   const Waypoint& ret0 = t.ret.front();
   const double ret_off = (ret0.p - t.grasp).norm();
   if (ret_off > tol.length || !(std::abs(ret0.t - t.lift) <= tol.time))
     ctx.report(ViolationKind::ReturnStart, trip, ret0.t, ret0.t, t.lift,
-               cat("return starts at ", point(ret0.p), " at t=", ret0.t, ", not at the grasp ",
-                   point(t.grasp), " at lift t=", t.lift));
+               cat("return starts at ", point(ret0.p), " at t=", ret0.t, ", not at the grasp ", point(t.grasp),
+                   " at lift t=", t.lift));
 
   const double t_home = t.ret.back().t, drop = in.robot.drop_time;
   if (!(t.drop_start >= t_home - tol.time))
     ctx.report(ViolationKind::DropBeforeArrival, trip, t.drop_start, t.drop_start, t_home,
                cat("drop starts at ", t.drop_start, " before arrival home at ", t_home));
   if (!(t.drop_end >= t.drop_start + drop - tol.time))
-    ctx.report(ViolationKind::DropTooShort, trip, t.drop_start, t.drop_end - t.drop_start, drop,
-               cat("drop [", t.drop_start, ", ", t.drop_end, "] lasts ", t.drop_end - t.drop_start,
-                   " < drop_time ", drop));
+    ctx.report(
+        ViolationKind::DropTooShort, trip, t.drop_start, t.drop_end - t.drop_start, drop,
+        cat("drop [", t.drop_start, ", ", t.drop_end, "] lasts ", t.drop_end - t.drop_start, " < drop_time ", drop));
 }
 
 }  // namespace mrcr::validate

@@ -50,8 +50,7 @@ struct ValidationReport {
   bool valid() const { return violations.empty(); }
 };
 
-ValidationReport validatePlan(const Instance& instance, const Plan& plan,
-                              const ValidatorOptions& options = {});
+ValidationReport validatePlan(const Instance& instance, const Plan& plan, const ValidatorOptions& options = {});
 
 // The report's smallest robot distance in words, for the `valid makespan` line:
 // "smallest robot distance 0.62 m (separated)" or "no two robots inside at once".
