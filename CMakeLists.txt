@@ -137,6 +137,13 @@ if(BUILD_TESTING)
   separate_arguments(MRCR_TEST_CXX_FLAGS_LIST UNIX_COMMAND "${MRCR_TEST_CXX_FLAGS}")
   if(NOT MRCR_TEST_CXX_FLAGS)
     set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+  else()
+    # The test files whose own code is the heavy part (brute-force references: closest approach,
+    # dense sampling of separations, the independent reference motion) stay at -O1, each its own
+    # unit: at -O0 under ASan they ran 5 to 25 times longer (197 s for one test case).
+    set_source_files_properties(tests/test_separation.cpp tests/test_validator_separation.cpp
+                                tests/test_reference_motion.cpp tests/test_obstacles.cpp
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -O1)
   endif()
   # The layer table (README.md "Layout") against every include and the mrcr_layer lines below.
   add_test(NAME layers:includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/scripts/check-layers.py
