@@ -19,6 +19,9 @@
 //     than 0.015 (they stepped by up to 0.042 with piles only). Greedy's means still step by up
 //     to 0.057 (n = 5 to 6), and by 0.051 in scattered rooms, whose trips spread most: there the
 //     saw-tooth is the planner's (the cheapest trip first leaves one robot the last trip alone).
+//     Greedy's makespan - T1 / 2 is 0.50-0.59 of a mean trip at every odd n from 5 to 15 and
+//     0.29-0.37 at every even n, in cluttered and scattered rooms alike (A*: 0.13-0.23), so its
+//     step is about 0.2 / n whatever the rooms: 0.04 at n = 5, below 0.02 only from n = 10 on.
 // The drawing rules of rooms with n >= 10, in the order of the draws:
 //  1. Pile count: 1 with probability 1/2, 2 with 1/3, 3 with 1/6 (a pile needs many objects to
 //     have an inside, so few large piles are what gives long blocking chains), clamped to
@@ -53,7 +56,16 @@
 // with lookahead a waiting robot arrives as the blocker is lifted and two robots go down a chain
 // half a trip apart. Far and near piles, loose objects by the far corners and rooms of one far
 // pile or of several near piles were tried: the sd stayed at 0.0004-0.0045, and the cv of the mean
-// trip fell as the rooms grew alike.
+// trip fell as the rooms grew alike. Nor does a far wider range of pile spreads (ten seeds at
+// n = 15, A* at k = 2, narrow exit): one tight pile (gap 0.03 m, 300 candidates, as kind `pile`)
+// by the exit gives 0.5163 ± 0.0019, one far from it 0.5171 ± 0.0020; loose piles (candidate disc
+// up to 3 times wider, 1-300 candidates, gaps up to 0.3 m) 0.5088 ± 0.0017; each pile tight or
+// loose with even odds 0.5109 ± 0.0039 (cv of the mean trip 0.176). Tight piles do not reach the
+// odd-n split (8 of 15 equal trips, 0.533): the depths of a pile of 15 spread its trips (sd
+// 1.6-2.6 s in a room, mean 16-25 s) well past the factor 8 / 7 between the dearest and the
+// cheapest trip below which 15 trips have no even split. Over those 40 rooms
+// and the ten above the ratio lies in [0.507, 0.522], so even five rooms at each end would give
+// an sd of 0.0076.
 #include <algorithm>
 #include <array>
 #include <cmath>
