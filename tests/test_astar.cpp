@@ -87,10 +87,13 @@ TEST_CASE("a stop of astar reaches its incumbent seeding", "[astar][termination]
   const Termination stopped(request.limits);
   stopped.requestStop();
   const SolveResult r = runPlanner("astar", problem, request, stopped);
-  // The greedy seed ran under a child of the stopped termination: it stopped before its first
-  // decision (a greedy that ignored the stop would have planned all ten objects).
-  REQUIRE(r.stats["seeds"].contains("greedy"));
-  CHECK(r.stats["seeds"]["greedy"].is_null());
+  // The seeds run under a child of the stopped termination: none of them plans anything (a
+  // greedy that ignored the stop would have planned all ten objects, and dp would have returned
+  // its greedy fallback).
+  for (const char* seed : {"greedy", "dp"}) {
+    REQUIRE(r.stats["seeds"].contains(seed));
+    CHECK(r.stats["seeds"][seed].is_null());
+  }
   CHECK(r.stats["incumbent_source"] == "none");
   REQUIRE(r.status == PlanStatus::Timeout);
   CHECK(r.trips.empty());
@@ -108,6 +111,26 @@ TEST_CASE("astar under a small memory budget says out_of_memory, with or without
       test::solveValidated(in, {.planner = "astar", .memory_mb = 0.01, .options = {{"incumbent", "none"}}});
   CHECK(bare.status == PlanStatus::OutOfMemory);
   CHECK(bare.trips.empty());
+}
+
+TEST_CASE("astar seeded with dp: under a tiny expansion budget its plan is never worse than dp's", "[astar]") {
+  // A search that cannot finish (cluttered, 12 objects, no time to expand more than a few
+  // states after seeding) must still return dp's plan or a better one, with a lower bound and
+  // the gap between them. The time limit is what stops it; dp on 12 objects takes milliseconds.
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const Instance in = test::generatedRoom(LayoutKind::Cluttered, 12, seed);
+    INFO(in.name);
+    const Plan dp = test::solveValidated(in, {.planner = "dp"});
+    REQUIRE(dp.status == PlanStatus::Solved);
+    const Plan astar = test::solveValidated(in, {.planner = "astar", .time_s = 0.5});
+    REQUIRE(!astar.trips.empty());
+    CHECK(test::noWorse(astar.makespan, dp.makespan));
+    CHECK(astar.stats.at("seeds").at("dp").get<double>() == Approx(dp.makespan).epsilon(1e-12));
+    CHECK(astar.lower_bound <= astar.makespan * (1 + 1e-9));
+    const double gap = astar.stats.at("gap").get<double>();
+    CHECK(gap == Approx((astar.makespan - astar.lower_bound) / astar.makespan).margin(1e-12));
+    if (astar.status == PlanStatus::Solved) CHECK(gap == 0);
+  }
 }
 
 TEST_CASE("astar options: unknown names are input errors", "[astar]") {

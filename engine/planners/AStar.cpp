@@ -25,9 +25,21 @@
 //              capacity and the robots' last drops); `bounds` adds the exact two-robot partition
 //              of those trips when a state is expanded; `paper` is the paper's H(s). All are
 //              admissible; bounds >= machines >= paper.
-//   incumbent  comma-separated planner names whose best plan seeds the search (default greedy;
-//              for example greedy,crp-dp or mcts), or none. Each may use a fifth of the time
-//              left when it starts (anytime planners such as mcts would otherwise take it all).
+//   incumbent  comma-separated planner names whose best plan seeds the search (default
+//              greedy,dp; for example greedy,dp,dp-pareto, greedy,crp-dp or mcts), or none. Each
+//              may use a fifth of the time left when it starts (anytime planners such as mcts
+//              would otherwise take it all). dp is in the default so that a search cut by its
+//              limit returns a plan no worse than the subset DP's (Sec. IV-B) whenever the DP
+//              finishes in its share: on two-robot rooms of 25 objects the DP's plan is better
+//              than greedy's by 1-3% and takes seconds, while A* may need minutes to find one.
+//              A seed that refuses the room (dp with several exits or beyond its object limit)
+//              or runs out of memory or time gives no plan and costs (nearly) nothing. dp-pareto
+//              is not in the default: it costs about ten times dp's time for a few tenths of a
+//              percent. Any seed's plan is a valid plan of the same timing model, so pruning
+//              f >= its makespan keeps the search exact.
+//
+// Stats: `gap` = (makespan - lower_bound) / makespan of the returned plan (0 when solved), so
+// that an anytime answer says how far from proven it is.
 //   batch      integer >= 1, default 32: states per message between HDA* workers.
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
@@ -82,7 +94,7 @@ struct AStarOptions {
     return {
         OptionSpec::oneOf("heuristic", "bounds", heuristicNames(),
                           "admissible estimate (heuristics/SearchHeuristic.hpp)"),
-        OptionSpec::text("incumbent", "greedy", "comma-separated planners whose best plan seeds the search, or none",
+        OptionSpec::text("incumbent", "greedy,dp", "comma-separated planners whose best plan seeds the search, or none",
                          incumbentProblem),
         OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
@@ -113,9 +125,11 @@ struct AStarStats {
   SearchOutcome search;
   int search_threads = 1;
   std::optional<double> best_makespan;  // out_of_memory: the best plan's makespan (its trips are dropped)
+  std::optional<double> gap;            // (makespan - lower_bound) / makespan; none without a plan
   template <class F>
   void fields(F&& f) const {
     f("best_makespan", best_makespan);
+    f("gap", gap);
     f("heuristic", heuristic);
     f("stopped_by", stopped_by);
     f("incumbent_source", incumbent_source);
@@ -165,6 +179,10 @@ class AStarPlanner final : public Planner {
       seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
       const Termination seedTerm = term.child(seedRequest.limits.time_s);
       SolveResult r;
+      if (seedTerm.expired()) {  // stopped already: dp would still return its greedy fallback
+        seeds[name] = nullptr;
+        continue;
+      }
       try {
         r = runPlanner(name, problem, seedRequest, seedTerm);
       } catch (const InputError&) {
@@ -240,6 +258,8 @@ class AStarPlanner final : public Planner {
     st.search = out;
     st.search_threads = settings.threads;
     st.best_makespan = bestMakespan;
+    if (const double m = bestMakespan.value_or(result.makespan); m > 0)
+      st.gap = std::max(0.0, (m - result.lower_bound) / m);
     result.stats = statsJson(st);
     return result;
   }
@@ -264,7 +284,7 @@ class AStarPlanner final : public Planner {
 
 const RegisterPlanner aStarRegistration{{
     "astar",
-    "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy",
+    "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy and dp",
     {.exact = true, .threads = true, .seeded = false, .max_exits = 0, .max_objects = ObjectSet::kInlineBits},
     AStarOptions::schema(),
     [] { return std::make_unique<AStarPlanner>(); },
