@@ -249,13 +249,25 @@ class SubsetDpRunner {
       out.values.resize((last - first) * stride);
     }
 
+    // Software-pipelined by one subset: the predecessors of the next subset are ranked and
+    // prefetched (SubsetDpLayer::prefetch) before this one is evaluated, so their loads overlap
+    // this subset's motion queries and extensions.
+    int bitsNext[64];
+    std::uint64_t predsNext[64];
     std::uint64_t mask = numbering_.unrank(first, m);
+    int sizeNext = numbering_.predecessorRanks(mask, bitsNext, predsNext);
     for (std::uint64_t r = first; r != last; ++r, mask = r != last ? SubsetNumbering::next(mask) : mask) {
       if (((r - first) & 255) == 0 && term_.expired()) {
         stopped.store(true, std::memory_order_relaxed);
         return;
       }
-      const int size = numbering_.predecessorRanks(mask, bits, preds);
+      const int size = sizeNext;
+      std::copy(bitsNext, bitsNext + size, bits);
+      std::copy(predsNext, predsNext + size, preds);
+      if (r + 1 != last) {
+        sizeNext = numbering_.predecessorRanks(SubsetNumbering::next(mask), bitsNext, predsNext);
+        for (int i = 0; i < sizeNext; ++i) prev.prefetch(predsNext[i]);
+      }
       const std::uint64_t present = full_ & ~mask;  // d(o, All \ M): o's own bit is ignored
       if constexpr (Pareto) {
         front.clear();

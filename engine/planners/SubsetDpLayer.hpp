@@ -54,6 +54,21 @@ class SubsetDpLayer {
     return &c.values[entry(c, r, i) * stride_];
   }
 
+  // Asks the memory system for subset r's entry (its count, its first back-pointer and release
+  // vector) ahead of use: the DP reads m predecessors per subset at ranks scattered over a layer
+  // of up to C(n, n/2) entries, and without prefetching it waited on those loads for about half
+  // its time (perf, cluttered-n25-s1, one thread).
+  void prefetch(std::uint64_t r) const {
+    const Chunk& c = chunks_[r >> kChunkBits];
+    const std::size_t l = r & (kChunk - 1);
+    if (capacity_ == 1) {
+      __builtin_prefetch(c.backs.data() + l);
+      __builtin_prefetch(c.values.data() + l * static_cast<std::size_t>(stride_));
+    } else {
+      __builtin_prefetch(c.start.data() + l);
+    }
+  }
+
   void dropValues() {
     for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
   }

@@ -32,7 +32,7 @@ void SubsetDpMotion::pathBlockers(int o, const std::vector<Vec2>& path, std::vec
 }
 
 SubsetDpMotion::Memo::Memo(const SubsetDpMotion& owner, int objects)
-    : owner_(&owner), trees_(objects), answers_(objects) {}
+    : owner_(&owner), trees_(objects), answers_(objects), last_(objects) {}
 
 std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
   const MotionResult& m = owner_->cache_.query(o, ObjectSet::fromMask(standing));
@@ -51,13 +51,20 @@ std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
 double SubsetDpMotion::Memo::length(int o, std::uint64_t present) {
   present &= ~(1ULL << o);
   if (owner_->mode_ == DpMotionMode::Exact) return exact(o, present);
+  Last& last = last_[o];
+  if ((present & last.care) == last.key) return last.length;
   std::vector<Node>& tree = trees_[o];
   if (tree.empty()) build(o, 0);
   std::int32_t at = 0;
   std::uint64_t standing = 0;  // T of node `at`
+  std::uint64_t seen = 0;      // G: the blockers of every node visited
   for (;;) {
     const Node& node = tree[at];
-    if ((node.blockers & present) == 0) return node.length;  // free in S (or T unreachable)
+    seen |= node.blockers;
+    if ((node.blockers & present) == 0) {  // free in S (or T unreachable)
+      last = {seen, present & seen, node.length};
+      return node.length;
+    }
     std::size_t i = 0;
     while (!(present >> node.order[i] & 1)) ++i;
     standing |= 1ULL << node.order[i];

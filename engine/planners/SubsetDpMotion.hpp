@@ -59,6 +59,14 @@ class SubsetDpMotion {
       std::uint64_t care, key;
       double length;
     };
+    // Per object, the last tree answer and the set G of every blocker of the nodes its descent
+    // visited: a query S' with (S' & G) == (S & G) takes the same branch at every one of those
+    // nodes and ends at the same leaf, so its answer is equal without the descent. The DP walks
+    // each layer in colex order, in which neighbouring sets mostly differ in objects outside G.
+    struct Last {
+      std::uint64_t care = 0, key = ~0ULL;  // key ~0: nothing kept yet (a key is a subset of care)
+      double length = 0;
+    };
     Memo(const SubsetDpMotion& owner, int objects);
     std::int32_t build(int o, std::uint64_t standing);
     double exact(int o, std::uint64_t present);
@@ -66,6 +74,7 @@ class SubsetDpMotion {
     const SubsetDpMotion* owner_;
     std::vector<std::vector<Node>> trees_;      // per object; node 0 is the root
     std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
+    std::vector<Last> last_;                    // per object, BlockerTree mode
   };
 
   Memo& local() { return memos_.local(); }
