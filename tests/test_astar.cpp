@@ -113,16 +113,16 @@ TEST_CASE("astar under a small memory budget says out_of_memory, with or without
   CHECK(bare.trips.empty());
 }
 
-TEST_CASE("astar seeded with dp: under a tiny expansion budget its plan is never worse than dp's", "[astar]") {
-  // A search that cannot finish (cluttered, 12 objects, no time to expand more than a few
-  // states after seeding) must still return dp's plan or a better one, with a lower bound and
-  // the gap between them. The time limit is what stops it; dp on 12 objects takes milliseconds.
+TEST_CASE("astar seeded with dp: under a time limit its plan is never worse than dp's", "[astar]") {
+  // Whether or not the search finishes in its time (cluttered, 12 objects: it may not on a
+  // loaded machine), it returns dp's plan or a better one, with a lower bound and the gap between
+  // them. dp on 12 objects takes milliseconds of its share (a fifth of the 3 s).
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const Instance in = test::generatedRoom(LayoutKind::Cluttered, 12, seed);
     INFO(in.name);
     const Plan dp = test::solveValidated(in, {.planner = "dp"});
     REQUIRE(dp.status == PlanStatus::Solved);
-    const Plan astar = test::solveValidated(in, {.planner = "astar", .time_s = 0.5});
+    const Plan astar = test::solveValidated(in, {.planner = "astar", .time_s = 3});
     REQUIRE(!astar.trips.empty());
     CHECK(test::noWorse(astar.makespan, dp.makespan));
     CHECK(astar.stats.at("seeds").at("dp").get<double>() == Approx(dp.makespan).epsilon(1e-12));

@@ -38,8 +38,8 @@ double memoryNeed(int n, int robots, int exitCapacity, int frontCap) {
   const SubsetNumbering numbering(n);
   const double subsets = std::ldexp(1.0, n);
   const double chunks = std::ceil(subsets / SubsetDpLayer::kChunk) + n + 1;
-  double bytes =
-      subsets * sizeof(SubPlanBack) + chunks * sizeof(SubsetDpLayer::Chunk) + (n + 1) * sizeof(SubsetDpLayer);
+  double bytes = subsets * sizeof(SubPlanBack) + subsets / 8 + chunks * sizeof(SubsetDpLayer::Chunk) +
+                 (n + 1) * (sizeof(SubsetDpLayer) + sizeof(std::uint64_t));
   if (frontCap > 1) bytes += (subsets + chunks) * sizeof(std::uint32_t);
   double widest = 0;  // two live layers of release vectors
   for (int m = 0; m <= n; ++m)
@@ -103,6 +103,7 @@ class SubsetDpRunner {
     if (cap > 1) zero.start = {0, 1};
     zero.backs = {SubPlanBack{0, 0, 0}};
     zero.values.assign(model_.stride(), 0);
+    layers_[0].markFeasible(0);
     std::size_t bytes = layers_[0].bytes();
     st.states = st.feasible_states = st.sub_plans = 1;
 
@@ -272,8 +273,8 @@ class SubsetDpRunner {
       if constexpr (Pareto) {
         front.clear();
         for (int i = 0; i < size; ++i) {
+          if (!prev.feasible(preds[i])) continue;
           const int count = prev.count(preds[i]);
-          if (count == 0) continue;
           const int o = bits[i];
           const double len = memo.length(o, present);
           if (!std::isfinite(len)) continue;
@@ -296,6 +297,7 @@ class SubsetDpRunner {
           out.backs.push_back(front.back(e));
           out.values.insert(out.values.end(), front.value(e), front.value(e) + stride);
         }
+        if (front.size() > 0) cur.markFeasible(r);
         cs.feasible += front.size() > 0;
         cs.entries += front.size();
         cs.capped += front.capped();
@@ -305,7 +307,7 @@ class SubsetDpRunner {
         SubPlanTime* cand = bufB;
         SubPlanBack bestBack{kNoSubPlan, 0, 0};
         for (int i = 0; i < size; ++i) {
-          if (prev.count(preds[i]) == 0) continue;
+          if (!prev.feasible(preds[i])) continue;
           const int o = bits[i];
           const double len = memo.length(o, present);
           if (!std::isfinite(len)) continue;
@@ -324,6 +326,7 @@ class SubsetDpRunner {
         out.backs[l] = bestBack;
         if (bestBack.object != kNoSubPlan) {
           std::copy(best, best + stride, &out.values[l * stride]);
+          cur.markFeasible(r);
           ++cs.feasible;
           ++cs.entries;
           cs.maxFront = 1;

@@ -31,7 +31,11 @@ class SubsetDpLayer {
   };
 
   SubsetDpLayer(std::uint64_t size, int stride, int capacity)
-      : size_(size), stride_(stride), capacity_(capacity), chunks_((size + kChunk - 1) / kChunk) {}
+      : size_(size),
+        stride_(stride),
+        capacity_(capacity),
+        chunks_((size + kChunk - 1) / kChunk),
+        feasible_((size + 63) / 64, 0) {}
 
   std::uint64_t size() const { return size_; }
   std::size_t chunkCount() const { return chunks_.size(); }
@@ -54,26 +58,32 @@ class SubsetDpLayer {
     return &c.values[entry(c, r, i) * stride_];
   }
 
-  // Asks the memory system for subset r's entry (its count, its first back-pointer and release
-  // vector) ahead of use: the DP reads m predecessors per subset at ranks scattered over a layer
-  // of up to C(n, n/2) entries, and without prefetching it waited on those loads for about half
-  // its time (perf, cluttered-n25-s1, one thread).
+  // One bit per subset, count(r) > 0: the DP reads m predecessors per subset at ranks scattered
+  // over a layer of up to C(n, n/2) entries, and in clutter most of them are infeasible (two
+  // thirds on cluttered-n25-s1). Testing them in the back-pointers cost a cache miss and a
+  // mispredicted branch each; the bitmap is 24 times smaller (C(25, 12) bits = 650 KB) and mostly
+  // stays in cache. Bits are set by the task that fills the subset's chunk (chunks are whole
+  // multiples of 64 subsets, so no two tasks write one word).
+  bool feasible(std::uint64_t r) const { return (feasible_[r >> 6] >> (r & 63)) & 1; }
+  void markFeasible(std::uint64_t r) { feasible_[r >> 6] |= std::uint64_t{1} << (r & 63); }
+
+  // Asks the memory system for a feasible subset's entry (its release vector, or its front's
+  // offsets) ahead of use, so that the loads overlap the work on the subset before.
   void prefetch(std::uint64_t r) const {
+    if (!feasible(r)) return;
     const Chunk& c = chunks_[r >> kChunkBits];
     const std::size_t l = r & (kChunk - 1);
-    if (capacity_ == 1) {
-      __builtin_prefetch(c.backs.data() + l);
+    if (capacity_ == 1)
       __builtin_prefetch(c.values.data() + l * static_cast<std::size_t>(stride_));
-    } else {
+    else
       __builtin_prefetch(c.start.data() + l);
-    }
   }
 
   void dropValues() {
     for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
   }
   std::size_t bytes() const {
-    std::size_t b = chunks_.capacity() * sizeof(Chunk);
+    std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t);
     for (const Chunk& c : chunks_)
       b += c.start.capacity() * sizeof(std::uint32_t) + c.backs.capacity() * sizeof(SubPlanBack) +
            c.values.capacity() * sizeof(SubPlanTime);
@@ -94,6 +104,7 @@ class SubsetDpLayer {
   std::uint64_t size_;
   int stride_, capacity_;
   std::vector<Chunk> chunks_;
+  std::vector<std::uint64_t> feasible_;
 };
 
 }  // namespace mrcr
