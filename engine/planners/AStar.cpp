@@ -117,7 +117,9 @@ const char* endName(SearchOutcome::End e) {
   return "?";
 }
 
-struct AStarStats {
+// bugprone-exception-escape is reported for the implicit special members, which only move or
+// destroy strings, vectors and nlohmann::json: none of them throws there.
+struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
   std::string heuristic;
   std::string stopped_by;        // exhausted | time | memory
   std::string incumbent_source;  // the seeding planner whose plan is returned, "search" or "none"
