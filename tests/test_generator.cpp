@@ -42,7 +42,7 @@ GeneratedInstance generation(LayoutKind kind, int n, std::uint64_t seed, ExitWid
 
 double meanShare(LayoutKind kind, int n, int seeds) {
   double sum = 0;
-  for (int seed = 1; seed <= seeds; ++seed) sum += unreachableShare(generation(kind, n, seed).start);
+  for (int seed = 1; seed <= seeds; ++seed) sum += unreachableShare(generation(kind, n, seed).reachable_at_start);
   return sum / seeds;
 }
 
@@ -137,13 +137,11 @@ TEST_CASE("generated rooms use MODEL.md's defaults and load back unchanged", "[g
   CHECK(narrow.instance.exits[0].capacity == 1);
   CHECK(wide.instance.exits[0].width == 2.0);
   CHECK(wide.instance.exits[0].capacity == 2);
-  // `start` is the oracle's answer with every object present.
+  // `reachable_at_start` is the oracle's answer with every object present.
   const MotionOracle oracle(narrow.instance);
   const ObjectSet all = ObjectSet::firstN(narrow.instance.size());
-  for (int o = 0; o < narrow.instance.size(); ++o) {
-    CHECK(narrow.start[o].reachable == oracle.compute(o, all).reachable);
-    CHECK(narrow.start[o].length == oracle.compute(o, all).length);
-  }
+  for (int o = 0; o < narrow.instance.size(); ++o)
+    CHECK(narrow.reachable_at_start[o] == oracle.compute(o, all).reachable);
 }
 
 TEST_CASE("every generated instance is feasible", "[generator]") {
@@ -250,7 +248,7 @@ TEST_CASE("cluttered rooms block a fifth of the objects on average, scattered on
     CHECK(meanShare(LayoutKind::Cluttered, n, 10) >= 0.2);
     CHECK(meanShare(LayoutKind::Pile, n, 4) >= 0.25);
     for (std::uint64_t seed = 1; seed <= 4; ++seed)
-      CHECK(unreachableShare(generation(LayoutKind::Scattered, n, seed).start) <= 0.05);
+      CHECK(unreachableShare(generation(LayoutKind::Scattered, n, seed).reachable_at_start) <= 0.05);
   }
 }
 

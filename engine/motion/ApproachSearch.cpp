@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <queue>
 
 namespace mrcr {
 
@@ -58,7 +57,46 @@ struct Candidate {
   }
 };
 
+// The grasp points a settled vertex u (at distance du) offers, in a fixed order: the closest
+// point of the outer curve, the hits of the rays continuing u's own edges, the fixed samples
+// (GraspTarget.hpp). `best` is read after each offer (a reference to the caller's current best
+// length): a candidate not shorter is neither tested nor offered. The cheap tests come first,
+// the segment test (the costly one) last.
+template <class Offer>
+void offerGraspCandidates(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int u,
+                          double du, const double& best, Offer&& offer) {
+  const Vec2& pu = graph.vertex(u).position;
+  const Vec2 closest = target.closestOuterPoint(pu);
+  const double to_closest = (closest - pu).norm();
+  if (du + to_closest < best && graph.tangentAt(u, closest) && graph.pointFree(closest, present) &&
+      graph.segmentFree(pu, closest, present))
+    offer(du + to_closest, closest);
+  if (graph.vertex(u).owner >= 0) {
+    // The closest point may be hidden behind u's own polygon: then the best point u sees lies
+    // on the continuation of one of u's edges (see GraspTarget.hpp).
+    for (int side : {graph.vertex(u).prev, graph.vertex(u).next}) {
+      const auto hit = target.rayHit(pu, pu - graph.vertex(side).position);
+      if (!hit) continue;
+      const double l = du + (*hit - pu).norm();
+      if (l < best && graph.pointFree(*hit, present) && graph.segmentFree(pu, *hit, present)) offer(l, *hit);
+    }
+  }
+  for (const GraspTarget::Sample& s : target.samples()) {
+    const double l = du + (s.position - pu).norm();
+    if (l < best && GraspTarget::usable(s, present) && graph.tangentAt(u, s.position) &&
+        graph.segmentFree(pu, s.position, present))
+      offer(l, s.position);
+  }
+}
+
 }  // namespace
+
+bool offersGraspCandidate(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int u) {
+  double best = std::numeric_limits<double>::infinity();
+  // After the first offer nothing is below -1: no further test runs.
+  offerGraspCandidates(graph, target, present, u, 0.0, best, [&](double, const Vec2&) { best = -1; });
+  return best < std::numeric_limits<double>::infinity();
+}
 
 Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int home) {
   thread_local Scratch scratch;
@@ -66,15 +104,22 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
   Approach result;
   if (!graph.usable(home, present)) return result;
 
-  std::vector<Open> heap_storage;
-  heap_storage.reserve(64);
-  std::priority_queue<Open, std::vector<Open>, std::greater<>> open(std::greater<>{}, std::move(heap_storage));
+  // A binary heap in a per-thread buffer (std::push_heap / pop_heap, the operations of
+  // std::priority_queue, so the pop order is the same): a search at n = 1000 pushes hundreds of
+  // thousands of edges, and a fresh buffer per query was paid in page faults and reallocations.
+  thread_local std::vector<Open> open;
+  open.clear();
+  const auto push = [](const Open& entry) {
+    open.push_back(entry);
+    std::push_heap(open.begin(), open.end(), std::greater<>{});
+  };
   Candidate best;
-  open.push({target.remainingLowerBound(graph.vertex(home).position), 0.0, home, -1});
+  push({target.remainingLowerBound(graph.vertex(home).position), 0.0, home, -1});
 
   while (!open.empty()) {
-    const Open top = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const Open top = open.back();
+    open.pop_back();
     if (top.key >= best.length) break;  // every later candidate is at least top.key long
     const int u = top.vertex;
     const double du = top.dist;
@@ -89,34 +134,14 @@ Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target,
       best.offer(du, u, pu);
       continue;  // going on from here can only be longer
     }
-    const Vec2 closest = target.closestOuterPoint(pu);
-    const double to_closest = (closest - pu).norm();
-    if (du + to_closest < best.length && graph.tangentAt(u, closest) && graph.pointFree(closest, present) &&
-        graph.segmentFree(pu, closest, present))
-      best.offer(du + to_closest, u, closest);
-    if (graph.vertex(u).owner >= 0) {
-      // The closest point may be hidden behind u's own polygon: then the best point u sees lies
-      // on the continuation of one of u's edges (see GraspTarget.hpp).
-      for (int side : {graph.vertex(u).prev, graph.vertex(u).next}) {
-        const auto hit = target.rayHit(pu, pu - graph.vertex(side).position);
-        if (!hit) continue;
-        const double l = du + (*hit - pu).norm();
-        if (l < best.length && graph.pointFree(*hit, present) && graph.segmentFree(pu, *hit, present))
-          best.offer(l, u, *hit);
-      }
-    }
-    for (const GraspTarget::Sample& s : target.samples()) {
-      const double l = du + (s.position - pu).norm();
-      if (l < best.length && GraspTarget::usable(s, present) && graph.tangentAt(u, s.position) &&
-          graph.segmentFree(pu, s.position, present))
-        best.offer(l, u, s.position);
-    }
+    offerGraspCandidates(graph, target, present, u, du, best.length,
+                         [&](double l, const Vec2& p) { best.offer(l, u, p); });
     for (const VisibilityGraph::Edge& e : graph.edgesFrom(u)) {
       if (scratch.settled(e.to) || !graph.usable(e.to, present)) continue;
       const double dw = du + e.length;
       const double key = dw + target.remainingLowerBound(graph.vertex(e.to).position);
       if (key >= best.length) continue;  // could never be popped
-      open.push({key, dw, e.to, u});
+      push({key, dw, e.to, u});
     }
   }
 

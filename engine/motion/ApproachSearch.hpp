@@ -20,4 +20,9 @@ struct Approach {
 // `home`: the graph vertex the path starts from (VisibilityGraph::homeVertex(exit)).
 Approach searchApproach(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int home);
 
+// Whether the graph vertex u, once settled, offers some grasp point of `target` that searchApproach
+// would accept (the same tests in the same code): a free point of the band that u sees. With u
+// connected to a home in `present`, true proves the target reachable from that home.
+bool offersGraspCandidate(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int u);
+
 }  // namespace mrcr

@@ -9,6 +9,7 @@
 #include "engine/motion/ApproachSearch.hpp"
 #include "engine/motion/CareMask.hpp"
 #include "engine/motion/GraspTarget.hpp"
+#include "engine/motion/ReachabilityProof.hpp"
 #include "engine/motion/ReturnSearch.hpp"
 #include "engine/motion/VisibilityGraph.hpp"
 
@@ -88,6 +89,12 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
     result.care = ObjectSet::firstN(impl_->instance.size()).without(o);
   }
   return result;
+}
+
+ObjectSet MotionOracle::provablyReachable(const ObjectSet& present, int exit) const {
+  const ObjectSet candidates = present & impl_->objects;
+  return proveReachable(impl_->graph, impl_->targets, candidates | impl_->obstacles, candidates,
+                        impl_->graph.homeVertex(exit));
 }
 
 double MotionOracle::minimalLength(int o, int exit) const {

@@ -51,6 +51,11 @@ class MotionOracle {
   // (CareMask.hpp, pathCare), objects only.
   MotionResult computeReturn(int o, const Vec2& grasp, const ObjectSet& present, int exit) const;
 
+  // Objects of `present` proven reachable from the home of `exit` given `present`, all at once
+  // (ReachabilityProof.hpp): each has compute(o, present, exit).reachable; one left out may be
+  // reachable too (ask compute()). For feasibility checks, which need no distances.
+  ObjectSet provablyReachable(const ObjectSet& present, int exit = 0) const;
+
   // d(o, {o}) from the home of `exit`: the shortest approach with no other object present (the
   // obstacles still stand); a lower bound on d(o, S) from that home.
   double minimalLength(int o, int exit = 0) const;

@@ -22,6 +22,16 @@ bool tangentFor(const VisibilityGraph::Vertex& x, const Vec2& d, double norm) {
   return !((side_prev > eps && side_next < -eps) || (side_prev < -eps && side_next > eps));
 }
 
+// Whether a static obstacle (polygons from `first_obstacle` on) cuts the segment a-b. Obstacles
+// stand in every present set (MODEL.md "Static obstacles"), so such an edge is never free: the
+// lazy test of every search would reject it, and dropping it when the edge list is built spares
+// those searches the push (a wall segment 30 m long hides thousands of edges).
+bool obstacleCuts(const std::vector<ConvexPolygon>& polygons, int first_obstacle, const Vec2& a, const Vec2& b) {
+  for (auto j = static_cast<std::size_t>(first_obstacle); j < polygons.size(); ++j)
+    if (polygons[j].segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return true;  // circle test first
+  return false;
+}
+
 }  // namespace
 
 VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments, bool exhaustive)
@@ -155,6 +165,7 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
     if (polygons_[to.owner].segmentEntersInterior(from.position, to.position, kTolerance) ||
         (from.owner >= 0 && polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance)))
       continue;
+    if (obstacleCuts(polygons_, object_count_, from.position, to.position)) continue;
     edges.push_back({w, length});
   }
   return edges;

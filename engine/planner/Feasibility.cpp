@@ -4,15 +4,22 @@ namespace mrcr {
 
 std::vector<int> neverReachable(MotionCostCache& motion) {
   const int n = motion.instance().size();
+  const MotionOracle& oracle = motion.oracle();
   ObjectSet present = ObjectSet::firstN(n);
-  for (bool progress = true; progress && !present.empty();) {
-    progress = false;
-    present.forEach([&](int o) {
-      if (motion.queryNearest(o, present).answer->reachable) {  // from any home (MODEL.md "Reachable")
-        present.reset(o);
-        progress = true;
-      }
-    });
+  // Rounds of "remove whatever is reachable from some home" (MODEL.md "Reachable"), each through
+  // the oracle's reachability proofs, which settle a room of n = 1000 in about one local search
+  // per object (ReachabilityProof.hpp) where d(o, S) for every object was an A* across the room
+  // each. Objects the proofs leave open are decided by the cache's exact answers, but only when
+  // a round proves nothing: the closure is the same whatever the order of removal.
+  while (!present.empty()) {
+    ObjectSet reachable;
+    for (int e = 0; e < oracle.exitCount(); ++e) reachable |= oracle.provablyReachable(present, e);
+    if (reachable.empty())
+      present.forEach([&](int o) {
+        if (reachable.empty() && motion.queryNearest(o, present).answer->reachable) reachable.set(o);
+      });
+    if (reachable.empty()) break;
+    present -= reachable;
   }
   std::vector<int> stuck;
   present.forEach([&](int o) { stuck.push_back(o); });

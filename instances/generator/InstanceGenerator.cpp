@@ -142,7 +142,7 @@ GeneratedInstance generateInstance(const GeneratorOptions& options) {
     bool clearable = true;
     for (int e = 0; e < out.instance.exitCount() && clearable; ++e) clearable = clearableByGreedyRemoval(oracle, e);
     if (!clearable) continue;
-    out.start = startReachability(oracle);
+    out.reachable_at_start = startReachable(oracle);
     out.attempts = attempt;
     return out;
   }

@@ -63,8 +63,9 @@ std::string generatedInstanceName(const GeneratorOptions& options);
 
 struct GeneratedInstance {
   Instance instance;
-  std::vector<MotionResult> start;  // oracle answers with every object present
-  int attempts = 0;                 // layouts sampled until one was feasible
+  // Per object: reachable from some home with every object present (startReachable).
+  std::vector<bool> reachable_at_start;
+  int attempts = 0;  // layouts sampled until one was feasible
 };
 
 // Samples layouts until one passes clearableByGreedyRemoval. Throws InputError when `objects`

@@ -36,7 +36,7 @@ int runGenerate(const GenerateArgs& a) {
   options.obstacles = a.obstacles;
   const mrcr::GeneratedInstance g = mrcr::generateInstance(options);
   mrcr::saveInstance(g.instance, a.output);
-  const double share = mrcr::unreachableShare(g.start);
+  const double share = mrcr::unreachableShare(g.reachable_at_start);
   const int blocked = static_cast<int>(share * g.instance.size() + 0.5);
   std::printf("%s: %s, %d objects, %d unreachable at the start (%.1f%%)\n", a.output.c_str(), g.instance.name.c_str(),
               g.instance.size(), blocked, 100.0 * share);

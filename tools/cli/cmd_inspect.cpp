@@ -11,15 +11,21 @@
 //
 // Statistics over rooms (blocked share, chain depth, trip cost): `mrcr stats` (cmd_stats.cpp).
 //
+// Several exits (MODEL.md "Reachable": from the nearest home): reachable means from some home,
+// d(o, S) is the nearest home's, blocked_by makes o reachable from some home, and each object
+// also lists d(o, S) from every exit's home as the oracle gives it (compute(o, S, e)).
+//
 // --json prints exactly one line:
 //   {"objects": [{"id": 0, "reachable": true, "distance": 4.21, "blocked_by": []}, ...]}
 // in file order, with the file's ids (also inside blocked_by); distance is null when unreachable.
+// With several exits each object also has "exit" (the nearest home's exit, null when
+// unreachable) and "distances" (one per exit, null where unreachable from that home).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "engine/planner/Feasibility.hpp"
 #include "instances/generator/Blocking.hpp"
@@ -37,19 +43,28 @@ struct ObjectReport {
   int id = 0;
   bool reachable = false;
   double distance = 0;
-  std::vector<int> blocked_by;  // file ids
+  int exit = -1;                 // the nearest home's exit; -1 when unreachable
+  std::vector<double> per_exit;  // d(o, S) from each exit's home; infinity where unreachable
+  std::vector<int> blocked_by;   // file ids
 };
 
 std::vector<ObjectReport> inspect(const mrcr::Instance& instance) {
   const mrcr::MotionOracle oracle(instance);
-  const std::vector<mrcr::MotionResult> start = mrcr::startReachability(oracle);
   const mrcr::ObjectSet all = mrcr::ObjectSet::firstN(instance.size());
   std::vector<ObjectReport> reports;
   for (int o = 0; o < instance.size(); ++o) {
     ObjectReport r;
     r.id = instance.objects[o].id;
-    r.reachable = start[o].reachable;
-    r.distance = start[o].length;
+    // The nearest home, the lowest exit on ties (as startReachability and the cache's queryNearest).
+    for (int e = 0; e < instance.exitCount(); ++e) {
+      const mrcr::MotionResult m = oracle.compute(o, all, e);
+      r.per_exit.push_back(m.length);
+      if (m.reachable && (!r.reachable || m.length < r.distance)) {
+        r.reachable = true;
+        r.distance = m.length;
+        r.exit = e;
+      }
+    }
     if (!r.reachable)
       for (int b : mrcr::blockedBy(oracle, o, all)) r.blocked_by.push_back(instance.objects[b].id);
     reports.push_back(std::move(r));
@@ -57,9 +72,11 @@ std::vector<ObjectReport> inspect(const mrcr::Instance& instance) {
   return reports;
 }
 
+std::string jsonNumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x).dump() : "null"; }
+
 // The spacing of the documented format above ("key": value, ", " between items) rather than nlohmann's
 // compact dump; numbers still go through nlohmann so they print the shortest exact decimal.
-std::string toJsonLine(const std::vector<ObjectReport>& reports) {
+std::string toJsonLine(const std::vector<ObjectReport>& reports, bool several_exits) {
   std::string out = "{\"objects\": [";
   for (std::size_t i = 0; i < reports.size(); ++i) {
     const ObjectReport& r = reports[i];
@@ -67,7 +84,13 @@ std::string toJsonLine(const std::vector<ObjectReport>& reports) {
     out += "{\"id\": " + std::to_string(r.id) + ", \"reachable\": " + (r.reachable ? "true" : "false") +
            ", \"distance\": " + (r.reachable ? nlohmann::json(r.distance).dump() : "null") + ", \"blocked_by\": [";
     for (std::size_t k = 0; k < r.blocked_by.size(); ++k) out += (k ? ", " : "") + std::to_string(r.blocked_by[k]);
-    out += "]}";
+    out += "]";
+    if (several_exits) {
+      out += std::string(", \"exit\": ") + (r.reachable ? std::to_string(r.exit) : "null") + ", \"distances\": [";
+      for (std::size_t e = 0; e < r.per_exit.size(); ++e) out += (e ? ", " : "") + jsonNumberOrNull(r.per_exit[e]);
+      out += "]";
+    }
+    out += "}";
   }
   return out + "]}";
 }
@@ -79,9 +102,21 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
               reachable, instance.size() - reachable);
   // An object over an exit's home blocks every start: say that, not "the walls".
   const std::string covers = mrcr::describeHomeCovers(instance);
+  const bool several_exits = instance.exitCount() > 1;
   for (const ObjectReport& r : reports) {
-    if (r.reachable) {
+    if (r.reachable && !several_exits) {
       std::printf("  id %3d  reachable    d = %.3f m\n", r.id, r.distance);
+      continue;
+    }
+    if (r.reachable) {
+      std::string each;
+      for (double d : r.per_exit) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, std::isfinite(d) ? "%.3f" : "-", d);
+        each += (each.empty() ? "" : ", ") + std::string(buf);
+      }
+      std::printf("  id %3d  reachable    d = %.3f m from exit %d (per exit: %s)\n", r.id, r.distance, r.exit,
+                  each.c_str());
       continue;
     }
     std::string ids;
@@ -95,14 +130,9 @@ void printTable(const mrcr::Instance& instance, const std::vector<ObjectReport>&
 
 int runInspect(const InspectArgs& a) {
   const mrcr::Instance instance = mrcr::loadInstance(a.instance);
-  // The motion oracle plans from the home of exit 0 (among the objects and the static
-  // obstacles); on an instance with several exits its reachability and d(o, S) would be wrong,
-  // not merely rough (MODEL.md "Reachable": from the nearest home).
-  if (instance.exitCount() != 1)
-    throw mrcr::InputError(a.instance + ": exits: inspect supports exactly one exit for now");
   const std::vector<ObjectReport> reports = inspect(instance);
   if (a.json)
-    std::printf("%s\n", toJsonLine(reports).c_str());
+    std::printf("%s\n", toJsonLine(reports, instance.exitCount() > 1).c_str());
   else
     printTable(instance, reports);
   return 0;
