@@ -6,7 +6,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "engine/model/InputError.hpp"
 #include "engine/motion/MotionOracle.hpp"
@@ -140,4 +142,22 @@ TEST_CASE("greedy plans a 600-object room that validates", "[large][greedy]") {
   const Plan plan = test::solveValidated(in, call);
   CHECK(plan.status == PlanStatus::Solved);
   CHECK(static_cast<int>(plan.trips.size()) == n);
+}
+
+TEST_CASE("a bundled large room regenerates byte for byte", "[large][generator]") {
+  // tools/scripts/make-large-instances.sh writes instances/large/ with `mrcr generate`; the
+  // smallest room with four exits and ten obstacles stands for all of them.
+  const std::string path = std::string(MRCR_SOURCE_DIR) + "/instances/large/scattered-n100-s1-w20-m10-e4.json";
+  std::ifstream in(path);
+  REQUIRE(in);
+  std::stringstream bundled;
+  bundled << in.rdbuf();
+  GeneratorOptions options;
+  options.kind = LayoutKind::Scattered;
+  options.objects = 100;
+  options.seed = 1;
+  options.size = 20;
+  options.exits = 4;
+  options.obstacles = 10;
+  CHECK(formatInstance(generateInstance(options).instance) == bundled.str());
 }
