@@ -159,7 +159,7 @@ endif()
 mrcr_layer(mrcr_validate FOLDERS tools/validate DEPS mrcr_model Boost::boost)
 mrcr_layer(mrcr_motion FOLDERS engine/geometry engine/motion DEPS mrcr_model Boost::boost TBB::tbb)
 mrcr_layer(mrcr_timing FOLDERS engine/timing DEPS mrcr_motion nlohmann_json::nlohmann_json)
-mrcr_layer(mrcr_heuristics FOLDERS heuristics DEPS mrcr_timing)
+mrcr_layer(mrcr_heuristics FOLDERS heuristics DEPS mrcr_timing TBB::tbb)
 mrcr_layer(mrcr_planner FOLDERS engine/planner
            DEPS mrcr_heuristics nlohmann_json::nlohmann_json TBB::tbb)
 mrcr_layer(mrcr_parallel FOLDERS parallel DEPS mrcr_heuristics Threads::Threads)

@@ -12,10 +12,11 @@
 // visited are a tiny fraction of 2^n, so a dense 2^n table would waste memory.
 // Several exits (MODEL.md "Reachable", the several-exit T1): the robot starts at exit 0, goes
 // out by a shortest path from the exit it is at and back by a shortest path in the free space
-// after the lift to the exit of its choice; SingleRobotExits.cpp solves that by DP over
-// (remaining set, exit), without rules 2 and 3 (both assume every trip starts at one home), so it
-// refuses more than kMaxObjectsSeveralExits objects (status TooLarge).
+// after the lift to the exit of its choice; SingleRobotExits.cpp solves that by a dense DP over
+// (remaining set, exit), without rules 2 and 3 (neither is exact with exits, see there), so it
+// refuses more than maxObjectsSeveralExits(E) objects (status TooLarge).
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -33,8 +34,12 @@ struct SingleRobotSolution {
 
 enum class T1Status { Solved, Timeout, OutOfMemory, Infeasible, TooLarge };
 
-// The several-exit DP's limit: (2^n subsets) x (exits) states, without the pile rules.
-inline constexpr int kMaxObjectsSeveralExits = 16;
+// The several-exit DP's limit: its dense table holds 2^n E doubles, at most kMaxSeveralExitStates
+// of them (1 GiB): n = 26 with 2 exits, 25 with 3 or 4.
+inline constexpr std::uint64_t kMaxSeveralExitStates = std::uint64_t{1} << 27;
+inline constexpr int kMaxObjectsSeveralExitsAtAll = 30;  // its masks index 32-bit byte tables
+// The most objects the several-exit DP takes with `exits` exits.
+int maxObjectsSeveralExits(int exits);
 
 struct T1Outcome {
   T1Status status = T1Status::Solved;

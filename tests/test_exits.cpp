@@ -13,6 +13,7 @@
 #include "heuristics/SingleRobotOptimum.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "instances/io/InstanceIO.hpp"
+#include "tests/support/BruteForce.hpp"
 #include "tests/support/Rooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
 
@@ -211,35 +212,46 @@ TEST_CASE("crp-dp is exact for k = 1 with several exits; T1 bounds every single-
   CHECK(two.plan.lower_bound <= crp.plan.makespan);
 }
 
-TEST_CASE("planners without several exits refuse them by name, with the count", "[exits]") {
-  const Instance in = generated(6, 1, 2);
-  for (const std::string planner : {"dp", "dp-pareto"}) {
-    SolveSettings st;
-    st.planner = planner;
-    st.request.robots = 2;
-    try {
-      solveInstance(in, st);
-      FAIL("planner " << planner << " accepted 2 exits");
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      CHECK_THAT(what, Catch::Contains("planner " + planner + " supports exactly one exit") &&
-                           Catch::Contains("this instance has 2") && Catch::Contains("greedy"));
+TEST_CASE("dp and dp-pareto plan 2-exit rooms: valid, both exits used, never below astar's optimum", "[exits]") {
+  for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered})
+    for (std::uint64_t seed : {1u, 2u}) {
+      const Instance in = generated(7, seed, 2, kind);
+      for (bool lookahead : {true, false}) {
+        test::SolveCall exactCall;
+        exactCall.planner = "astar";
+        exactCall.lookahead = lookahead;
+        const Plan exact = test::solveValidated(in, exactCall);
+        REQUIRE(exact.status == PlanStatus::Solved);
+        for (const std::string planner : {"dp", "dp-pareto"}) {
+          INFO(planner << " on " << in.name << " lookahead " << lookahead << ", astar " << exact.makespan);
+          test::SolveCall call;
+          call.planner = planner;
+          call.lookahead = lookahead;
+          const Plan p = test::solveValidated(in, call);
+          REQUIRE(p.status == PlanStatus::Solved);
+          CHECK(p.trips.size() == 7);
+          CHECK(exitsUsed(p).size() == 2);
+          CHECK(p.makespan >= exact.makespan * (1 - 1e-9));
+          CHECK(p.lower_bound <= exact.makespan * (1 + 1e-9));
+        }
+      }
     }
-  }
-  // crp-dp's several-exit DP has no pile decomposition: it refuses rooms beyond its limit.
-  const Instance wide = generated(kMaxObjectsSeveralExits + 1, 1, 2);
+}
+
+TEST_CASE("crp-dp refuses several exits beyond its dense table, naming the limit", "[exits]") {
+  // The several-exit DP holds 2^n E states: 26 objects with 2 exits at most.
+  const Instance wide = generated(maxObjectsSeveralExits(2) + 1, 1, 2);
   SolveSettings st;
   st.planner = "crp-dp";
   st.request.robots = 2;
   st.t1_time_share = 0;
-  CHECK_THROWS_WITH(solveInstance(wide, st),
-                    Catch::Contains("planner crp-dp handles at most 16 objects with several exits"));
+  CHECK_THROWS_WITH(solveInstance(wide, st), Catch::Contains("planner crp-dp handles at most 26 objects with 2 exits"));
 }
 
 TEST_CASE("solve reports T1 with several exits, or why it did not", "[exits]") {
   const SolveOutcome small = solveWithT1(generated(5, 2, 2), "greedy", 2);
   CHECK(small.plan.single_robot_optimum);
-  const SolveOutcome large = solveWithT1(generated(kMaxObjectsSeveralExits + 2, 2, 2), "greedy", 2);
+  const SolveOutcome large = solveWithT1(generated(maxObjectsSeveralExits(2) + 2, 2, 2), "greedy", 2);
   CHECK_FALSE(large.plan.single_robot_optimum);
   CHECK(large.plan.stats.at("t1_status") == "too_many_objects");
 }
@@ -286,4 +298,26 @@ TEST_CASE("astar is exact with several exits: k = 1 meets T1, k = 2 and 3 never 
     call.threads = 2;
     CHECK(test::solveValidated(in, call).makespan == Approx(exact.plan.makespan).epsilon(1e-12));
   }
+}
+
+TEST_CASE("astar with 2 exits is never beaten by brute force over orders, robots and return exits", "[exits][astar]") {
+  for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Instance in = generated(4, seed, 2, kind);
+      MotionOracle oracle(in);
+      MotionCostCache cache(oracle);
+      for (bool lookahead : {true, false}) {
+        const TimingModel model(cache, lookahead);
+        const double brute = test::assignmentOptimum(model, 2);
+        REQUIRE(std::isfinite(brute));
+        test::SolveCall call;
+        call.planner = "astar";
+        call.lookahead = lookahead;
+        call.options = {{"incumbent", "none"}};
+        const Plan p = test::solveValidated(in, call);
+        INFO(in.name << " lookahead " << lookahead << ": astar " << p.makespan << ", brute force " << brute);
+        REQUIRE(p.status == PlanStatus::Solved);
+        CHECK(p.makespan <= brute * (1 + 1e-9));
+      }
+    }
 }

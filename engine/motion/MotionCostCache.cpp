@@ -20,7 +20,9 @@
 // every slot, hash and memo key is the one it always was. Returns (grasp point -> a chosen home)
 // are kept in levels of their own per (approach answer, exit): the approach answer fixes the
 // object and the grasp point, and a return's care mask is its ellipse (CareMask.hpp, pathCare);
-// an unreachable return is keyed by its whole present set.
+// unreachable returns go to a certificate list of their own, as unreachable approaches do (a
+// DP over every subset meets thousands of them, and one level per certificate made every return
+// lookup walk them all: 64% of the several-exit T1's time on cluttered-n16-s1-e2).
 #include "engine/motion/MotionCostCache.hpp"
 
 #include <tbb/concurrent_unordered_map.h>
@@ -75,9 +77,17 @@ struct ReturnKey {
   int exit;
   bool operator==(const ReturnKey&) const = default;
 };
+// Mixed (splitmix64's finaliser): answers are aligned heap nodes, so a raw pointer's low bits are
+// nearly constant, and tbb::concurrent_unordered_map picks buckets by the low bits: unmixed, a
+// DP over every subset walked one bucket chain of thousands of keys per return lookup.
 struct ReturnKeyHash {
   std::size_t operator()(const ReturnKey& k) const {
-    return std::hash<const void*>{}(k.approach) ^ (static_cast<std::size_t>(k.exit) * 0x9E3779B97F4A7C15ULL);
+    std::uint64_t h = reinterpret_cast<std::uintptr_t>(k.approach) ^ (static_cast<std::uint64_t>(k.exit) << 48);
+    h ^= h >> 30;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 27;
+    h *= 0x94D049BB133111EBULL;
+    return static_cast<std::size_t>(h ^ (h >> 31));
   }
 };
 
@@ -191,6 +201,10 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
     if (found == impl_->returns.end()) found = impl_->returns.emplace(key, std::make_unique<ObjectLevels>()).first;
   }
   ObjectLevels& levels = *found->second;
+  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+    impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    return b->answer;
+  }
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto hit = l->answers.find(present & l->care);
     if (hit != l->answers.end()) {
@@ -204,6 +218,7 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
   impl_->misses.fetch_add(1, std::memory_order_relaxed);
   impl_->miss_nanoseconds.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(),
                                     std::memory_order_relaxed);
+  if (!computed.reachable) return impl_->addBlocked(levels, present, std::move(computed));
   const Level& level = impl_->levelFor(levels, computed.care);
   const ObjectSet k = present & computed.care;
   const auto [it, inserted] = level.answers.emplace(k, std::move(computed));

@@ -84,8 +84,10 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
     result.path = std::move(back.path);
     result.care = pathCare(impl_->graph, grasp, impl_->instance.home(exit), back.length, o);
   } else {
-    // No certificate like the approach's: an unreachable return holds for this set alone.
-    result.care = ObjectSet::firstN(impl_->instance.size()).without(o);
+    // The approach's certificate (CareMask.hpp) for the home's component, the grasp point taking
+    // the place of the grasp band: every set containing it keeps the grasp point out of it.
+    result.care =
+        unreachableCertificate(impl_->graph, after, back.settled, o, impl_->graph.homeVertex(exit)) & impl_->objects;
   }
   return result;
 }

@@ -34,6 +34,8 @@ ReturnPath searchReturn(const VisibilityGraph& graph, const Vec2& grasp, const O
   }
   ++query;
 
+  thread_local std::vector<int> settled;
+  settled.clear();
   std::priority_queue<ReturnOpen, std::vector<ReturnOpen>, std::greater<>> open;
   double best = std::numeric_limits<double>::infinity();
   int best_from = -1;
@@ -48,6 +50,7 @@ ReturnPath searchReturn(const VisibilityGraph& graph, const Vec2& grasp, const O
     if (top.parent >= 0 && !graph.segmentFree(graph.vertex(top.parent).position, pu, present)) continue;
     stamp[u] = query;
     parent[u] = top.parent;
+    settled.push_back(u);
     const double to_goal = (grasp - pu).norm();
     if (top.dist + to_goal < best && graph.tangentAt(u, grasp) && graph.segmentFree(pu, grasp, present)) {
       best = top.dist + to_goal;
@@ -60,7 +63,10 @@ ReturnPath searchReturn(const VisibilityGraph& graph, const Vec2& grasp, const O
       if (key < best) open.push({key, dw, e.to, u});
     }
   }
-  if (best_from < 0) return result;
+  if (best_from < 0) {  // nothing pruned the search (best stayed infinite): `settled` is complete
+    result.settled = settled;
+    return result;
+  }
   result.reachable = true;
   result.length = best;
   if (graph.vertex(best_from).position != grasp) result.path.push_back(grasp);

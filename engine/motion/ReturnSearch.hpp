@@ -15,7 +15,9 @@ namespace mrcr {
 struct ReturnPath {
   bool reachable = false;
   double length = 0;
-  std::vector<Vec2> path;  // grasp, ..., home
+  std::vector<Vec2> path;    // grasp, ..., home
+  std::vector<int> settled;  // unreachable: every vertex reachable from the home (the search was
+                             // exhaustive), for the answer's certificate (CareMask.hpp)
 };
 
 // `present`: the objects standing after the lift (the lifted object not among them); `grasp` must

@@ -23,9 +23,14 @@
 
 namespace mrcr {
 
+struct SingleRobotSolution;  // heuristics/SingleRobotOptimum.hpp
+
 struct Problem {
   const Instance& instance;
   MotionCostCache& motion;
+  // T1 as solveInstance computed it for this instance (nullptr: not computed): crp-dp follows it
+  // instead of solving the same DP again.
+  const SingleRobotSolution* single_robot = nullptr;
 };
 
 struct SolveRequest {

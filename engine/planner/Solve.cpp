@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "engine/model/InputError.hpp"
@@ -89,6 +90,7 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
 
   const TripTimeBounds bounds(cache);
   double t1 = st.t1_given;
+  std::optional<SingleRobotSolution> t1_solution;
   // T1 is crp-dp's exact single-robot DP, whose memo keeps ObjectSet's inline words: on a wider
   // instance it is skipped as crp-dp refuses it (its max_objects), and the plan's lower
   // bound comes from the trip-time bounds alone.
@@ -101,6 +103,7 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
     if (r.solution) {
       t1 = r.solution->t1;
       plan.stats["t1_states"] = r.solution->states;
+      t1_solution = r.solution;
     } else {
       plan.stats["t1_status"] = r.status == T1Status::Timeout      ? "timeout"
                                 : r.status == T1Status::TooLarge   ? "too_many_objects"
@@ -110,7 +113,7 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   }
 
   const Termination term = total.child(std::max(1e-3, req.limits.time_s - total.elapsed()));
-  const Problem problem{instance, cache};
+  const Problem problem{instance, cache, t1_solution ? &*t1_solution : nullptr};
   SolveResult r;
   try {
     r = runPlanner(st.planner, problem, req, term);

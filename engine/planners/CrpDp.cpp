@@ -2,9 +2,12 @@
 // is optimal; with k > 1 the optimal single-robot order is dealt to whichever robot is free
 // first, a baseline that shows what a good order alone is worth without multi-robot reasoning.
 // Several exits: T1 is the DP over (remaining set, exit the robot is at) of SingleRobotExits.cpp,
-// exact for k = 1 (each trip returns to the exit the DP chose); with k > 1 a trip keeps the DP's
-// exit where its return reaches it and otherwise takes the timing model's choice. That DP has no
-// pile decomposition, so crp-dp refuses several exits beyond kMaxObjectsSeveralExits objects.
+// exact as in the CRP study (Tang and Yu, ISRR 2019: the state holds the exit the robot is at),
+// for k = 1 (each trip returns to the exit the DP chose); with k > 1 a trip keeps the DP's
+// exit where its return reaches it and otherwise takes the timing model's choice. That DP is a
+// dense table of 2^n E states, so crp-dp refuses several exits beyond maxObjectsSeveralExits(E)
+// objects (26 with two exits). When solveInstance has computed T1 already (Problem::single_robot)
+// its solution is followed rather than computed twice.
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
@@ -30,12 +33,16 @@ class CrpDpPlanner final : public Planner {
                     const Termination& term) override {
     SolveResult result;
     const int exits = problem.instance.exitCount();
-    if (exits > 1 && problem.instance.size() > kMaxObjectsSeveralExits)
+    if (exits > 1 && problem.instance.size() > maxObjectsSeveralExits(exits))
       throw InputError(problem.instance.name + ": planner crp-dp handles at most " +
-                       std::to_string(kMaxObjectsSeveralExits) + " objects with several exits (" +
-                       std::to_string(exits) + " here; an exact DP over subsets and exits), this instance has " +
+                       std::to_string(maxObjectsSeveralExits(exits)) + " objects with " + std::to_string(exits) +
+                       " exits (an exact DP over subsets and exits), this instance has " +
                        std::to_string(problem.instance.size()) + "; use greedy or mcts");
-    const T1Outcome t1 = solveSingleRobot(problem.motion, term);
+    T1Outcome t1;
+    if (problem.single_robot)
+      t1.solution = *problem.single_robot;
+    else
+      t1 = solveSingleRobot(problem.motion, term);
     if (!t1.solution) {
       switch (t1.status) {
         case T1Status::Timeout: result.status = PlanStatus::Timeout; break;

@@ -59,7 +59,7 @@ class SubsetDpRunner {
         settings_(settings),
         term_(term),
         n_(instance_.size()),
-        model_(settings.robots, instance_.exits.at(0).capacity, instance_.robot.max_speed, instance_.robot.pick_time,
+        model_(settings.robots, pooledExitCapacity(instance_), instance_.robot.max_speed, instance_.robot.pick_time,
                instance_.robot.drop_time),
         numbering_(std::min(n_, kMaxSubsetDpObjects)),
         memo_(motion, settings.motion),
@@ -84,7 +84,7 @@ class SubsetDpRunner {
     SubsetDpRun out;
     SubsetDpStats& st = out.stats;
     const int cap = settings_.front_cap;
-    const double need = memoryNeed(n_, settings_.robots, instance_.exits.at(0).capacity, cap);
+    const double need = memoryNeed(n_, settings_.robots, pooledExitCapacity(instance_), cap);
     st.memory_need = std::isfinite(need) ? static_cast<std::size_t>(need) : std::numeric_limits<std::size_t>::max();
     if (n_ > kMaxSubsetDpObjects)
       return refuse(out, "subset DP: " + std::to_string(n_) + " objects is more than it can index (at most " +

@@ -12,6 +12,14 @@
 // a free exit slot. The estimate ignores lookahead waits and when the objects
 // removed earlier are really lifted, hence "approximate"; the planners rebuild the chosen order
 // through the TimingModel (SubsetDpRebuild) and report that plan's makespan.
+// Several exits (MODEL.md "A trip"), a documented approximation of the estimate: a sub-plan does
+// not know where its robots are, so every trip is costed as going out from and back to the
+// object's nearest home (2 d(o, S) / v with d from the nearest home, MODEL.md "Reachable"), and
+// the drops of all exits share one pooled exit whose capacity is the sum of theirs
+// (pooledExitCapacity). Neither is a bound: a robot may stand at the far exit, and two drops
+// at one exit of capacity 1 cannot overlap. The rebuild then plans each trip from the exit its
+// robot really is at and returns it to the exit where its drop ends earliest (the timing model's
+// choice, as greedy's), so the plan is valid and its makespan real; one exit is unchanged.
 //
 // Layout: one popcount layer at a time (layer m only reads layer m - 1), each a SubsetDpLayer
 // indexed by colex rank (SubsetNumbering). A layer is computed in parallel chunks with TBB; each
@@ -73,6 +81,14 @@ struct SubsetDpRun {
   std::vector<SubsetDpCandidate> candidates;
   SubsetDpStats stats;
 };
+
+// The capacity of the one exit the DP's estimate drops at: with several exits their capacities
+// pooled (see the header: the estimate's approximation of several exits).
+inline int pooledExitCapacity(const Instance& instance) {
+  int capacity = 0;
+  for (const Exit& x : instance.exits) capacity += x.capacity;
+  return capacity;
+}
 
 // The most objects the DP accepts: masks are 64-bit and ranks need C(n, n/2) < 2^63.
 inline constexpr int kMaxSubsetDpObjects = 62;

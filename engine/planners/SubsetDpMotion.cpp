@@ -1,5 +1,6 @@
 #include "engine/planners/SubsetDpMotion.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <limits>
 
@@ -35,7 +36,7 @@ SubsetDpMotion::Memo::Memo(const SubsetDpMotion& owner, int objects)
     : owner_(&owner), trees_(objects), answers_(objects) {}
 
 std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
-  const MotionResult& m = owner_->cache_.query(o, ObjectSet::fromMask(standing));
+  const MotionResult& m = *owner_->cache_.queryNearest(o, ObjectSet::fromMask(standing)).answer;
   Node node;
   if (m.reachable) {
     node.length = m.length;
@@ -78,9 +79,15 @@ double SubsetDpMotion::Memo::exact(int o, std::uint64_t present) {
     if (i > 0) std::swap(answers[i], answers[i - 1]), --i;
     return answers[i].length;
   }
-  const MotionResult& m = owner_->cache_.query(o, ObjectSet::fromMask(present));
-  const std::uint64_t care = m.care.low64();
-  const double length = m.reachable ? m.length : std::numeric_limits<double>::infinity();
+  // d from the nearest home: the least over the exits, valid where every exit's answer is.
+  const ObjectSet standing = ObjectSet::fromMask(present);
+  std::uint64_t care = 0;
+  double length = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < owner_->cache_.instance().exitCount(); ++e) {
+    const MotionResult& m = owner_->cache_.query(o, standing, e);
+    care |= m.care.low64();
+    if (m.reachable) length = std::min(length, m.length);
+  }
   answers.push_back({care, present & care, length});
   return length;
 }

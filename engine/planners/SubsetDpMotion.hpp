@@ -1,5 +1,6 @@
 // SubsetDpMotion: the motion costs d(o, S) of the subset DP (paper Sec. IV-B; MODEL.md
-// "Reachable") for present sets given as 64-bit masks. The DP asks about n 2^(n-1) of them, each
+// "Reachable": from the nearest home when there are several exits) for present sets given as
+// 64-bit masks. The DP asks about n 2^(n-1) of them, each
 // (o, S) once, so the cache's care-mask keys cannot help: in clutter the care mask of a far
 // object holds nearly every other object, and 4608 of 4608 queries were distinct keys for one
 // object of cluttered-n14-s1 (with 47 distinct lengths among them). What the DP needs instead is

@@ -6,6 +6,9 @@
 //  - dp-pareto: a front of non-dominated sub-plans per subset; every entry of the full set's
 //    front (which always holds dp's own, see SubPlanFront) is rebuilt and the shortest kept, so
 //    it is never worse than dp.
+// Several exits: the DP's estimate approximates them (SubsetDp.hpp: nearest home, pooled drop
+// capacity); the rebuild plans every trip from the exit its robot is at to the exit where its
+// drop ends earliest, so the plans are valid and their makespans real, with no optimality claim.
 // Limits: the table's size is computed before anything is allocated; over the memory budget
 // (--memory-limit) or the machine's available memory the planner refuses with status
 // out_of_memory and says how much it needed. On timeout it returns the better of two plans,
@@ -123,7 +126,7 @@ class SubsetDpPlanner final : public Planner {
       }
     };
     auto offerGreedy = [&] {
-      RebuiltPlan greedy{{}, DecisionState::initial(request.robots, problem.instance.size()), 0};
+      RebuiltPlan greedy{{}, model.initialState(request.robots), 0};
       if (completeGreedily(model, greedy)) keepShorter(best, std::move(greedy), "greedy");
     };
     switch (run.status) {
@@ -176,7 +179,7 @@ class SubsetDpPlanner final : public Planner {
 const RegisterPlanner dp{{
     "dp",
     "paper Sec. IV-B Alg. 1: approximate subset DP by popcount layer (TBB), rebuilt through the timing model",
-    {.exact = false, .threads = true, .seeded = false, .max_objects = kMaxSubsetDpObjects},
+    {.exact = false, .threads = true, .seeded = false, .max_exits = 0, .max_objects = kMaxSubsetDpObjects},
     {motionOption()},
     [] { return std::make_unique<SubsetDpPlanner>(false); },
 }};
@@ -184,7 +187,7 @@ const RegisterPlanner dp{{
 const RegisterPlanner dpPareto{{
     "dp-pareto",
     "subset DP keeping the non-dominated release-time vectors per subset (option front_cap)",
-    {.exact = false, .threads = true, .seeded = false, .max_objects = kMaxSubsetDpObjects},
+    {.exact = false, .threads = true, .seeded = false, .max_exits = 0, .max_objects = kMaxSubsetDpObjects},
     {OptionSpec::integer("front_cap", 8, 2, 255, "sub-plans kept per subset"), motionOption()},
     [] { return std::make_unique<SubsetDpPlanner>(true); },
 }};

@@ -12,14 +12,14 @@ namespace {
 // The robot of each step as the DP's float timeline sees it (RobotChoice::DpRobot).
 std::vector<int> dpRobots(MotionCostCache& motion, int robots, const std::vector<SubsetDpStep>& steps) {
   const Instance& in = motion.instance();
-  const SubPlanModel model(robots, in.exits.at(0).capacity, in.robot.max_speed, in.robot.pick_time, in.robot.drop_time);
+  const SubPlanModel model(robots, pooledExitCapacity(in), in.robot.max_speed, in.robot.pick_time, in.robot.drop_time);
   std::vector<SubPlanTime> v(model.stride(), 0), next(model.stride());
   std::vector<int> bySlot(robots);
   std::iota(bySlot.begin(), bySlot.end(), 0);
   ObjectSet present = ObjectSet::firstN(in.size());
   std::vector<int> out;
   for (const SubsetDpStep& s : steps) {
-    const MotionResult& m = motion.query(s.object, present);
+    const MotionResult& m = *motion.queryNearest(s.object, present).answer;
     if (!m.reachable) break;  // the replay stops here too
     const int robot = bySlot[s.slot];
     out.push_back(robot);
@@ -45,7 +45,7 @@ RebuiltPlan rebuildSubPlan(const TimingModel& model, int robots, const std::vect
                            RobotChoice choice) {
   const std::vector<int> fixed =
       choice == RobotChoice::DpRobot ? dpRobots(model.motion(), robots, steps) : std::vector<int>{};
-  RebuiltPlan plan{{}, DecisionState::initial(robots, model.instance().size()), 0};
+  RebuiltPlan plan{{}, model.initialState(robots), 0};
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (choice == RobotChoice::DpRobot && i >= fixed.size()) break;
     const int robot = choice == RobotChoice::DpRobot ? fixed[i] : robotOfRank(plan.state, steps[i].slot);
