@@ -10,7 +10,10 @@
 //    Offering all of these makes the graph contain every plan those planners can return.
 // Several exits (MODEL.md "A trip"): a trip's return exit is part of the decision, so an action
 // is object * E + return exit (with one exit, the object), and every (object, exit) the timing
-// model can plan is a successor: the graph holds every plan of these decision epochs.
+// model can plan is a successor: the graph holds every plan of these decision epochs. A graph
+// built with allExits = false (the lns planner's windows, on request) offers each object once,
+// its trip returning to the exit where its drop ends earliest (TimingModel's kBestExit, the rule
+// of greedy and mcts); the action still names that exit, so step() replays it.
 // A state with no unassigned object is a goal; its makespan is exact.
 #pragma once
 #include <optional>
@@ -24,7 +27,7 @@ class DecisionSuccessors {
   // The action "wait for the next lift" (lookahead off); every other action is an object index.
   static constexpr int kIdle = -1;
 
-  explicit DecisionSuccessors(const TimingModel& model) : model_(model) {}
+  explicit DecisionSuccessors(const TimingModel& model, bool allExits = true) : model_(model), allExits_(allExits) {}
   const TimingModel& model() const { return model_; }
 
   // Calls emit(action, child) for every successor of `s`. `child` is the caller's scratch state:
@@ -34,12 +37,12 @@ class DecisionSuccessors {
     const int robot = s.nextRobot();
     const int exits = model_.instance().exitCount();
     s.unassigned.forEach([&](int o) {
-      if (exits == 1) {
+      if (exits == 1 || !allExits_) {
         const auto trip = model_.plan(s, robot, o);
         if (!trip) return;
         child = s;
         model_.apply(child, *trip);
-        emit(o, static_cast<const DecisionState&>(child));
+        emit(exits == 1 ? o : o * exits + trip->exit, static_cast<const DecisionState&>(child));
         return;
       }
       for (int e = 0; e < exits; ++e) {
@@ -78,6 +81,7 @@ class DecisionSuccessors {
 
  private:
   const TimingModel& model_;
+  bool allExits_;
 };
 
 }  // namespace mrcr

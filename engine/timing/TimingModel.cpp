@@ -21,6 +21,21 @@ constexpr double kWaitSetback = 1e-4;
 TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, SeparationBooking* separation)
     : instance_(motion.instance()), motion_(motion), lookahead_(lookahead), separation_(separation) {}
 
+TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, FixedTrips fixed)
+    : instance_(motion.instance()),
+      motion_(motion),
+      lookahead_(lookahead),
+      separation_(nullptr),
+      fixed_(std::move(fixed)),
+      hasFixed_(true) {}
+
+ObjectSet TimingModel::fixedObstacles(const DecisionState& state, double t0) const {
+  ObjectSet s = fixed_.standing;
+  for (const auto& p : state.pending)
+    if (p.lift > t0 && !liftKnown(p.object, t0)) s.set(p.object);
+  return s;
+}
+
 double TimingModel::earliestDropStart(const DecisionState& state, double t, int exit) const {
   const int capacity = instance_.exits.at(exit).capacity;
   const double d = instance_.robot.drop_time;
@@ -115,7 +130,9 @@ void TimingModel::finishReturn(const DecisionState& state, TripPlan& tp, const s
 bool TimingModel::chooseReturn(const DecisionState& state, TripPlan& tp, int exit) const {
   // Free space after the lift: the objects this state knows to stand then, the lifted one gone.
   // Objects only disappear, so a return free at the lift stays free to the end.
-  const ObjectSet after = state.presentAt(tp.lift).without(tp.object);
+  ObjectSet after = state.presentAt(tp.lift);
+  if (hasFixed_) after |= fixedObstacles(state, state.release[tp.robot]);
+  after.reset(tp.object);
   const double v = instance_.robot.max_speed;
   const double drop = instance_.robot.drop_time;
   // A return is at least the straight line to its home, and the earliest drop start never
@@ -164,14 +181,15 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
   thread_local std::vector<PendingLift> standing;
   standing.clear();
   for (const auto& p : state.pending)
-    if (p.lift > t0) standing.push_back(p);
+    if (p.lift > t0 && (!hasFixed_ || liftKnown(p.object, t0))) standing.push_back(p);
+  const ObjectSet fixed = hasFixed_ ? fixedObstacles(state, t0) : ObjectSet{};
   std::sort(standing.begin(), standing.end(), [](auto& a, auto& b) { return a.lift < b.lift; });
 
   if (!lookahead_) {
     // Depart at the first instant the object is reachable among the objects standing then.
     for (std::size_t i = 0; i <= standing.size(); ++i) {
       const double t = i == 0 ? t0 : standing[i - 1].lift;
-      if (auto tp = planAt(state, robot, object, t, state.presentAt(t), {}, exit)) {
+      if (auto tp = planAt(state, robot, object, t, state.presentAt(t) | fixed, {}, exit)) {
         if (separation_) separate(state, *tp);
         return tp;
       }
@@ -181,7 +199,7 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
   // Lookahead: cross the places of the first i pending lifts (waiting for them), avoid the rest.
   std::optional<TripPlan> best;
   for (std::size_t i = 0; i <= standing.size(); ++i) {
-    ObjectSet obstacles = state.unassigned;
+    ObjectSet obstacles = state.unassigned | fixed;
     for (std::size_t j = i; j < standing.size(); ++j) obstacles.set(standing[j].object);
     auto tp = planAt(state, robot, object, t0, obstacles, std::span(standing).first(i), exit);
     if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);

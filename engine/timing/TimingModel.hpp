@@ -14,6 +14,9 @@
 //    free space after the lift (MotionCostCache::queryReturn) to the exit of its choice: by
 //    default the one whose drop ends earliest (ties: the lower exit index).
 // plan() has no side effects; apply() commits; materialize() writes the timed waypoints.
+// A sub-problem's model (FixedTrips below; the lns planner's windows) plans some trips while
+// others stay as they are: their objects may stand throughout, and their lifts may be known to a
+// trip only from some time on.
 // With a SeparationBooking (MODEL.md "Robot-robot separation"), plan() re-times the trip it
 // would make against the trips booked so far (same path, later departure or longer waits) and
 // apply() books it: the model then follows one sequence of decisions (replay), not a search
@@ -44,11 +47,27 @@ struct TripPlan {
 // plan()'s exit argument: the return exit the trip ends earliest at.
 inline constexpr int kBestExit = -1;
 
+// A sub-problem's view of the trips outside it (engine/planners/LnsWindowSolve.hpp).
+struct FixedTrips {
+  // Obstacles for every trip the model plans, never lifted within the sub-problem (trips outside
+  // it lift them later). Kept here rather than as pending lifts at +infinity, which would cost
+  // every plan() one lookahead option per object and every A* state their encoding.
+  ObjectSet standing;
+  // Per object (empty: every lift is known): a trip whose robot is released before this time
+  // does not know the object's pending lift, so the object is an obstacle for that whole trip
+  // (no lookahead crossing, no departure at that lift with lookahead off, standing for the
+  // return). A plan re-timed dispatch by dispatch (DecisionState::nextRobot) knows exactly the
+  // lifts of the trips dispatched before, those that depart no later than the one it plans.
+  std::vector<double> knownFrom;
+};
+
 class TimingModel {
  public:
   // `separation`: nullptr for the paper's model (robots ignore each other); otherwise the
   // booking that plan() times against and apply() adds to (not owned).
   TimingModel(MotionCostCache& motion, bool lookahead, SeparationBooking* separation = nullptr);
+  // A sub-problem's model (no separation).
+  TimingModel(MotionCostCache& motion, bool lookahead, FixedTrips fixed);
 
   const Instance& instance() const { return instance_; }
   MotionCostCache& motion() const { return motion_; }
@@ -92,11 +111,17 @@ class TimingModel {
   // Home and drop times of a trip whose lift and return are set.
   void finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound) const;
   void separate(const DecisionState& state, TripPlan& tp) const;
+  // A sub-problem's obstacles beyond the state's for a trip of a robot released at t0: the
+  // standing objects and the pending ones whose lift it does not know (FixedTrips).
+  ObjectSet fixedObstacles(const DecisionState& state, double t0) const;
+  bool liftKnown(int object, double t0) const { return fixed_.knownFrom.empty() || fixed_.knownFrom[object] <= t0; }
 
   const Instance& instance_;
   MotionCostCache& motion_;
   bool lookahead_;
   SeparationBooking* separation_;
+  FixedTrips fixed_;
+  bool hasFixed_ = false;
 };
 
 // Replays a removal order (object, robot) through the timing model (separated, if the model
