@@ -65,10 +65,12 @@ MergeSummary mergeResults(const std::vector<fs::path>& inputs, const fs::path& o
       const std::string sweep = line["sweep"];
       if (summary.sweep_id.empty()) summary.sweep_id = sweep;
       if (sweep != summary.sweep_id)
+        // NOLINTNEXTLINE(performance-inefficient-string-concatenation): one message, built as it is thrown
         throw InputError(where + ": belongs to sweep " + sweep + ", the files before it to sweep " + summary.sweep_id +
                          " (results of different sweeps cannot be merged)");
       const std::string run = line["run"];
       if (auto it = by_run.find(run); it != by_run.end())
+        // NOLINTNEXTLINE(performance-inefficient-string-concatenation): one message, built as it is thrown
         throw InputError(where + ": run " + run + " is also in " + it->second.second);
       by_run.emplace(run, std::make_pair(std::move(line), where));
     }

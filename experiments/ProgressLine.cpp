@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace mrcr::runner {
@@ -11,7 +12,7 @@ ProgressLine::ProgressLine(std::string name, std::size_t total, std::size_t alre
     : name_(std::move(name)), total_(total), already_done_(already_done), enabled_(::isatty(STDERR_FILENO) == 1) {}
 
 std::string ProgressLine::duration(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   char text[32];
   if (s >= 3600)
     std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);

@@ -129,18 +129,10 @@ std::string figuresSection(const ReportTables& t) {
   std::string out = "<h2 id=\"figures\">Figures</h2>\n<div class=\"figures\">\n";
   for (const auto& [group, bySeries] : groups) {
     const auto& [kind, exit, k] = group;
-    Chart ratio{kind + ", " + exit + " exit, k = " + std::to_string(k) + ": makespan / T1",
-                "n (objects)",
-                "optimality ratio",
-                false,
-                false,
-                {}};
-    Chart time{kind + ", " + exit + " exit, k = " + std::to_string(k) + ": computation time",
-               "n (objects)",
-               "time (s)",
-               true,
-               false,
-               {}};
+    const std::string cell =
+        std::string(kind).append(", ").append(exit).append(" exit, k = ").append(std::to_string(k));
+    Chart ratio{cell + ": makespan / T1", "n (objects)", "optimality ratio", false, false, {}};
+    Chart time{cell + ": computation time", "n (objects)", "time (s)", true, false, {}};
     for (const auto& [series, rows] : bySeries) {
       const std::string name = series.first + (series.second ? "" : " (no lookahead)");
       const std::string colour = seriesColour(colourOf[series.first]);

@@ -64,6 +64,7 @@ ResultFile readResultFile(const fs::path& path) {
       throw InputError(where + ": not a result line (no \"run\" and \"sweep\" ids)");
     const std::string run = line["run"];
     if (auto [it, fresh] = line_of_run.emplace(run, number); !fresh)
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): one message, built as it is thrown
       throw InputError(where + ": run " + run + " is already recorded at line " + std::to_string(it->second));
     file.lines.push_back(std::move(line));
     start = end + 1;

@@ -86,6 +86,7 @@ std::vector<RunSpec> expandGrid(const SweepConfig& config) {
 
 std::string sweepId(const std::vector<RunSpec>& grid) {
   std::vector<std::string> ids;
+  ids.reserve(grid.size());
   for (const RunSpec& run : grid) ids.push_back(run.id);
   std::sort(ids.begin(), ids.end());
   return canonicalId(ids);

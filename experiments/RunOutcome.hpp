@@ -49,6 +49,9 @@ std::vector<std::string> validateExecutedCommand(const std::string& solver, cons
 ChildLimits executeLimits(const RunSpec& run, double grace_s);
 
 // What is known about a run once its solve process has ended.
+// clang-tidy 14 finds that an implicit member function of this struct may throw: nlohmann::json's
+// special members may allocate, and a bad_alloc ends the sweep either way; nothing to fix here.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct RunVerdict {
   RunStatus status = RunStatus::Crash;
   bool needs_validation = false;     // status is provisional until the validator has spoken

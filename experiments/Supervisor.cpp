@@ -2,7 +2,7 @@
 #include "experiments/Supervisor.hpp"
 
 #include <poll.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX SIGKILL, not in <csignal>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -2,7 +2,7 @@
 // (execute -> validate the executed plan) -> record.
 #include "experiments/Sweep.hpp"
 
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX sigaction, not in <csignal>
 
 #include <array>
 #include <csignal>
@@ -135,7 +135,7 @@ SweepSummary runSweep(const SweepConfig& config, const SweepOptions& options) {
       if (result.stopped_by == StopReason::Shutdown) continue;  // not recorded: the resume reruns it
       // Each stage either starts the next process of the run (and goes on waiting) or falls
       // through to recording the run.
-      auto next_stage = [&](ActiveRun::Stage stage, std::vector<std::string> argv, const fs::path& log,
+      auto next_stage = [&](ActiveRun::Stage stage, const std::vector<std::string>& argv, const fs::path& log,
                             const ChildLimits& limits) {
         a.stage = stage;
         const auto ticket = supervisor.start(argv, log, limits);

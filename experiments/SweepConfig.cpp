@@ -60,7 +60,7 @@ bool plainName(const std::string& name) {
 }
 
 std::string parseName(const JsonFields& f) {
-  const std::string name = f.asString();
+  std::string name = f.asString();
   if (!plainName(name))
     f.fail("expected letters, digits, '-', '_' or '.' (at most 100, not \".\" or \"..\"), got " +
            JsonFields::shown(f.json()));

@@ -67,7 +67,8 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
     double spaced = std::numeric_limits<double>::infinity(), prefix = 0, g = 0;
     for (int f = 1; f <= std::min(k, m); ++f) {
       prefix += r[f - 1];
-      g += (f - 1) / capacity_;
+      const int waits = (f - 1) / capacity_;  // whole drops ahead of the f-th robot at its exit
+      g += waits;
       spaced = std::min(spaced, std::max((rsum + psum + drop_ * g) / k, (prefix + psum + drop_ * g) / f));
     }
     lb = std::max(lb, spaced);

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <thread>
 
-#include <time.h>
+#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime, not in <ctime>
 
 #include "parallel/StateTable.hpp"
 

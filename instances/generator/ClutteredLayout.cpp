@@ -92,7 +92,7 @@ struct PileSpec {
 };
 
 int uniformInt(Xoshiro256& rng, int lo, int hi) {
-  return lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
+  return lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo) + 1));
 }
 
 // Radius of the disc that `objects` objects of mean size, each padded by `gap`, cover at density
@@ -185,7 +185,7 @@ std::optional<std::vector<Object>> sampleSmallRoom(const Instance& room, int n, 
     piles[0].objects = inPiles;
     extra = 0;
   }
-  const int take = static_cast<int>(rng.below(static_cast<std::uint64_t>(extra + 1)));
+  const int take = static_cast<int>(rng.below(static_cast<std::uint64_t>(extra) + 1));
   piles[0].objects += take;
   piles[count - 1].objects += extra - take;
   for (PileSpec& p : piles) {

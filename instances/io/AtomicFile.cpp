@@ -2,7 +2,7 @@
 #include "instances/io/AtomicFile.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX kill(), not in <csignal>
 #include <sys/stat.h>
 #include <unistd.h>
 

@@ -27,6 +27,7 @@ Box boundingBox(const Object& o) {
 
 bgi::rtree<std::pair<Box, int>, bgi::quadratic<16>> objectBoxIndex(const std::vector<Object>& objects) {
   std::vector<std::pair<Box, int>> entries;
+  entries.reserve(objects.size());
   for (int i = 0; i < static_cast<int>(objects.size()); ++i) entries.emplace_back(boundingBox(objects[i]), i);
   return {entries.begin(), entries.end()};  // packed (bulk-loaded) tree
 }

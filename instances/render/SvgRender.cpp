@@ -93,7 +93,8 @@ std::vector<std::string> drawObjects(std::string& svg, const Canvas& c, const In
     const Object& o = in.objects[i];
     // With a plan the label is "#rank:id" (removal order first, as that is what a plan shows).
     std::string label = std::to_string(o.id);
-    if (ranks && (*ranks)[i] > 0) label = std::string("#") + std::to_string((*ranks)[i]) + ":" + label;
+    if (ranks && (*ranks)[i] > 0)
+      label = std::string("#").append(std::to_string((*ranks)[i])).append(":").append(label);
     const double ax = c.x(o.center.x()), ay = c.y(o.center.y()), w = 7.0 * static_cast<double>(label.size()) + 2;
     const auto at = placer.place(ax, ay, w, 13);
     if (!at) {
@@ -171,7 +172,8 @@ std::string renderSvg(const Instance& in, const std::vector<bool>& reachable, co
   const std::vector<std::string> unplaced = drawObjects(body, c, in, reachable, plan ? &ranks : nullptr);
   drawLegend(body, c, in, !reachable.empty(), plan, widthPx, unplaced);
   // Room for the swatch rows (about six robots per row), the unlabelled line and the caption.
-  const double legendPx = kLegendHeight + (plan ? 16.0 * (plan->robots / 6 + 2) : 0.0) + (unplaced.empty() ? 0 : 16);
+  const int swatchRows = plan ? plan->robots / 6 + 2 : 0;
+  const double legendPx = kLegendHeight + 16.0 * swatchRows + (unplaced.empty() ? 0 : 16);
   const double heightPx = 2 * kMargin + in.height * kPixelsPerMetre + legendPx;
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(widthPx) + "\" height=\"" + fmt(heightPx) +

@@ -8,7 +8,7 @@
 // Columns: wall and search time; CPU time of the process; the free-core estimate (serial CPU
 // time plus the longest worker thread's CPU time: what the run takes when its threads each get
 // a core, which a machine shared with other jobs does not give them); expansions and their rate.
-#include <time.h>
+#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime, not in <ctime>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

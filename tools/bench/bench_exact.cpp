@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,7 @@ struct ProcessResult {
 // Runs argv[0] with argv, stdout and stderr to `log`; waits for it with wait4 for its rusage.
 std::optional<ProcessResult> runProcess(const std::vector<std::string>& args, const fs::path& log) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
@@ -216,7 +218,7 @@ static int benchMain(int argc, char** argv) {
               prove = buf;
             }
             std::string bps = "-";
-            if (r.bytesPerState > 0) bps = std::to_string(static_cast<long long>(r.bytesPerState + 0.5));
+            if (r.bytesPerState > 0) bps = std::to_string(std::llround(r.bytesPerState));
             std::printf("| %s | %s | %d | %s | %s | %.2f | %.0f | %.1f | %s | %.0f | %.0f | %s | %.3f |\n",
                         name.c_str(), planner.c_str(), t, r.status.c_str(), prove.c_str(), r.cpu, r.peakMb, r.tableMb,
                         bps.c_str(), r.states, r.rate, vs.c_str(), r.makespan);

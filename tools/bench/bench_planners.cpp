@@ -69,6 +69,7 @@ static int benchMain(int argc, char** argv) {
             int ratios = 0;
             std::string tp;
             for (int seed : ints(seeds)) {
+              // NOLINTNEXTLINE(performance-inefficient-string-concatenation): once per file loaded
               const std::string path = dir + "/" + kind + "-n" + std::to_string(n) + "-s" + std::to_string(seed) +
                                        (exit == "wide" ? "-wide" : "") + ".json";
               const mrcr::Instance in = mrcr::loadInstance(path);

@@ -1,5 +1,6 @@
 // `mrcr generate`: writes a random feasible instance (InstanceGenerator.hpp; paper Sec. V) and
 // prints the share of objects unreachable at the start.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -37,7 +38,7 @@ int runGenerate(const GenerateArgs& a) {
   const mrcr::GeneratedInstance g = mrcr::generateInstance(options);
   mrcr::saveInstance(g.instance, a.output);
   const double share = mrcr::unreachableShare(g.start);
-  const int blocked = static_cast<int>(share * g.instance.size() + 0.5);
+  const int blocked = static_cast<int>(std::lround(share * g.instance.size()));
   std::printf("%s: %s, %d objects, %d unreachable at the start (%.1f%%)\n", a.output.c_str(), g.instance.name.c_str(),
               g.instance.size(), blocked, 100.0 * share);
   return 0;
