@@ -6,7 +6,8 @@
 # First, "Format and lint": the tree must be formatted (tools/scripts/format.sh --check) and the
 # C++ files the change touches must have no clang-tidy finding (tools/scripts/lint.sh; the change
 # is what differs from ${MRCR_LINT_BASE:-HEAD~1}, e.g. MRCR_LINT_BASE=main for a whole branch).
-# After ASan it fuzzes the loaders of every input file for 60 s each (tools/scripts/fuzz.sh).
+# After ASan it fuzzes the loaders of every input file, each for at least 60 s of a core, all at once
+# (tools/scripts/fuzz.sh: 90 s for 3 loaders on 2 cores).
 # MRCR_SKIP_SLURM=1 skips the Slurm test (e.g. on a laptop without root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,8 +28,7 @@ stage() {
 
 stage "Format and lint (clang-format of the tree; clang-tidy of the files changed since ${MRCR_LINT_BASE:-HEAD~1})"
 tools/scripts/format.sh --check
-cmake --preset release >/dev/null  # clang-tidy reads the Release build's compile_commands.json
-tools/scripts/lint.sh build/release
+tools/scripts/lint.sh  # configures build/lint (Release, not unity) for its compile_commands.json
 
 stage "Release build"
 cmake --build --preset release -j"$jobs"
@@ -41,7 +41,7 @@ cmake --build --preset asan -j"$jobs" --target mrcr mrcr_tests  # benches are bu
 stage "ASan + UBSan tests"
 ctest --preset asan -j"$jobs"
 
-stage "Fuzzing (libFuzzer + ASan + UBSan, 60 s per loader: instance, plan, sweep config)"
+stage "Fuzzing (libFuzzer + ASan + UBSan, 60 s of a core per loader, side by side: instance, plan, sweep config)"
 tools/scripts/fuzz.sh 60
 
 stage "TSan build (the engine and the test files with [parallel] tests)"

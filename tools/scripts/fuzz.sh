@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Coverage-guided fuzzing of everything the engine reads (tests/fuzz): builds the `fuzz` preset
 # (clang-14, libFuzzer + ASan + UBSan) and runs each target for SECONDS (default 60) on a copy of
-# its seed corpus in a temporary folder, one target per core at a time; nothing is written into
-# the repository.
+# its seed corpus in a temporary folder, all targets at once (longer when there are more targets
+# than cores, so that each gets SECONDS of a core); nothing is written into the repository.
 # Exits non-zero on any finding (crash, sanitizer report, uncaught exception other than the
 # engine's InputError, timeout, out of memory), printing the input's path and the command that
 # reproduces it. A finding that is fixed is kept as a regression input under
@@ -50,11 +50,15 @@ fuzz_target() {
   echo "$rc" >"$dir/rc"
 }
 
-# Each libFuzzer process uses one core: the targets run side by side, as many at once as there
-# are cores, each still for its full SECONDS.
+# Each libFuzzer process uses one core. All targets run at once; with more targets than cores,
+# each runs SECONDS x targets / cores (rounded up) so that it still gets SECONDS of a core's time
+# and no core sits idle (3 targets on 2 cores: 90 s, against 120 s for two and then the third).
 targets=(fuzz_instance fuzz_plan fuzz_sweep_config)
+cores=$(nproc)
+if [ "${#targets[@]}" -gt "$cores" ]; then
+  secs=$(( (secs * ${#targets[@]} + cores - 1) / cores ))
+fi
 for target in "${targets[@]}"; do
-  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
   fuzz_target "$target" &
 done
 wait

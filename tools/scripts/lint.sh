@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Runs clang-tidy-14 (checks: the top-level .clang-tidy; every finding is an error) on the C++ files
 # a change touches; tools/check.sh runs it in its stage "Format and lint".
-# Usage: tools/scripts/lint.sh [build-dir]        (default build/release, configured: it needs
-#                                                   the build's compile_commands.json)
+# Usage: tools/scripts/lint.sh [build-dir]
+#   build-dir: a configured build whose compile_commands.json names each .cpp (not a unity build,
+#   whose database holds only the unity_*.cxx files, so no changed file would be linted). Default:
+#   build/lint, the Release preset with CMAKE_UNITY_BUILD=OFF, configured here (no compiling).
 # The change: the files that differ between the commit ${MRCR_LINT_BASE:-HEAD~1} and the working
 # tree (so on a branch, MRCR_LINT_BASE=main lints everything the branch changed; untracked files
 # are not part of it until they are added). On a shallow clone without that commit nothing is
@@ -11,13 +13,20 @@
 # .cpp of the build that includes it (the first by name), whose run reports the header's findings
 # (.clang-tidy's HeaderFilterRegex); a header no compiled file includes is skipped, with a note.
 # The whole tree takes about two CPU hours (some 40 s a file), too long for the gate; run it with
-#   run-clang-tidy-14 -p build/release -j2 '/(engine|heuristics|parallel|instances|experiments|tests|tools)/'
+#   run-clang-tidy-14 -p build/lint -j2 '/(engine|heuristics|parallel|instances|experiments|tests|tools)/'
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=${1:-build/release}
+build=${1:-build/lint}
 base=${MRCR_LINT_BASE:-HEAD~1}
 db="$build/compile_commands.json"
-[ -f "$db" ] || { echo "lint.sh: no $db (configure first: cmake --preset release)" >&2; exit 2; }
+if [ $# -eq 0 ]; then
+  cmake --preset release -B "$build" -DCMAKE_UNITY_BUILD=OFF >/dev/null
+fi
+[ -f "$db" ] || { echo "lint.sh: no $db (configure first: cmake --preset release -B $build -DCMAKE_UNITY_BUILD=OFF)" >&2; exit 2; }
+if grep -q '/Unity/unity_' "$db"; then
+  echo "lint.sh: $db is of a unity build (it names no .cpp file); give a build configured with -DCMAKE_UNITY_BUILD=OFF" >&2
+  exit 2
+fi
 command -v clang-tidy-14 >/dev/null && command -v run-clang-tidy-14 >/dev/null ||
   { echo "lint.sh: clang-tidy-14 or run-clang-tidy-14 not found (tools/scripts/install-deps.sh --with-lint)" >&2; exit 2; }
 if ! git rev-parse -q --verify "$base^{commit}" >/dev/null; then
