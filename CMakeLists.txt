@@ -39,8 +39,8 @@ add_compile_options(-Wall -Wextra -Wpedantic $<$<BOOL:${MRCR_WERROR}>:-Werror>)
 # Unity builds (ON in the gate's presets: several .cpp files compiled as one unit, which halves
 # to thirds the CPU of the build) make GCC see each .cpp as an included header, and it then warns
 # that a class of that file has a member of an anonymous-namespace type (-Wsubobject-linkage):
-# right for headers, a false positive for a .cpp file.
-if(CMAKE_UNITY_BUILD)
+# right for headers, a false positive for a .cpp file (clang has no such warning).
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-subobject-linkage)
 endif()
 # Boost 1.74's Boost.Math, reached through Boost.Geometry, includes Boost's own deprecated
