@@ -15,6 +15,7 @@
 #include "instances/io/InstanceIO.hpp"
 #include "instances/io/ObjectGeometry.hpp"
 #include "tests/support/RunCli.hpp"
+#include "tests/support/SampleSize.hpp"
 
 using namespace mrcr;
 
@@ -147,9 +148,11 @@ TEST_CASE("generated rooms use MODEL.md's defaults and load back unchanged", "[g
 }
 
 TEST_CASE("every generated instance is feasible", "[generator]") {
+  // Seeds 1..3 (under sanitizers seed 1: tests/support/SampleSize.hpp).
+  const int seeds = test::sampleSize(3, 1);
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Scattered, LayoutKind::Pile})
     for (int n : {5, 15, 25})
-      for (std::uint64_t seed : {1, 2, 3}) {
+      for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
         const Instance in = generation(kind, n, seed).instance;
         INFO(in.name);
         REQUIRE(in.size() == n);
@@ -158,8 +161,10 @@ TEST_CASE("every generated instance is feasible", "[generator]") {
 }
 
 TEST_CASE("large cluttered rooms (more piles than the usual three) are generated and feasible", "[generator]") {
+  // Under sanitizers n = 40 only (tests/support/SampleSize.hpp).
+  const std::vector<int> ns = test::smallSamples() ? std::vector<int>{40} : std::vector<int>{40, 50};
   for (LayoutKind kind : {LayoutKind::Cluttered, LayoutKind::Pile})
-    for (int n : {40, 50}) {
+    for (int n : ns) {
       const Instance in = generation(kind, n, 1).instance;
       INFO(in.name);
       REQUIRE(in.size() == n);
@@ -225,8 +230,10 @@ TEST_CASE("cluttered rooms differ from seed to seed; pile rooms do not", "[gener
 TEST_CASE("small cluttered rooms hold a near pile, a far pile and a loose object", "[generator]") {
   // ClutteredLayout.cpp rule 0: with n < 10, trips cost differently inside one room, so two
   // robots can split an odd count of them evenly (n = 5 needs a factor 1.5 between trips).
+  // Seeds 1..5 (under sanitizers 1..2: tests/support/SampleSize.hpp).
+  const auto seeds = static_cast<std::uint64_t>(test::sampleSize(5, 2));
   for (int n = 5; n <= 9; ++n)
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       INFO("n = " << n << ", seed = " << seed);
       const Instance in = generation(LayoutKind::Cluttered, n, seed).instance;
       CHECK(in.size() == n);
@@ -245,7 +252,9 @@ TEST_CASE("small cluttered rooms hold a near pile, a far pile and a loose object
 }
 
 TEST_CASE("cluttered rooms block a fifth of the objects on average, scattered ones almost none", "[generator]") {
-  for (int n : {10, 15, 20}) {
+  // Under sanitizers n = 15 only, on as many seeds (tests/support/SampleSize.hpp).
+  const std::vector<int> ns = test::smallSamples() ? std::vector<int>{15} : std::vector<int>{10, 15, 20};
+  for (int n : ns) {
     INFO("n = " << n);
     CHECK(meanShare(LayoutKind::Cluttered, n, 10) >= 0.2);
     CHECK(meanShare(LayoutKind::Pile, n, 4) >= 0.25);

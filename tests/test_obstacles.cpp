@@ -17,6 +17,7 @@
 #include "instances/io/ObjectGeometry.hpp"
 #include "tests/support/Rooms.hpp"
 #include "tests/support/RunCli.hpp"
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/TempFiles.hpp"
 #include "tools/validate/Validator.hpp"
 
@@ -142,8 +143,10 @@ TEST_CASE("the motion cache stays exact with obstacles, indexed or exhaustive", 
 }
 
 TEST_CASE("generate --obstacles: deterministic, feasible rooms of every kind", "[obstacles][generator]") {
+  // Seeds 1..3 (under sanitizers seed 1: tests/support/SampleSize.hpp).
+  const auto seeds = static_cast<std::uint64_t>(test::sampleSize(3, 1));
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered, LayoutKind::Pile}) {
-    for (const std::uint64_t seed : {1, 2, 3}) {
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       GeneratorOptions g;
       g.kind = kind;
       g.objects = 12;

@@ -18,6 +18,7 @@
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/ReferenceMotion.hpp"
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/TestInstances.hpp"
 
 using namespace mrcr;
@@ -96,6 +97,10 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
       test::randomRoom(25, 78, 0.02),
       test::randomCluttered(15, 99),
   };
+  // Every room with all objects present, then random subsets of it (under sanitizers one subset
+  // per room: tests/support/SampleSize.hpp).
+  const std::vector<double> keeps = {0.85, 0.7, 0.5};
+  const int subsets = test::sampleSize(3, 1);
   std::mt19937_64 rng(2024);
   Tally tally;
   for (const Instance& inst : rooms) {
@@ -103,8 +108,8 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
     const test::ReferenceMotion reference(inst);
     const ObjectSet all = ObjectSet::firstN(inst.size());
     compareOn(inst, oracle, reference, all, tally);
-    for (double keep : {0.85, 0.7, 0.5}) {
-      std::bernoulli_distribution coin(keep);
+    for (int s = 0; s < subsets; ++s) {
+      std::bernoulli_distribution coin(keeps[s]);
       ObjectSet present;
       for (int i = 0; i < inst.size(); ++i)
         if (coin(rng)) present.set(i);
@@ -130,6 +135,9 @@ TEST_CASE("oracle and reference agree around static obstacles", "[motion][refere
     g.obstacles = m;
     rooms.push_back(generateInstance(g).instance);
   }
+  // Under sanitizers the rooms as generated only (tests/support/SampleSize.hpp).
+  const std::vector<double> keeps = {1.0, 0.7, 0.4};
+  const int sets = test::sampleSize(3, 1);
   std::mt19937_64 rng(2026);
   Tally tally;
   for (const Instance& inst : rooms) {
@@ -143,8 +151,8 @@ TEST_CASE("oracle and reference agree around static obstacles", "[motion][refere
     as_objects.obstacles.clear();
     const MotionOracle oracle(inst);
     const test::ReferenceMotion reference(as_objects);
-    for (double keep : {1.0, 0.7, 0.4}) {
-      std::bernoulli_distribution coin(keep);
+    for (int s = 0; s < sets; ++s) {
+      std::bernoulli_distribution coin(keeps[s]);
       ObjectSet present;
       for (int i = 0; i < inst.size(); ++i)
         if (coin(rng)) present.set(i);
@@ -165,7 +173,7 @@ TEST_CASE("oracle and reference agree around static obstacles", "[motion][refere
       });
     }
   }
-  CHECK(tally.reachable > 50);
+  CHECK(tally.reachable > test::sampleSize(50, 30));
   WARN("with obstacles: " << tally.reachable << " reachable, " << tally.unreachable
                           << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative
                           << "%");

@@ -11,6 +11,7 @@
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/Rooms.hpp"
 #include "tests/support/RunCli.hpp"
+#include "tests/support/SampleSize.hpp"
 
 using namespace mrcr;
 
@@ -46,8 +47,10 @@ TEST_CASE("the pocket room: one blocked object, a chain of one, trips from the o
 }
 
 TEST_CASE("chain depth is the longest chain of minimal blockers", "[stats]") {
+  // Seeds 1..6 (under sanitizers 1..3: tests/support/SampleSize.hpp).
+  const auto seeds = static_cast<std::uint64_t>(test::sampleSize(6, 3));
   int deepest = 0;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     const Instance in = generateInstance({LayoutKind::Cluttered, 15, seed, ExitWidth::Narrow}).instance;
     const MotionOracle oracle(in);
     const ObjectSet all = ObjectSet::firstN(in.size());
