@@ -92,10 +92,15 @@ TEST_CASE("lns is the same for a seed on 1 and 2 threads", "[lns][parallel]") {
 TEST_CASE("lns stopped by its time limit returns a complete, valid plan", "[lns][termination]") {
   const Instance in = lnsRoom(LayoutKind::Cluttered, 80, 1, 4, 0, 18);
   const Plan greedy = test::solveValidated(in, {.planner = "greedy", .robots = 6});
-  // No round limit and 16-object windows: the search cannot converge in a few seconds. Half the
-  // time goes to the greedy start, so that even a loaded machine gets a start plan.
-  const Plan p = test::solveValidated(
-      in, {.planner = "lns", .robots = 6, .time_s = 6, .options = {{"window", 16}, {"start_share", 0.5}}});
+  // The start from a file (re-timed in milliseconds, so that no start planner races the clock),
+  // then a 16-object pair window with all the time it wants: no A* of that size ends within the
+  // limit, so the clock stops the search whatever the machine's speed.
+  const test::TempDir dir;
+  const std::string file = (dir.path / "start.json").string();
+  savePlan(greedy, file);
+  const nlohmann::json options = {{"start_plan", file}, {"window", 16}, {"windows", "pair"}, {"window_time", 600}};
+  const Plan p = test::solveValidated(in, {.planner = "lns", .robots = 6, .time_s = 5, .options = options});
+  INFO(p.stats.dump());
   CHECK(p.status == PlanStatus::Timeout);
   CHECK(p.stats.at("stopped_by") == "time");
   CHECK(p.trips.size() == static_cast<std::size_t>(in.size()));
