@@ -128,7 +128,7 @@ class MctsPlanner final : public Planner {
           memoryLimited = true;
           break;
         }
-        tree.iterate();
+        tree.iterate(&term);
         peakNodes = std::max<std::uint64_t>(peakNodes, tree.liveNodes());
       }
       if (!tree.rootExpanded()) break;  // no time or memory for even one look: go greedy

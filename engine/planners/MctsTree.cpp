@@ -35,10 +35,10 @@ MctsTree::MctsTree(const TimingModel& model, const InteractionFreeRollout& rollo
   maxDepth_ = nodes_[0].depth;
 }
 
-void MctsTree::iterate() {
+void MctsTree::iterate(const Termination* stop) {
   assert(!exhausted());
   ++iterations_;
-  expand(select());
+  expand(select(), stop);
 }
 
 int MctsTree::select() {
@@ -69,7 +69,7 @@ int MctsTree::select() {
   return x;
 }
 
-void MctsTree::expand(int x) {
+void MctsTree::expand(int x, const Termination* stop) {
   struct Child {
     TripPlan trip;
     DecisionState state;
@@ -79,6 +79,7 @@ void MctsTree::expand(int x) {
   std::vector<int> objects;
   std::vector<std::optional<Child>> slots;
   std::atomic<std::uint64_t> simulated{0};
+  std::atomic<bool> abandoned{false};
   for (;;) {
     const int robot = s.nextRobot();
     objects.clear();
@@ -89,6 +90,10 @@ void MctsTree::expand(int x) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects.size()), [&](const auto& range) {
       const TsanHandOff::Body body(handOff);
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        if (stop && stop->expired()) {
+          abandoned.store(true, std::memory_order_relaxed);
+          return;
+        }
         auto tp = model_.plan(s, robot, objects[i]);
         if (!tp || (!model_.lookahead() && tp->depart > s.release[robot])) continue;
         Child c{std::move(*tp), s, 0.0};
@@ -103,6 +108,10 @@ void MctsTree::expand(int x) {
       }
     });
     handOff.join();
+    if (abandoned.load()) {
+      rollouts_ += simulated.load();
+      return;
+    }
     if (std::any_of(slots.begin(), slots.end(), [](const auto& c) { return c.has_value(); })) break;
     // Lookahead off and nothing reachable now: the robot idles until the next lift, inside this
     // node (it is not a decision). Otherwise nothing will ever change: a dead end.

@@ -22,6 +22,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/model/Termination.hpp"
 #include "engine/planners/InteractionFreeRollout.hpp"
 #include "engine/timing/TimingModel.hpp"
 
@@ -50,8 +51,10 @@ class MctsTree {
   MctsTree(const TimingModel& model, const InteractionFreeRollout& rollout, const DecisionState& root,
            double exploration, std::uint64_t seed);
 
-  // One select / expand / simulate / back-propagate round. Requires !exhausted().
-  void iterate();
+  // One select / expand / simulate / back-propagate round. Requires !exhausted(). A `stop` that
+  // expires during the round abandons its expansion (the tree is left as it was): one expansion
+  // runs a rollout per child, which on large rooms takes far longer than any time limit's slack.
+  void iterate(const Termination* stop = nullptr);
 
   const DecisionState& rootState() const { return nodes_[0].state; }
   bool rootExpanded() const { return nodes_[0].expanded; }
@@ -89,7 +92,7 @@ class MctsTree {
   };
 
   int select();
-  void expand(int x);
+  void expand(int x, const Termination* stop);
   void backPropagate(int from, double makespan);
   void markExhausted(int x);
   double mean(const Node& n) const { return n.sum / n.visits; }
