@@ -31,6 +31,7 @@ tools/scripts/format.sh --check
 tools/scripts/lint.sh  # configures build/lint (Release, not unity) for its compile_commands.json
 
 stage "Release build"
+cmake --preset release >/dev/null
 cmake --build --preset release -j"$jobs"
 stage "Release tests"
 ctest --preset release -j"$jobs"
