@@ -21,11 +21,6 @@
 //               the search (astar) or DP (dp) time;
 //   vs 1 thread wall-time speedup over the one-thread run of the same room and planner when
 //               both proved; otherwise the ratio of their states per second (marked `rate`).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -41,8 +36,7 @@
 
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
-
-extern char** environ;
+#include "tools/bench/MeasuredProcess.hpp"
 
 namespace {
 
@@ -50,36 +44,8 @@ namespace fs = std::filesystem;
 using mrcr::bench::ints;
 using mrcr::bench::split;
 
-struct ProcessResult {
-  int exitCode = -1;
-  double cpu = 0;     // user + system seconds
-  double peakMb = 0;  // ru_maxrss
-};
-
-// Runs argv[0] with argv, stdout and stderr to `log`; waits for it with wait4 for its rusage.
-std::optional<ProcessResult> runProcess(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  argv.reserve(args.size() + 1);
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return std::nullopt;
-  int status = 0;
-  rusage usage{};
-  if (wait4(pid, &status, 0, &usage) != pid) return std::nullopt;
-  ProcessResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  r.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  r.peakMb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
-  return r;
-}
+using mrcr::bench::ProcessResult;
+using mrcr::bench::runMeasured;
 
 double num(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
@@ -113,7 +79,7 @@ Row solve(const std::string& mrcr, const fs::path& room, const std::string& plan
   if (memoryMb > 0) args.insert(args.end(), {"--memory-limit", std::to_string(memoryMb)});
   Row row;
   const auto start = std::chrono::steady_clock::now();
-  const auto proc = runProcess(args, log);
+  const auto proc = runMeasured(args, log);
   row.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!proc) return row;
   row.cpu = proc->cpu;
@@ -188,9 +154,9 @@ static int benchMain(int argc, char** argv) {
       for (int seed : ints(seeds)) {
         const std::string name = kind + "-n" + std::to_string(n) + "-s" + std::to_string(seed);
         const fs::path room = work / (name + ".json");
-        const auto gen = runProcess({mrcr, "generate", "--kind", kind, "-n", std::to_string(n), "-s",
-                                     std::to_string(seed), "--exit", exit, "-o", room.string()},
-                                    work / "generate.log");
+        const auto gen = runMeasured({mrcr, "generate", "--kind", kind, "-n", std::to_string(n), "-s",
+                                      std::to_string(seed), "--exit", exit, "-o", room.string()},
+                                     work / "generate.log");
         if (!gen || gen->exitCode != 0) {
           std::fprintf(stderr, "bench_exact: mrcr generate failed for %s (see %s)\n", name.c_str(),
                        (work / "generate.log").c_str());

@@ -18,11 +18,6 @@
 //   cpu s, peak MB     the solve process's CPU seconds and peak resident memory;
 //   makespan, / LB     the plan's makespan and its ratio to the plan's `lower_bound`.
 // A time limit (`--time-limit`, per solve) cuts a planner as `mrcr solve --time-limit` does.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -37,8 +32,7 @@
 
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
-
-extern char** environ;
+#include "tools/bench/MeasuredProcess.hpp"
 
 namespace {
 
@@ -46,35 +40,8 @@ namespace fs = std::filesystem;
 using mrcr::bench::ints;
 using mrcr::bench::split;
 
-struct LargeProcess {
-  int exitCode = -1;
-  double cpu = 0;     // user + system seconds
-  double peakMb = 0;  // ru_maxrss
-};
-
-// Runs args[0] with args, stdout and stderr to `log`; waits for it with wait4 for its rusage.
-std::optional<LargeProcess> runLarge(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return std::nullopt;
-  int status = 0;
-  rusage usage{};
-  if (wait4(pid, &status, 0, &usage) != pid) return std::nullopt;
-  LargeProcess r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  r.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  r.peakMb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
-  return r;
-}
+using mrcr::bench::ProcessResult;
+using mrcr::bench::runMeasured;
 
 std::string fileText(const fs::path& p) {
   std::ifstream in(p);
@@ -106,9 +73,9 @@ SolveRow solveRoom(const std::string& mrcr, const fs::path& room, const std::str
   const fs::path plan = work / "plan.json", log = work / "solve.log";
   fs::remove(plan);
   SolveRow row;
-  const auto proc = runLarge({mrcr, "solve", room.string(), "-o", plan.string(), "--planner", planner, "--robots",
-                              std::to_string(robots), "--time-limit", std::to_string(limit)},
-                             log);
+  const auto proc = runMeasured({mrcr, "solve", room.string(), "-o", plan.string(), "--planner", planner, "--robots",
+                                 std::to_string(robots), "--time-limit", std::to_string(limit)},
+                                log);
   if (!proc) return row;
   row.cpu = proc->cpu;
   row.peakMb = proc->peakMb;
@@ -161,17 +128,17 @@ static int benchMain(int argc, char** argv) {
   for (int n : ints(ns))
     for (int e : ints(exits)) {
       const fs::path room = work / "room.json";
-      const auto gen = runLarge({mrcr, "generate", "--kind", kind, "--objects", std::to_string(n), "--size",
-                                 roomSide(n), "--seed", std::to_string(seed), "--exits", std::to_string(e),
-                                 "--obstacles", std::to_string(obstacles), "-o", room.string()},
-                                work / "generate.log");
+      const auto gen = runMeasured({mrcr, "generate", "--kind", kind, "--objects", std::to_string(n), "--size",
+                                    roomSide(n), "--seed", std::to_string(seed), "--exits", std::to_string(e),
+                                    "--obstacles", std::to_string(obstacles), "-o", room.string()},
+                                   work / "generate.log");
       if (!gen || gen->exitCode != 0) {
         const std::string why = fileText(work / "generate.log");
         std::printf("| %d | %s | %d | %d | generate failed: %s | | | | | | | | | |\n", n, roomSide(n).c_str(), e,
                     obstacles, why.substr(0, why.find('\n')).c_str());
         continue;
       }
-      const auto inspect = runLarge({mrcr, "inspect", room.string(), "--json"}, work / "inspect.log");
+      const auto inspect = runMeasured({mrcr, "inspect", room.string(), "--json"}, work / "inspect.log");
       const std::string inspectCpu =
           inspect && inspect->exitCode == 0 ? std::to_string(inspect->cpu).substr(0, 6) : std::string("failed");
       for (int k : ints(robots))
