@@ -72,16 +72,20 @@
 // (ten seeds at n = 15, A* / greedy at k = 2, narrow exit; the room of n - b objects by these
 // rules, then b bars 1.5-3.0 x 0.08-0.15 m laid across a pile, each the fitting one of 3000
 // candidates beside a drawn object that comes within 0.4 m of the most objects): b = 2: A* 0.512
-// +- 0.003, greedy 0.532 (42% blocked, chains to depth 3); b = 4: 0.513 +- 0.003, 0.533 (49%,
-// depth 4); b drawn from {0, 0, 1, 3, 5, 7}: 0.512 +- 0.004, 0.533; a stair of 8 bars (1.0-2.45 m,
-// each 0.2 m longer than the one inside it) stacked against the wall in a far corner: 0.507 +-
-// 0.0003 (the stair opens towards the wall: depth 3); 0-8 such bars drawn: 0.511 +- 0.005. Only
+// ± 0.003, greedy 0.532 (42% blocked, chains to depth 3); b = 4: 0.513 ± 0.003, 0.533 (49%,
+// depth 4); b drawn from {0, 0, 1, 3, 5, 7}: 0.512 ± 0.004, 0.533; a stair of 8 bars (1.0-2.45 m,
+// each 0.2 m longer than the one inside it) stacked against the wall in a far corner: 0.507 ±
+// 0.0003 (the stair opens towards the wall: depth 3); 0-8 such bars drawn: 0.511 ± 0.005. Only
 // a chain walled by what cannot be lifted forces its order on most trips: boxes 0.64 x 0.3 m
 // lying across a 0.7 m channel between the west wall and a static wall, with m of the 15 objects
 // in it and the rest loose, give m = 10: 0.506-0.507, 12: 0.508-0.511, 13: 0.513-0.520, 14:
 // 0.519-0.527, 15: 0.533 (the odd-n split, greedy the same). Objects alone cannot build that wall:
 // bars as the channel's side are lifted first and open it from the side (chains of depth 1-3,
-// 0.509-0.511). So an sd of 0.01 would take rooms that are nearly one walled chain.
+// 0.509-0.511). Unblocked rooms whose trips all cost alike come next: 15 boxes in one row along
+// the far wall (trips 27.7-29.2 s) give 0.526, two rows 0.525, three 0.520, kind `pile` 0.517-0.519.
+// With the other rooms at about 0.508, an sd of 0.01 over ten seeds takes two or more rooms of
+// ten at 0.533 (nearly one walled chain); rooms at 0.526 (a single row) give 0.0095 at most, with
+// five of ten: rooms that are all one structure, not the varied piles these rules draw.
 #include <algorithm>
 #include <array>
 #include <cmath>
