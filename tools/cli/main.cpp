@@ -19,10 +19,10 @@ std::vector<CommandInfo>& commands() {
 // characters (a newline in a field value could forge a second "mrcr: error:" line) are escaped
 // and the text is cut, so a 50 MB string in a file is not echoed back.
 std::string oneLine(const std::string& message) { return mrcr::shownText(message, 400); }
-}  // namespace mrcr::cli
 
-int main(int argc, char** argv) {
-  using namespace mrcr::cli;
+namespace {
+// The whole command line but the last net, which main adds.
+int runCommandLine(int argc, char** argv) {
   CLI::App app{"mrcr: multi-robot clutter removal planning engine"};
   app.require_subcommand(1);
   // Usage errors get the one line bad input always gets (COMMON rule), not CLI11's two.
@@ -62,4 +62,19 @@ int main(int argc, char** argv) {
     return 4;
   }
   return 0;
+}
+}  // namespace
+}  // namespace mrcr::cli
+
+int main(int argc, char** argv) {
+  // Building the subcommands (before the parse) can throw too, e.g. CLI11 refusing an option
+  // a command registers twice: a defect, reported as one line with code 4, not std::terminate.
+  try {
+    return mrcr::cli::runCommandLine(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "mrcr: internal error: " << mrcr::cli::oneLine(e.what()) << "\n";
+  } catch (...) {
+    std::cerr << "mrcr: internal error: an exception of unknown type\n";
+  }
+  return 4;
 }
