@@ -68,6 +68,7 @@ std::vector<mrcr::Spread> summarise(const std::vector<mrcr::RoomStats>& rooms) {
   std::vector<mrcr::Spread> out;
   for (const Column& c : columns()) {
     std::vector<double> values;
+    values.reserve(rooms.size());
     for (const mrcr::RoomStats& r : rooms) values.push_back(c.get(r));
     out.push_back(mrcr::spreadOf(values));
   }
@@ -113,8 +114,10 @@ int runStats(const StatsArgs& a) {
   // Every file is loaded before anything is printed: a bad one stops the command with its name
   // and no partial table.
   std::vector<mrcr::Instance> instances;
+  instances.reserve(files.size());
   for (const std::string& f : files) instances.push_back(mrcr::loadInstance(f));
   std::vector<mrcr::RoomStats> rooms;
+  rooms.reserve(instances.size());
   for (const mrcr::Instance& in : instances) rooms.push_back(mrcr::measureRoom(in));
   if (a.json)
     printJson(files, rooms);

@@ -11,12 +11,12 @@
 //   test-infeasible  writes a plan with status infeasible
 //   test-invalid     a real greedy plan with its last trip dropped (the validator must reject it)
 //   test-slow        sleeps 0.3 s, then greedy: runs long enough to be killed in the middle
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -41,7 +41,7 @@ struct TestSolveArgs {
 };
 
 [[noreturn]] void sleepForever() {
-  ::signal(SIGTERM, SIG_IGN);  // a planner that does not stop: only SIGKILL ends it
+  std::signal(SIGTERM, SIG_IGN);  // a planner that does not stop: only SIGKILL ends it
   for (;;) ::pause();
 }
 

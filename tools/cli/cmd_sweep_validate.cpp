@@ -3,6 +3,7 @@
 // It runs the same independent checker as `mrcr validate` (tools/validate/Validator.hpp); the
 // runner keeps its own entry point so that its contract -- exit 0 valid, 1 invalid with the first
 // violation as the last line, 2 unreadable input -- does not depend on another command's output.
+#include <boost/range/adaptor/reversed.hpp>
 #include <iostream>
 #include <memory>
 
@@ -23,8 +24,7 @@ int runSweepValidate(const std::string& instance_file, const std::string& plan_f
   }
   // The runner quotes the last line of this log as the run's error: the first violation.
   std::cout << report.violations.size() << " violation(s)\n";
-  for (auto it = report.violations.rbegin(); it != report.violations.rend(); ++it)
-    std::cout << mrcr::describe(*it) << "\n";
+  for (const mrcr::Violation& v : boost::adaptors::reverse(report.violations)) std::cout << mrcr::describe(v) << "\n";
   return 1;
 }
 

@@ -96,7 +96,7 @@ void checkCollisions(CheckContext& ctx) {
   for (int o = 0; o < static_cast<int>(rects.size()); ++o) {
     const Vec2 c = rects[o].center();
     const double reach = rects[o].circumradius() + r;
-    entries.push_back({IndexBox({c.x() - reach, c.y() - reach}, {c.x() + reach, c.y() + reach}), o});
+    entries.emplace_back(IndexBox({c.x() - reach, c.y() - reach}, {c.x() + reach, c.y() + reach}), o);
   }
   const bgi::rtree<IndexEntry, bgi::quadratic<16>> index(entries.begin(), entries.end());
   std::vector<IndexEntry> near_segment;
