@@ -93,7 +93,11 @@ TEST_CASE("first entry into a rounded rectangle along a polyline", "[geometry]")
     for (int trial = 0; trial < 200; ++trial) {
       const Object rot = test::makeObject(0, {5, 5}, 1.5, 0.6, yaw(rng));
       std::vector<Vec2> line;
-      for (int k = 0; k < 4; ++k) line.push_back({coord(rng), coord(rng)});
+      line.reserve(4);
+      for (int k = 0; k < 4; ++k) {
+        const double x = coord(rng), y = coord(rng);  // in this order: emplace_back's arguments are unsequenced
+        line.emplace_back(x, y);
+      }
       const auto entry = firstEntryArcLength(line, rot, radius);
       // Every sampled point before the entry is outside; the entry point is on the boundary.
       double walked = 0;

@@ -98,7 +98,7 @@ TEST_CASE("hostile instance files are refused with one line naming file and fiel
   }
   SECTION("a 50 MB string is not echoed back") {
     json j = randomValidInstance();
-    j["format"] = std::string(50'000'000, 'x');
+    j["format"] = std::string(50'000'000, 'x');  // NOLINT(bugprone-string-constructor): the size is the test
     test::writeWhole(in, j.dump());
     expectRefused(solve(), {in, "format", "longer than"});
   }

@@ -22,7 +22,7 @@ Plan runMcts(const Instance& in, int k, bool lookahead, int threads, std::uint64
   settings.request.limits.threads = threads;
   settings.request.options = std::move(options);
   settings.t1_time_share = 0;
-  const Plan p = solveInstance(in, settings).plan;
+  Plan p = solveInstance(in, settings).plan;  // not const: returned by move
   const ValidationReport report = validatePlan(in, p);
   for (const Violation& v : report.violations) UNSCOPED_INFO(describe(v));
   REQUIRE(report.valid());

@@ -61,6 +61,7 @@ TEST_CASE("MctsTree: committed trips replay exactly through the timing model", "
     const InteractionFreeRollout rollout(cache);
     const auto committed = commitAll(model, rollout, 3, 1, 20);
     std::vector<Assignment> order;
+    order.reserve(committed.size());
     for (const auto& c : committed) order.push_back({c.object, c.robot});
     const auto schedule = replay(model, 3, order);
     REQUIRE(schedule);

@@ -268,7 +268,7 @@ TEST_CASE("the README's planners table is the registry's", "[registry]") {
   for (std::string line; std::getline(readme, line);) {
     if (line == "## Planners")
       inTable = true;
-    else if (inTable && line.rfind("#", 0) == 0)
+    else if (inTable && line.starts_with('#'))
       break;  // the next section: other tables
     if (!inTable) continue;
     if (const auto row = plannerRow(line)) {

@@ -2,7 +2,7 @@
 // past its memory budget `out_of_memory`, a crash `crash`, a plan the validator rejects
 // `invalid`, an infeasible plan `infeasible`, a good plan `solved` -- each run in its own process
 // group, which the runner stops as a whole. Misbehaving planners come from `sweep-test-solve`.
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX SIGKILL, not in <csignal>
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Resume: a sweep killed with kill -9 in the middle of a run, with a
 // torn line at the end of its results file, finishes on the next start with every run of the
 // grid recorded exactly once; a finished sweep started again runs nothing.
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX kill(), SIGKILL; not in <csignal>
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
@@ -40,7 +40,7 @@ TEST_CASE("a sweep killed with -9 resumes with no run lost or repeated", "[sweep
   // Start the sweep as its own process, wait until a few runs are recorded, and kill -9 it while
   // a run is in flight (test-slow runs take 0.3 s, so one always is).
   std::vector<std::string> argv = {"/usr/bin/env"};
-  for (const auto& [key, value] : h.env()) argv.push_back(key + "=" + value);
+  for (const auto& [key, value] : h.env()) argv.push_back(std::string(key).append("=").append(value));
   argv.insert(argv.end(),
               {MRCR_CLI, "sweep", (h.dir() / "resume.json").string(), "-o", (h.dir() / "out").string(), "--jobs", "1"});
   const auto child = mrcr::runner::spawnInOwnGroup(argv, h.dir() / "first.log");

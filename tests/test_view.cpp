@@ -28,7 +28,7 @@ struct Solved {
   std::string tampered(const std::string& name, const std::function<void(nlohmann::json&)>& change) const {
     nlohmann::json j = nlohmann::json::parse(test::readWhole(plan));
     change(j);
-    const std::string path = dir / name;
+    std::string path = dir / name;  // not const: returned by move
     std::ofstream(path) << j.dump();
     return path;
   }

@@ -21,7 +21,8 @@ inline Instance gridRoom(int n, std::uint64_t seed) {
     return lo + (hi - lo) * double(state >> 11) * 0x1.0p-53;
   };
   for (int i = 0; i < n; ++i) {
-    const double x = 2.0 + cell * (i % side), y = 2.5 + cell * (i / side);
+    const int column = i % side, row = i / side;  // the grid cell, row by row
+    const double x = 2.0 + cell * column, y = 2.5 + cell * row;
     addBox(in, x, y, uniform(0.3, 0.8), uniform(0.15, 0.35), uniform(0, M_PI));
   }
   return in;

@@ -183,8 +183,8 @@ class ReferenceMotion {
       result[o] = best;
       if (paths && last >= 0) {
         std::vector<Vec2>& path = (*paths)[o];
-        path.push_back(Vec2(goal.x(), goal.y()));
-        for (int v = last; v >= 0; v = parent[v]) path.push_back(Vec2(vertex[v].x(), vertex[v].y()));
+        path.emplace_back(goal.x(), goal.y());
+        for (int v = last; v >= 0; v = parent[v]) path.emplace_back(vertex[v].x(), vertex[v].y());
         std::reverse(path.begin(), path.end());
       }
     }

@@ -53,7 +53,7 @@ class SweepHarness {
   const std::filesystem::path& dir() const { return dir_; }
 
   std::filesystem::path write(const std::string& file, const std::string& text) const {
-    const auto path = dir_ / file;
+    auto path = dir_ / file;  // not const: returned by move
     std::ofstream(path, std::ios::binary) << text;
     return path;
   }
