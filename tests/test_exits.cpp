@@ -14,6 +14,7 @@
 #include "instances/generator/InstanceGenerator.hpp"
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/BruteForce.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 #include "tests/support/Rooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
 
@@ -33,15 +34,6 @@ std::set<int> exitsUsed(const Plan& p) {
   std::set<int> used;
   for (const Trip& t : p.trips) used.insert(t.exit);
   return used;
-}
-
-Instance generated(int objects, std::uint64_t seed, int exits, LayoutKind kind = LayoutKind::Scattered) {
-  GeneratorOptions g;
-  g.kind = kind;
-  g.objects = objects;
-  g.seed = seed;
-  g.exits = exits;
-  return generateInstance(g).instance;
 }
 
 // solveInstance with T1 (the several-exit DP) computed, the plan validated.
@@ -162,7 +154,7 @@ TEST_CASE("timing: drops are booked per exit with that exit's capacity", "[exits
 
 TEST_CASE("greedy and mcts plan 2-exit rooms: valid, both exits used, lower bound below", "[exits]") {
   for (std::uint64_t seed : {1u, 2u}) {
-    const Instance in = generated(9, seed, 2);
+    const Instance in = test::generatedRoomWithExits(LayoutKind::Scattered, 9, seed, 2);
     for (const std::string planner : {"greedy", "mcts"})
       for (int k : {2, 3})
         for (bool lookahead : {true, false}) {
@@ -182,7 +174,7 @@ TEST_CASE("greedy and mcts plan 2-exit rooms: valid, both exits used, lower boun
 }
 
 TEST_CASE("greedy with separation on a 2-exit room: a separated, valid plan", "[exits]") {
-  const Instance in = generated(8, 3, 2);
+  const Instance in = test::generatedRoomWithExits(LayoutKind::Scattered, 8, 3, 2);
   test::SolveCall call;
   call.robots = 3;
   call.separation = true;
@@ -192,7 +184,7 @@ TEST_CASE("greedy with separation on a 2-exit room: a separated, valid plan", "[
 }
 
 TEST_CASE("crp-dp is exact for k = 1 with several exits; T1 bounds every single-robot plan", "[exits]") {
-  const Instance in = generated(6, 4, 2);
+  const Instance in = test::generatedRoomWithExits(LayoutKind::Scattered, 6, 4, 2);
   const SolveOutcome crp = solveWithT1(in, "crp-dp", 1);
   REQUIRE(crp.plan.status == PlanStatus::Solved);
   REQUIRE(crp.plan.single_robot_optimum);
@@ -215,7 +207,7 @@ TEST_CASE("crp-dp is exact for k = 1 with several exits; T1 bounds every single-
 TEST_CASE("dp and dp-pareto plan 2-exit rooms: valid, both exits used, never below astar's optimum", "[exits]") {
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered})
     for (std::uint64_t seed : {1u, 2u}) {
-      const Instance in = generated(7, seed, 2, kind);
+      const Instance in = test::generatedRoomWithExits(kind, 7, seed, 2);
       for (bool lookahead : {true, false}) {
         test::SolveCall exactCall;
         exactCall.planner = "astar";
@@ -240,7 +232,7 @@ TEST_CASE("dp and dp-pareto plan 2-exit rooms: valid, both exits used, never bel
 
 TEST_CASE("crp-dp refuses several exits beyond its dense table, naming the limit", "[exits]") {
   // The several-exit DP holds 2^n E states: 26 objects with 2 exits at most.
-  const Instance wide = generated(maxObjectsSeveralExits(2) + 1, 1, 2);
+  const Instance wide = test::generatedRoomWithExits(LayoutKind::Scattered, maxObjectsSeveralExits(2) + 1, 1, 2);
   SolveSettings st;
   st.planner = "crp-dp";
   st.request.robots = 2;
@@ -249,17 +241,18 @@ TEST_CASE("crp-dp refuses several exits beyond its dense table, naming the limit
 }
 
 TEST_CASE("solve reports T1 with several exits, or why it did not", "[exits]") {
-  const SolveOutcome small = solveWithT1(generated(5, 2, 2), "greedy", 2);
+  const SolveOutcome small = solveWithT1(test::generatedRoomWithExits(LayoutKind::Scattered, 5, 2, 2), "greedy", 2);
   CHECK(small.plan.single_robot_optimum);
-  const SolveOutcome large = solveWithT1(generated(maxObjectsSeveralExits(2) + 2, 2, 2), "greedy", 2);
+  const SolveOutcome large = solveWithT1(
+      test::generatedRoomWithExits(LayoutKind::Scattered, maxObjectsSeveralExits(2) + 2, 2, 2), "greedy", 2);
   CHECK_FALSE(large.plan.single_robot_optimum);
   CHECK(large.plan.stats.at("t1_status") == "too_many_objects");
 }
 
 TEST_CASE("generator: --exits places the gaps by its rule, keeps them clear, and is deterministic", "[exits]") {
   for (int exits : {2, 4}) {
-    const Instance a = generated(12, 5, exits, LayoutKind::Cluttered);
-    const Instance b = generated(12, 5, exits, LayoutKind::Cluttered);
+    const Instance a = test::generatedRoomWithExits(LayoutKind::Cluttered, 12, 5, exits);
+    const Instance b = test::generatedRoomWithExits(LayoutKind::Cluttered, 12, 5, exits);
     REQUIRE(a.exitCount() == exits);
     CHECK(a.name == "cluttered-n12-s5-e" + std::to_string(exits));
     CHECK(formatInstance(a) == formatInstance(b));
@@ -271,16 +264,17 @@ TEST_CASE("generator: --exits places the gaps by its rule, keeps them clear, and
         if (e > 0) CHECK(o.distanceTo(a.home(e)) >= kExtraHomeClearance);
     }
   }
-  const Instance four = generated(12, 5, 4);
+  const Instance four = test::generatedRoomWithExits(LayoutKind::Scattered, 12, 5, 4);
   CHECK(four.exits[0].side == Side::South);
   CHECK(four.exits[1].side == Side::North);
   CHECK(four.exits[2].side == Side::West);
   CHECK(four.exits[3].side == Side::East);
-  CHECK_THROWS_WITH(generated(12, 5, 9), Catch::Contains("--exits: must be in [1, 8]"));
+  CHECK_THROWS_WITH(test::generatedRoomWithExits(LayoutKind::Scattered, 12, 5, 9),
+                    Catch::Contains("--exits: must be in [1, 8]"));
 }
 
 TEST_CASE("astar is exact with several exits: k = 1 meets T1, k = 2 and 3 never above greedy or mcts", "[exits]") {
-  const Instance in = generated(6, 4, 2);
+  const Instance in = test::generatedRoomWithExits(LayoutKind::Scattered, 6, 4, 2);
   const double t1 = *solveWithT1(in, "crp-dp", 1).plan.single_robot_optimum;
   const SolveOutcome one = solveWithT1(in, "astar", 1);
   REQUIRE(one.plan.status == PlanStatus::Solved);
@@ -303,7 +297,7 @@ TEST_CASE("astar is exact with several exits: k = 1 meets T1, k = 2 and 3 never 
 TEST_CASE("astar with 2 exits is never beaten by brute force over orders, robots and return exits", "[exits][astar]") {
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered})
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const Instance in = generated(4, seed, 2, kind);
+      const Instance in = test::generatedRoomWithExits(kind, 4, seed, 2);
       MotionOracle oracle(in);
       MotionCostCache cache(oracle);
       for (bool lookahead : {true, false}) {

@@ -13,19 +13,11 @@
 
 #include "heuristics/SingleRobotOptimum.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 
 using namespace mrcr;
 
 namespace {
-
-Instance roomWithExits(LayoutKind kind, int objects, std::uint64_t seed, int exits) {
-  GeneratorOptions g;
-  g.kind = kind;
-  g.objects = objects;
-  g.seed = seed;
-  g.exits = exits;
-  return generateInstance(g).instance;
-}
 
 // One trip's cost as MODEL.md's several-exit T1 counts it; +inf when o or the exit b is not
 // reachable.
@@ -104,7 +96,7 @@ TEST_CASE("several-exit T1 equals brute force over orders and return exits", "[t
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered, LayoutKind::Pile})
     for (std::uint64_t seed = 1; seed <= 3; ++seed)
       for (int exits : {2, 3}) {
-        const Instance in = roomWithExits(kind, exits == 2 ? 6 : 5, seed, exits);
+        const Instance in = test::generatedRoomWithExits(kind, exits == 2 ? 6 : 5, seed, exits);
         INFO(in.name);
         MotionOracle oracle(in);
         MotionCostCache cache(oracle);
@@ -117,7 +109,7 @@ TEST_CASE("several-exit T1 equals brute force over orders and return exits", "[t
 
 TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use", "[t1][exits]") {
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered}) {
-    const Instance in = roomWithExits(kind, 14, 2, 2);
+    const Instance in = test::generatedRoomWithExits(kind, 14, 2, 2);
     INFO(in.name);
     MotionOracle oracle(in);
     MotionCostCache cache(oracle);
@@ -139,7 +131,7 @@ TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use
 TEST_CASE("several-exit T1 refuses beyond its table and honours its limits", "[t1][exits]") {
   CHECK(maxObjectsSeveralExits(2) == 26);
   CHECK(maxObjectsSeveralExits(4) == 25);
-  const Instance in = roomWithExits(LayoutKind::Cluttered, 14, 1, 2);
+  const Instance in = test::generatedRoomWithExits(LayoutKind::Cluttered, 14, 1, 2);
   MotionOracle oracle(in);
   MotionCostCache cache(oracle);
   Limits none;

@@ -11,4 +11,15 @@ inline Instance generatedRoom(LayoutKind kind, int n, std::uint64_t seed, ExitWi
   return generateInstance({kind, n, seed, exit}).instance;
 }
 
+// A generated room with `exits` narrow exits, placed by the generator's rule (exitPlacement();
+// MODEL.md "Instance"); the objects are those of the one-exit room of the same seed.
+inline Instance generatedRoomWithExits(LayoutKind kind, int n, std::uint64_t seed, int exits) {
+  GeneratorOptions g;
+  g.kind = kind;
+  g.objects = n;
+  g.seed = seed;
+  g.exits = exits;
+  return generateInstance(g).instance;
+}
+
 }  // namespace mrcr::test
