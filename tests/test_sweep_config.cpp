@@ -48,7 +48,7 @@ std::string errorOf(const json& j) {
 TEST_CASE("a config expands to the full grid with distinct, stable run ids", "[sweep]") {
   const auto grid = expandGrid(parse(validConfig()));
   // (3 n x 2 seeds + 2 exits x 1 n x 1 seed) x 2 k x (1 + 2 planner settings) x 2 repetitions
-  REQUIRE(grid.size() == std::size_t{(3 * 2 + 2) * 2 * 3 * 2});
+  REQUIRE(grid.size() == (std::size_t{3} * 2 + 2) * 2 * 3 * 2);
   std::set<std::string> ids;
   for (const RunSpec& run : grid) ids.insert(run.id);
   CHECK(ids.size() == grid.size());

@@ -42,7 +42,7 @@ std::string roomsConfigError(const json& family) {
 TEST_CASE("room size and obstacles are grid axes with their own ids and instance files", "[sweep]") {
   const auto grid = expandGrid(parseRoomsConfig(withFamily(json::parse(
       R"({"kind": "scattered", "objects": [5], "seeds": [1, 2], "size": [10, 12.5], "obstacles": [0, 3]})"))));
-  REQUIRE(grid.size() == std::size_t{2 * 2 * 2});
+  REQUIRE(grid.size() == std::size_t{2} * 2 * 2);
   std::set<std::string> ids, stems;
   for (const RunSpec& run : grid) {
     ids.insert(run.id);

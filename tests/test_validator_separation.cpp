@@ -214,5 +214,5 @@ TEST_CASE("separation of 20 robots and 2000 dense trips agrees with the lanes th
   CHECK(m.closest->distance == Approx(0.45));
   CHECK(m.closest->robot_b == m.closest->robot_a + 1);
   // Exactly the 19 * 100 pairs of neighbours' trips that overlap in time come that close.
-  CHECK(m.below_limit.size() == std::size_t{19 * 100});
+  CHECK(m.below_limit.size() == std::size_t{19} * 100);
 }
