@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "engine/motion/GraspCandidates.hpp"
+
 namespace mrcr {
 
 namespace {
@@ -56,38 +58,6 @@ struct Candidate {
     }
   }
 };
-
-// The grasp points a settled vertex u (at distance du) offers, in a fixed order: the closest
-// point of the outer curve, the hits of the rays continuing u's own edges, the fixed samples
-// (GraspTarget.hpp). `best` is read after each offer (a reference to the caller's current best
-// length): a candidate not shorter is neither tested nor offered. The cheap tests come first,
-// the segment test (the costly one) last.
-template <class Offer>
-void offerGraspCandidates(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int u,
-                          double du, const double& best, Offer&& offer) {
-  const Vec2& pu = graph.vertex(u).position;
-  const Vec2 closest = target.closestOuterPoint(pu);
-  const double to_closest = (closest - pu).norm();
-  if (du + to_closest < best && graph.tangentAt(u, closest) && graph.pointFree(closest, present) &&
-      graph.segmentFree(pu, closest, present))
-    offer(du + to_closest, closest);
-  if (graph.vertex(u).owner >= 0) {
-    // The closest point may be hidden behind u's own polygon: then the best point u sees lies
-    // on the continuation of one of u's edges (see GraspTarget.hpp).
-    for (int side : {graph.vertex(u).prev, graph.vertex(u).next}) {
-      const auto hit = target.rayHit(pu, pu - graph.vertex(side).position);
-      if (!hit) continue;
-      const double l = du + (*hit - pu).norm();
-      if (l < best && graph.pointFree(*hit, present) && graph.segmentFree(pu, *hit, present)) offer(l, *hit);
-    }
-  }
-  for (const GraspTarget::Sample& s : target.samples()) {
-    const double l = du + (s.position - pu).norm();
-    if (l < best && GraspTarget::usable(s, present) && graph.tangentAt(u, s.position) &&
-        graph.segmentFree(pu, s.position, present))
-      offer(l, s.position);
-  }
-}
 
 }  // namespace
 

@@ -24,8 +24,10 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "engine/motion/AllApproachLengths.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "engine/planner/Feasibility.hpp"
 #include "instances/generator/Blocking.hpp"
@@ -49,24 +51,28 @@ struct ObjectReport {
 };
 
 std::vector<ObjectReport> inspect(const mrcr::Instance& instance) {
-  const mrcr::MotionOracle oracle(instance);
   const mrcr::ObjectSet all = mrcr::ObjectSet::firstN(instance.size());
+  // Every d(o, S) at once, from one shortest-path tree per home (AllApproachLengths.hpp): equal to
+  // the oracle's compute(o, all, e).length, without an A* per object and exit.
+  const std::vector<std::vector<double>> lengths = mrcr::allApproachLengths(instance, all);
+  std::optional<mrcr::MotionOracle> oracle;  // for blocked_by, built at the first unreachable object
   std::vector<ObjectReport> reports;
   for (int o = 0; o < instance.size(); ++o) {
     ObjectReport r;
     r.id = instance.objects[o].id;
     // The nearest home, the lowest exit on ties (as startReachability and the cache's queryNearest).
     for (int e = 0; e < instance.exitCount(); ++e) {
-      const mrcr::MotionResult m = oracle.compute(o, all, e);
-      r.per_exit.push_back(m.length);
-      if (m.reachable && (!r.reachable || m.length < r.distance)) {
+      const double length = lengths[e][o];
+      r.per_exit.push_back(length);
+      if (std::isfinite(length) && (!r.reachable || length < r.distance)) {
         r.reachable = true;
-        r.distance = m.length;
+        r.distance = length;
         r.exit = e;
       }
     }
     if (!r.reachable)
-      for (int b : mrcr::blockedBy(oracle, o, all)) r.blocked_by.push_back(instance.objects[b].id);
+      for (int b : mrcr::blockedBy(oracle ? *oracle : oracle.emplace(instance), o, all))
+        r.blocked_by.push_back(instance.objects[b].id);
     reports.push_back(std::move(r));
   }
   return reports;

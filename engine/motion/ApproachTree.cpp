@@ -1,0 +1,155 @@
+// ApproachTree: one lazy Dijkstra from a home, then per object the A*'s candidate tests over the
+// vertices ordered by a cell bound (ApproachTree.hpp; paper Sec. V; MODEL.md "Reachable").
+// The Dijkstra is written by hand for the reasons ApproachSearch.cpp gives (implicit graph, edges
+// tested lazily when popped).
+#include "engine/motion/ApproachTree.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/motion/GraspCandidates.hpp"
+
+namespace mrcr {
+
+namespace {
+
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
+constexpr double kNearBand = 1.0;  // m beyond the band within which polygons are tried first
+
+struct TreeOpen {
+  double dist;
+  int vertex;
+  int parent;  // the edge parent -> vertex is tested when popped; -1 for the home
+  bool operator>(const TreeOpen& o) const { return dist > o.dist; }
+};
+
+int cellIndex(double x, double lo, int count, double side) {
+  return std::clamp(static_cast<int>(std::floor((x - lo) / side)), 0, count - 1);
+}
+
+// Distance from p to the box [lo, hi] (0 inside).
+double boxDistance(const Vec2& p, const Vec2& lo, const Vec2& hi) {
+  const Vec2 outside = (lo - p).cwiseMax(p - hi).cwiseMax(Vec2(0, 0));
+  return outside.norm();
+}
+
+}  // namespace
+
+ApproachTree::ApproachTree(const VisibilityGraph& graph, const ObjectSet& standing, int home)
+    : graph_(graph), standing_(standing), distance_(graph.vertexCount(), kUnreached) {
+  home_usable_ = graph.usable(home, standing);
+  if (!home_usable_) return;
+  // The lazy Dijkstra: as searchApproach without a target (no key bound, no stop), so each
+  // vertex is settled by the shortest of its entries whose edge is free, as there.
+  std::vector<char> settled(graph.vertexCount(), 0);
+  std::vector<int> order;  // settled vertices, nearest first
+  std::vector<TreeOpen> open{{0.0, home, -1}};
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const TreeOpen top = open.back();
+    open.pop_back();
+    const int u = top.vertex;
+    if (settled[u]) continue;
+    const Vec2& pu = graph.vertex(u).position;
+    if (top.parent >= 0 && !graph.segmentFree(graph.vertex(top.parent).position, pu, standing)) continue;
+    settled[u] = 1;
+    distance_[u] = top.dist;
+    order.push_back(u);
+    for (const VisibilityGraph::Edge& e : graph.edgesFrom(u)) {
+      if (settled[e.to] || !graph.usable(e.to, standing)) continue;
+      open.push_back({top.dist + e.length, e.to, u});
+      std::push_heap(open.begin(), open.end(), std::greater<>{});
+    }
+  }
+
+  const Vec2& lo = graph.freeBoxLow();
+  const Vec2& hi = graph.freeBoxHigh();
+  const int columns = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / kCell)));
+  const int rows = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / kCell)));
+  std::vector<int> slot(static_cast<std::size_t>(columns) * rows, -1);
+  for (int u : order) {  // nearest first: a cell's first vertex is its least
+    const Vec2& p = graph.vertex(u).position;
+    const int column = cellIndex(p.x(), lo.x(), columns, kCell), row = cellIndex(p.y(), lo.y(), rows, kCell);
+    int& s = slot[static_cast<std::size_t>(row) * columns + column];
+    if (s < 0) {
+      s = static_cast<int>(cells_.size());
+      Cell cell;
+      // The cell's box, widened to its vertices: clamping puts a vertex on the box edge into the
+      // last cell.
+      cell.lo = lo + kCell * Vec2(column, row);
+      cell.hi = cell.lo + Vec2(kCell, kCell);
+      cell.least = distance_[u];
+      cells_.push_back(std::move(cell));
+    }
+    Cell& cell = cells_[s];
+    cell.lo = cell.lo.cwiseMin(p);
+    cell.hi = cell.hi.cwiseMax(p);
+    cell.vertices.push_back(u);
+  }
+}
+
+double ApproachTree::length(const GraspTarget& target) const {
+  double best = kUnreached;
+  if (!home_usable_) return best;
+  // A lower bound of every key D(u) + h(u) in a cell: h(u) >= |u - c| - R (c the rectangle's
+  // centre, R its half-diagonal plus the band's outer offset) >= dist(c, cell) - R, less a
+  // margin far above the rounding of either side, so the bound never cuts a vertex the A* tests.
+  const Vec2& c = target.rect().center();
+  const double reach = target.rect().halfDiagonal() + target.outer();
+  std::vector<std::pair<double, int>> bounds;
+  bounds.reserve(cells_.size());
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const double h = std::max(0.0, boxDistance(c, cells_[k].lo, cells_[k].hi) - reach);
+    bounds.emplace_back(cells_[k].least + h - 1e-9 * (1 + cells_[k].least + h), static_cast<int>(k));
+  }
+  // Vertices in increasing key, as the A* settles them, so that the best drops early and few
+  // vertices beyond the A*'s are tested: a heap of cells by bound, and a heap of the vertices of
+  // the cells opened so far by key; a vertex is taken when no unopened cell can hold a smaller key.
+  std::make_heap(bounds.begin(), bounds.end(), std::greater<>{});
+  std::vector<std::pair<double, int>> keyed;  // (key, vertex)
+  const auto offer = [&](double l, const Vec2&) { best = std::min(best, l); };
+  // Every candidate segment ends in o's band, and most are cut near that end (by o itself or a
+  // neighbour), while the graph's test walks the R-tree along the whole segment (tens of metres
+  // from a far vertex). So the polygons standing near the band are tried first: one that the
+  // segment enters proves it not free, which is the graph's answer too; otherwise the graph's
+  // test decides. The answer is segmentFree's in every case.
+  std::vector<int> near;
+  const Vec2 around = Vec2::Constant(reach + kNearBand);
+  graph_.polygonsNear(c - around, c + around, near);
+  std::erase_if(near, [&](int j) { return !standing_.test(j); });
+  const auto segmentFree = [&](const Vec2& a, const Vec2& b) {
+    for (int j : near)
+      if (graph_.polygon(j).segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return false;
+    return graph_.segmentFree(a, b, standing_);
+  };
+  while (true) {
+    const double next_cell = bounds.empty() ? kUnreached : bounds.front().first;
+    if (!keyed.empty() && keyed.front().first <= next_cell) {
+      std::pop_heap(keyed.begin(), keyed.end(), std::greater<>{});
+      const auto [key, u] = keyed.back();
+      keyed.pop_back();
+      if (key >= best) break;  // every later key is at least this one
+      const double du = distance_[u];
+      if (target.inBand(graph_.vertex(u).position)) {
+        best = std::min(best, du);
+        continue;
+      }
+      offerGraspCandidatesWith(graph_, target, standing_, u, du, best, segmentFree, offer);
+      continue;
+    }
+    if (bounds.empty() || next_cell >= best) break;
+    std::pop_heap(bounds.begin(), bounds.end(), std::greater<>{});
+    const int k = bounds.back().second;
+    bounds.pop_back();
+    for (int u : cells_[k].vertices) {
+      const double key = distance_[u] + target.remainingLowerBound(graph_.vertex(u).position);  // the A*'s key
+      if (key >= best) continue;
+      keyed.emplace_back(key, u);
+      std::push_heap(keyed.begin(), keyed.end(), std::greater<>{});
+    }
+  }
+  return best;
+}
+
+}  // namespace mrcr

@@ -1,0 +1,59 @@
+// ApproachTree: the shortest paths from one home to every vertex of the visibility graph in one
+// present set S, grown once and shared by every object of S (paper Sec. V shortest paths; MODEL.md
+// "Reachable"), for callers that want d(o, S) of all objects of one S at once (`mrcr inspect`).
+//
+// Why it is exact. For an object o of S, the A* of ApproachSearch.cpp runs on the graph of S itself
+// (o stands in its own approach, so it is the same graph for every o of S). Its answer is the least
+// candidate length D(u) + |p - u| over the vertices u it settles and the grasp points p they offer
+// (GraspCandidates.hpp), or D(u) for a settled vertex u inside o's band, D(u) being u's
+// shortest-path distance from home; and it settles every vertex whose key D(u) + h_o(u) (h_o the
+// straight-line bound to the band) is below the best candidate found, which is why its answer is the
+// least over all vertices of home's component. So one Dijkstra from home (the same lazy edge
+// tests, so the same D(u) as the sums of the same edge lengths along the same paths) and, per
+// object, the same candidate tests over the vertices whose key is below the best give the same
+// length: length() below. Two details keep it the A*'s: vertices are visited in order of a lower
+// bound of their key, so few beyond the A*'s are tested, and a vertex is tested only if its key,
+// computed as the A* computes it, is below the best so far. The A* does not search on from a
+// vertex inside the band; the tree does, but every path through such a vertex is longer than the
+// vertex's own candidate, so the least is the same. Unreachable (no candidate): exactly when the
+// A* exhausts home's component without one.
+// The tree costs one search of the whole component, about what one A* to the farthest object
+// costs; each length() is then local: the objects of a room of n = 1000 cost a few candidate tests
+// each instead of an A* across the room each (tests/test_approach_tree.cpp compares the two).
+#pragma once
+#include <vector>
+
+#include "engine/motion/GraspTarget.hpp"
+#include "engine/motion/VisibilityGraph.hpp"
+
+namespace mrcr {
+
+class ApproachTree {
+ public:
+  // `standing`: every polygon present (objects of S and the static obstacles); `home`: the graph
+  // vertex the paths start from (VisibilityGraph::homeVertex(exit)).
+  ApproachTree(const VisibilityGraph& graph, const ObjectSet& standing, int home);
+
+  // searchApproach(graph, target, standing, home).length for an object standing in `standing`;
+  // infinity when it is unreachable. Const and thread-safe.
+  double length(const GraspTarget& target) const;
+
+ private:
+  // Reachable vertices bucketed in square cells, each cell with its least distance, so that
+  // length() visits cells in order of a lower bound of their vertices' keys. A uniform grid
+  // rather than an R-tree: the query is "cells by a bound", not a window.
+  struct Cell {
+    Vec2 lo{0, 0}, hi{0, 0};
+    double least = 0;  // smallest distance of a vertex in the cell
+    std::vector<int> vertices;
+  };
+  static constexpr double kCell = 2.0;  // m: a few objects of the paper's densest rooms per cell
+
+  const VisibilityGraph& graph_;
+  ObjectSet standing_;
+  bool home_usable_ = false;
+  std::vector<double> distance_;  // per vertex; infinity outside home's component
+  std::vector<Cell> cells_;       // only cells holding a reachable vertex
+};
+
+}  // namespace mrcr
