@@ -9,17 +9,22 @@
 // shortest-path distance from home; and it settles every vertex whose key D(u) + h_o(u) (h_o the
 // straight-line bound to the band) is below the best candidate found, which is why its answer is the
 // least over all vertices of home's component. So one Dijkstra from home (the same lazy edge
-// tests, so the same D(u) as the sums of the same edge lengths along the same paths) and, per
-// object, the same candidate tests over the vertices whose key is below the best give the same
-// length: length() below. Two details keep it the A*'s: vertices are visited in order of a lower
-// bound of their key, so few beyond the A*'s are tested, and a vertex is tested only if its key,
-// computed as the A* computes it, is below the best so far. The A* does not search on from a
-// vertex inside the band; the tree does, but every path through such a vertex is longer than the
-// vertex's own candidate, so the least is the same. Unreachable (no candidate): exactly when the
-// A* exhausts home's component without one.
+// tests, so each vertex settled with the least of the sums D(parent) + edge length over its free
+// edges, as the A* settles it) and, per object, the same candidate tests over the vertices whose
+// key is below the best give the same length: length() below. Vertices are visited in order of
+// their key (cells first by a lower bound of it), so few beyond the A*'s are tested, and a vertex
+// is tested only if its key, computed as the A* computes it, is below the best so far. The A* does
+// not search on from a vertex inside the band; the tree does, but every path through such a vertex
+// is longer than the vertex's own candidate, so the least is the same. Unreachable (no candidate):
+// exactly when the A* exhausts home's component without one.
+// Floating point: the two could differ only where two routes to a vertex, or a vertex's key and
+// its own candidate, tie to within a rounding, where the A*'s pop order may take the other (a last
+// digit at most). tests/test_approach_tree.cpp compares them bit for bit on rooms of 5 to 200
+// objects, and `mrcr inspect`'s output is byte for byte what the A* per object gave on the bundled
+// large rooms up to n = 1000.
 // The tree costs one search of the whole component, about what one A* to the farthest object
-// costs; each length() is then local: the objects of a room of n = 1000 cost a few candidate tests
-// each instead of an A* across the room each (tests/test_approach_tree.cpp compares the two).
+// costs; each length() then tests candidates only, with no edge pushed or tested (`mrcr inspect` of
+// n = 1000, 4 exits, 10 obstacles: 12 CPU s on a loaded machine, where 4000 A* took 62).
 #pragma once
 #include <vector>
 
