@@ -118,6 +118,9 @@ double ApproachTree::length(const GraspTarget& target) const {
   const Vec2 around = Vec2::Constant(reach + kNearBand);
   graph_.polygonsNear(c - around, c + around, near);
   std::erase_if(near, [&](int j) { return !standing_.test(j); });
+  // Nearest the band first (o itself, whose far side hides half its band, leads).
+  const auto centreDistance = [&](int j) { return (graph_.polygon(j).boundingCenter() - c).squaredNorm(); };
+  std::sort(near.begin(), near.end(), [&](int a, int b) { return centreDistance(a) < centreDistance(b); });
   const auto segmentFree = [&](const Vec2& a, const Vec2& b) {
     for (int j : near)
       if (graph_.polygon(j).segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return false;
