@@ -21,7 +21,7 @@
 // its own candidate, tie to within a rounding, where the A*'s pop order may take the other (a last
 // digit at most). tests/test_approach_tree.cpp compares them bit for bit on rooms of 5 to 200
 // objects, and `mrcr inspect`'s output is byte for byte what the A* per object gave on the bundled
-// large rooms up to n = 1000.
+// large rooms up to n = 2000.
 // The tree costs one search of the whole component, about what one A* to the farthest object
 // costs; each length() then tests candidates only, with no edge pushed or tested (`mrcr inspect` of
 // n = 1000, 4 exits, 10 obstacles: 12 CPU s on a loaded machine, where 4000 A* took 62).
