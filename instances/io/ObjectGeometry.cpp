@@ -1,4 +1,5 @@
-// Pairwise geometry of objects with Boost.Geometry (ObjectGeometry.hpp).
+// Pairwise geometry of objects (ObjectGeometry.hpp): the clearance with Boost.Geometry, the
+// overlap area by clipping one rectangle against the other.
 #include "instances/io/ObjectGeometry.hpp"
 
 // Under -fsanitize=thread GCC 12 reports the `factor` that Boost.Geometry's rescaling policy
@@ -16,6 +17,9 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+#include <array>
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace mrcr {
@@ -34,16 +38,44 @@ Polygon toPolygon(const Object& o) {
   return poly;
 }
 
+double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+// The part of the convex polygon `subject` on the inner (left) side of every edge of the
+// counter-clockwise rectangle `clip` (Sutherland-Hodgman clipping). Written here rather than
+// taken from Boost.Geometry, whose general overlay (intersection, touches) costs 17 CPU s of
+// compile in every build for what two convex quadrilaterals need (measured at -O3: this file took
+// 34 CPU s with bg::intersection, 17 without; twice that under ASan + UBSan).
+std::vector<Vec2> clipByRectangle(std::vector<Vec2> subject, const std::array<Vec2, 4>& clip) {
+  for (std::size_t i = 0; i < clip.size() && !subject.empty(); ++i) {
+    const Vec2& from = clip[i];
+    const Vec2 edge = clip[(i + 1) % clip.size()] - from;
+    std::vector<Vec2> kept;
+    for (std::size_t j = 0; j < subject.size(); ++j) {
+      const Vec2& p = subject[j];
+      const Vec2& q = subject[(j + 1) % subject.size()];
+      const double sp = cross(edge, p - from), sq = cross(edge, q - from);
+      if (sp >= 0) kept.push_back(p);
+      if ((sp >= 0) != (sq >= 0)) kept.push_back(p + (q - p) * (sp / (sp - sq)));  // sp != sq here
+    }
+    subject = std::move(kept);
+  }
+  return subject;
+}
+
+// Shoelace formula: the area of a simple polygon.
+double polygonArea(const std::vector<Vec2>& ring) {
+  double twice = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) twice += cross(ring[i], ring[(i + 1) % ring.size()]);
+  return std::abs(twice) / 2;
+}
+
 }  // namespace
 
 bool objectsOverlap(const Object& a, const Object& b) {
-  const Polygon pa = toPolygon(a), pb = toPolygon(b);
-  if (!bg::intersects(pa, pb) || bg::touches(pa, pb)) return false;
-  std::vector<Polygon> common;
-  bg::intersection(pa, pb, common);
-  double area = 0;
-  for (const Polygon& p : common) area += bg::area(p);
-  return area > kOverlapAreaTolerance;
+  // Both corner lists are counter-clockwise (Object::corners); touching rectangles share at most
+  // an edge, whose clipped area is 0 up to rounding.
+  const std::array<Vec2, 4> ca = a.corners(), cb = b.corners();
+  return polygonArea(clipByRectangle({ca.begin(), ca.end()}, cb)) > kOverlapAreaTolerance;
 }
 
 double objectClearance(const Object& a, const Object& b) { return bg::distance(toPolygon(a), toPolygon(b)); }
