@@ -130,20 +130,27 @@ if(BUILD_TESTING)
   # the runner's speed does not matter (-O3 costs 35 s of CPU here).
   set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                               SKIP_UNITY_BUILD_INCLUSION ON)
-  # Extra flags for the test files alone (not the libraries they test). The sanitizer presets give
-  # -O0: a test file only drives the libraries, and GCC 12 takes 4x longer to compile Catch2's
-  # expanded assertions under ASan + UBSan at -O2 than at -O0 (measured on tests/test_cli.cpp).
+  # Extra flags for the test files alone (not the libraries they test): a test file only drives
+  # the libraries, and its Catch2 assertions expand to much code that the optimizer works hard on.
+  # The Release preset gives -O1 (a unit of eight test files: 31 CPU s at -O3, 21 at -O1), the
+  # sanitizer presets -O0 (GCC 12 takes 4x longer to compile Catch2's expanded assertions under
+  # ASan + UBSan at -O2 than at -O0, measured on tests/test_cli.cpp).
   set(MRCR_TEST_CXX_FLAGS "" CACHE STRING "Extra compile flags for the test files only (e.g. -O0)")
   separate_arguments(MRCR_TEST_CXX_FLAGS_LIST UNIX_COMMAND "${MRCR_TEST_CXX_FLAGS}")
   if(NOT MRCR_TEST_CXX_FLAGS)
     set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS -O1)
-  else()
-    # The test files whose own code is the heavy part (brute-force references: closest approach,
-    # dense sampling of separations, the independent reference motion) stay at -O1, each its own
-    # unit: at -O0 under ASan they ran 5 to 25 times longer (197 s for one test case).
+  endif()
+  # The test files whose own code is the heavy part (brute-force references: closest approach,
+  # dense sampling of separations, the independent reference motion) get these flags instead, each
+  # file its own unit: -O3 in Release, -O1 in the sanitizer presets (at -O0 under ASan they ran 5 to
+  # 25 times longer, 197 s for one test case).
+  set(MRCR_TEST_REFERENCE_CXX_FLAGS "" CACHE STRING
+      "Compile flags for the brute-force reference test files (after MRCR_TEST_CXX_FLAGS)")
+  if(MRCR_TEST_REFERENCE_CXX_FLAGS)
+    separate_arguments(reference_flags UNIX_COMMAND "${MRCR_TEST_REFERENCE_CXX_FLAGS}")
     set_source_files_properties(tests/test_separation.cpp tests/test_validator_separation.cpp
                                 tests/test_reference_motion.cpp tests/test_obstacles.cpp
-                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -O1)
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS "${reference_flags}")
   endif()
   # The layer table (README.md "Layout") against every include and the mrcr_layer lines below.
   add_test(NAME layers:includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/scripts/check-layers.py
