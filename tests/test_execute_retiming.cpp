@@ -12,6 +12,7 @@
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/ExecuteHelpers.hpp"
 #include "tests/support/GeneratedRooms.hpp"
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/SolveHelpers.hpp"
 
 using namespace mrcr;
@@ -59,8 +60,10 @@ TEST_CASE("execute: the Fig. 9 room where four robots cycle around the home comp
 }
 
 TEST_CASE("execute: crowded narrow-exit rooms with k = 10 and 20 complete, >= 2r apart", "[execute]") {
+  // Seeds 1 and 2 (under sanitizers seed 1: tests/support/SampleSize.hpp).
+  const auto seeds = static_cast<std::uint64_t>(mrcr::test::sampleSize(2, 1));
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered})
-    for (const std::uint64_t seed : {1, 2})
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed)
       for (const int k : {10, 20}) {
         const Instance in = test::generatedRoom(kind, 25, seed, ExitWidth::Narrow);
         INFO("seed " << seed << " k " << k);

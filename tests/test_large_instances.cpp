@@ -16,6 +16,7 @@
 #include "instances/io/InstanceIO.hpp"
 #include "tests/support/LargeRooms.hpp"
 #include "tests/support/RandomRooms.hpp"
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/SolveHelpers.hpp"
 
 using namespace mrcr;
@@ -113,9 +114,12 @@ TEST_CASE("indexed oracle equals the exhaustive one on random rooms", "[large][m
   exhaustive.spatial_index = false;
   std::mt19937_64 rng(99);
   int reachable = 0, unreachable = 0;
+  // Under sanitizers two present sets per room (tests/support/SampleSize.hpp).
+  const std::vector<double> keeps =
+      test::smallSamples() ? std::vector<double>{1.0, 0.5} : std::vector<double>{1.0, 0.8, 0.5, 0.2};
   for (const Instance& in : rooms) {
     const MotionOracle indexed(in), reference(in, exhaustive);
-    for (double keep : {1.0, 0.8, 0.5, 0.2}) {
+    for (double keep : keeps) {
       std::bernoulli_distribution coin(keep);
       ObjectSet present;
       for (int i = 0; i < in.size(); ++i)
@@ -130,8 +134,9 @@ TEST_CASE("indexed oracle equals the exhaustive one on random rooms", "[large][m
       }
     }
   }
+  WARN("indexed vs exhaustive oracle: " << reachable << " reachable, " << unreachable << " unreachable answers agree");
   CHECK(reachable > 200);
-  CHECK(unreachable > 20);
+  CHECK(unreachable > test::sampleSize(20, 10));
 }
 
 TEST_CASE("greedy plans a 600-object room that validates", "[large][greedy]") {

@@ -87,18 +87,23 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
   // The first two rooms exposed the oracle's missing free-arc ends (object 17 of n25-s1002 was
   // unreachable, reference 7.068 m) and hidden closest points (object 9 of n15-s1001 at 8.103 m,
   // reference 7.900 m); they stay here as regressions.
+  // Under sanitizers the two regression rooms and one room of each other sampler, in the same
+  // order (tests/support/SampleSize.hpp).
+  const bool small = test::smallSamples();
   std::vector<Instance> rooms = {
       generateInstance({LayoutKind::Pile, 15, 1001, ExitWidth::Narrow}).instance,
       generateInstance({LayoutKind::Pile, 25, 1002, ExitWidth::Wide}).instance,
-      generateInstance({LayoutKind::Pile, 20, 2001, ExitWidth::Narrow}).instance,
-      generateInstance({LayoutKind::Pile, 12, 2002, ExitWidth::Narrow}).instance,
-      generateInstance({LayoutKind::Scattered, 20, 1003, ExitWidth::Narrow}).instance,
-      test::randomRoom(18, 77),
-      test::randomRoom(25, 78, 0.02),
-      test::randomCluttered(15, 99),
   };
+  if (!small) {
+    rooms.push_back(generateInstance({LayoutKind::Pile, 20, 2001, ExitWidth::Narrow}).instance);
+    rooms.push_back(generateInstance({LayoutKind::Pile, 12, 2002, ExitWidth::Narrow}).instance);
+    rooms.push_back(generateInstance({LayoutKind::Scattered, 20, 1003, ExitWidth::Narrow}).instance);
+  }
+  rooms.push_back(test::randomRoom(18, 77));
+  if (!small) rooms.push_back(test::randomRoom(25, 78, 0.02));
+  rooms.push_back(test::randomCluttered(15, 99));
   // Every room with all objects present, then random subsets of it (under sanitizers one subset
-  // per room: tests/support/SampleSize.hpp).
+  // per room).
   const std::vector<double> keeps = {0.85, 0.7, 0.5};
   const int subsets = test::sampleSize(3, 1);
   std::mt19937_64 rng(2024);
@@ -117,7 +122,7 @@ TEST_CASE("oracle and independent reference agree on unseen instances", "[motion
     }
   }
   INFO("worst relative difference " << tally.worst_relative);
-  CHECK(tally.reachable > 100);
+  CHECK(tally.reachable > test::sampleSize(100, 80));
   CHECK(tally.unreachable > 10);
   WARN("oracle vs reference: " << tally.reachable << " reachable, " << tally.unreachable
                                << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative
@@ -128,14 +133,16 @@ TEST_CASE("oracle and reference agree around static obstacles", "[motion][refere
   // The reference knows objects only: it gets the obstacles as extra objects (indices n..n+m-1)
   // that stand in every set, which is what the model makes them (MODEL.md "Static obstacles").
   std::vector<Instance> rooms;
+  // Under sanitizers the first two rooms, as generated only (tests/support/SampleSize.hpp).
+  const std::size_t room_count = static_cast<std::size_t>(test::sampleSize(4, 2));
   for (const auto& [kind, n, seed, m] :
        {std::tuple{LayoutKind::Cluttered, 12, 1001, 4}, std::tuple{LayoutKind::Cluttered, 15, 1002, 6},
         std::tuple{LayoutKind::Scattered, 15, 1003, 5}, std::tuple{LayoutKind::Pile, 12, 1004, 3}}) {
+    if (rooms.size() == room_count) break;
     GeneratorOptions g{kind, n, static_cast<std::uint64_t>(seed), ExitWidth::Narrow};
     g.obstacles = m;
     rooms.push_back(generateInstance(g).instance);
   }
-  // Under sanitizers the rooms as generated only (tests/support/SampleSize.hpp).
   const std::vector<double> keeps = {1.0, 0.7, 0.4};
   const int sets = test::sampleSize(3, 1);
   std::mt19937_64 rng(2026);
@@ -173,7 +180,7 @@ TEST_CASE("oracle and reference agree around static obstacles", "[motion][refere
       });
     }
   }
-  CHECK(tally.reachable > test::sampleSize(50, 30));
+  CHECK(tally.reachable > test::sampleSize(50, 15));
   WARN("with obstacles: " << tally.reachable << " reachable, " << tally.unreachable
                           << " unreachable answers agree; worst length difference " << 100 * tally.worst_relative
                           << "%");

@@ -13,6 +13,7 @@
 #include "engine/timing/SeparatedReplay.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/Rooms.hpp"
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/SolveHelpers.hpp"
 #include "tools/validate/Validator.hpp"
 
@@ -71,7 +72,9 @@ TEST_CASE("closest approach and conflicting starts agree with brute force", "[se
   std::uniform_real_distribution<double> pos(0, 3), time(0, 4);
   const double d = 0.6;
   int conflicts = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  // Under sanitizers the first 75 trials (tests/support/SampleSize.hpp).
+  const int trials = mrcr::test::sampleSize(300, 75);
+  for (int trial = 0; trial < trials; ++trial) {
     const double pt0 = time(rng), qt0 = time(rng);
     const TimedSegment p{{pos(rng), pos(rng)}, {pos(rng), pos(rng)}, pt0, pt0 + time(rng)};
     const TimedSegment q{{pos(rng), pos(rng)}, {pos(rng), pos(rng)}, qt0, qt0 + time(rng)};

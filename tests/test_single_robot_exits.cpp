@@ -13,6 +13,7 @@
 
 #include "heuristics/SingleRobotOptimum.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/SampleSize.hpp"
 
 using namespace mrcr;
 
@@ -101,8 +102,10 @@ void checkSolutionAchievesT1(MotionCostCache& cache, const SingleRobotSolution& 
 }  // namespace
 
 TEST_CASE("several-exit T1 equals brute force over orders and return exits", "[t1][exits]") {
+  // Seeds 1..3 (under sanitizers seed 1: tests/support/SampleSize.hpp).
+  const auto seeds = static_cast<std::uint64_t>(mrcr::test::sampleSize(3, 1));
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered, LayoutKind::Pile})
-    for (std::uint64_t seed = 1; seed <= 3; ++seed)
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed)
       for (int exits : {2, 3}) {
         const Instance in = roomWithExits(kind, exits == 2 ? 6 : 5, seed, exits);
         INFO(in.name);

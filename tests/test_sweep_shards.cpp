@@ -3,6 +3,7 @@
 // makespans; merging refuses shards of different sweeps and runs recorded twice.
 #include <catch2/catch.hpp>
 
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/SweepHarness.hpp"
 
 using nlohmann::json;
@@ -25,7 +26,16 @@ json outcome(const json& line) {
 
 TEST_CASE("shards merged equal the unsharded sweep", "[sweep]") {
   mrcr::test::SweepHarness h("sweep-shards");
-  h.write("shards.json", kConfig);
+  // 16 runs; under sanitizers seed 1 only, 8 runs (tests/support/SampleSize.hpp).
+  const bool small = mrcr::test::smallSamples();
+  if (small) {
+    json config = json::parse(kConfig);
+    config["families"][0]["seeds"] = {1};
+    h.writeJson("shards.json", config);
+  } else {
+    h.write("shards.json", kConfig);
+  }
+  const std::size_t runs = small ? 8 : 16;
   const auto whole = h.mrcr({"sweep", "shards.json", "-o", "whole", "--jobs", "2"});
   INFO(whole.err);
   REQUIRE(whole.exit_code == 0);
@@ -52,7 +62,7 @@ TEST_CASE("shards merged equal the unsharded sweep", "[sweep]") {
   const auto a = mrcr::test::byRun(mrcr::test::resultLines(h.dir() / "whole/results.jsonl"));
   const auto b = mrcr::test::byRun(mrcr::test::resultLines(h.dir() / "merged.jsonl"), &dup);
   CHECK(dup == 0);
-  REQUIRE(a.size() == 16);
+  REQUIRE(a.size() == runs);
   REQUIRE(b.size() == a.size());
   for (const auto& [run, line] : a) {
     INFO(run);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "tests/support/PlanBuilders.hpp"
+#include "tests/support/SampleSize.hpp"
 #include "tests/support/ViolationHelpers.hpp"
 #include "tools/validate/Separation.hpp"
 #include "tools/validate/Validator.hpp"
@@ -111,7 +112,9 @@ TEST_CASE("separation counts only robots inside at the same instant", "[validato
 TEST_CASE("separation equals the minimum over dense sampling of random timed polylines", "[validator][separation]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coord(0, 4), gap(0.2, 0.7);
-  for (int trial = 0; trial < 40; ++trial) {
+  // Under sanitizers the first 10 trials (tests/support/SampleSize.hpp).
+  const int trials = mrcr::test::sampleSize(40, 10);
+  for (int trial = 0; trial < trials; ++trial) {
     std::vector<Trip> trips;
     for (int robot = 0; robot < 3; ++robot)
       for (int trip = 0; trip < 2; ++trip) {
