@@ -55,7 +55,7 @@ std::vector<Vec2> clipByRectangle(std::vector<Vec2> subject, const std::array<Ve
       const Vec2& q = subject[(j + 1) % subject.size()];
       const double sp = cross(edge, p - from), sq = cross(edge, q - from);
       if (sp >= 0) kept.push_back(p);
-      if ((sp >= 0) != (sq >= 0)) kept.push_back(p + (q - p) * (sp / (sp - sq)));  // sp != sq here
+      if ((sp >= 0) != (sq >= 0)) kept.emplace_back(p + (q - p) * (sp / (sp - sq)));  // sp != sq here
     }
     subject = std::move(kept);
   }
