@@ -5,15 +5,34 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 #include "engine/motion/ApproachTree.hpp"
 #include "engine/motion/GraspTarget.hpp"
-#include "engine/motion/TsanHandOff.hpp"
 #include "engine/motion/VisibilityGraph.hpp"
 
 namespace mrcr {
+namespace {
+
+struct Shared {
+  const VisibilityGraph& graph;
+  const ObjectSet& standing;
+  const std::vector<GraspTarget>& targets;
+  const std::vector<int>& objects;
+  std::vector<std::unique_ptr<ApproachTree>>& trees;
+  std::vector<std::vector<double>>& lengths;
+};
+
+std::mutex callMutex;
+std::atomic<const Shared*> current{nullptr};
+// Bumped (release) at the end of every body and read (acquire) after each loop: the bodies'
+// writes happen before the caller's reads in TSan's eyes too (a release sequence).
+std::atomic<int> doneCount{0};
+
+}  // namespace
 
 std::vector<std::vector<double>> allApproachLengths(const Instance& instance, const ObjectSet& present,
                                                     const OracleOptions& options) {
@@ -32,28 +51,35 @@ std::vector<std::vector<double>> allApproachLengths(const Instance& instance, co
   std::vector<int> objects;
   (present & ObjectSet::firstN(n)).forEach([&](int o) { objects.push_back(o); });
 
-  // The blocked_range form with a Body guard in each body, bracketed by publish() and join()
-  // (TsanHandOff.hpp), as the engine's other TBB loops.
   std::vector<std::unique_ptr<ApproachTree>> trees(exits);
-  TsanHandOff treesHandOff;
-  treesHandOff.publish();
-  tbb::parallel_for(tbb::blocked_range<int>(0, exits, 1), [&](const tbb::blocked_range<int>& range) {
-    const TsanHandOff::Body body(treesHandOff);
-    for (int e = range.begin(); e != range.end(); ++e)
-      trees[e] = std::make_unique<ApproachTree>(graph, standing, graph.homeVertex(e));
-  });
-  treesHandOff.join();
-
   std::vector<std::vector<double>> lengths(exits, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN()));
-  TsanHandOff objectsHandOff;
-  objectsHandOff.publish();
+  // The bodies capture nothing: they reach the loops' data through `current`, an atomic of our
+  // own code, and report their end through `doneCount`, so ThreadSanitizer sees both hand-offs. A
+  // capturing body is copied into oneTBB's tasks by whichever thread splits the range, and a
+  // thief's read of that copy is ordered only inside libtbb.so, which TSan cannot see (the
+  // TsanHandOff guard of the other loops is itself reached through such a copy). One call at a
+  // time (callMutex): each already uses every core.
+  const std::lock_guard lock(callMutex);
+  const Shared shared{graph, standing, targets, objects, trees, lengths};
+  current.store(&shared, std::memory_order_release);
+  tbb::parallel_for(tbb::blocked_range<int>(0, exits, 1), [](const tbb::blocked_range<int>& range) {
+    const Shared& s = *current.load(std::memory_order_acquire);
+    for (int e = range.begin(); e != range.end(); ++e)
+      s.trees[e] = std::make_unique<ApproachTree>(s.graph, s.standing, s.graph.homeVertex(e));
+    doneCount.fetch_add(1, std::memory_order_release);
+  });
+  (void)doneCount.load(std::memory_order_acquire);
+  current.store(&shared, std::memory_order_release);  // again: the trees are part of it now
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects.size()),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      const TsanHandOff::Body body(objectsHandOff);
+                    [](const tbb::blocked_range<std::size_t>& range) {
+                      const Shared& s = *current.load(std::memory_order_acquire);
                       for (std::size_t i = range.begin(); i != range.end(); ++i)
-                        for (int e = 0; e < exits; ++e) lengths[e][objects[i]] = trees[e]->length(targets[objects[i]]);
+                        for (int e = 0; e < static_cast<int>(s.trees.size()); ++e)
+                          s.lengths[e][s.objects[i]] = s.trees[e]->length(s.targets[s.objects[i]]);
+                      doneCount.fetch_add(1, std::memory_order_release);
                     });
-  objectsHandOff.join();
+  (void)doneCount.load(std::memory_order_acquire);
+  current.store(nullptr, std::memory_order_relaxed);
   return lengths;
 }
 
