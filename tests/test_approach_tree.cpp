@@ -11,6 +11,7 @@
 #include "engine/motion/AllApproachLengths.hpp"
 #include "engine/motion/MotionOracle.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 #include "tests/support/RandomRooms.hpp"
 #include "tests/support/Rooms.hpp"
 #include "tests/support/SampleSize.hpp"
@@ -18,17 +19,6 @@
 using namespace mrcr;
 
 namespace {
-
-Instance approachTreeRoom(LayoutKind kind, int n, std::uint64_t seed, int exits, int obstacles, double size = 10) {
-  GeneratorOptions options;
-  options.kind = kind;
-  options.objects = n;
-  options.seed = seed;
-  options.size = size;
-  options.exits = exits;
-  options.obstacles = obstacles;
-  return generateInstance(options).instance;
-}
 
 // Compares every object of `present` from every exit; returns how many answers were unreachable.
 int requireOracleLengths(const Instance& in, const ObjectSet& present, const OracleOptions& options = {}) {
@@ -58,14 +48,14 @@ int requireOracleLengths(const Instance& in, const ObjectSet& present, const Ora
 TEST_CASE("all approach lengths at once equal the oracle's per object, every object present",
           "[motion][approach-tree][parallel]") {
   std::vector<Instance> rooms = {
-      approachTreeRoom(LayoutKind::Cluttered, 15, 1, 1, 0),
-      approachTreeRoom(LayoutKind::Cluttered, 30, 2, 2, 3),
-      approachTreeRoom(LayoutKind::Cluttered, 40, 5, 4, 0),
-      approachTreeRoom(LayoutKind::Pile, 25, 3, 2, 2),
+      test::generatedRoomWith(LayoutKind::Cluttered, 15, 1, 1, 0),
+      test::generatedRoomWith(LayoutKind::Cluttered, 30, 2, 2, 3),
+      test::generatedRoomWith(LayoutKind::Cluttered, 40, 5, 4, 0),
+      test::generatedRoomWith(LayoutKind::Pile, 25, 3, 2, 2),
   };
   if (!test::smallSamples()) {
-    rooms.push_back(approachTreeRoom(LayoutKind::Scattered, 100, 1, 4, 10, 20));
-    rooms.push_back(approachTreeRoom(LayoutKind::Scattered, 200, 1, 2, 10, 28.3));
+    rooms.push_back(test::generatedRoomWith(LayoutKind::Scattered, 100, 1, 4, 10, 20));
+    rooms.push_back(test::generatedRoomWith(LayoutKind::Scattered, 200, 1, 2, 10, 28.3));
   }
   int unreachable = 0;
   for (const Instance& in : rooms) unreachable += requireOracleLengths(in, ObjectSet::firstN(in.size()));
@@ -75,8 +65,8 @@ TEST_CASE("all approach lengths at once equal the oracle's per object, every obj
 TEST_CASE("all approach lengths at once equal the oracle's on subsets, indexed or exhaustive",
           "[motion][approach-tree][parallel]") {
   const std::vector<Instance> rooms = {
-      approachTreeRoom(LayoutKind::Cluttered, 30, 7, 2, 4),
-      approachTreeRoom(LayoutKind::Scattered, 40, 8, 4, 3, 14),
+      test::generatedRoomWith(LayoutKind::Cluttered, 30, 7, 2, 4),
+      test::generatedRoomWith(LayoutKind::Scattered, 40, 8, 4, 3, 14),
       test::randomRoom(40, 11),
   };
   OracleOptions exhaustive;

@@ -8,6 +8,7 @@
 #include "heuristics/SingleRobotOptimum.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/ExecuteHelpers.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 #include "tests/support/Rooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
 
@@ -16,15 +17,6 @@ using namespace mrcr;
 namespace {
 
 const char* const kPlanners[] = {"greedy", "mcts", "astar", "crp-dp", "dp", "dp-pareto"};
-
-Instance generatedWithObstacles(LayoutKind kind, int n, std::uint64_t seed, int obstacles) {
-  GeneratorOptions g;
-  g.kind = kind;
-  g.objects = n;
-  g.seed = seed;
-  g.obstacles = obstacles;
-  return generateInstance(g).instance;
-}
 
 // Hand-made: a wall segment from the west wall and a pillar split the room; two objects hide
 // behind the segment, one behind the pillar, a pile of three next to the east wall.
@@ -42,8 +34,8 @@ Instance obstacleCorridorRoom() {
 }
 
 std::vector<Instance> obstacleRooms() {
-  return {obstacleCorridorRoom(), generatedWithObstacles(LayoutKind::Cluttered, 7, 1, 3),
-          generatedWithObstacles(LayoutKind::Scattered, 6, 2, 4)};
+  return {obstacleCorridorRoom(), test::generatedRoomWith(LayoutKind::Cluttered, 7, 1, 1, 3),
+          test::generatedRoomWith(LayoutKind::Scattered, 6, 2, 1, 4)};
 }
 
 }  // namespace

@@ -12,14 +12,22 @@ inline Instance generatedRoom(LayoutKind kind, int n, std::uint64_t seed, ExitWi
 }
 
 // A generated room with `exits` narrow exits, placed by the generator's rule (exitPlacement();
-// MODEL.md "Instance"); the objects are those of the one-exit room of the same seed.
-inline Instance generatedRoomWithExits(LayoutKind kind, int n, std::uint64_t seed, int exits) {
+// MODEL.md "Instance"), `obstacles` static obstacles and side `size`.
+inline Instance generatedRoomWith(LayoutKind kind, int n, std::uint64_t seed, int exits, int obstacles = 0,
+                                  double size = 10) {
   GeneratorOptions g;
   g.kind = kind;
   g.objects = n;
   g.seed = seed;
+  g.size = size;
   g.exits = exits;
+  g.obstacles = obstacles;
   return generateInstance(g).instance;
+}
+
+// The objects are those of the one-exit room of the same seed.
+inline Instance generatedRoomWithExits(LayoutKind kind, int n, std::uint64_t seed, int exits) {
+  return generatedRoomWith(kind, n, seed, exits);
 }
 
 }  // namespace mrcr::test
