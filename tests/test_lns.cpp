@@ -7,23 +7,13 @@
 #include "engine/model/InputError.hpp"
 #include "engine/plan/PlanJson.hpp"
 #include "instances/generator/InstanceGenerator.hpp"
+#include "tests/support/GeneratedRooms.hpp"
 #include "tests/support/SolveHelpers.hpp"
 #include "tests/support/TempFiles.hpp"
 
 using namespace mrcr;
 
 namespace {
-
-Instance lnsRoom(LayoutKind kind, int n, std::uint64_t seed, int exits = 1, int obstacles = 0, double size = 10) {
-  GeneratorOptions g;
-  g.kind = kind;
-  g.objects = n;
-  g.seed = seed;
-  g.exits = exits;
-  g.obstacles = obstacles;
-  g.size = size;
-  return generateInstance(g).instance;
-}
 
 // A short search: a few rounds, with no clock that could decide anything (not even on a loaded
 // machine).
@@ -41,7 +31,8 @@ void requireNoClock(const Plan& p) {
 }  // namespace
 
 TEST_CASE("lns plans validate and are never worse than their start plan", "[lns]") {
-  for (const Instance& in : {lnsRoom(LayoutKind::Cluttered, 14, 1), lnsRoom(LayoutKind::Scattered, 16, 2)}) {
+  for (const Instance& in :
+       {test::generatedRoomWith(LayoutKind::Cluttered, 14, 1), test::generatedRoomWith(LayoutKind::Scattered, 16, 2)}) {
     for (const char* start : {"greedy", "mcts"}) {
       INFO(in.name << " start " << start);
       const int k = 3;
@@ -60,7 +51,7 @@ TEST_CASE("lns plans validate and are never worse than their start plan", "[lns]
 }
 
 TEST_CASE("lns is the same for a seed on 1 and 2 threads", "[lns][parallel]") {
-  const Instance in = lnsRoom(LayoutKind::Cluttered, 24, 3, 2, 0, 14);
+  const Instance in = test::generatedRoomWith(LayoutKind::Cluttered, 24, 3, 2, 0, 14);
   for (std::uint64_t seed : {1, 9}) {
     INFO("seed " << seed);
     nlohmann::json options = fewRounds(6);
@@ -90,7 +81,7 @@ TEST_CASE("lns is the same for a seed on 1 and 2 threads", "[lns][parallel]") {
 }
 
 TEST_CASE("lns stopped by its time limit returns a complete, valid plan", "[lns][termination]") {
-  const Instance in = lnsRoom(LayoutKind::Cluttered, 80, 1, 4, 0, 18);
+  const Instance in = test::generatedRoomWith(LayoutKind::Cluttered, 80, 1, 4, 0, 18);
   const Plan greedy = test::solveValidated(in, {.planner = "greedy", .robots = 6});
   // The start from a file (re-timed in milliseconds, so that no start planner races the clock),
   // then a 16-object pair window with all the time it wants: no A* of that size ends within the
@@ -108,10 +99,11 @@ TEST_CASE("lns stopped by its time limit returns a complete, valid plan", "[lns]
 }
 
 TEST_CASE("lns plans rooms with 2 to 4 exits and with static obstacles", "[lns][exits][obstacles]") {
-  const std::vector<Instance> rooms = {
-      lnsRoom(LayoutKind::Scattered, 16, 4, 2), lnsRoom(LayoutKind::Cluttered, 16, 5, 3, 0, 12),
-      lnsRoom(LayoutKind::Cluttered, 18, 6, 4, 0, 14), lnsRoom(LayoutKind::Cluttered, 14, 2, 1, 4),
-      lnsRoom(LayoutKind::Scattered, 14, 3, 2, 3)};
+  const std::vector<Instance> rooms = {test::generatedRoomWith(LayoutKind::Scattered, 16, 4, 2),
+                                       test::generatedRoomWith(LayoutKind::Cluttered, 16, 5, 3, 0, 12),
+                                       test::generatedRoomWith(LayoutKind::Cluttered, 18, 6, 4, 0, 14),
+                                       test::generatedRoomWith(LayoutKind::Cluttered, 14, 2, 1, 4),
+                                       test::generatedRoomWith(LayoutKind::Scattered, 14, 3, 2, 3)};
   for (const Instance& in : rooms) {
     INFO(in.name);
     const Plan greedy = test::solveValidated(in, {.planner = "greedy", .robots = 3});
@@ -127,8 +119,9 @@ TEST_CASE("lns plans rooms with 2 to 4 exits and with static obstacles", "[lns][
 }
 
 TEST_CASE("lns with a window covering the room reaches astar's optimum (k = 1: T1)", "[lns]") {
-  const std::vector<Instance> rooms = {lnsRoom(LayoutKind::Cluttered, 7, 1), lnsRoom(LayoutKind::Pile, 7, 2),
-                                       lnsRoom(LayoutKind::Scattered, 6, 3, 2)};
+  const std::vector<Instance> rooms = {test::generatedRoomWith(LayoutKind::Cluttered, 7, 1),
+                                       test::generatedRoomWith(LayoutKind::Pile, 7, 2),
+                                       test::generatedRoomWith(LayoutKind::Scattered, 6, 3, 2)};
   for (const Instance& in : rooms) {
     for (int k : {1, 2}) {
       INFO(in.name << " k=" << k);
@@ -149,7 +142,7 @@ TEST_CASE("lns with a window covering the room reaches astar's optimum (k = 1: T
 }
 
 TEST_CASE("lns starts from a plan file; a file that does not fit is an input error", "[lns]") {
-  const Instance in = lnsRoom(LayoutKind::Cluttered, 12, 4, 2);
+  const Instance in = test::generatedRoomWith(LayoutKind::Cluttered, 12, 4, 2);
   const Plan greedy = test::solveValidated(in, {.planner = "greedy", .robots = 3});
   const test::TempDir dir;
   const std::string file = (dir.path / "start.json").string();

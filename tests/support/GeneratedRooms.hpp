@@ -13,7 +13,7 @@ inline Instance generatedRoom(LayoutKind kind, int n, std::uint64_t seed, ExitWi
 
 // A generated room with `exits` narrow exits, placed by the generator's rule (exitPlacement();
 // MODEL.md "Instance"), `obstacles` static obstacles and side `size`.
-inline Instance generatedRoomWith(LayoutKind kind, int n, std::uint64_t seed, int exits, int obstacles = 0,
+inline Instance generatedRoomWith(LayoutKind kind, int n, std::uint64_t seed, int exits = 1, int obstacles = 0,
                                   double size = 10) {
   GeneratorOptions g;
   g.kind = kind;
