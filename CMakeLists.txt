@@ -228,14 +228,20 @@ add_executable(mrcr ${CLI_SRC})
 target_link_libraries(mrcr PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate CLI11::CLI11)
 mrcr_pch(mrcr ${MRCR_PCH_COMMON} <CLI/CLI.hpp>)
 
-# Benchmarks print figures; they are never part of the test suite.
+# Benchmarks print figures; they are never part of the test suite. All bench programs are one
+# executable (tools/bench/BenchMain.hpp says why), with a link per program beside it, so that
+# `build/release/bench_large` runs bench_large.
 mrcr_glob(BENCH_SRC tools/bench/*.cpp)
+add_executable(mrcr_bench ${BENCH_SRC})
+target_link_libraries(mrcr_bench PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate CLI11::CLI11)
+target_compile_definitions(mrcr_bench PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(src ${BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate
-                        CLI11::CLI11)
-  target_compile_definitions(${name} PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(name MATCHES "^bench_")
+    add_custom_command(TARGET mrcr_bench POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E create_symlink mrcr_bench ${name}
+                       WORKING_DIRECTORY $<TARGET_FILE_DIR:mrcr_bench> VERBATIM)
+  endif()
 endforeach()
 
 if(BUILD_TESTING)
@@ -254,7 +260,12 @@ if(BUILD_TESTING)
                        PROPERTIES TIMEOUT 900 LABELS parallel)
   # The plan viewer in a real browser (headless chromium): pixels probed where the plan says the
   # robots are. Exit 77 = skipped (chromium missing outside CI); in CI a missing chromium fails.
-  add_test(NAME browser:view COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/browser/test_view.py
-           --mrcr $<TARGET_FILE:mrcr> --work ${PROJECT_BINARY_DIR}/browser-test)
-  set_tests_properties(browser:view PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # Not in the sanitizer builds: what it checks is the page's script, the same bytes in every
+  # build (the view tests of mrcr_tests run `mrcr view` under the sanitizers), and its 40 s of
+  # chromium would run again for nothing.
+  if(NOT MRCR_SANITIZE)
+    add_test(NAME browser:view COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/browser/test_view.py
+             --mrcr $<TARGET_FILE:mrcr> --work ${PROJECT_BINARY_DIR}/browser-test)
+    set_tests_properties(browser:view PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endif()
 endif()

@@ -22,6 +22,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
+namespace mrcr::bench::bench_astar {
+
 namespace {
 
 using mrcr::bench::ints;
@@ -139,4 +141,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_astar
+
+MRCR_BENCH_PROGRAM(bench_astar, mrcr::bench::bench_astar::benchMain)

@@ -16,6 +16,8 @@
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
 
+namespace mrcr::bench::bench_dp {
+
 namespace {
 
 using mrcr::bench::ints;
@@ -77,4 +79,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_dp
+
+MRCR_BENCH_PROGRAM(bench_dp, mrcr::bench::bench_dp::benchMain)

@@ -38,6 +38,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/bench/MeasuredProcess.hpp"
 
+namespace mrcr::bench::bench_exact {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -197,4 +199,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_exact
+
+MRCR_BENCH_PROGRAM(bench_exact, mrcr::bench::bench_exact::benchMain)

@@ -16,6 +16,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
+namespace mrcr::bench::bench_execute {
+
 using mrcr::bench::ints;
 
 static int benchMain(int argc, char** argv) {
@@ -96,4 +98,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_execute
+
+MRCR_BENCH_PROGRAM(bench_execute, mrcr::bench::bench_execute::benchMain)

@@ -34,6 +34,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/bench/MeasuredProcess.hpp"
 
+namespace mrcr::bench::bench_large {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -158,4 +160,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_large
+
+MRCR_BENCH_PROGRAM(bench_large, mrcr::bench::bench_large::benchMain)

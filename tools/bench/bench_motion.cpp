@@ -22,6 +22,8 @@
 #include "tools/bench/BenchArgs.hpp"
 #include "tools/bench/BenchMain.hpp"
 
+namespace mrcr::bench::bench_motion {
+
 namespace {
 
 using mrcr::bench::ints;
@@ -192,4 +194,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_motion
+
+MRCR_BENCH_PROGRAM(bench_motion, mrcr::bench::bench_motion::benchMain)

@@ -18,6 +18,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
+namespace mrcr::bench::bench_planners {
+
 namespace {
 
 using mrcr::bench::ints;
@@ -105,4 +107,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_planners
+
+MRCR_BENCH_PROGRAM(bench_planners, mrcr::bench::bench_planners::benchMain)

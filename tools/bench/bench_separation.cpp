@@ -21,6 +21,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
+namespace mrcr::bench::bench_separation {
+
 namespace {
 
 using mrcr::bench::ints;
@@ -131,4 +133,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_separation
+
+MRCR_BENCH_PROGRAM(bench_separation, mrcr::bench::bench_separation::benchMain)

@@ -16,6 +16,8 @@
 #include "tools/bench/BenchMain.hpp"
 #include "tools/validate/Validator.hpp"
 
+namespace mrcr::bench::bench_validate {
+
 namespace {
 
 using namespace mrcr;
@@ -112,4 +114,6 @@ static int benchMain(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) { return mrcr::bench::guardedMain(argc, argv, benchMain); }
+}  // namespace mrcr::bench::bench_validate
+
+MRCR_BENCH_PROGRAM(bench_validate, mrcr::bench::bench_validate::benchMain)
