@@ -46,5 +46,4 @@ inline int guardedMain(int argc, char** argv, ProgramMain body) noexcept {
 }  // namespace mrcr::bench
 
 // One line at the end of a bench program's file: MRCR_BENCH_PROGRAM(bench_large, benchMain).
-#define MRCR_BENCH_PROGRAM(name, run) \
-  static const ::mrcr::bench::RegisterProgram mrcr_bench_program_##name{#name, run};
+#define MRCR_BENCH_PROGRAM(name, run) static const ::mrcr::bench::RegisterProgram mrcr_bench_program_##name{#name, run};
