@@ -105,7 +105,8 @@ std::optional<LnsWindow> LnsWindowPicker::robotWindow(const LnsSchedule& schedul
   }
   const int len = static_cast<int>(schedule.tripOf[robot].size());
   const int w = std::min(size_, len);
-  const int begin = static_cast<int>(below(static_cast<std::uint64_t>(len - w + 1)));
+  const int starts = len - w + 1;  // where a window of w consecutive visits can begin
+  const int begin = static_cast<int>(below(static_cast<std::uint64_t>(starts)));
   return LnsWindow{LnsWindowKind::Robot, {{robot, begin, begin + w}}};
 }
 
