@@ -52,12 +52,12 @@ bool fitsLayout(const Instance& room, const std::vector<Object>& placed, const O
   const double passage = std::max(gap, 2 * room.robot.radius + 0.1);
   for (const Object& p : room.obstacles) {
     if ((p.center - c.center).norm() - halfDiagonal(p) - halfDiagonal(c) >= passage) continue;
-    if (objectClearance(p, c) < passage) return false;
+    if (clearanceBelow(p, c, passage)) return false;
   }
   for (const Object& p : placed) {
     // Bounding circles first: most pairs are far apart, and the exact distance is costlier.
     if ((p.center - c.center).norm() - halfDiagonal(p) - halfDiagonal(c) >= gap) continue;
-    if (objectClearance(p, c) < gap) return false;
+    if (clearanceBelow(p, c, gap)) return false;
   }
   return true;
 }

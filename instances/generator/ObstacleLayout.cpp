@@ -36,7 +36,7 @@ bool fitsObstacle(const Instance& room, const std::vector<Object>& placed, const
   for (int e = 0; e < room.exitCount(); ++e)
     if (c.distanceTo(room.home(e)) < kHomeKeepOut + passage) return false;
   for (const Object& p : placed)
-    if (objectClearance(p, c) < passage) return false;
+    if (clearanceBelow(p, c, passage)) return false;
   return true;
 }
 

@@ -17,9 +17,11 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace mrcr {
@@ -62,6 +64,40 @@ std::vector<Vec2> clipByRectangle(std::vector<Vec2> subject, const std::array<Ve
   return subject;
 }
 
+// Distance from p to the segment [a, b].
+double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+// The distance between two convex counter-clockwise quadrilaterals: 0 unless an edge normal of one
+// of them separates them strictly (the separating-axis theorem: for convex polygons the edge
+// normals are the only axes to try); then the least vertex-to-edge distance, both ways.
+double quadDistance(const std::array<Vec2, 4>& ca, const std::array<Vec2, 4>& cb) {
+  const auto separated_by_edges_of = [](const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec2& from = p[i];
+      const Vec2 edge = p[(i + 1) % p.size()] - from;
+      // p lies on the left of its own edge; q is separated when every corner is strictly right.
+      bool all_right = true;
+      for (const Vec2& c : q) all_right = all_right && cross(edge, c - from) < 0;
+      if (all_right) return true;
+    }
+    return false;
+  };
+  if (!separated_by_edges_of(ca, cb) && !separated_by_edges_of(cb, ca)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = 0; j < 4; ++j) {
+      best = std::min(best, pointSegmentDistance(ca[i], cb[j], cb[(j + 1) % 4]));
+      best = std::min(best, pointSegmentDistance(cb[i], ca[j], ca[(j + 1) % 4]));
+    }
+  }
+  return best;
+}
+
 // Shoelace formula: the area of a simple polygon.
 double polygonArea(const std::vector<Vec2>& ring) {
   double twice = 0;
@@ -79,6 +115,12 @@ bool objectsOverlap(const Object& a, const Object& b) {
 }
 
 double objectClearance(const Object& a, const Object& b) { return bg::distance(toPolygon(a), toPolygon(b)); }
+
+bool clearanceBelow(const Object& a, const Object& b, double threshold) {
+  const double d = quadDistance(a.corners(), b.corners());
+  if (std::abs(d - threshold) > 1e-9) return d < threshold;
+  return objectClearance(a, b) < threshold;
+}
 
 bool insideWorkspace(const Object& o, double width, double height) {
   for (const Vec2& c : o.corners())
