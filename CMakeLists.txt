@@ -126,8 +126,8 @@ if(BUILD_TESTING)
   set(MRCR_PCH_TESTS ${MRCR_PCH_COMMON} <catch2/catch.hpp>)
   # The runner defines CATCH_CONFIG_MAIN before including Catch2, so it cannot use the header
   # precompiled without it.
-  # Catch2's implementation: alone (in parallel with the test units), and at -O1 at most, since
-  # the runner's speed does not matter (-O3 costs 35 s of CPU here).
+  # Catch2's implementation: alone (in parallel with the test units), and unoptimised (below),
+  # since the runner's speed does not matter (-O3 costs 35 s of CPU here).
   set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                               SKIP_UNITY_BUILD_INCLUSION ON)
   # Extra flags for the test files alone (not the libraries they test): a test file only drives
@@ -137,8 +137,12 @@ if(BUILD_TESTING)
   # ASan + UBSan at -O2 than at -O0, measured on tests/test_cli.cpp).
   set(MRCR_TEST_CXX_FLAGS "" CACHE STRING "Extra compile flags for the test files only (e.g. -O0)")
   separate_arguments(MRCR_TEST_CXX_FLAGS_LIST UNIX_COMMAND "${MRCR_TEST_CXX_FLAGS}")
-  if(NOT MRCR_TEST_CXX_FLAGS)
-    set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+  # The runner (Catch2's implementation, none of our code) at -O0 in every build, and under ASan
+  # + UBSan not instrumented: 27 CPU s of the ASan build were this one unit, 12 s without both.
+  if(MRCR_SANITIZE STREQUAL "address")
+    set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-fno-sanitize=address,undefined")
+  else()
+    set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS -O0)
   endif()
   # The test files whose own code is the heavy part (brute-force references: closest approach,
   # dense sampling of separations, the independent reference motion) get these flags instead, each
@@ -226,6 +230,11 @@ target_compile_definitions(mrcr_runner PRIVATE MRCR_BUILD_TYPE="${CMAKE_BUILD_TY
 mrcr_glob(CLI_SRC tools/cli/*.cpp)
 add_executable(mrcr ${CLI_SRC})
 target_link_libraries(mrcr PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate CLI11::CLI11)
+# The command line's own files (and the bench programs' below) at -O1 in Release: they parse
+# options, call the libraries (which keep -O3) and print; the optimizer's time on them was CLI11's
+# and json's templates (a unit of eight subcommands: 24 CPU s at -O3, 12 at -O1).
+set(MRCR_GLUE_RELEASE_FLAGS $<$<CONFIG:Release>:-O1>)
+target_compile_options(mrcr PRIVATE ${MRCR_GLUE_RELEASE_FLAGS})
 mrcr_pch(mrcr ${MRCR_PCH_COMMON} <CLI/CLI.hpp>)
 
 # Benchmarks print figures; they are never part of the test suite. All bench programs are one
@@ -235,6 +244,7 @@ mrcr_glob(BENCH_SRC tools/bench/*.cpp)
 add_executable(mrcr_bench ${BENCH_SRC})
 target_link_libraries(mrcr_bench PRIVATE mrcr_runner mrcr_planners mrcr_execution mrcr_validate CLI11::CLI11)
 target_compile_definitions(mrcr_bench PRIVATE MRCR_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(mrcr_bench PRIVATE ${MRCR_GLUE_RELEASE_FLAGS})
 foreach(src ${BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   if(name MATCHES "^bench_")

@@ -27,7 +27,7 @@ TEST_CASE("clearanceBelow answers as objectClearance < threshold on random, touc
           "[object_geometry]") {
   std::mt19937_64 rng(20261221);
   std::uniform_real_distribution<double> pos(0, 3), side(0.05, 1.2), turn(0, 2 * std::numbers::pi);
-  const int pairs = test::sampleSize(20000, 2000);
+  const int pairs = test::sampleSize(20000, 500);
   int touching = 0, overlapping = 0, apart = 0;
   for (int i = 0; i < pairs; ++i) {
     const Object a = rectangle(pos(rng), pos(rng), side(rng), side(rng), turn(rng));

@@ -26,6 +26,16 @@ stage() {
   echo "== [$((SECONDS - start)) s, CPU $cpu s] $*"
 }
 
+# ctest runs the tests it knows to be long first when the build's Testing/Temporary/CTestCostData.txt
+# says which they are; a clean clone has none, so the sanitizer runs get the Release run's (the
+# same test names, costs in the same proportions), and a long test no longer starts last and
+# runs alone on one core.
+seed_test_costs() {
+  local from=build/release/Testing/Temporary/CTestCostData.txt
+  [ -f "$from" ] && mkdir -p "$1/Testing/Temporary" && cp "$from" "$1/Testing/Temporary/"
+  return 0
+}
+
 stage "Format and lint (clang-format of the tree; clang-tidy of the files changed since ${MRCR_LINT_BASE:-HEAD~1})"
 tools/scripts/format.sh --check
 tools/scripts/lint.sh  # configures build/lint (Release, not unity) for its compile_commands.json
@@ -36,10 +46,22 @@ cmake --build --preset release -j"$jobs"
 stage "Release tests"
 ctest --preset release -j"$jobs"
 
+# The Slurm test mostly waits on the cluster's daemons (about 13 s of wall for 1 s of CPU), so it
+# runs beside the ASan build; its output is shown, and its result checked, at the end.
+slurm_pid=""
+slurm_log=$(mktemp)
+trap 'rm -f "$times_file" "$slurm_log"' EXIT
+if [ "${MRCR_SKIP_SLURM:-0}" != 1 ] && [ -x tools/scripts/slurm-test.sh ]; then
+  stage "Slurm end-to-end test: started in the background"
+  tools/scripts/slurm-test.sh build/release/mrcr >"$slurm_log" 2>&1 &
+  slurm_pid=$!
+fi
+
 stage "ASan + UBSan build"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j"$jobs" --target mrcr mrcr_tests  # benches are built (and kept compiling) by Release
 stage "ASan + UBSan tests"
+seed_test_costs build/asan
 ctest --preset asan -j"$jobs"
 
 stage "Fuzzing (libFuzzer + ASan + UBSan, 60 s of a core per loader, side by side: instance, plan, sweep config)"
@@ -49,10 +71,14 @@ stage "TSan build (the engine and the test files with [parallel] tests)"
 cmake --preset tsan >/dev/null
 cmake --build --preset tsan -j"$jobs" --target mrcr_parallel_tests
 stage "TSan tests: every test tagged [parallel]"
+seed_test_costs build/tsan
 ctest --preset tsan -j"$jobs" -L parallel
 
-if [ "${MRCR_SKIP_SLURM:-0}" != 1 ] && [ -x tools/scripts/slurm-test.sh ]; then
-  stage "Slurm end-to-end test"
-  tools/scripts/slurm-test.sh build/release/mrcr
+if [ -n "$slurm_pid" ]; then
+  stage "Slurm end-to-end test: its output"
+  slurm_rc=0
+  wait "$slurm_pid" || slurm_rc=$?
+  cat "$slurm_log"
+  [ "$slurm_rc" -eq 0 ] || { echo "check.sh: the Slurm end-to-end test failed (exit $slurm_rc)" >&2; exit 1; }
 fi
 stage "all checks passed"

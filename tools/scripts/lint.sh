@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs clang-tidy-14 (checks: the top-level .clang-tidy; every finding is an error) on the C++ files
 # a change touches; tools/check.sh runs it in its stage "Format and lint".
-# Usage: tools/scripts/lint.sh [build-dir]
+# Usage: tools/scripts/lint.sh [build-dir]   or   tools/scripts/lint.sh --all (the whole tree)
 #   build-dir: a configured build whose compile_commands.json names each .cpp (not a unity build,
 #   whose database holds only the unity_*.cxx files, so no changed file would be linted). Default:
 #   build/lint, the Release preset with CMAKE_UNITY_BUILD=OFF, configured here (no compiling).
@@ -12,10 +12,31 @@
 # Which translation units: every changed .cpp that the build compiles; for a changed .hpp, one
 # .cpp of the build that includes it (the first by name), whose run reports the header's findings
 # (.clang-tidy's HeaderFilterRegex); a header no compiled file includes is skipped, with a note.
-# The whole tree takes about two CPU hours (some 40 s a file), too long for the gate; run it with
-#   run-clang-tidy-14 -p build/lint -j2 '/(engine|heuristics|parallel|instances|experiments|tests|tools)/'
+# The whole tree: tools/scripts/lint.sh --all. File by file it would take about two CPU hours
+# (some 40 s a file, nearly all of it parsing the same Boost, Eigen, json, CLI11 and Catch2
+# headers), so --all lints a unity build instead (build/lint-unity, 16 .cpp files to a unit,
+# about 31 units): each .cpp is then an included file of its unit, and .clang-tidy's
+# HeaderFilterRegex reports its findings like a header's. About 9 CPU minutes. Two checks see the
+# unity files themselves and are left out of that run: bugprone-suspicious-include (a unity file
+# includes .cpp files by design; no .cpp of ours includes another) and clang's warning about
+# GCC's -Wno-subobject-linkage, which the compile database carries.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+if [ "${1:-}" = "--all" ]; then
+  build=build/lint-unity
+  cmake --preset release -B "$build" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
+  mapfile -t generated < <(ninja -C "$build" -t targets all 2>/dev/null | sed -n 's/^\(generated\/[^:]*\): .*/\1/p')
+  [ ${#generated[@]} -eq 0 ] || ninja -C "$build" "${generated[@]}" >/dev/null
+  units=$(python3 -c "import json, sys; print(len(json.load(open(sys.argv[1]))))" "$build/compile_commands.json")
+  echo "lint.sh --all: clang-tidy on the whole tree, $units units of $build"
+  if ! run-clang-tidy-14 -quiet -p "$build" -j "$(nproc)" -checks=-bugprone-suspicious-include \
+       -extra-arg=-Wno-unknown-warning-option; then
+    echo "lint.sh --all: clang-tidy found problems (above)" >&2
+    exit 1
+  fi
+  echo "lint.sh --all: no findings in $units units"
+  exit 0
+fi
 build=${1:-build/lint}
 base=${MRCR_LINT_BASE:-HEAD~1}
 db="$build/compile_commands.json"
