@@ -17,11 +17,14 @@ namespace {
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
 constexpr double kNearBand = 1.0;  // m beyond the band within which polygons are tried first
 
-struct TreeOpen {
-  double dist;
-  int vertex;
-  int parent;  // the edge parent -> vertex is tested when popped; -1 for the home
-  bool operator>(const TreeOpen& o) const { return dist > o.dist; }
+// The head of one settled vertex's remaining edges (sorted by length): the heap holds one per
+// settled vertex, not one per edge pushed (millions at n = 1000, most of them to vertices
+// settled by the time they are popped).
+struct TreeHead {
+  double dist;  // D(from) + length of its next edge, computed as the per-edge heap computed it
+  int from;
+  int next;  // index of that edge in `from`'s sorted list
+  bool operator>(const TreeHead& o) const { return dist > o.dist; }
 };
 
 int cellIndex(double x, double lo, int count, double side) {
@@ -41,26 +44,48 @@ ApproachTree::ApproachTree(const VisibilityGraph& graph, const ObjectSet& standi
   home_usable_ = graph.usable(home, standing);
   if (!home_usable_) return;
   // The lazy Dijkstra: as searchApproach without a target (no key bound, no stop), so each
-  // vertex is settled by the shortest of its entries whose edge is free, as there.
-  std::vector<char> settled(graph.vertexCount(), 0);
+  // vertex is settled by the shortest of its entries whose edge is free, as there. Entries are
+  // produced in increasing length per settled vertex (its edges sorted once, those to vertices
+  // already settled or unusable dropped), so the heap pops them in the same order of distance as
+  // a heap of all of them would; ties between entries do not change any vertex's distance (the
+  // least over its free entries), which is all the tree keeps.
+  // closed: settled, or unusable in `standing` (never settled); one byte per vertex, where
+  // usable() reads the vertex record (cache misses for every one of millions of edges).
+  std::vector<char> closed(graph.vertexCount(), 0);
+  for (int v = 0; v < graph.vertexCount(); ++v) closed[v] = !graph.usable(v, standing);
   std::vector<int> order;  // settled vertices, nearest first
-  std::vector<TreeOpen> open{{0.0, home, -1}};
+  std::vector<int> first(graph.vertexCount() + 1, 0);  // vertex u's sorted edges: [first[u], end[u])
+  std::vector<int> end(graph.vertexCount(), 0);
+  std::vector<VisibilityGraph::Edge> sorted;
+  std::vector<TreeHead> open;
+  // The next entry of u from index i on whose target is still open, if any.
+  const auto pushNext = [&](int u, int i) {
+    while (i < end[u] && closed[sorted[i].to]) ++i;
+    if (i == end[u]) return;
+    open.push_back({distance_[u] + sorted[i].length, u, i});
+    std::push_heap(open.begin(), open.end(), std::greater<>{});
+  };
+  const auto settle = [&](int u, double d) {
+    closed[u] = 1;
+    distance_[u] = d;
+    order.push_back(u);
+    first[u] = static_cast<int>(sorted.size());
+    for (const VisibilityGraph::Edge& e : graph.edgesFrom(u))
+      if (!closed[e.to]) sorted.push_back(e);
+    end[u] = static_cast<int>(sorted.size());
+    std::sort(sorted.begin() + first[u], sorted.end(),
+              [](const VisibilityGraph::Edge& a, const VisibilityGraph::Edge& b) { return a.length < b.length; });
+    pushNext(u, first[u]);
+  };
+  settle(home, 0.0);
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), std::greater<>{});
-    const TreeOpen top = open.back();
+    const TreeHead top = open.back();
     open.pop_back();
-    const int u = top.vertex;
-    if (settled[u]) continue;
-    const Vec2& pu = graph.vertex(u).position;
-    if (top.parent >= 0 && !graph.segmentFree(graph.vertex(top.parent).position, pu, standing)) continue;
-    settled[u] = 1;
-    distance_[u] = top.dist;
-    order.push_back(u);
-    for (const VisibilityGraph::Edge& e : graph.edgesFrom(u)) {
-      if (settled[e.to] || !graph.usable(e.to, standing)) continue;
-      open.push_back({top.dist + e.length, e.to, u});
-      std::push_heap(open.begin(), open.end(), std::greater<>{});
-    }
+    const int v = sorted[top.next].to;
+    if (!closed[v] && graph.segmentFree(graph.vertex(top.from).position, graph.vertex(v).position, standing))
+      settle(v, top.dist);
+    pushNext(top.from, top.next + 1);
   }
 
   const Vec2& lo = graph.freeBoxLow();
@@ -146,6 +171,12 @@ double ApproachTree::length(const GraspTarget& target) const {
     const int k = bounds.back().second;
     bounds.pop_back();
     for (int u : cells_[k].vertices) {
+      // A vertex whose interior angle (or its opposite) holds the whole disc around the band
+      // offers no candidate: tangentAt fails for the closest point and every sample, and the rays
+      // along its edges miss the band (VisibilityGraph::cannotBeTangentToDisc), so testing it
+      // could not change `best`. Most vertices far from o are of this kind (all but those whose
+      // narrow tangent wedges face o), and they were most of the vertices tested.
+      if (graph_.cannotBeTangentToDisc(u, c, reach)) continue;
       const double key = distance_[u] + target.remainingLowerBound(graph_.vertex(u).position);  // the A*'s key
       if (key >= best) continue;
       keyed.emplace_back(key, u);

@@ -3,7 +3,6 @@
 #include "engine/motion/VisibilityGraph.hpp"
 
 #include <algorithm>
-#include <optional>
 
 #include "engine/geometry/Inflation.hpp"
 
@@ -66,6 +65,9 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
       v.to_prev = vertices_[v.prev].position - v.position;
       v.to_next = vertices_[v.next].position - v.position;
       v.edge_scale = std::max(v.to_prev.norm(), v.to_next.norm());
+      v.unit_prev = v.to_prev.normalized();
+      v.unit_next = v.to_next.normalized();
+      v.edge_ratio = v.edge_scale / std::min(v.to_prev.norm(), v.to_next.norm());
     }
     v.in_free_box = inFreeBox(v.position);
     v.covered_by = coveringObjects(v.position);
@@ -119,28 +121,20 @@ bool VisibilityGraph::tangentAt(int v, const Vec2& p) const {
   return tangentFor(x, d, d.norm());
 }
 
-// Whether no vertex of polygon j can be an edge end seen from polygon vertex v: the line from v
-// to any point of j's bounding circle separates v's neighbours (it runs into the interior angle
-// of v's polygon, or its opposite) by more than `margin`, so tangentAt(v, .) fails for every
-// vertex of j. The margin (1 mm, plus a share for long lines and very unequal edges) is wider
-// than tangentAt's relative tolerance, so the skip never drops an edge; it leaves ~7% of the
-// polygons to test, where every vertex was tested before.
-struct VisibilityGraph::TangentCone {
-  explicit TangentCone(const Vertex& x)
-      : position(x.position),
-        prev_unit(x.to_prev.normalized()),
-        next_unit(x.to_next.normalized()),
-        ratio(x.edge_scale / std::min(x.to_prev.norm(), x.to_next.norm())) {}
-  Vec2 position, prev_unit, next_unit;
-  double ratio;  // longer over shorter neighbouring edge
-};
-
-bool VisibilityGraph::cannotBeTangent(const TangentCone& cone, int j) const {
+// The line from v to any point of the disc separates v's neighbours (it runs into the interior
+// angle of v's polygon, or its opposite) by more than `margin`, so tangentAt(v, .) fails for every
+// point of the disc, and both lines along v's edges pass the disc by more than the margin. The
+// margin (1 mm, plus a share for long lines and very unequal edges) is far wider than tangentAt's
+// relative tolerance and the rounding of points computed on the disc. As buildEdges' polygon skip
+// (the disc: a polygon's bounding circle) it leaves ~7% of the polygons to test, where every
+// vertex was tested before.
+bool VisibilityGraph::cannotBeTangentToDisc(int v, const Vec2& center, double radius) const {
+  const Vertex& x = vertices_[v];
+  if (x.owner < 0) return false;
   constexpr double margin = 1e-3;
-  const Vec2 c = polygons_[j].boundingCenter() - cone.position;
-  const double radius = polygons_[j].boundingRadius();
-  const double reach = radius + (margin + 1e-11 * (c.norm() + radius) * cone.ratio);
-  const double left_of_next = cross(cone.next_unit, c), left_of_prev = cross(cone.prev_unit, c);
+  const Vec2 c = center - x.position;
+  const double reach = radius + (margin + 1e-11 * (c.norm() + radius) * x.edge_ratio);
+  const double left_of_next = cross(x.unit_next, c), left_of_prev = cross(x.unit_prev, c);
   return (left_of_next > reach && -left_of_prev > reach) || (-left_of_next > reach && left_of_prev > reach);
 }
 
@@ -148,11 +142,11 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
   const Vertex& from = vertices_[v];
   std::vector<Edge> edges;
   if (!from.in_free_box) return edges;
-  const std::optional<TangentCone> cone = from.owner >= 0 ? std::optional<TangentCone>(from) : std::nullopt;
   for (int w = 0; w < first_home_; ++w) {
     const Vertex& to = vertices_[w];
     // Whole polygons first (same order of edges as testing every vertex).
-    if (cone && to.owner != from.owner && w == first_vertex_[to.owner] && cannotBeTangent(*cone, to.owner)) {
+    if (to.owner != from.owner && w == first_vertex_[to.owner] &&
+        cannotBeTangentToDisc(v, polygons_[to.owner].boundingCenter(), polygons_[to.owner].boundingRadius())) {
       w += polygons_[to.owner].size() - 1;
       continue;
     }

@@ -46,6 +46,9 @@ class VisibilityGraph {
     // Fixed for the tangent tests, which building an edge list makes for thousands of pairs.
     Vec2 to_prev{0, 0}, to_next{0, 0};  // neighbours minus position
     double edge_scale = 0;              // max(|to_prev|, |to_next|)
+    // The same as unit vectors, and the longer over the shorter (cannotBeTangentToDisc).
+    Vec2 unit_prev{0, 0}, unit_next{0, 0};
+    double edge_ratio = 0;
   };
   struct Edge {
     int to = 0;
@@ -92,14 +95,17 @@ class VisibilityGraph {
   void polygonsNear(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const;
   // The line from vertex v towards p supports v's polygon at v (always true for a home).
   bool tangentAt(int v, const Vec2& p) const;
+  // A sufficient test, with a margin far above rounding, that tangentAt(v, p) fails for every
+  // point p of the disc (centre, radius) and that neither line continuing one of v's own edges
+  // meets the disc: the disc lies inside v's interior angle or its opposite. Never true for a
+  // home. Cheap (two cross products), for skipping whole polygons or grasp bands at once.
+  bool cannotBeTangentToDisc(int v, const Vec2& center, double radius) const;
   // The bitangent edges leaving v (never towards a home) that enter neither end's own polygon;
   // whether one is free in S is a segmentFree test the search makes lazily.
   const std::vector<Edge>& edgesFrom(int v) const;
 
  private:
   std::vector<Edge> buildEdges(int v) const;
-  struct TangentCone;  // v's interior angle as unit edge normals (buildEdges' polygon skip)
-  bool cannotBeTangent(const TangentCone& cone, int j) const;
 
   Vec2 box_lo_, box_hi_;
   int object_count_ = 0;
