@@ -62,6 +62,16 @@ std::vector<std::vector<double>> allApproachLengths(const Instance& instance, co
   const std::lock_guard lock(callMutex);
   const Shared shared{graph, standing, targets, objects, trees, lengths};
   current.store(&shared, std::memory_order_release);
+  // Every tree settles nearly every usable vertex, and the first to settle one builds its edge
+  // list (VisibilityGraph::edgesFrom, most of a tree's cost): built here for all of them, in even
+  // slices over the cores, rather than by the trees, which are few (one per exit) and unequal.
+  tbb::parallel_for(tbb::blocked_range<int>(0, graph.vertexCount(), 64), [](const tbb::blocked_range<int>& range) {
+    const Shared& s = *current.load(std::memory_order_acquire);
+    for (int v = range.begin(); v != range.end(); ++v)
+      if (s.graph.usable(v, s.standing)) (void)s.graph.edgesFrom(v);
+    doneCount.fetch_add(1, std::memory_order_release);
+  });
+  (void)doneCount.load(std::memory_order_acquire);
   tbb::parallel_for(tbb::blocked_range<int>(0, exits, 1), [](const tbb::blocked_range<int>& range) {
     const Shared& s = *current.load(std::memory_order_acquire);
     for (int e = range.begin(); e != range.end(); ++e)
@@ -73,9 +83,12 @@ std::vector<std::vector<double>> allApproachLengths(const Instance& instance, co
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects.size()),
                     [](const tbb::blocked_range<std::size_t>& range) {
                       const Shared& s = *current.load(std::memory_order_acquire);
-                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        // One band per object, shared by its reads from every home.
+                        ApproachTree::Band band(s.graph, s.standing, s.targets[s.objects[i]]);
                         for (int e = 0; e < static_cast<int>(s.trees.size()); ++e)
-                          s.lengths[e][s.objects[i]] = s.trees[e]->length(s.targets[s.objects[i]]);
+                          s.lengths[e][s.objects[i]] = s.trees[e]->length(band);
+                      }
                       doneCount.fetch_add(1, std::memory_order_release);
                     });
   (void)doneCount.load(std::memory_order_acquire);

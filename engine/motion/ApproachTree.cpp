@@ -114,7 +114,44 @@ ApproachTree::ApproachTree(const VisibilityGraph& graph, const ObjectSet& standi
   }
 }
 
-double ApproachTree::length(const GraspTarget& target) const {
+ApproachTree::Band::Band(const VisibilityGraph& graph, const ObjectSet& standing, const GraspTarget& target)
+    : graph_(graph), standing_(standing), target_(target) {
+  // Every candidate segment ends in o's band, and most are cut near that end (by o itself or a
+  // neighbour), while the graph's test walks the R-tree along the whole segment (tens of metres
+  // from a far vertex). So the polygons standing near the band are tried first: one that the
+  // segment enters proves it not free, which is the graph's answer too; otherwise the graph's
+  // test decides. The answer is segmentFree's in every case.
+  const Vec2& c = target.rect().center();
+  const Vec2 around = Vec2::Constant(target.rect().halfDiagonal() + target.outer() + kNearBand);
+  graph.polygonsNear(c - around, c + around, near_);
+  std::erase_if(near_, [&](int j) { return !standing.test(j); });
+  // Nearest the band first (o itself, whose far side hides half its band, leads).
+  const auto centreDistance = [&](int j) { return (graph.polygon(j).boundingCenter() - c).squaredNorm(); };
+  std::sort(near_.begin(), near_.end(), [&](int a, int b) { return centreDistance(a) < centreDistance(b); });
+  memo_.reserve(1024);
+}
+
+double ApproachTree::Band::leastOffer(int u, double below) {
+  const auto found = memo_.find(u);
+  // A memo made with a bound at least `below` holds every candidate shorter than `below`.
+  if (found != memo_.end() && found->second.below >= below)
+    return found->second.least < below ? found->second.least : kUnreached;
+  const auto segmentFree = [&](const Vec2& a, const Vec2& b) {
+    for (int j : near_)
+      if (graph_.polygon(j).segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return false;
+    return graph_.segmentFree(a, b, standing_);
+  };
+  // The candidates' lengths from a vertex at distance 0: 0 + |p - u| is |p - u| exactly.
+  double least = below;
+  const auto offer = [&](double l, const Vec2&) { least = std::min(least, l); };
+  offerGraspCandidatesWith(graph_, target_, standing_, u, 0.0, least, segmentFree, offer);
+  if (least >= below) least = kUnreached;
+  memo_[u] = {least, below};
+  return least;
+}
+
+double ApproachTree::length(Band& band) const {
+  const GraspTarget& target = band.target_;
   double best = kUnreached;
   if (!home_usable_) return best;
   // A lower bound of every key D(u) + h(u) in a cell: h(u) >= |u - c| - R (c the rectangle's
@@ -133,24 +170,6 @@ double ApproachTree::length(const GraspTarget& target) const {
   // the cells opened so far by key; a vertex is taken when no unopened cell can hold a smaller key.
   std::make_heap(bounds.begin(), bounds.end(), std::greater<>{});
   std::vector<std::pair<double, int>> keyed;  // (key, vertex)
-  const auto offer = [&](double l, const Vec2&) { best = std::min(best, l); };
-  // Every candidate segment ends in o's band, and most are cut near that end (by o itself or a
-  // neighbour), while the graph's test walks the R-tree along the whole segment (tens of metres
-  // from a far vertex). So the polygons standing near the band are tried first: one that the
-  // segment enters proves it not free, which is the graph's answer too; otherwise the graph's
-  // test decides. The answer is segmentFree's in every case.
-  std::vector<int> near;
-  const Vec2 around = Vec2::Constant(reach + kNearBand);
-  graph_.polygonsNear(c - around, c + around, near);
-  std::erase_if(near, [&](int j) { return !standing_.test(j); });
-  // Nearest the band first (o itself, whose far side hides half its band, leads).
-  const auto centreDistance = [&](int j) { return (graph_.polygon(j).boundingCenter() - c).squaredNorm(); };
-  std::sort(near.begin(), near.end(), [&](int a, int b) { return centreDistance(a) < centreDistance(b); });
-  const auto segmentFree = [&](const Vec2& a, const Vec2& b) {
-    for (int j : near)
-      if (graph_.polygon(j).segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return false;
-    return graph_.segmentFree(a, b, standing_);
-  };
   while (true) {
     const double next_cell = bounds.empty() ? kUnreached : bounds.front().first;
     if (!keyed.empty() && keyed.front().first <= next_cell) {
@@ -163,7 +182,12 @@ double ApproachTree::length(const GraspTarget& target) const {
         best = std::min(best, du);
         continue;
       }
-      offerGraspCandidatesWith(graph_, target, standing_, u, du, best, segmentFree, offer);
+      // The A*'s offers from u are du + |p - u| for the candidates with du + |p - u| < best; the
+      // least of them is du + (the least |p - u|), rounding being monotone. Every such candidate
+      // has |p - u| below best - du widened far beyond a rounding, so the band's least over
+      // those is that least (or a longer one, which min() below leaves out as the A* does).
+      const double below = (best - du) + 1e-9 * (1 + best);
+      best = std::min(best, du + band.leastOffer(u, below));
       continue;
     }
     if (bounds.empty() || next_cell >= best) break;

@@ -26,6 +26,7 @@
 // costs; each length() then tests candidates only, with no edge pushed or tested (`mrcr inspect` of
 // n = 1000, 4 exits, 10 obstacles: 12 CPU s on a loaded machine, where 4000 A* took 62).
 #pragma once
+#include <unordered_map>
 #include <vector>
 
 #include "engine/motion/GraspTarget.hpp"
@@ -39,9 +40,35 @@ class ApproachTree {
   // vertex the paths start from (VisibilityGraph::homeVertex(exit)).
   ApproachTree(const VisibilityGraph& graph, const ObjectSet& standing, int home);
 
-  // searchApproach(graph, target, standing, home).length for an object standing in `standing`;
-  // infinity when it is unreachable. Const and thread-safe.
-  double length(const GraspTarget& target) const;
+  // What one object's reads share whatever the home (each tree of one graph and one standing
+  // set): the polygons standing near its band, and per vertex tested the least |p - u| over the
+  // candidates p it offers. A candidate's length is D(u) + |p - u| and rounding is monotone, so
+  // the least candidate of u from any home is D(u) plus that least, computed once for all homes
+  // (most vertices a read tests lie near o, and so are tested from every home). One object, one
+  // thread: not thread-safe.
+  class Band {
+   public:
+    Band(const VisibilityGraph& graph, const ObjectSet& standing, const GraspTarget& target);
+
+   private:
+    friend class ApproachTree;
+    // The least |p - u| over u's candidates with |p - u| < `below` (infinity if none): what u
+    // offers to a read that only takes candidates shorter than `below` from u.
+    double leastOffer(int u, double below);
+    struct Memo {
+      double least, below;  // least over u's candidates shorter than `below`
+    };
+    const VisibilityGraph& graph_;
+    const ObjectSet& standing_;
+    const GraspTarget& target_;
+    std::vector<int> near_;  // standing polygons near the band, nearest first
+    std::unordered_map<int, Memo> memo_;
+  };
+
+  // searchApproach(graph, target, standing, home).length for an object standing in `standing`
+  // (band: Band(graph, standing, target), the same graph and set as the tree's); infinity when it
+  // is unreachable. Const; thread-safe for distinct bands.
+  double length(Band& band) const;
 
  private:
   // Reachable vertices bucketed in square cells, each cell with its least distance, so that

@@ -3,6 +3,7 @@
 #include "engine/motion/VisibilityGraph.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/geometry/Inflation.hpp"
 
@@ -42,6 +43,7 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
   for (const Object& obstacle : instance.obstacles)
     polygons_.emplace_back(inflatedRectangle(obstacle, inflation_radius, arc_segments));
   index_ = std::make_unique<PolygonIndex>(polygons_, exhaustive);
+  for (const ConvexPolygon& polygon : polygons_) circles_.push_back({polygon.boundingCenter(), polygon.boundingRadius()});
   for (int o = 0; o < polygonCount(); ++o) {
     const int first = vertexCount(), k = polygons_[o].size();
     first_vertex_.push_back(first);
@@ -133,7 +135,8 @@ bool VisibilityGraph::cannotBeTangentToDisc(int v, const Vec2& center, double ra
   if (x.owner < 0) return false;
   constexpr double margin = 1e-3;
   const Vec2 c = center - x.position;
-  const double reach = radius + (margin + 1e-11 * (c.norm() + radius) * x.edge_ratio);
+  // |c|_1 >= |c|: a wider margin still (no square root; buildEdges makes this test n times per vertex).
+  const double reach = radius + (margin + 1e-11 * (std::abs(c.x()) + std::abs(c.y()) + radius) * x.edge_ratio);
   const double left_of_next = cross(x.unit_next, c), left_of_prev = cross(x.unit_prev, c);
   return (left_of_next > reach && -left_of_prev > reach) || (-left_of_next > reach && left_of_prev > reach);
 }
@@ -142,25 +145,30 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
   const Vertex& from = vertices_[v];
   std::vector<Edge> edges;
   if (!from.in_free_box) return edges;
-  for (int w = 0; w < first_home_; ++w) {
-    const Vertex& to = vertices_[w];
-    // Whole polygons first (same order of edges as testing every vertex).
-    if (to.owner != from.owner && w == first_vertex_[to.owner] &&
-        cannotBeTangentToDisc(v, polygons_[to.owner].boundingCenter(), polygons_[to.owner].boundingRadius())) {
-      w += polygons_[to.owner].size() - 1;
-      continue;
+  // Polygon by polygon, vertices in order: the edges come in increasing `to`, as when every
+  // vertex was visited. Whole polygons are skipped first on their bounding circles (kept apart
+  // from the polygons, so this loop over all of them stays in cache).
+  for (int j = 0; j < polygonCount(); ++j) {
+    if (j != from.owner && cannotBeTangentToDisc(v, circles_[j].center, circles_[j].radius)) continue;
+    const int end = first_vertex_[j] + polygons_[j].size();
+    for (int w = first_vertex_[j]; w < end; ++w) {
+      const Vertex& to = vertices_[w];
+      if (w == v || !to.in_free_box) continue;
+      // Two vertices of one polygon see each other only along an edge of it.
+      if (to.owner == from.owner && w != from.prev && w != from.next) continue;
+      const Vec2 out = to.position - from.position, back = from.position - to.position;
+      // First with 2 |out|_1 >= |out| in place of the length: a wider tolerance, so a pair it
+      // rejects tangentFor rejects too, and most pairs go without a square root.
+      const double wide = 2 * (std::abs(out.x()) + std::abs(out.y()));
+      if (!tangentFor(from, out, wide) || !tangentFor(to, back, wide)) continue;
+      const double length = out.norm();
+      if (!tangentFor(from, out, length) || !tangentFor(to, back, back.norm())) continue;
+      if (polygons_[to.owner].segmentEntersInterior(from.position, to.position, kTolerance) ||
+          (from.owner >= 0 && polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance)))
+        continue;
+      if (obstacleCuts(polygons_, object_count_, from.position, to.position)) continue;
+      edges.push_back({w, length});
     }
-    if (w == v || !to.in_free_box) continue;
-    // Two vertices of one polygon see each other only along an edge of it.
-    if (to.owner == from.owner && w != from.prev && w != from.next) continue;
-    const Vec2 out = to.position - from.position, back = from.position - to.position;
-    const double length = out.norm();
-    if (!tangentFor(from, out, length) || !tangentFor(to, back, back.norm())) continue;
-    if (polygons_[to.owner].segmentEntersInterior(from.position, to.position, kTolerance) ||
-        (from.owner >= 0 && polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance)))
-      continue;
-    if (obstacleCuts(polygons_, object_count_, from.position, to.position)) continue;
-    edges.push_back({w, length});
   }
   return edges;
 }

@@ -110,6 +110,11 @@ class VisibilityGraph {
   Vec2 box_lo_, box_hi_;
   int object_count_ = 0;
   std::vector<ConvexPolygon> polygons_;
+  struct Circle {
+    Vec2 center{0, 0};
+    double radius = 0;
+  };
+  std::vector<Circle> circles_;  // the polygons' bounding circles, compact for buildEdges' skip
   std::unique_ptr<PolygonIndex> index_;
   std::vector<Vertex> vertices_;
   std::vector<int> first_vertex_;  // per polygon: the index of its first vertex
