@@ -46,6 +46,26 @@ bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double t
   return true;
 }
 
+bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double tol, int first_edge) const {
+  if (distanceToSegment(center_, a, b) >= radius_) return false;
+  const Vec2 d = b - a;
+  double t_lo = 0, t_hi = 1;
+  const int n = size();
+  for (int k = 0, i = first_edge; k < n; ++k, i = i + 1 == n ? 0 : i + 1) {
+    const double slack = offsets_[i] - tol - normals_[i].dot(a);  // as segmentEntersInterior above
+    const double rate = normals_[i].dot(d);
+    if (rate > 0) {
+      t_hi = std::min(t_hi, slack / rate);
+    } else if (rate < 0) {
+      t_lo = std::max(t_lo, slack / rate);
+    } else if (slack <= 0) {
+      return false;
+    }
+    if (t_lo >= t_hi) return false;
+  }
+  return true;
+}
+
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = b - a;
   const double len2 = d.squaredNorm();

@@ -25,6 +25,11 @@ class ConvexPolygon {
   // Some point of the segment a-b (ends excluded) lies in the open interior shrunk by tol
   // (Cyrus-Beck clipping against the edge half-planes).
   bool segmentEntersInterior(const Vec2& a, const Vec2& b, double tol) const;
+  // The same answer, with the edges clipped against from `first_edge` on (cyclically): the
+  // clipping interval is a max and a min over the edges, so the order changes only how soon an
+  // empty interval is seen. From a segment's end at a vertex, its two edges first (edge i runs
+  // from vertex i to i + 1): a segment leaving or reaching the polygon there is told at once.
+  bool segmentEntersInterior(const Vec2& a, const Vec2& b, double tol, int first_edge) const;
 
  private:
   std::vector<Vec2> vertices_;

@@ -136,15 +136,37 @@ double ApproachTree::Band::leastOffer(int u, double below) {
   // A memo made with a bound at least `below` holds every candidate shorter than `below`.
   if (found != memo_.end() && found->second.below >= below)
     return found->second.least < below ? found->second.least : kUnreached;
+  // Every candidate p lies in the disc of radius R (half-diagonal plus outer offset) about the
+  // centre c, so every point of a segment u-p lies within R of the segment u-c: a near polygon
+  // whose bounding circle is farther from u-c than R plus its radius (and a micrometre, far
+  // above the rounding) fails segmentEntersInterior's own circle test for all of u's segments.
+  const Vec2& pu = graph_.vertex(u).position;
+  const Vec2& c = target_.rect().center();
+  const double reach = target_.rect().halfDiagonal() + target_.outer();
+  cut_.clear();
+  for (int j : near_) {
+    const ConvexPolygon& polygon = graph_.polygon(j);
+    if (distanceToSegment(polygon.boundingCenter(), pu, c) < reach + polygon.boundingRadius() + 1e-6) cut_.push_back(j);
+  }
   const auto segmentFree = [&](const Vec2& a, const Vec2& b) {
-    for (int j : near_)
+    for (int j : cut_)
       if (graph_.polygon(j).segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return false;
     return graph_.segmentFree(a, b, standing_);
+  };
+  // pointFree is asked of points on the outer curve, inside the box near_ was gathered from:
+  // every standing polygon that can strictly contain such a point (its bounding box holds it,
+  // as the graph's index requires) is in near_.
+  const auto pointFree = [&](const Vec2& p) {
+    if (!graph_.inFreeBox(p)) return false;
+    if ((p - c).cwiseAbs().maxCoeff() >= reach + 0.5 * kNearBand) return graph_.pointFree(p, standing_);
+    for (int j : near_)
+      if (graph_.polygon(j).containsStrictly(p, VisibilityGraph::kTolerance)) return false;
+    return true;
   };
   // The candidates' lengths from a vertex at distance 0: 0 + |p - u| is |p - u| exactly.
   double least = below;
   const auto offer = [&](double l, const Vec2&) { least = std::min(least, l); };
-  offerGraspCandidatesWith(graph_, target_, standing_, u, 0.0, least, segmentFree, offer);
+  offerGraspCandidatesWith(graph_, target_, standing_, u, 0.0, least, pointFree, segmentFree, offer);
   if (least >= below) least = kUnreached;
   memo_[u] = {least, below};
   return least;

@@ -62,6 +62,7 @@ class ApproachTree {
     const ObjectSet& standing_;
     const GraspTarget& target_;
     std::vector<int> near_;  // standing polygons near the band, nearest first
+    std::vector<int> cut_;   // those that may cut a segment from the vertex being tested
     std::unordered_map<int, Memo> memo_;
   };
 

@@ -13,15 +13,17 @@ namespace mrcr {
 // point of the outer curve, the hits of the rays continuing u's own edges, the fixed samples
 // (GraspTarget.hpp). `best` is read after each offer (a reference to the caller's current best
 // length): a candidate not shorter is neither tested nor offered. The cheap tests come first,
-// the segment test (the costly one) last. `segmentFree(a, b)` must answer
-// graph.segmentFree(a, b, present) (a caller may answer it faster, never otherwise).
-template <class SegmentFree, class Offer>
+// the segment test (the costly one) last. `pointFree(p)` and `segmentFree(a, b)` must answer
+// graph.pointFree(p, present) and graph.segmentFree(a, b, present) (a caller may answer them
+// faster, never otherwise); pointFree is asked only of points on the band's outer curve.
+template <class PointFree, class SegmentFree, class Offer>
 void offerGraspCandidatesWith(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int u,
-                              double du, const double& best, SegmentFree&& segmentFree, Offer&& offer) {
+                              double du, const double& best, PointFree&& pointFree, SegmentFree&& segmentFree,
+                              Offer&& offer) {
   const Vec2& pu = graph.vertex(u).position;
   const Vec2 closest = target.closestOuterPoint(pu);
   const double to_closest = (closest - pu).norm();
-  if (du + to_closest < best && graph.tangentAt(u, closest) && graph.pointFree(closest, present) &&
+  if (du + to_closest < best && graph.tangentAt(u, closest) && pointFree(closest) &&
       segmentFree(pu, closest))
     offer(du + to_closest, closest);
   if (graph.vertex(u).owner >= 0) {
@@ -31,7 +33,7 @@ void offerGraspCandidatesWith(const VisibilityGraph& graph, const GraspTarget& t
       const auto hit = target.rayHit(pu, pu - graph.vertex(side).position);
       if (!hit) continue;
       const double l = du + (*hit - pu).norm();
-      if (l < best && graph.pointFree(*hit, present) && segmentFree(pu, *hit)) offer(l, *hit);
+      if (l < best && pointFree(*hit) && segmentFree(pu, *hit)) offer(l, *hit);
     }
   }
   for (const GraspTarget::Sample& s : target.samples()) {
@@ -41,12 +43,12 @@ void offerGraspCandidatesWith(const VisibilityGraph& graph, const GraspTarget& t
   }
 }
 
-// The same with the graph's own segment test.
+// The same with the graph's own point and segment tests.
 template <class Offer>
 void offerGraspCandidates(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& present, int u,
                           double du, const double& best, Offer&& offer) {
   offerGraspCandidatesWith(
-      graph, target, present, u, du, best,
+      graph, target, present, u, du, best, [&](const Vec2& p) { return graph.pointFree(p, present); },
       [&](const Vec2& a, const Vec2& b) { return graph.segmentFree(a, b, present); }, offer);
 }
 

@@ -22,16 +22,6 @@ bool tangentFor(const VisibilityGraph::Vertex& x, const Vec2& d, double norm) {
   return !((side_prev > eps && side_next < -eps) || (side_prev < -eps && side_next > eps));
 }
 
-// Whether a static obstacle (polygons from `first_obstacle` on) cuts the segment a-b. Obstacles
-// stand in every present set (MODEL.md "Static obstacles"), so such an edge is never free: the
-// lazy test of every search would reject it, and dropping it when the edge list is built spares
-// those searches the push (a wall segment 30 m long hides thousands of edges).
-bool obstacleCuts(const std::vector<ConvexPolygon>& polygons, int first_obstacle, const Vec2& a, const Vec2& b) {
-  for (auto j = static_cast<std::size_t>(first_obstacle); j < polygons.size(); ++j)
-    if (polygons[j].segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return true;  // circle test first
-  return false;
-}
-
 }  // namespace
 
 VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments, bool exhaustive)
@@ -145,6 +135,29 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
   const Vertex& from = vertices_[v];
   std::vector<Edge> edges;
   if (!from.in_free_box) return edges;
+  // A static obstacle that cuts an edge drops it: obstacles stand in every present set (MODEL.md
+  // "Static obstacles"), so such an edge is never free, the lazy test of every search would
+  // reject it, and dropping it here spares those searches the push (a wall segment 30 m long
+  // hides thousands of edges). Every edge from v runs in a direction tangent at v, so an obstacle
+  // whose bounding circle lies in v's interior angle or its opposite (cannotBeTangentToDisc, by a
+  // margin far above tangentFor's tolerance) meets none of them; the others are tried per edge,
+  // after a box test that only rejects a segment more than a micrometre clear of the circle (so
+  // segmentEntersInterior's circle test would reject it too).
+  std::vector<int> obstacles;
+  for (int j = object_count_; j < polygonCount(); ++j)
+    if (!cannotBeTangentToDisc(v, circles_[j].center, circles_[j].radius)) obstacles.push_back(j);
+  const auto obstacleCuts = [&](const Vec2& a, const Vec2& b) {
+    const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    for (int j : obstacles) {
+      const Circle& circle = circles_[j];
+      const double r = circle.radius + 1e-6;
+      if (circle.center.x() + r < lo.x() || circle.center.x() - r > hi.x() || circle.center.y() + r < lo.y() ||
+          circle.center.y() - r > hi.y())
+        continue;
+      if (polygons_[j].segmentEntersInterior(a, b, kTolerance)) return true;
+    }
+    return false;
+  };
   // Polygon by polygon, vertices in order: the edges come in increasing `to`, as when every
   // vertex was visited. Whole polygons are skipped first on their bounding circles (kept apart
   // from the polygons, so this loop over all of them stays in cache).
@@ -163,10 +176,19 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
       if (!tangentFor(from, out, wide) || !tangentFor(to, back, wide)) continue;
       const double length = out.norm();
       if (!tangentFor(from, out, length) || !tangentFor(to, back, back.norm())) continue;
-      if (polygons_[to.owner].segmentEntersInterior(from.position, to.position, kTolerance) ||
-          (from.owner >= 0 && polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance)))
+      // Each end's own polygon from the edges at that end (ConvexPolygon.hpp): a bitangent
+      // segment is told free of it at its first or second edge.
+      const int k = polygons_[j].size();
+      if (polygons_[j].segmentEntersInterior(from.position, to.position, kTolerance,
+                                             (w - first_vertex_[j] + k - 1) % k))
         continue;
-      if (obstacleCuts(polygons_, object_count_, from.position, to.position)) continue;
+      if (from.owner >= 0) {
+        const int kf = polygons_[from.owner].size();
+        if (polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance,
+                                                        (v - first_vertex_[from.owner] + kf - 1) % kf))
+          continue;
+      }
+      if (obstacleCuts(from.position, to.position)) continue;
       edges.push_back({w, length});
     }
   }

@@ -38,17 +38,19 @@ class VisibilityGraph {
   static constexpr double kTolerance = 1e-9;
 
   struct Vertex {
+    // First what buildEdges reads of every vertex it visits (millions per graph): together,
+    // in one or two cache lines.
     Vec2 position{0, 0};
-    int owner = -1;            // polygon index (object, or obstacle from objectCount() on); -1 for a home
-    int prev = -1, next = -1;  // neighbouring vertices on the owner's polygon
-    bool in_free_box = false;
-    std::vector<int> covered_by;  // polygons that strictly contain this vertex (few)
     // Fixed for the tangent tests, which building an edge list makes for thousands of pairs.
     Vec2 to_prev{0, 0}, to_next{0, 0};  // neighbours minus position
     double edge_scale = 0;              // max(|to_prev|, |to_next|)
+    int owner = -1;                     // polygon index (object, or obstacle from objectCount() on); -1 for a home
+    bool in_free_box = false;
+    int prev = -1, next = -1;  // neighbouring vertices on the owner's polygon
     // The same as unit vectors, and the longer over the shorter (cannotBeTangentToDisc).
     Vec2 unit_prev{0, 0}, unit_next{0, 0};
     double edge_ratio = 0;
+    std::vector<int> covered_by;  // polygons that strictly contain this vertex (few)
   };
   struct Edge {
     int to = 0;
