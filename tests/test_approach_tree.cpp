@@ -62,6 +62,23 @@ TEST_CASE("all approach lengths at once equal the oracle's per object, every obj
   CHECK(unreachable > 10);  // the cluttered rooms wall objects in: both kinds of answer are compared
 }
 
+TEST_CASE("all approach lengths at once equal the oracle's on larger rooms, far exits and walled-in objects",
+          "[motion][approach-tree][parallel]") {
+  // Rooms where most vertices a read visits are far from the object (the skip of vertices whose
+  // interior angle holds the band's disc, ApproachTree.cpp) and where each object is read from
+  // four homes (the band's least offers shared by the reads), and cluttered rooms with obstacles
+  // and two exits where many objects are walled in.
+  if (test::smallSamples()) return;
+  const std::vector<Instance> rooms = {
+      test::generatedRoomWith(LayoutKind::Scattered, 200, 2, 4, 10, 28.3),
+      test::generatedRoomWith(LayoutKind::Cluttered, 100, 1, 2, 6, 14),
+      test::generatedRoomWith(LayoutKind::Cluttered, 80, 9, 4, 10, 12),
+  };
+  int unreachable = 0;
+  for (const Instance& in : rooms) unreachable += requireOracleLengths(in, ObjectSet::firstN(in.size()));
+  CHECK(unreachable > 20);
+}
+
 TEST_CASE("all approach lengths at once equal the oracle's on subsets, indexed or exhaustive",
           "[motion][approach-tree][parallel]") {
   const std::vector<Instance> rooms = {

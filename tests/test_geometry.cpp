@@ -54,6 +54,32 @@ TEST_CASE("convex polygon interior tests allow sliding and touching", "[geometry
   CHECK_FALSE(square.segmentEntersInterior({-1, 2}, {3, 2}, tol));
 }
 
+TEST_CASE("segment clipping gives one answer whichever edge it starts from", "[geometry]") {
+  // ConvexPolygon::segmentEntersInterior with a first edge (the visibility graph starts at the
+  // edges at a segment's end): the same answer as from edge 0, on chords, misses, grazes and
+  // segments from and to the polygon's own vertices.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coordinate(0.0, 6.0), side(0.1, 1.2), angle(-4.0, 4.0);
+  const double tol = 1e-9;
+  int entering = 0, total = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const ConvexPolygon polygon(
+        inflatedRectangle(test::makeObject(0, {3, 3}, side(rng), side(rng), angle(rng)), 0.3, 6));
+    std::vector<Vec2> ends = polygon.vertices();
+    for (int k = 0; k < 30; ++k) ends.emplace_back(coordinate(rng), coordinate(rng));
+    for (const Vec2& a : ends)
+      for (const Vec2& b : ends) {
+        const bool expected = polygon.segmentEntersInterior(a, b, tol);
+        for (int first = 0; first < polygon.size(); ++first)
+          REQUIRE(polygon.segmentEntersInterior(a, b, tol, first) == expected);
+        entering += expected;
+        ++total;
+      }
+  }
+  CHECK(entering > total / 10);  // both answers are compared
+  CHECK(entering < total * 9 / 10);
+}
+
 TEST_CASE("first entry into a rounded rectangle along a polyline", "[geometry]") {
   const Object o = test::makeObject(0, {5, 5}, 2.0, 1.0);  // x in [4, 6], y in [4.5, 5.5]
   const double r = 0.5;

@@ -53,7 +53,7 @@ ApproachTree::ApproachTree(const VisibilityGraph& graph, const ObjectSet& standi
   // usable() reads the vertex record (cache misses for every one of millions of edges).
   std::vector<char> closed(graph.vertexCount(), 0);
   for (int v = 0; v < graph.vertexCount(); ++v) closed[v] = !graph.usable(v, standing);
-  std::vector<int> order;  // settled vertices, nearest first
+  std::vector<int> order;                              // settled vertices, nearest first
   std::vector<int> first(graph.vertexCount() + 1, 0);  // vertex u's sorted edges: [first[u], end[u])
   std::vector<int> end(graph.vertexCount(), 0);
   std::vector<VisibilityGraph::Edge> sorted;

@@ -23,8 +23,7 @@ void offerGraspCandidatesWith(const VisibilityGraph& graph, const GraspTarget& t
   const Vec2& pu = graph.vertex(u).position;
   const Vec2 closest = target.closestOuterPoint(pu);
   const double to_closest = (closest - pu).norm();
-  if (du + to_closest < best && graph.tangentAt(u, closest) && pointFree(closest) &&
-      segmentFree(pu, closest))
+  if (du + to_closest < best && graph.tangentAt(u, closest) && pointFree(closest) && segmentFree(pu, closest))
     offer(du + to_closest, closest);
   if (graph.vertex(u).owner >= 0) {
     // The closest point may be hidden behind u's own polygon: then the best point u sees lies

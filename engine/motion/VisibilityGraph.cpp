@@ -33,7 +33,8 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
   for (const Object& obstacle : instance.obstacles)
     polygons_.emplace_back(inflatedRectangle(obstacle, inflation_radius, arc_segments));
   index_ = std::make_unique<PolygonIndex>(polygons_, exhaustive);
-  for (const ConvexPolygon& polygon : polygons_) circles_.push_back({polygon.boundingCenter(), polygon.boundingRadius()});
+  for (const ConvexPolygon& polygon : polygons_)
+    circles_.push_back({polygon.boundingCenter(), polygon.boundingRadius()});
   for (int o = 0; o < polygonCount(); ++o) {
     const int first = vertexCount(), k = polygons_[o].size();
     first_vertex_.push_back(first);
