@@ -3,7 +3,7 @@
 #include "engine/motion/VisibilityGraph.hpp"
 
 #include <algorithm>
-#include <optional>
+#include <cmath>
 
 #include "engine/geometry/Inflation.hpp"
 
@@ -22,16 +22,6 @@ bool tangentFor(const VisibilityGraph::Vertex& x, const Vec2& d, double norm) {
   return !((side_prev > eps && side_next < -eps) || (side_prev < -eps && side_next > eps));
 }
 
-// Whether a static obstacle (polygons from `first_obstacle` on) cuts the segment a-b. Obstacles
-// stand in every present set (MODEL.md "Static obstacles"), so such an edge is never free: the
-// lazy test of every search would reject it, and dropping it when the edge list is built spares
-// those searches the push (a wall segment 30 m long hides thousands of edges).
-bool obstacleCuts(const std::vector<ConvexPolygon>& polygons, int first_obstacle, const Vec2& a, const Vec2& b) {
-  for (auto j = static_cast<std::size_t>(first_obstacle); j < polygons.size(); ++j)
-    if (polygons[j].segmentEntersInterior(a, b, VisibilityGraph::kTolerance)) return true;  // circle test first
-  return false;
-}
-
 }  // namespace
 
 VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radius, int arc_segments, bool exhaustive)
@@ -43,6 +33,8 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
   for (const Object& obstacle : instance.obstacles)
     polygons_.emplace_back(inflatedRectangle(obstacle, inflation_radius, arc_segments));
   index_ = std::make_unique<PolygonIndex>(polygons_, exhaustive);
+  for (const ConvexPolygon& polygon : polygons_)
+    circles_.push_back({polygon.boundingCenter(), polygon.boundingRadius()});
   for (int o = 0; o < polygonCount(); ++o) {
     const int first = vertexCount(), k = polygons_[o].size();
     first_vertex_.push_back(first);
@@ -66,6 +58,9 @@ VisibilityGraph::VisibilityGraph(const Instance& instance, double inflation_radi
       v.to_prev = vertices_[v.prev].position - v.position;
       v.to_next = vertices_[v.next].position - v.position;
       v.edge_scale = std::max(v.to_prev.norm(), v.to_next.norm());
+      v.unit_prev = v.to_prev.normalized();
+      v.unit_next = v.to_next.normalized();
+      v.edge_ratio = v.edge_scale / std::min(v.to_prev.norm(), v.to_next.norm());
     }
     v.in_free_box = inFreeBox(v.position);
     v.covered_by = coveringObjects(v.position);
@@ -119,28 +114,21 @@ bool VisibilityGraph::tangentAt(int v, const Vec2& p) const {
   return tangentFor(x, d, d.norm());
 }
 
-// Whether no vertex of polygon j can be an edge end seen from polygon vertex v: the line from v
-// to any point of j's bounding circle separates v's neighbours (it runs into the interior angle
-// of v's polygon, or its opposite) by more than `margin`, so tangentAt(v, .) fails for every
-// vertex of j. The margin (1 mm, plus a share for long lines and very unequal edges) is wider
-// than tangentAt's relative tolerance, so the skip never drops an edge; it leaves ~7% of the
-// polygons to test, where every vertex was tested before.
-struct VisibilityGraph::TangentCone {
-  explicit TangentCone(const Vertex& x)
-      : position(x.position),
-        prev_unit(x.to_prev.normalized()),
-        next_unit(x.to_next.normalized()),
-        ratio(x.edge_scale / std::min(x.to_prev.norm(), x.to_next.norm())) {}
-  Vec2 position, prev_unit, next_unit;
-  double ratio;  // longer over shorter neighbouring edge
-};
-
-bool VisibilityGraph::cannotBeTangent(const TangentCone& cone, int j) const {
+// The line from v to any point of the disc separates v's neighbours (it runs into the interior
+// angle of v's polygon, or its opposite) by more than `margin`, so tangentAt(v, .) fails for every
+// point of the disc, and both lines along v's edges pass the disc by more than the margin. The
+// margin (1 mm, plus a share for long lines and very unequal edges) is far wider than tangentAt's
+// relative tolerance and the rounding of points computed on the disc. As buildEdges' polygon skip
+// (the disc: a polygon's bounding circle) it leaves ~7% of the polygons to test, where every
+// vertex was tested before.
+bool VisibilityGraph::cannotBeTangentToDisc(int v, const Vec2& center, double radius) const {
+  const Vertex& x = vertices_[v];
+  if (x.owner < 0) return false;
   constexpr double margin = 1e-3;
-  const Vec2 c = polygons_[j].boundingCenter() - cone.position;
-  const double radius = polygons_[j].boundingRadius();
-  const double reach = radius + (margin + 1e-11 * (c.norm() + radius) * cone.ratio);
-  const double left_of_next = cross(cone.next_unit, c), left_of_prev = cross(cone.prev_unit, c);
+  const Vec2 c = center - x.position;
+  // |c|_1 >= |c|: a wider margin still (no square root; buildEdges makes this test n times per vertex).
+  const double reach = radius + (margin + 1e-11 * (std::abs(c.x()) + std::abs(c.y()) + radius) * x.edge_ratio);
+  const double left_of_next = cross(x.unit_next, c), left_of_prev = cross(x.unit_prev, c);
   return (left_of_next > reach && -left_of_prev > reach) || (-left_of_next > reach && left_of_prev > reach);
 }
 
@@ -148,25 +136,62 @@ std::vector<VisibilityGraph::Edge> VisibilityGraph::buildEdges(int v) const {
   const Vertex& from = vertices_[v];
   std::vector<Edge> edges;
   if (!from.in_free_box) return edges;
-  const std::optional<TangentCone> cone = from.owner >= 0 ? std::optional<TangentCone>(from) : std::nullopt;
-  for (int w = 0; w < first_home_; ++w) {
-    const Vertex& to = vertices_[w];
-    // Whole polygons first (same order of edges as testing every vertex).
-    if (cone && to.owner != from.owner && w == first_vertex_[to.owner] && cannotBeTangent(*cone, to.owner)) {
-      w += polygons_[to.owner].size() - 1;
-      continue;
+  // A static obstacle that cuts an edge drops it: obstacles stand in every present set (MODEL.md
+  // "Static obstacles"), so such an edge is never free, the lazy test of every search would
+  // reject it, and dropping it here spares those searches the push (a wall segment 30 m long
+  // hides thousands of edges). Every edge from v runs in a direction tangent at v, so an obstacle
+  // whose bounding circle lies in v's interior angle or its opposite (cannotBeTangentToDisc, by a
+  // margin far above tangentFor's tolerance) meets none of them; the others are tried per edge,
+  // after a box test that only rejects a segment more than a micrometre clear of the circle (so
+  // segmentEntersInterior's circle test would reject it too).
+  std::vector<int> obstacles;
+  for (int j = object_count_; j < polygonCount(); ++j)
+    if (!cannotBeTangentToDisc(v, circles_[j].center, circles_[j].radius)) obstacles.push_back(j);
+  const auto obstacleCuts = [&](const Vec2& a, const Vec2& b) {
+    const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    for (int j : obstacles) {
+      const Circle& circle = circles_[j];
+      const double r = circle.radius + 1e-6;
+      if (circle.center.x() + r < lo.x() || circle.center.x() - r > hi.x() || circle.center.y() + r < lo.y() ||
+          circle.center.y() - r > hi.y())
+        continue;
+      if (polygons_[j].segmentEntersInterior(a, b, kTolerance)) return true;
     }
-    if (w == v || !to.in_free_box) continue;
-    // Two vertices of one polygon see each other only along an edge of it.
-    if (to.owner == from.owner && w != from.prev && w != from.next) continue;
-    const Vec2 out = to.position - from.position, back = from.position - to.position;
-    const double length = out.norm();
-    if (!tangentFor(from, out, length) || !tangentFor(to, back, back.norm())) continue;
-    if (polygons_[to.owner].segmentEntersInterior(from.position, to.position, kTolerance) ||
-        (from.owner >= 0 && polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance)))
-      continue;
-    if (obstacleCuts(polygons_, object_count_, from.position, to.position)) continue;
-    edges.push_back({w, length});
+    return false;
+  };
+  // Polygon by polygon, vertices in order: the edges come in increasing `to`, as when every
+  // vertex was visited. Whole polygons are skipped first on their bounding circles (kept apart
+  // from the polygons, so this loop over all of them stays in cache).
+  for (int j = 0; j < polygonCount(); ++j) {
+    if (j != from.owner && cannotBeTangentToDisc(v, circles_[j].center, circles_[j].radius)) continue;
+    const int end = first_vertex_[j] + polygons_[j].size();
+    for (int w = first_vertex_[j]; w < end; ++w) {
+      const Vertex& to = vertices_[w];
+      if (w == v || !to.in_free_box) continue;
+      // Two vertices of one polygon see each other only along an edge of it.
+      if (to.owner == from.owner && w != from.prev && w != from.next) continue;
+      const Vec2 out = to.position - from.position, back = from.position - to.position;
+      // First with 2 |out|_1 >= |out| in place of the length: a wider tolerance, so a pair it
+      // rejects tangentFor rejects too, and most pairs go without a square root.
+      const double wide = 2 * (std::abs(out.x()) + std::abs(out.y()));
+      if (!tangentFor(from, out, wide) || !tangentFor(to, back, wide)) continue;
+      const double length = out.norm();
+      if (!tangentFor(from, out, length) || !tangentFor(to, back, back.norm())) continue;
+      // Each end's own polygon from the edges at that end (ConvexPolygon.hpp): a bitangent
+      // segment is told free of it at its first or second edge.
+      const int k = polygons_[j].size();
+      if (polygons_[j].segmentEntersInterior(from.position, to.position, kTolerance,
+                                             (w - first_vertex_[j] + k - 1) % k))
+        continue;
+      if (from.owner >= 0) {
+        const int kf = polygons_[from.owner].size();
+        if (polygons_[from.owner].segmentEntersInterior(from.position, to.position, kTolerance,
+                                                        (v - first_vertex_[from.owner] + kf - 1) % kf))
+          continue;
+      }
+      if (obstacleCuts(from.position, to.position)) continue;
+      edges.push_back({w, length});
+    }
   }
   return edges;
 }
