@@ -276,6 +276,8 @@ if(BUILD_TESTING)
   if(NOT MRCR_SANITIZE)
     add_test(NAME browser:view COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/browser/test_view.py
              --mrcr $<TARGET_FILE:mrcr> --work ${PROJECT_BINARY_DIR}/browser-test)
-    set_tests_properties(browser:view PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+    # COST: ctest -j starts the costliest tests first; chromium's 40 s of mostly waiting then runs
+    # beside the other tests instead of alone after them (a clean clone has no cost data).
+    set_tests_properties(browser:view PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 COST 1000)
   endif()
 endif()
