@@ -15,9 +15,19 @@
 // starts from), and a trip's cost is not monotone in R (its return starts at the grasp point the
 // approach picked, which moves as R shrinks), so neither "remove a final-cost object at once"
 // nor "solve piles apart" is exact here. What makes n = 25 feasible instead:
-//  - a dense table over all 2^n E states (doubles), filled bottom-up in blocks of 2^12
-//    consecutive masks: a block only reads itself and the blocks with one high bit fewer, so
-//    blocks of the same high popcount run in parallel (TBB) and every read streams through memory;
+//  - only the states reachable from (all, 0) are evaluated: a forward pass, layer by layer from
+//    the full set down, marks (R \ {o}, b) for every trip from a marked (R, a), and the backward
+//    pass fills T bottom-up over the marked states alone. T(all, 0) reads only states reachable
+//    from it, so the value is the same; in clutter, where a buried object leaves only after the
+//    ones over it, few sets are reachable (cluttered-n20-s1-e2: 5% of the 2^20), and the table
+//    (2^n E doubles, 2^n exit bits, left untouched where nothing is reached) is written there
+//    only. Within a layer the sets are taken in ascending order, in parallel chunks (TBB);
+//  - an object that has been unreachable from an exit is asked, per set, of one shortest-path
+//    tree of that exit's home shared with the other such objects (MotionOracle::
+//    unreachableAmong) rather than of the cache: a buried object's answer is a search of home's
+//    whole component plus a certificate whose walls change with nearly every set, so the cache
+//    kept thousands of certificates per object and every miss walked them (78% of the time in
+//    cluttered-n20-s1-e2). The forward pass keeps what the tree found per state for the backward one;
 //  - the cost of removing o from R depends only on R & care (the care masks of its approach and
 //    returns, CareMask.hpp), so per (o, a) the costs to every b sit in a table indexed by R
 //    restricted to `keys`, the union of the care masks seen so far: nearly every one of the
@@ -29,10 +39,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <new>
@@ -55,7 +67,7 @@ namespace {
 
 using Mask = std::uint64_t;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kBlockBits = 12;     // masks per block: 4096 (32 KiB of one exit's values)
+constexpr std::size_t kChunk = 1024;  // sets per parallel task
 constexpr int kMaxKeyBits = 20;    // a cost table of 2^20 E doubles per (object, exit) at most
 constexpr int kMaxExitsInDp = 16;  // per-state scratch arrays
 
@@ -112,38 +124,41 @@ class SeveralExitDp {
     fixed_ = in.robot.pick_time + in.robot.drop_time;
     speed_ = in.robot.max_speed;
     for (auto& t : tables_) t.rebuild(0, exits_);
+    for (std::size_t i = 0; i < tables_.size(); ++i) buried_.emplace_back(false);
   }
 
-  // Fills the whole table; returns T(all, 0).
+  // Marks the states reachable from (all, 0), then fills their values; returns T(all, 0).
   double solve() {
-    const std::size_t states = (std::size_t{1} << n_) * exits_;
-    if (!term_.memoryAllows(states * sizeof(double) + tableBytes())) throw ExitDpStop{T1Status::OutOfMemory};
+    const std::size_t sets = std::size_t{1} << n_;
+    const std::size_t states = sets * exits_;
+    if (!term_.memoryAllows(states * sizeof(double) + sets * sizeof(std::uint16_t) + tableBytes()))
+      throw ExitDpStop{T1Status::OutOfMemory};
+    // Neither array is initialised: only reached sets are written or read, so in clutter most
+    // pages are never touched.
     value_.reset(new double[states]);
-    const int blockBits = std::min(n_, kBlockBits);
-    const int highBits = n_ - blockBits;
-    std::vector<std::vector<Mask>> layers(highBits + 1);
-    for (Mask j = 0; j < (Mask{1} << highBits); ++j) layers[std::popcount(j)].push_back(j);
-    std::atomic<bool> stopped{false};
-    for (const auto& layer : layers) {
-      if (term_.expired()) throw ExitDpStop{T1Status::Timeout};
-      TsanHandOff handOff;
-      handOff.publish();
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer.size(), 1),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          const TsanHandOff::Body body(handOff);
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            if (stopped.load(std::memory_order_relaxed) || term_.expired()) {
-                              stopped.store(true, std::memory_order_relaxed);
-                              return;
-                            }
-                            computeBlock(layer[i] << blockBits, Mask{1} << blockBits);
-                          }
-                        });
-      handOff.join();
-      if (stopped) throw ExitDpStop{T1Status::Timeout};
+    reached_.reset(new std::atomic<std::uint16_t>[sets]);
+    for (std::size_t r = 0; r < sets; ++r) reached_[r].store(0, std::memory_order_relaxed);
+    layers_.assign(n_ + 1, {});
+    unreachable_.assign(n_ + 1, {});
+    const Mask all = sets - 1;
+    reached_[all].store(1, std::memory_order_relaxed);
+    layers_[n_].push_back(static_cast<std::uint32_t>(all));
+    for (int p = n_; p > 0; --p) {
+      if (anyBuried()) unreachable_[p].assign(layers_[p].size() * exits_, 0);
+      forEachChunk(p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>& found) {
+        markSuccessors(p, i, r, found);
+      });
+      std::vector<std::uint32_t> next;
+      for (auto& part : found_) next.insert(next.end(), part.begin(), part.end());
+      std::sort(next.begin(), next.end());
+      layers_[p - 1] = std::move(next);
       widenKeys();
     }
-    return value_[((Mask{1} << n_) - 1) * exits_];
+    for (int p = 0; p <= n_; ++p) {
+      forEachChunk(p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>&) { computeState(p, i, r); });
+      widenKeys();
+    }
+    return value_[all * exits_];
   }
 
   // An optimal order and its exits, by finding at each state the choice that gives its value.
@@ -152,12 +167,15 @@ class SeveralExitDp {
     int a = 0;
     std::array<double, kMaxExitsInDp> c{};
     while (r) {
+      const int p = std::popcount(r);
+      const auto at = std::lower_bound(layers_[p].begin(), layers_[p].end(), static_cast<std::uint32_t>(r));
+      const auto i = static_cast<std::size_t>(at - layers_[p].begin());
       const double target = value_[r * exits_ + a];
       bool found = false;
       for (Mask bits = r; bits && !found; bits &= bits - 1) {
         const int o = std::countr_zero(bits);
         const double* below = &value_[(r & ~(Mask{1} << o)) * exits_];
-        tripCosts(o, a, r, c.data());
+        tripCosts(o, a, r, c.data(), unreachableAt(p, i, a));
         for (int b = 0; b < exits_ && !found; ++b)
           if (c[b] + below[b] == target) {
             s.order.push_back(o);
@@ -171,7 +189,13 @@ class SeveralExitDp {
     }
   }
 
-  std::uint64_t states() const { return (std::uint64_t{1} << n_) * exits_; }
+  // The reached states (R, a): the ones whose value was computed.
+  std::uint64_t states() const {
+    std::uint64_t count = 0;
+    for (const auto& layer : layers_)
+      for (const std::uint32_t r : layer) count += std::popcount(unsigned{reached_[r].load(std::memory_order_relaxed)});
+    return count;
+  }
 
  private:
   std::size_t tableBytes() const {
@@ -180,30 +204,115 @@ class SeveralExitDp {
     return b;
   }
 
-  void computeBlock(Mask first, Mask count) {
+  // Runs `work` on every set of layers_[p], in parallel chunks of kChunk sets; each chunk's
+  // finds go to found_[chunk]. The body captures only `this` and a copy of `work` (TBB copies
+  // bodies; see engine/motion/AllApproachLengths.cpp), and the hand-off orders what the chunks
+  // write before what the caller reads.
+  template <class Work>
+  void forEachChunk(int p, Work work) {
+    const std::size_t size = layers_[p].size();
+    const std::size_t chunks = (size + kChunk - 1) / kChunk;
+    found_.assign(chunks, {});
+    stopped_.store(false, std::memory_order_relaxed);
+    handOff_.publish();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+                      [this, p, size, work](const tbb::blocked_range<std::size_t>& range) {
+                        const TsanHandOff::Body body(handOff_);
+                        for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk) {
+                          if (stopped_.load(std::memory_order_relaxed) || term_.expired()) {
+                            stopped_.store(true, std::memory_order_relaxed);
+                            return;
+                          }
+                          const std::size_t end = std::min(size, (chunk + 1) * kChunk);
+                          for (std::size_t i = chunk * kChunk; i != end; ++i) work(i, layers_[p][i], found_[chunk]);
+                        }
+                      });
+    handOff_.join();
+    if (stopped_.load(std::memory_order_relaxed)) throw ExitDpStop{T1Status::Timeout};
+  }
+
+  // Forward pass: every (r \ {o}, b) a trip from a reached (r, a) leads to is reached; the sets
+  // reached first here go to `found`.
+  void markSuccessors(int p, std::size_t i, Mask r, std::vector<std::uint32_t>& found) {
     std::array<double, kMaxExitsInDp> c{};
-    std::array<double, kMaxExitsInDp> best{};
-    for (Mask r = first; r != first + count; ++r) {
-      double* out = &value_[r * exits_];
-      if (r == 0) {
-        std::fill(out, out + exits_, 0.0);
-        continue;
-      }
-      std::fill(best.begin(), best.begin() + exits_, kInf);
-      for (Mask bits = r; bits; bits &= bits - 1) {
-        const int o = std::countr_zero(bits);
-        const double* below = &value_[(r & ~(Mask{1} << o)) * exits_];
-        for (int a = 0; a < exits_; ++a) {
-          tripCosts(o, a, r, c.data());
-          for (int b = 0; b < exits_; ++b) best[a] = std::min(best[a], c[b] + below[b]);
+    const unsigned from = reached_[r].load(std::memory_order_relaxed);
+    if (!unreachable_[p].empty()) {
+      for (int a = 0; a < exits_; ++a) {
+        if (!(from >> a & 1)) continue;
+        Mask ask = 0;  // the table cannot answer them, and they have been unreachable before
+        for (Mask bits = r; bits; bits &= bits - 1) {
+          const int o = std::countr_zero(bits);
+          if (buried_[std::size_t(o) * exits_ + a].load(std::memory_order_relaxed) && !tabledAt(o, a, r))
+            ask |= Mask{1} << o;
         }
+        if (ask)
+          unreachable_[p][i * exits_ + a] = static_cast<std::uint32_t>(
+              motion_.oracle().unreachableAmong(ObjectSet::fromMask(r), ObjectSet::fromMask(ask), a).low64());
       }
-      std::copy(best.begin(), best.begin() + exits_, out);
+    }
+    for (Mask bits = r; bits; bits &= bits - 1) {
+      const int o = std::countr_zero(bits);
+      unsigned to = 0;
+      for (int a = 0; a < exits_; ++a) {
+        if (!(from >> a & 1)) continue;
+        tripCosts(o, a, r, c.data(), unreachableAt(p, i, a));
+        for (int b = 0; b < exits_; ++b)
+          if (c[b] < kInf) to |= 1U << b;
+      }
+      if (to == 0) continue;
+      const Mask rest = r & ~(Mask{1} << o);
+      if (reached_[rest].fetch_or(static_cast<std::uint16_t>(to), std::memory_order_relaxed) == 0)
+        found.push_back(static_cast<std::uint32_t>(rest));
     }
   }
 
-  // c(o, r, a, b) for every b into out (+inf where o or b cannot be reached).
-  void tripCosts(int o, int a, Mask r, double* out) {
+  // Backward pass: T(r, a) for every reached exit a of r, from the reached states below.
+  void computeState(int p, std::size_t i, Mask r) {
+    std::array<double, kMaxExitsInDp> c{};
+    std::array<double, kMaxExitsInDp> best{};
+    double* out = &value_[r * exits_];
+    const unsigned at = reached_[r].load(std::memory_order_relaxed);
+    if (r == 0) {
+      std::fill(out, out + exits_, 0.0);
+      return;
+    }
+    std::fill(best.begin(), best.begin() + exits_, kInf);
+    for (Mask bits = r; bits; bits &= bits - 1) {
+      const int o = std::countr_zero(bits);
+      const Mask rest = r & ~(Mask{1} << o);
+      const double* below = &value_[rest * exits_];
+      const unsigned there = reached_[rest].load(std::memory_order_relaxed);
+      for (int a = 0; a < exits_; ++a) {
+        if (!(at >> a & 1)) continue;
+        tripCosts(o, a, r, c.data(), unreachableAt(p, i, a));
+        for (int b = 0; b < exits_; ++b)
+          if (c[b] < kInf && (there >> b & 1)) best[a] = std::min(best[a], c[b] + below[b]);
+      }
+    }
+    std::copy(best.begin(), best.begin() + exits_, out);
+  }
+
+  bool anyBuried() const {
+    for (const auto& b : buried_)
+      if (b.load(std::memory_order_relaxed)) return true;
+    return false;
+  }
+
+  // Whether o's table holds c(o, r, a, .).
+  bool tabledAt(int o, int a, Mask r) const {
+    const TripCostTable& t = tables_[std::size_t(o) * exits_ + a];
+    return t.tabled && !std::isnan(t.cost[t.index(r) * exits_].load(std::memory_order_acquire));
+  }
+
+  // The objects the forward pass found unreachable from exit a in the i-th set of layer p.
+  Mask unreachableAt(int p, std::size_t i, int a) const {
+    return unreachable_[p].empty() ? 0 : unreachable_[p][i * exits_ + a];
+  }
+
+  // c(o, r, a, b) for every b into out (+inf where o or b cannot be reached); `unreachable`:
+  // objects known unreachable from a in r (MotionOracle::unreachableAmong), answered without
+  // the cache (and not tabled: such an answer has no care mask).
+  void tripCosts(int o, int a, Mask r, double* out, Mask unreachable) {
     TripCostTable& t = tables_[std::size_t(o) * exits_ + a];
     std::size_t at = 0;
     if (t.tabled) {
@@ -212,6 +321,10 @@ class SeveralExitDp {
         for (int b = exits_ - 1; b >= 0; --b) out[b] = t.cost[at + b].load(std::memory_order_relaxed);
         return;
       }
+    }
+    if (unreachable >> o & 1) {
+      std::fill(out, out + exits_, kInf);
+      return;
     }
     const Mask care = askCache(o, a, r, out);
     if (!t.tabled) return;
@@ -228,6 +341,7 @@ class SeveralExitDp {
     const MotionResult& approach = motion_.query(o, ObjectSet::fromMask(r), a);
     Mask care = approach.care.low64();
     if (!approach.reachable) {
+      buried_[std::size_t(o) * exits_ + a].store(true, std::memory_order_relaxed);
       std::fill(out, out + exits_, kInf);
       return care;
     }
@@ -262,8 +376,19 @@ class SeveralExitDp {
   const Termination& term_;
   int n_, exits_;
   double fixed_ = 0, speed_ = 1;
-  std::vector<TripCostTable> tables_;  // slot o * E + a
-  std::unique_ptr<double[]> value_;    // T(R, a) at R * E + a
+  std::vector<TripCostTable> tables_;                     // slot o * E + a
+  std::unique_ptr<double[]> value_;                       // T(R, a) at R * E + a; only reached ones written
+  std::unique_ptr<std::atomic<std::uint16_t>[]> reached_;  // per R: bit a when (R, a) is reached
+  std::vector<std::vector<std::uint32_t>> layers_;        // layers_[p]: the reached sets of p objects, ascending
+  std::vector<std::vector<std::uint32_t>> found_;         // per chunk of the current layer
+  // Per layer, parallel to layers_: per set and exit the objects the forward pass found
+  // unreachable with one shortest-path tree (empty while no object has been unreachable).
+  std::vector<std::vector<std::uint32_t>> unreachable_;
+  // Per (o, a): o has been unreachable from a in some set; only such objects are asked of a
+  // tree, so a scattered room builds none. Which ones are set changes only the work.
+  std::deque<std::atomic<bool>> buried_;
+  std::atomic<bool> stopped_{false};
+  TsanHandOff handOff_;
 };
 
 }  // namespace

@@ -95,3 +95,34 @@ TEST_CASE("all approach lengths at once: a pocket, and a home under an object", 
   test::addBox(covered, home.x(), home.y() + 0.2, 0.8, 0.4);
   CHECK(requireOracleLengths(covered, ObjectSet::firstN(covered.size())) == covered.size());
 }
+
+TEST_CASE("unreachableAmong names exactly the objects the oracle finds unreachable", "[motion][approach-tree]") {
+  // MotionOracle::unreachableAmong reads one tree per call, as the several-exit T1 asks it for
+  // the objects of one set; on random subsets of walled-in rooms, from every exit.
+  const std::vector<Instance> rooms = {
+      test::generatedRoomWith(LayoutKind::Cluttered, 20, 1, 2, 0),
+      test::generatedRoomWith(LayoutKind::Cluttered, 25, 2, 2, 2),
+      test::generatedRoomWith(LayoutKind::Pile, 20, 3, 3, 0),
+  };
+  std::mt19937_64 rng(9);
+  int unreachable = 0;
+  for (const Instance& in : rooms) {
+    const MotionOracle oracle(in);
+    for (double keep : {1.0, 0.8, 0.6}) {
+      std::bernoulli_distribution coin(keep);
+      ObjectSet present;
+      for (int i = 0; i < in.size(); ++i)
+        if (coin(rng)) present.set(i);
+      for (int e = 0; e < in.exitCount(); ++e) {
+        const ObjectSet found = oracle.unreachableAmong(present, present, e);
+        present.forEach([&](int o) {
+          INFO(in.name << " object " << o << " exit " << e << " of " << present.count() << " present");
+          CHECK(found.test(o) == !oracle.compute(o, present, e).reachable);
+          unreachable += found.test(o);
+        });
+        CHECK((found - present).count() == 0);
+      }
+    }
+  }
+  CHECK(unreachable > 10);  // both kinds of answer are compared
+}

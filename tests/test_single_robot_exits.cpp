@@ -120,7 +120,9 @@ TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use
     threads.threads = 2;
     const T1Outcome out = solveSingleRobot(cache, Termination(threads));
     REQUIRE(out.solution);
-    CHECK(out.solution->states == (std::uint64_t{1} << 14) * 2);
+    // Only the states reachable from (all, exit 0) are evaluated: at most every one.
+    CHECK(out.solution->states > 0);
+    CHECK(out.solution->states <= (std::uint64_t{1} << 14) * 2);
     std::unordered_map<std::uint64_t, double> memo;
     CHECK(out.solution->t1 == Approx(memoisedExitsT1(cache, (std::uint64_t{1} << 14) - 1, 0, memo)).epsilon(1e-12));
     checkSolutionAchievesT1(cache, *out.solution);

@@ -10,6 +10,10 @@
 //  - reachable answers, in "levels": one per distinct care mask (the ellipse masks take at most
 //    n + 1 values per object), each a concurrent map (S & care) -> answer.
 // Two threads may compute the same miss at once; both answers are equal, the first one kept.
+// A lookup probes the levels before it walks the certificates: a reachable and an unreachable
+// answer can never both hold for one set, so the order changes no answer, and the levels are a
+// few hash probes where the certificates of a cluttered room are thousands (a several-exit DP
+// over subsets spent most of its time walking them for objects that were reachable).
 // In front of both, each thread keeps a direct-mapped memo of exact queries (o, S) -> answer: a
 // search asks the same (o, S) again and again (every state with the same unassigned set asks it
 // for each object), and walking the certificate list and one hash probe per level for each of
@@ -201,16 +205,16 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
     if (found == impl_->returns.end()) found = impl_->returns.emplace(key, std::make_unique<ObjectLevels>()).first;
   }
   ObjectLevels& levels = *found->second;
-  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
-    impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
-    return b->answer;
-  }
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto hit = l->answers.find(present & l->care);
     if (hit != l->answers.end()) {
       impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
       return hit->second;
     }
+  }
+  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+    impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    return b->answer;
   }
   const auto start = std::chrono::steady_clock::now();
   MotionResult computed = oracle_.computeReturn(o, approach.grasp, present, exit);
@@ -229,16 +233,16 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
 const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, int o, const ObjectSet& present,
                                                   int exit) {
   ObjectLevels& levels = per_object[std::size_t(o) * exits + exit];
-  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
-    hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
-    return b->answer;
-  }
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto found = l->answers.find(present & l->care);
     if (found != l->answers.end()) {
       hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
       return found->second;
     }
+  }
+  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+    hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    return b->answer;
   }
   const auto start = std::chrono::steady_clock::now();
   MotionResult computed = oracle.compute(o, present, exit);

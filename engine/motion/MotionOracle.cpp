@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "engine/motion/ApproachSearch.hpp"
+#include "engine/motion/ApproachTree.hpp"
 #include "engine/motion/CareMask.hpp"
 #include "engine/motion/GraspTarget.hpp"
 #include "engine/motion/ReachabilityProof.hpp"
@@ -91,6 +92,15 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
         unreachableCertificate(impl_->graph, after, back.settled, o, impl_->graph.homeVertex(exit)) & impl_->objects;
   }
   return result;
+}
+
+ObjectSet MotionOracle::unreachableAmong(const ObjectSet& present, const ObjectSet& among, int exit) const {
+  const ApproachTree tree(impl_->graph, present | impl_->obstacles, impl_->graph.homeVertex(exit));
+  ObjectSet out;
+  among.forEach([&](int o) {
+    if (std::isinf(tree.length(impl_->targets[o]))) out.set(o);
+  });
+  return out;
 }
 
 ObjectSet MotionOracle::provablyReachable(const ObjectSet& present, int exit) const {

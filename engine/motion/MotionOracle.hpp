@@ -51,6 +51,13 @@ class MotionOracle {
   // (CareMask.hpp, pathCare), objects only.
   MotionResult computeReturn(int o, const Vec2& grasp, const ObjectSet& present, int exit) const;
 
+  // The objects of `among` (all of them in `present`) for which compute(o, present, exit) is
+  // unreachable, from one shortest-path tree of the home shared by all of them (ApproachTree.hpp:
+  // it finds an object unreachable exactly when the A* exhausts home's component without a grasp
+  // point). For callers that ask many objects of one set, where each unreachable answer of
+  // compute() is a search of the whole component (and the cache adds a certificate).
+  ObjectSet unreachableAmong(const ObjectSet& present, const ObjectSet& among, int exit) const;
+
   // Objects of `present` proven reachable from the home of `exit` given `present`, all at once
   // (ReachabilityProof.hpp): each has compute(o, present, exit).reachable; one left out may be
   // reachable too (ask compute()). For feasibility checks, which need no distances.
