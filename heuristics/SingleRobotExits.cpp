@@ -68,6 +68,11 @@ namespace {
 using Mask = std::uint64_t;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kChunk = 1024;  // sets per parallel task
+constexpr int kBlockBits = 12;        // the dense fill's masks per block: 4096 (32 KiB of one exit's values)
+// After kDenseCheckDepth objects are gone, a forward pass that has reached kDenseShare of the
+// sets or more goes over to the dense fill (solveDense).
+constexpr int kDenseCheckDepth = 4;
+constexpr double kDenseShare = 0.9;
 constexpr int kMaxKeyBits = 20;    // a cost table of 2^20 E doubles per (object, exit) at most
 constexpr int kMaxExitsInDp = 16;  // per-state scratch arrays
 
@@ -153,12 +158,78 @@ class SeveralExitDp {
       std::sort(next.begin(), next.end());
       layers_[p - 1] = std::move(next);
       widenKeys();
+      if (p - 1 == n_ - kDenseCheckDepth && n_ >= 2 * kDenseCheckDepth &&
+          double(layers_[p - 1].size()) >= kDenseShare * binomial(n_, p - 1))
+        return solveDense();
     }
     for (int p = 0; p <= n_; ++p) {
       forEachChunk(p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>&) { computeState(p, i, r); });
       widenKeys();
     }
     return value_[all * exits_];
+  }
+
+  // The fill of every state, bottom-up in blocks of 2^kBlockBits consecutive masks: a block
+  // reads only itself and the blocks with one high bit fewer, so the blocks of one high
+  // popcount run in parallel and every read streams through memory. Where nearly every set is
+  // reached (a scattered room) this beats the marked fill's scattered reads.
+  double solveDense() {
+    dense_ = true;
+    layers_.assign(n_ + 1, {});
+    unreachable_.assign(n_ + 1, {});
+    reached_.reset();
+    const int blockBits = std::min(n_, kBlockBits);
+    const int highBits = n_ - blockBits;
+    std::vector<std::vector<Mask>> blocks(highBits + 1);
+    for (Mask j = 0; j < (Mask{1} << highBits); ++j) blocks[std::popcount(j)].push_back(j);
+    for (const auto& layer : blocks) {
+      stopped_.store(false, std::memory_order_relaxed);
+      handOff_.publish();
+      const std::vector<Mask>* list = &layer;
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer.size(), 1),
+                        [this, list, blockBits](const tbb::blocked_range<std::size_t>& range) {
+                          const TsanHandOff::Body body(handOff_);
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                            if (stopped_.load(std::memory_order_relaxed) || term_.expired()) {
+                              stopped_.store(true, std::memory_order_relaxed);
+                              return;
+                            }
+                            computeBlock((*list)[i] << blockBits, Mask{1} << blockBits);
+                          }
+                        });
+      handOff_.join();
+      if (stopped_.load(std::memory_order_relaxed)) throw ExitDpStop{T1Status::Timeout};
+      widenKeys();
+    }
+    return value_[((Mask{1} << n_) - 1) * exits_];
+  }
+
+  void computeBlock(Mask first, Mask count) {
+    std::array<double, kMaxExitsInDp> c{};
+    std::array<double, kMaxExitsInDp> best{};
+    for (Mask r = first; r != first + count; ++r) {
+      double* out = &value_[r * exits_];
+      if (r == 0) {
+        std::fill(out, out + exits_, 0.0);
+        continue;
+      }
+      std::fill(best.begin(), best.begin() + exits_, kInf);
+      for (Mask bits = r; bits; bits &= bits - 1) {
+        const int o = std::countr_zero(bits);
+        const double* below = &value_[(r & ~(Mask{1} << o)) * exits_];
+        for (int a = 0; a < exits_; ++a) {
+          tripCosts(o, a, r, c.data(), 0);
+          for (int b = 0; b < exits_; ++b) best[a] = std::min(best[a], c[b] + below[b]);
+        }
+      }
+      std::copy(best.begin(), best.begin() + exits_, out);
+    }
+  }
+
+  static double binomial(int n, int k) {
+    double b = 1;
+    for (int i = 1; i <= k; ++i) b = b * (n - k + i) / i;
+    return b;
   }
 
   // An optimal order and its exits, by finding at each state the choice that gives its value.
@@ -191,6 +262,7 @@ class SeveralExitDp {
 
   // The reached states (R, a): the ones whose value was computed.
   std::uint64_t states() const {
+    if (dense_) return (std::uint64_t{1} << n_) * exits_;
     std::uint64_t count = 0;
     for (const auto& layer : layers_)
       for (const std::uint32_t r : layer) count += std::popcount(unsigned{reached_[r].load(std::memory_order_relaxed)});
@@ -306,7 +378,7 @@ class SeveralExitDp {
 
   // The objects the forward pass found unreachable from exit a in the i-th set of layer p.
   Mask unreachableAt(int p, std::size_t i, int a) const {
-    return unreachable_[p].empty() ? 0 : unreachable_[p][i * exits_ + a];
+    return dense_ || unreachable_[p].empty() ? 0 : unreachable_[p][i * exits_ + a];
   }
 
   // c(o, r, a, b) for every b into out (+inf where o or b cannot be reached); `unreachable`:
@@ -387,6 +459,7 @@ class SeveralExitDp {
   // Per (o, a): o has been unreachable from a in some set; only such objects are asked of a
   // tree, so a scattered room builds none. Which ones are set changes only the work.
   std::deque<std::atomic<bool>> buried_;
+  bool dense_ = false;  // solveDense: every state filled, nothing marked
   std::atomic<bool> stopped_{false};
   TsanHandOff handOff_;
 };
