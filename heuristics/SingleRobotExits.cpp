@@ -22,12 +22,12 @@
 //    ones over it, few sets are reachable (cluttered-n20-s1-e2: 5% of the 2^20), and the table
 //    (2^n E doubles, 2^n exit bits, left untouched where nothing is reached) is written there
 //    only. Within a layer the sets are taken in ascending order, in parallel chunks (TBB);
-//  - an object that has been unreachable from an exit is asked, per set, of one shortest-path
-//    tree of that exit's home shared with the other such objects (MotionOracle::
-//    unreachableAmong) rather than of the cache: a buried object's answer is a search of home's
+//  - an object that has been unreachable from an exit is asked, per set, of one breadth-first
+//    component of the homes shared with the other such objects and with the exits it joins
+//    (MotionOracle::unreachableAmong, HomeComponent.hpp) rather than of the cache: a buried object's answer is a search of home's
 //    whole component plus a certificate whose walls change with nearly every set, so the cache
 //    kept thousands of certificates per object and every miss walked them (78% of the time in
-//    cluttered-n20-s1-e2). The forward pass keeps what the tree found per state for the backward one;
+//    cluttered-n20-s1-e2). The forward pass keeps what it found per state for the backward one;
 //  - the cost of removing o from R depends only on R & care (the care masks of its approach and
 //    returns, CareMask.hpp), so per (o, a) the costs to every b sit in a table indexed by R
 //    restricted to `keys`, the union of the care masks seen so far: nearly every one of the
@@ -309,17 +309,22 @@ class SeveralExitDp {
     std::array<double, kMaxExitsInDp> c{};
     const unsigned from = reached_[r].load(std::memory_order_relaxed);
     if (!unreachable_[p].empty()) {
+      std::vector<ObjectSet> ask(exits_);  // per exit: the table cannot answer them, and they have been unreachable
+      bool any = false;
       for (int a = 0; a < exits_; ++a) {
         if (!(from >> a & 1)) continue;
-        Mask ask = 0;  // the table cannot answer them, and they have been unreachable before
         for (Mask bits = r; bits; bits &= bits - 1) {
           const int o = std::countr_zero(bits);
-          if (buried_[std::size_t(o) * exits_ + a].load(std::memory_order_relaxed) && !tabledAt(o, a, r))
-            ask |= Mask{1} << o;
+          if (buried_[std::size_t(o) * exits_ + a].load(std::memory_order_relaxed) && !tabledAt(o, a, r)) {
+            ask[a].set(o);
+            any = true;
+          }
         }
-        if (ask)
-          unreachable_[p][i * exits_ + a] = static_cast<std::uint32_t>(
-              motion_.oracle().unreachableAmong(ObjectSet::fromMask(r), ObjectSet::fromMask(ask), a).low64());
+      }
+      if (any) {
+        const std::vector<ObjectSet> found = motion_.oracle().unreachableAmong(ObjectSet::fromMask(r), ask);
+        for (int a = 0; a < exits_; ++a)
+          unreachable_[p][i * exits_ + a] = static_cast<std::uint32_t>(found[a].low64());
       }
     }
     for (Mask bits = r; bits; bits &= bits - 1) {
@@ -454,10 +459,10 @@ class SeveralExitDp {
   std::vector<std::vector<std::uint32_t>> layers_;        // layers_[p]: the reached sets of p objects, ascending
   std::vector<std::vector<std::uint32_t>> found_;         // per chunk of the current layer
   // Per layer, parallel to layers_: per set and exit the objects the forward pass found
-  // unreachable with one shortest-path tree (empty while no object has been unreachable).
+  // unreachable by MotionOracle::unreachableAmong (empty while no object has been unreachable).
   std::vector<std::vector<std::uint32_t>> unreachable_;
-  // Per (o, a): o has been unreachable from a in some set; only such objects are asked of a
-  // tree, so a scattered room builds none. Which ones are set changes only the work.
+  // Per (o, a): o has been unreachable from a in some set; only such objects are asked of
+  // unreachableAmong, so a scattered room asks it nothing. Which ones are set changes only the work.
   std::deque<std::atomic<bool>> buried_;
   bool dense_ = false;  // solveDense: every state filled, nothing marked
   std::atomic<bool> stopped_{false};

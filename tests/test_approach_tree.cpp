@@ -97,12 +97,14 @@ TEST_CASE("all approach lengths at once: a pocket, and a home under an object", 
 }
 
 TEST_CASE("unreachableAmong names exactly the objects the oracle finds unreachable", "[motion][approach-tree]") {
-  // MotionOracle::unreachableAmong reads one tree per call, as the several-exit T1 asks it for
-  // the objects of one set; on random subsets of walled-in rooms, from every exit.
+  // MotionOracle::unreachableAmong (HomeComponent.hpp) answers every exit from one component per
+  // home, as the several-exit T1 asks it for the objects of one set; on random subsets of
+  // walled-in rooms, from every exit, each exit asking all objects or every other one.
   const std::vector<Instance> rooms = {
       test::generatedRoomWith(LayoutKind::Cluttered, 20, 1, 2, 0),
       test::generatedRoomWith(LayoutKind::Cluttered, 25, 2, 2, 2),
       test::generatedRoomWith(LayoutKind::Pile, 20, 3, 3, 0),
+      test::generatedRoomWith(LayoutKind::Cluttered, 30, 4, 4, 0),
   };
   std::mt19937_64 rng(9);
   int unreachable = 0;
@@ -113,14 +115,20 @@ TEST_CASE("unreachableAmong names exactly the objects the oracle finds unreachab
       ObjectSet present;
       for (int i = 0; i < in.size(); ++i)
         if (coin(rng)) present.set(i);
-      for (int e = 0; e < in.exitCount(); ++e) {
-        const ObjectSet found = oracle.unreachableAmong(present, present, e);
+      std::vector<ObjectSet> among(in.exitCount());
+      for (int e = 0; e < in.exitCount(); ++e)
         present.forEach([&](int o) {
-          INFO(in.name << " object " << o << " exit " << e << " of " << present.count() << " present");
-          CHECK(found.test(o) == !oracle.compute(o, present, e).reachable);
-          unreachable += found.test(o);
+          if (e % 2 == 0 || o % 2 == 0) among[e].set(o);
         });
-        CHECK((found - present).count() == 0);
+      const std::vector<ObjectSet> found = oracle.unreachableAmong(present, among);
+      REQUIRE(static_cast<int>(found.size()) == in.exitCount());
+      for (int e = 0; e < in.exitCount(); ++e) {
+        CHECK((found[e] - among[e]).count() == 0);
+        among[e].forEach([&](int o) {
+          INFO(in.name << " object " << o << " exit " << e << " of " << present.count() << " present");
+          CHECK(found[e].test(o) == !oracle.compute(o, present, e).reachable);
+          unreachable += found[e].test(o);
+        });
       }
     }
   }

@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "engine/motion/ApproachSearch.hpp"
-#include "engine/motion/ApproachTree.hpp"
 #include "engine/motion/CareMask.hpp"
 #include "engine/motion/GraspTarget.hpp"
+#include "engine/motion/HomeComponent.hpp"
 #include "engine/motion/ReachabilityProof.hpp"
 #include "engine/motion/ReturnSearch.hpp"
 #include "engine/motion/VisibilityGraph.hpp"
@@ -94,13 +94,9 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
   return result;
 }
 
-ObjectSet MotionOracle::unreachableAmong(const ObjectSet& present, const ObjectSet& among, int exit) const {
-  const ApproachTree tree(impl_->graph, present | impl_->obstacles, impl_->graph.homeVertex(exit));
-  ObjectSet out;
-  among.forEach([&](int o) {
-    if (std::isinf(tree.length(impl_->targets[o]))) out.set(o);
-  });
-  return out;
+std::vector<ObjectSet> MotionOracle::unreachableAmong(const ObjectSet& present,
+                                                     const std::vector<ObjectSet>& among) const {
+  return unreachableFromHomes(impl_->graph, impl_->targets, present | impl_->obstacles, among);
 }
 
 ObjectSet MotionOracle::provablyReachable(const ObjectSet& present, int exit) const {

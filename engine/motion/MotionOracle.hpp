@@ -13,6 +13,7 @@
 // compute() is const and thread-safe. Callers use MotionCostCache, not this, in search loops.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "engine/motion/MotionResult.hpp"
 
@@ -51,12 +52,12 @@ class MotionOracle {
   // (CareMask.hpp, pathCare), objects only.
   MotionResult computeReturn(int o, const Vec2& grasp, const ObjectSet& present, int exit) const;
 
-  // The objects of `among` (all of them in `present`) for which compute(o, present, exit) is
-  // unreachable, from one shortest-path tree of the home shared by all of them (ApproachTree.hpp:
-  // it finds an object unreachable exactly when the A* exhausts home's component without a grasp
-  // point). For callers that ask many objects of one set, where each unreachable answer of
-  // compute() is a search of the whole component (and the cache adds a certificate).
-  ObjectSet unreachableAmong(const ObjectSet& present, const ObjectSet& among, int exit) const;
+  // Per exit e, the objects of among[e] (all of them in `present`) for which compute(o, present, e)
+  // is unreachable, all from one breadth-first component per home, shared by exits whose homes
+  // it joins, and no distances (HomeComponent.hpp). For callers that ask many objects of one
+  // set, where each unreachable answer of compute() is a search of the whole component (and the
+  // cache adds a certificate).
+  std::vector<ObjectSet> unreachableAmong(const ObjectSet& present, const std::vector<ObjectSet>& among) const;
 
   // Objects of `present` proven reachable from the home of `exit` given `present`, all at once
   // (ReachabilityProof.hpp): each has compute(o, present, exit).reachable; one left out may be
