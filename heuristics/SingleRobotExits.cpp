@@ -24,10 +24,11 @@
 //    only. Within a layer the sets are taken in ascending order, in parallel chunks (TBB);
 //  - an object that has been unreachable from an exit is asked, per set, of one breadth-first
 //    component of the homes shared with the other such objects and with the exits it joins
-//    (MotionOracle::unreachableAmong, HomeComponent.hpp) rather than of the cache: a buried object's answer is a search of home's
-//    whole component plus a certificate whose walls change with nearly every set, so the cache
-//    kept thousands of certificates per object and every miss walked them (78% of the time in
-//    cluttered-n20-s1-e2). The forward pass keeps what it found per state for the backward one;
+//    (MotionOracle::unreachableAmong, HomeComponent.hpp) rather than of the cache: there a buried
+//    object's answer is a search of home's whole component plus a certificate whose walls change
+//    with nearly every set, so the cache kept thousands of certificates per object and every
+//    miss walked them (78% of the time in cluttered-n20-s1-e2). The forward pass keeps what it
+//    found per state for the backward one;
 //  - the cost of removing o from R depends only on R & care (the care masks of its approach and
 //    returns, CareMask.hpp), so per (o, a) the costs to every b sit in a table indexed by R
 //    restricted to `keys`, the union of the care masks seen so far: nearly every one of the
@@ -150,9 +151,8 @@ class SeveralExitDp {
     layers_[n_].push_back(static_cast<std::uint32_t>(all));
     for (int p = n_; p > 0; --p) {
       if (anyBuried()) unreachable_[p].assign(layers_[p].size() * exits_, 0);
-      forEachChunk(p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>& found) {
-        markSuccessors(p, i, r, found);
-      });
+      forEachChunk(
+          p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>& found) { markSuccessors(p, i, r, found); });
       std::vector<std::uint32_t> next;
       for (auto& part : found_) next.insert(next.end(), part.begin(), part.end());
       std::sort(next.begin(), next.end());
@@ -323,8 +323,7 @@ class SeveralExitDp {
       }
       if (any) {
         const std::vector<ObjectSet> found = motion_.oracle().unreachableAmong(ObjectSet::fromMask(r), ask);
-        for (int a = 0; a < exits_; ++a)
-          unreachable_[p][i * exits_ + a] = static_cast<std::uint32_t>(found[a].low64());
+        for (int a = 0; a < exits_; ++a) unreachable_[p][i * exits_ + a] = static_cast<std::uint32_t>(found[a].low64());
       }
     }
     for (Mask bits = r; bits; bits &= bits - 1) {
@@ -453,11 +452,11 @@ class SeveralExitDp {
   const Termination& term_;
   int n_, exits_;
   double fixed_ = 0, speed_ = 1;
-  std::vector<TripCostTable> tables_;                     // slot o * E + a
-  std::unique_ptr<double[]> value_;                       // T(R, a) at R * E + a; only reached ones written
+  std::vector<TripCostTable> tables_;                      // slot o * E + a
+  std::unique_ptr<double[]> value_;                        // T(R, a) at R * E + a; only reached ones written
   std::unique_ptr<std::atomic<std::uint16_t>[]> reached_;  // per R: bit a when (R, a) is reached
-  std::vector<std::vector<std::uint32_t>> layers_;        // layers_[p]: the reached sets of p objects, ascending
-  std::vector<std::vector<std::uint32_t>> found_;         // per chunk of the current layer
+  std::vector<std::vector<std::uint32_t>> layers_;         // layers_[p]: the reached sets of p objects, ascending
+  std::vector<std::vector<std::uint32_t>> found_;          // per chunk of the current layer
   // Per layer, parallel to layers_: per set and exit the objects the forward pass found
   // unreachable by MotionOracle::unreachableAmong (empty while no object has been unreachable).
   std::vector<std::vector<std::uint32_t>> unreachable_;

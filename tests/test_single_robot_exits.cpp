@@ -110,7 +110,7 @@ TEST_CASE("several-exit T1 equals brute force over orders and return exits", "[t
       }
 }
 
-TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use", "[t1][exits]") {
+TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use", "[t1][exits][parallel]") {
   for (const LayoutKind kind : {LayoutKind::Scattered, LayoutKind::Cluttered}) {
     const Instance in = test::generatedRoomWithExits(kind, 14, 2, 2);
     INFO(in.name);

@@ -95,7 +95,7 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
 }
 
 std::vector<ObjectSet> MotionOracle::unreachableAmong(const ObjectSet& present,
-                                                     const std::vector<ObjectSet>& among) const {
+                                                      const std::vector<ObjectSet>& among) const {
   return unreachableFromHomes(impl_->graph, impl_->targets, present | impl_->obstacles, among);
 }
 

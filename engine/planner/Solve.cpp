@@ -99,8 +99,8 @@ SolveOutcome solveInstance(const Instance& instance, const SolveSettings& st) {
   if (t1 <= 0 && st.t1_time_share > 0 && !t1_too_wide) {
     // crp-dp's plan is T1's order: a T1 cut short by the share would be computed again by the
     // planner from the start (a several-exit DP of minutes), so for crp-dp it has the whole limit.
-    const double t1_limit = st.planner == "crp-dp" ? req.limits.time_s
-                                                   : std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s);
+    const double t1_limit =
+        st.planner == "crp-dp" ? req.limits.time_s : std::min(req.limits.time_s * st.t1_time_share, st.t1_max_s);
     const Termination t1term = total.child(t1_limit);
     const T1Outcome r = solveSingleRobot(cache, t1term);
     plan.stats["t1_wall_s"] = t1term.elapsed();
