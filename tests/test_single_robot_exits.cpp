@@ -120,9 +120,12 @@ TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use
     threads.threads = 2;
     const T1Outcome out = solveSingleRobot(cache, Termination(threads));
     REQUIRE(out.solution);
-    // Only the states reachable from (all, exit 0) are evaluated: at most every one.
-    CHECK(out.solution->states > 0);
-    CHECK(out.solution->states <= (std::uint64_t{1} << 14) * 2);
+    // Both fills are compared: the scattered room reaches nearly every set, so the DP goes over
+    // to the dense fill (every state); the cluttered one evaluates only the states it reaches.
+    if (kind == LayoutKind::Scattered)
+      CHECK(out.solution->states == (std::uint64_t{1} << 14) * 2);
+    else
+      CHECK(out.solution->states < (std::uint64_t{1} << 14) * 2);
     std::unordered_map<std::uint64_t, double> memo;
     CHECK(out.solution->t1 == Approx(memoisedExitsT1(cache, (std::uint64_t{1} << 14) - 1, 0, memo)).epsilon(1e-12));
     checkSolutionAchievesT1(cache, *out.solution);
