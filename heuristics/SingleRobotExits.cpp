@@ -51,7 +51,6 @@
 #include <new>
 #include <vector>
 
-#include "engine/motion/TsanHandOff.hpp"
 #include "heuristics/SingleRobotOptimum.hpp"
 
 namespace mrcr {
@@ -118,6 +117,23 @@ struct TripCostTable {
   }
 };
 
+enum class Phase { Mark, Compute, Dense };
+class SeveralExitDp;
+
+// The TBB body of the DP's loops: it holds the DP in an atomic, copied by acquire and release, so
+// the thread that runs a copy sees what the thread that made the copy saw.
+class DpBody {
+ public:
+  explicit DpBody(SeveralExitDp* dp) { dp_.store(dp, std::memory_order_release); }
+  DpBody(const DpBody& other) { dp_.store(other.dp_.load(std::memory_order_acquire), std::memory_order_release); }
+  DpBody& operator=(const DpBody&) = delete;
+  ~DpBody() = default;
+  void operator()(const tbb::blocked_range<std::size_t>& range) const;
+
+ private:
+  std::atomic<SeveralExitDp*> dp_{nullptr};
+};
+
 class SeveralExitDp {
  public:
   SeveralExitDp(MotionCostCache& motion, const Termination& term)
@@ -151,8 +167,7 @@ class SeveralExitDp {
     layers_[n_].push_back(static_cast<std::uint32_t>(all));
     for (int p = n_; p > 0; --p) {
       if (anyBuried()) unreachable_[p].assign(layers_[p].size() * exits_, 0);
-      forEachChunk(
-          p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>& found) { markSuccessors(p, i, r, found); });
+      runLayer(Phase::Mark, p);
       std::vector<std::uint32_t> next;
       for (auto& part : found_) next.insert(next.end(), part.begin(), part.end());
       std::sort(next.begin(), next.end());
@@ -163,7 +178,7 @@ class SeveralExitDp {
         return solveDense();
     }
     for (int p = 0; p <= n_; ++p) {
-      forEachChunk(p, [this, p](std::size_t i, Mask r, std::vector<std::uint32_t>&) { computeState(p, i, r); });
+      runLayer(Phase::Compute, p);
       widenKeys();
     }
     return value_[all * exits_];
@@ -182,23 +197,11 @@ class SeveralExitDp {
     const int highBits = n_ - blockBits;
     std::vector<std::vector<Mask>> blocks(highBits + 1);
     for (Mask j = 0; j < (Mask{1} << highBits); ++j) blocks[std::popcount(j)].push_back(j);
+    blockBits_ = blockBits;
     for (const auto& layer : blocks) {
-      stopped_.store(false, std::memory_order_relaxed);
-      handOff_.publish();
-      const std::vector<Mask>* list = &layer;
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer.size(), 1),
-                        [this, list, blockBits](const tbb::blocked_range<std::size_t>& range) {
-                          const TsanHandOff::Body body(handOff_);
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            if (stopped_.load(std::memory_order_relaxed) || term_.expired()) {
-                              stopped_.store(true, std::memory_order_relaxed);
-                              return;
-                            }
-                            computeBlock((*list)[i] << blockBits, Mask{1} << blockBits);
-                          }
-                        });
-      handOff_.join();
-      if (stopped_.load(std::memory_order_relaxed)) throw ExitDpStop{T1Status::Timeout};
+      phase_ = Phase::Dense;
+      blocks_ = &layer;
+      runParallel(layer.size());
       widenKeys();
     }
     return value_[((Mask{1} << n_) - 1) * exits_];
@@ -276,33 +279,53 @@ class SeveralExitDp {
     return b;
   }
 
-  // Runs `work` on every set of layers_[p], in parallel chunks of kChunk sets; each chunk's
-  // finds go to found_[chunk]. The body captures only `this` and a copy of `work` (TBB copies
-  // bodies; see engine/motion/AllApproachLengths.cpp), and the hand-off orders what the chunks
-  // write before what the caller reads.
-  template <class Work>
-  void forEachChunk(int p, Work work) {
-    const std::size_t size = layers_[p].size();
-    const std::size_t chunks = (size + kChunk - 1) / kChunk;
+  // Runs the phase on every set of layers_[p], in parallel chunks of kChunk sets; each chunk's
+  // finds go to found_[chunk].
+  void runLayer(Phase phase, int p) {
+    phase_ = phase;
+    layer_ = p;
+    const std::size_t chunks = (layers_[p].size() + kChunk - 1) / kChunk;
     found_.assign(chunks, {});
+    runParallel(chunks);
+  }
+
+  // runRange over [0, count) in parallel. The body (DpBody) reaches this DP through an atomic of
+  // its own, and every body's end is a release on done_ that the caller acquires, so
+  // ThreadSanitizer sees both hand-offs (see engine/motion/AllApproachLengths.cpp: a capturing
+  // body is copied into oneTBB's tasks, and a thief's read of that copy is ordered only inside
+  // libtbb.so).
+  void runParallel(std::size_t count) {
     stopped_.store(false, std::memory_order_relaxed);
-    handOff_.publish();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
-                      [this, p, size, work](const tbb::blocked_range<std::size_t>& range) {
-                        const TsanHandOff::Body body(handOff_);
-                        for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk) {
-                          if (stopped_.load(std::memory_order_relaxed) || term_.expired()) {
-                            stopped_.store(true, std::memory_order_relaxed);
-                            return;
-                          }
-                          const std::size_t end = std::min(size, (chunk + 1) * kChunk);
-                          for (std::size_t i = chunk * kChunk; i != end; ++i) work(i, layers_[p][i], found_[chunk]);
-                        }
-                      });
-    handOff_.join();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), DpBody(this));
+    (void)done_.load(std::memory_order_acquire);
     if (stopped_.load(std::memory_order_relaxed)) throw ExitDpStop{T1Status::Timeout};
   }
 
+ public:
+  // One body's share of the current phase: chunks of layers_[layer_], or blocks of *blocks_.
+  void runRange(std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k != end; ++k) {
+      if (stopped_.load(std::memory_order_relaxed) || term_.expired()) {
+        stopped_.store(true, std::memory_order_relaxed);
+        break;
+      }
+      if (phase_ == Phase::Dense) {
+        computeBlock((*blocks_)[k] << blockBits_, Mask{1} << blockBits_);
+        continue;
+      }
+      const std::vector<std::uint32_t>& layer = layers_[layer_];
+      const std::size_t last = std::min(layer.size(), (k + 1) * kChunk);
+      for (std::size_t i = k * kChunk; i != last; ++i) {
+        if (phase_ == Phase::Mark)
+          markSuccessors(layer_, i, layer[i], found_[k]);
+        else
+          computeState(layer_, i, layer[i]);
+      }
+    }
+    done_.fetch_add(1, std::memory_order_release);
+  }
+
+ private:
   // Forward pass: every (r \ {o}, b) a trip from a reached (r, a) leads to is reached; the sets
   // reached first here go to `found`.
   void markSuccessors(int p, std::size_t i, Mask r, std::vector<std::uint32_t>& found) {
@@ -465,8 +488,17 @@ class SeveralExitDp {
   std::deque<std::atomic<bool>> buried_;
   bool dense_ = false;  // solveDense: every state filled, nothing marked
   std::atomic<bool> stopped_{false};
-  TsanHandOff handOff_;
+  std::atomic<int> done_{0};  // bumped (release) at the end of every body
+  // The phase runParallel's bodies run, and its data.
+  Phase phase_ = Phase::Mark;
+  int layer_ = 0;
+  const std::vector<Mask>* blocks_ = nullptr;
+  int blockBits_ = 0;
 };
+
+void DpBody::operator()(const tbb::blocked_range<std::size_t>& range) const {
+  dp_.load(std::memory_order_acquire)->runRange(range.begin(), range.end());
+}
 
 }  // namespace
 
