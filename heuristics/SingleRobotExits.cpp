@@ -111,7 +111,7 @@ struct TripCostTable {
       below += std::popcount(part);
     }
     const std::size_t size = (std::size_t{1} << std::popcount(keys)) * exits;
-    cost.reset(new std::atomic<double>[size]);
+    cost = std::make_unique<std::atomic<double>[]>(size);
     for (std::size_t i = 0; i < size; ++i)
       cost[i].store(std::numeric_limits<double>::quiet_NaN(), std::memory_order_relaxed);
   }
@@ -155,11 +155,10 @@ class SeveralExitDp {
     const std::size_t states = sets * exits_;
     if (!term_.memoryAllows(states * sizeof(double) + sets * sizeof(std::uint16_t) + tableBytes()))
       throw ExitDpStop{T1Status::OutOfMemory};
-    // Neither array is initialised: only reached sets are written or read, so in clutter most
-    // pages are never touched.
+    // The values are not initialised: only reached sets are written or read, so in clutter most
+    // of their pages are never touched.
     value_.reset(new double[states]);
-    reached_.reset(new std::atomic<std::uint16_t>[sets]);
-    for (std::size_t r = 0; r < sets; ++r) reached_[r].store(0, std::memory_order_relaxed);
+    reached_ = std::make_unique<std::atomic<std::uint16_t>[]>(sets);  // all 0
     layers_.assign(n_ + 1, {});
     unreachable_.assign(n_ + 1, {});
     const Mask all = sets - 1;
