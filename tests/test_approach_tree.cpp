@@ -112,3 +112,42 @@ TEST_CASE("all approach lengths at once: a pocket, and a home under an object", 
   test::addBox(covered, home.x(), home.y() + 0.2, 0.8, 0.4);
   CHECK(requireOracleLengths(covered, ObjectSet::firstN(covered.size())) == covered.size());
 }
+
+TEST_CASE("unreachableAmong names exactly the objects the oracle finds unreachable", "[motion][approach-tree]") {
+  // MotionOracle::unreachableAmong (HomeComponent.hpp) answers every exit from one component per
+  // home, as the several-exit T1 asks it for the objects of one set; on random subsets of
+  // walled-in rooms, from every exit, each exit asking all objects or every other one.
+  const std::vector<Instance> rooms = {
+      test::generatedRoomWith(LayoutKind::Cluttered, 20, 1, 2, 0),
+      test::generatedRoomWith(LayoutKind::Cluttered, 25, 2, 2, 2),
+      test::generatedRoomWith(LayoutKind::Pile, 20, 3, 3, 0),
+      test::generatedRoomWith(LayoutKind::Cluttered, 30, 4, 4, 0),
+  };
+  std::mt19937_64 rng(9);
+  int unreachable = 0;
+  for (const Instance& in : rooms) {
+    const MotionOracle oracle(in);
+    for (double keep : {1.0, 0.8, 0.6}) {
+      std::bernoulli_distribution coin(keep);
+      ObjectSet present;
+      for (int i = 0; i < in.size(); ++i)
+        if (coin(rng)) present.set(i);
+      std::vector<ObjectSet> among(in.exitCount());
+      for (int e = 0; e < in.exitCount(); ++e)
+        present.forEach([&](int o) {
+          if (e % 2 == 0 || o % 2 == 0) among[e].set(o);
+        });
+      const std::vector<ObjectSet> found = oracle.unreachableAmong(present, among);
+      REQUIRE(static_cast<int>(found.size()) == in.exitCount());
+      for (int e = 0; e < in.exitCount(); ++e) {
+        CHECK((found[e] - among[e]).count() == 0);
+        among[e].forEach([&](int o) {
+          INFO(in.name << " object " << o << " exit " << e << " of " << present.count() << " present");
+          CHECK(found[e].test(o) == !oracle.compute(o, present, e).reachable);
+          unreachable += found[e].test(o);
+        });
+      }
+    }
+  }
+  CHECK(unreachable > 10);  // both kinds of answer are compared
+}

@@ -9,6 +9,7 @@
 #include "engine/motion/ApproachSearch.hpp"
 #include "engine/motion/CareMask.hpp"
 #include "engine/motion/GraspTarget.hpp"
+#include "engine/motion/HomeComponent.hpp"
 #include "engine/motion/ReachabilityProof.hpp"
 #include "engine/motion/ReturnSearch.hpp"
 #include "engine/motion/VisibilityGraph.hpp"
@@ -91,6 +92,11 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
         unreachableCertificate(impl_->graph, after, back.settled, o, impl_->graph.homeVertex(exit)) & impl_->objects;
   }
   return result;
+}
+
+std::vector<ObjectSet> MotionOracle::unreachableAmong(const ObjectSet& present,
+                                                      const std::vector<ObjectSet>& among) const {
+  return unreachableFromHomes(impl_->graph, impl_->targets, present | impl_->obstacles, among);
 }
 
 ObjectSet MotionOracle::provablyReachable(const ObjectSet& present, int exit) const {

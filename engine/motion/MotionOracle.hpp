@@ -13,6 +13,7 @@
 // compute() is const and thread-safe. Callers use MotionCostCache, not this, in search loops.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "engine/motion/MotionResult.hpp"
 
@@ -50,6 +51,13 @@ class MotionOracle {
   // it is carried). `path` runs grasp, ..., home; `care` is the mask the answer depends on
   // (CareMask.hpp, pathCare), objects only.
   MotionResult computeReturn(int o, const Vec2& grasp, const ObjectSet& present, int exit) const;
+
+  // Per exit e, the objects of among[e] (all of them in `present`) for which compute(o, present, e)
+  // is unreachable, all from one breadth-first component per home, shared by exits whose homes
+  // it joins, and no distances (HomeComponent.hpp). For callers that ask many objects of one
+  // set, where each unreachable answer of compute() is a search of the whole component (and the
+  // cache adds a certificate).
+  std::vector<ObjectSet> unreachableAmong(const ObjectSet& present, const std::vector<ObjectSet>& among) const;
 
   // Objects of `present` proven reachable from the home of `exit` given `present`, all at once
   // (ReachabilityProof.hpp): each has compute(o, present, exit).reachable; one left out may be
