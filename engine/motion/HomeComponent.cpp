@@ -40,8 +40,9 @@ bool componentOffers(const VisibilityGraph& graph, const GraspTarget& target, co
   for (const auto& [d, u] : order) {
     if (target.inBand(graph.vertex(u).position)) return true;
     // After the first offer nothing is below -1: no further test runs (offersGraspCandidate).
-    offerGraspCandidatesWith(graph, target, standing, u, 0.0, best, segmentFree,
-                             [&](double, const Vec2&) { best = -1; });
+    offerGraspCandidatesWith(
+        graph, target, standing, u, 0.0, best, [&](const Vec2& p) { return graph.pointFree(p, standing); }, segmentFree,
+        [&](double, const Vec2&) { best = -1; });
     if (best < 0) return true;
   }
   return false;
