@@ -15,7 +15,6 @@ namespace mrcr {
 namespace {
 
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
-constexpr double kNearBand = 1.0;  // m beyond the band within which polygons are tried first
 
 // The head of one settled vertex's remaining edges (sorted by length): the heap holds one per
 // settled vertex, not one per edge pushed (millions at n = 1000, most of them to vertices

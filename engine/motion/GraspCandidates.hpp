@@ -9,6 +9,10 @@
 
 namespace mrcr {
 
+// How far beyond an object's grasp band (m) ApproachTree and HomeComponent gather the polygons
+// near the object once, to test the segments that end on the band against those first.
+inline constexpr double kNearBand = 1.0;
+
 // The grasp points a settled vertex u (at distance du) offers, in a fixed order: the closest
 // point of the outer curve, the hits of the rays continuing u's own edges, the fixed samples
 // (GraspTarget.hpp). `best` is read after each offer (a reference to the caller's current best

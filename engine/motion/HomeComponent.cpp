@@ -11,8 +11,6 @@ namespace mrcr {
 
 namespace {
 
-constexpr double kNearBand = 1.0;  // m beyond the band within which polygons are tried first (as ApproachTree)
-
 // Whether some vertex of `component` is in o's band or offers a grasp candidate of it.
 bool componentOffers(const VisibilityGraph& graph, const GraspTarget& target, const ObjectSet& standing,
                      const std::vector<int>& component) {

@@ -14,7 +14,7 @@
 # (.clang-tidy's HeaderFilterRegex); a header no compiled file includes is skipped, with a note.
 # The whole tree: tools/scripts/lint.sh --all. File by file it would take about two CPU hours
 # (some 40 s a file, nearly all of it parsing the same Boost, Eigen, json, CLI11 and Catch2
-# headers), so --all lints a unity build instead (build/lint-unity, 16 .cpp files to a unit,
+# headers), so --all lints a unity build instead (build/lint-unity, the units of the gate's unity
 # about 31 units): each .cpp is then an included file of its unit, and .clang-tidy's
 # HeaderFilterRegex reports its findings like a header's. About 9 CPU minutes. Two checks see the
 # unity files themselves and are left out of that run: bugprone-suspicious-include (a unity file
@@ -24,7 +24,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 if [ "${1:-}" = "--all" ]; then
   build=build/lint-unity
-  cmake --preset release -B "$build" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
+  cmake --preset release -B "$build" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 >/dev/null
   mapfile -t generated < <(ninja -C "$build" -t targets all 2>/dev/null | sed -n 's/^\(generated\/[^:]*\): .*/\1/p')
   [ ${#generated[@]} -eq 0 ] || ninja -C "$build" "${generated[@]}" >/dev/null
   units=$(python3 -c "import json, sys; print(len(json.load(open(sys.argv[1]))))" "$build/compile_commands.json")
