@@ -27,11 +27,17 @@ bool ConvexPolygon::containsStrictly(const Vec2& p, double tol) const {
 }
 
 bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double tol) const {
+  return segmentEntersInterior(a, b, tol, 0);
+}
+
+bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double tol, int first_edge) const {
   if (distanceToSegment(center_, a, b) >= radius_) return false;
-  // Points a + t (b - a) inside every shrunk half-plane form an open interval (t_lo, t_hi).
+  // Points a + t (b - a) inside every shrunk half-plane form an open interval (t_lo, t_hi); the
+  // edges are taken from first_edge on (the interval, and so the answer, is the same in any order).
   const Vec2 d = b - a;
   double t_lo = 0, t_hi = 1;
-  for (std::size_t i = 0; i < normals_.size(); ++i) {
+  const int n = size();
+  for (int k = 0, i = first_edge; k < n; ++k, i = i + 1 == n ? 0 : i + 1) {
     const double slack = offsets_[i] - tol - normals_[i].dot(a);  // need t * rate < slack
     const double rate = normals_[i].dot(d);
     if (rate > 0) {
@@ -40,26 +46,6 @@ bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double t
       t_lo = std::max(t_lo, slack / rate);
     } else if (slack <= 0) {
       return false;  // parallel to this edge and outside (or on) it
-    }
-    if (t_lo >= t_hi) return false;
-  }
-  return true;
-}
-
-bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double tol, int first_edge) const {
-  if (distanceToSegment(center_, a, b) >= radius_) return false;
-  const Vec2 d = b - a;
-  double t_lo = 0, t_hi = 1;
-  const int n = size();
-  for (int k = 0, i = first_edge; k < n; ++k, i = i + 1 == n ? 0 : i + 1) {
-    const double slack = offsets_[i] - tol - normals_[i].dot(a);  // as segmentEntersInterior above
-    const double rate = normals_[i].dot(d);
-    if (rate > 0) {
-      t_hi = std::min(t_hi, slack / rate);
-    } else if (rate < 0) {
-      t_lo = std::max(t_lo, slack / rate);
-    } else if (slack <= 0) {
-      return false;
     }
     if (t_lo >= t_hi) return false;
   }

@@ -17,19 +17,31 @@ InteractionFreeRollout::InteractionFreeRollout(MotionCostCache& motion) : motion
     for (int e = 1; e < exits_; ++e) least = std::min(least, motion.oracle().minimalLength(o, e));
     minLength_.push_back(least);
   }
-  byMinLength_.resize(in.size());
-  std::iota(byMinLength_.begin(), byMinLength_.end(), 0);
-  std::stable_sort(byMinLength_.begin(), byMinLength_.end(),
-                   [&](int a, int b) { return minLength_[a] < minLength_[b]; });
+  const auto ascending = [&](const std::vector<double>& length) {
+    std::vector<int> order(in.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return length[a] < length[b]; });
+    return order;
+  };
+  byMinLength_ = ascending(minLength_);
+  if (exits_ > 1) {
+    for (int e = 0; e < exits_; ++e) {
+      std::vector<double> from(in.size());
+      for (int o = 0; o < in.size(); ++o) from[o] = motion.oracle().minimalLength(o, e);
+      byMinLengthFrom_.push_back(ascending(from));
+      minLengthFrom_.push_back(std::move(from));
+    }
+  }
 }
 
-double InteractionFreeRollout::makespan(const DecisionState& state) const {
-  if (exits_ > 1) return makespanSeveralExits(state);
+double InteractionFreeRollout::makespan(const DecisionState& state, const Termination* stop) const {
+  if (exits_ > 1) return makespanSeveralExits(state, stop);
   thread_local std::vector<double> release;
   release = state.release;
   ObjectSet remaining = state.unassigned;
   double makespan = state.makespan;
   while (!remaining.empty()) {
+    if (stop != nullptr && stop->expired()) return std::numeric_limits<double>::quiet_NaN();
     // The closest object: scanning by d(o, {o}) ascending, nothing later can beat the best
     // found once its shortest conceivable approach is already as long.
     double best = std::numeric_limits<double>::infinity();
@@ -52,7 +64,7 @@ double InteractionFreeRollout::makespan(const DecisionState& state) const {
   return makespan;
 }
 
-double InteractionFreeRollout::makespanSeveralExits(const DecisionState& state) const {
+double InteractionFreeRollout::makespanSeveralExits(const DecisionState& state, const Termination* stop) const {
   thread_local std::vector<double> release;
   thread_local std::vector<int> at;
   release = state.release;
@@ -61,13 +73,15 @@ double InteractionFreeRollout::makespanSeveralExits(const DecisionState& state) 
   ObjectSet remaining = state.unassigned;
   double makespan = state.makespan;
   while (!remaining.empty()) {
+    if (stop != nullptr && stop->expired()) return std::numeric_limits<double>::quiet_NaN();
     const auto robot = std::min_element(release.begin(), release.end()) - release.begin();
+    const int from = at[robot];
     double best = std::numeric_limits<double>::infinity();
     int chosen = -1;
-    for (int o : byMinLength_) {
+    for (int o : byMinLengthFrom_[from]) {
       if (!remaining.test(o)) continue;
-      if (minLength_[o] >= best) break;
-      const MotionResult& m = motion_.query(o, remaining, at[robot]);
+      if (minLengthFrom_[from][o] >= best) break;
+      const MotionResult& m = motion_.query(o, remaining, from);
       if (m.reachable && m.length < best) {
         best = m.length;
         chosen = o;

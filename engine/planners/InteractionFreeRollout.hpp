@@ -13,6 +13,7 @@
 #pragma once
 #include <vector>
 
+#include "engine/model/Termination.hpp"
 #include "engine/motion/MotionCostCache.hpp"
 #include "engine/timing/DecisionState.hpp"
 
@@ -23,15 +24,22 @@ class InteractionFreeRollout {
   explicit InteractionFreeRollout(MotionCostCache& motion);
 
   // The estimated makespan of completing `state` greedily (its makespan so far included), or
-  // +infinity when at some point no remaining object is reachable (a dead end). Thread-safe.
-  double makespan(const DecisionState& state) const;
+  // +infinity when at some point no remaining object is reachable (a dead end), or NaN when
+  // `stop` expired first (asked once per step: one rollout of a room of thousands of objects is
+  // thousands of distance queries, many of them cold). Thread-safe.
+  double makespan(const DecisionState& state, const Termination* stop = nullptr) const;
 
  private:
-  double makespanSeveralExits(const DecisionState& state) const;
+  double makespanSeveralExits(const DecisionState& state, const Termination* stop) const;
 
   MotionCostCache& motion_;
   std::vector<double> minLength_;  // d(o, {o}) from the nearest home: no present set gives a shorter approach
   std::vector<int> byMinLength_;   // objects by minLength_, ascending (ties: lower index)
+  // The same per exit e, d(o, {o}) from e's home: the bound that stops the scan of a robot at e.
+  // With the nearest home's bound alone a robot at a far exit scanned nearly every object at
+  // every step (n = 2000, 4 exits: minutes per rollout).
+  std::vector<std::vector<double>> minLengthFrom_;
+  std::vector<std::vector<int>> byMinLengthFrom_;
   int exits_ = 1;
   double speed_ = 1;
   double handling_ = 0;  // pick + drop

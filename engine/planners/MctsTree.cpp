@@ -101,7 +101,11 @@ void MctsTree::expand(int x, const Termination* stop) {
         if (c.state.done()) {
           c.makespan = c.state.makespan;
         } else {
-          c.makespan = rollout_.makespan(c.state);
+          c.makespan = rollout_.makespan(c.state, stop);
+          if (std::isnan(c.makespan)) {  // the stop came during the rollout
+            abandoned.store(true, std::memory_order_relaxed);
+            return;
+          }
           simulated.fetch_add(1, std::memory_order_relaxed);
         }
         if (std::isfinite(c.makespan)) slots[i] = std::move(c);
