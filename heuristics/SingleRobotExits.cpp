@@ -48,6 +48,7 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <vector>
 
@@ -120,19 +121,13 @@ struct TripCostTable {
 enum class Phase { Mark, Compute, Dense };
 class SeveralExitDp;
 
-// The TBB body of the DP's loops: it holds the DP in an atomic, copied by acquire and release, so
-// the thread that runs a copy sees what the thread that made the copy saw.
-class DpBody {
- public:
-  explicit DpBody(SeveralExitDp* dp) { dp_.store(dp, std::memory_order_release); }
-  DpBody(const DpBody& other) { dp_.store(other.dp_.load(std::memory_order_acquire), std::memory_order_release); }
-  DpBody& operator=(const DpBody&) = delete;
-  ~DpBody() = default;
-  void operator()(const tbb::blocked_range<std::size_t>& range) const;
-
- private:
-  std::atomic<SeveralExitDp*> dp_{nullptr};
-};
+// The DP whose parallel loop is running. The loops' bodies capture nothing and take it from here
+// (runParallel): a body with state is copied into oneTBB's tasks, whose memory oneTBB's own pool
+// hands from thread to thread, and TSan saw the copy's construction race with the read of an
+// earlier task's copy at the same address (the pool's hand-off is inside libtbb.so). One DP at a
+// time (dpCallMutex, held by solveSingleRobotExits): each already uses every core.
+std::mutex dpCallMutex;
+std::atomic<SeveralExitDp*> currentDp{nullptr};
 
 class SeveralExitDp {
  public:
@@ -288,14 +283,17 @@ class SeveralExitDp {
     runParallel(chunks);
   }
 
-  // runRange over [0, count) in parallel. The body (DpBody) reaches this DP through an atomic of
-  // its own, and every body's end is a release on done_ that the caller acquires, so
+  // runRange over [0, count) in parallel. The body captures nothing and reaches this DP through
+  // currentDp, and every body's end is a release on done_ that the caller acquires, so
   // ThreadSanitizer sees both hand-offs (see engine/motion/AllApproachLengths.cpp: a capturing
   // body is copied into oneTBB's tasks, and a thief's read of that copy is ordered only inside
   // libtbb.so).
   void runParallel(std::size_t count) {
     stopped_.store(false, std::memory_order_relaxed);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), DpBody(this));
+    currentDp.store(this, std::memory_order_release);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), [](const tbb::blocked_range<std::size_t>& range) {
+      currentDp.load(std::memory_order_acquire)->runRange(range.begin(), range.end());
+    });
     (void)done_.load(std::memory_order_acquire);
     if (stopped_.load(std::memory_order_relaxed)) throw ExitDpStop{T1Status::Timeout};
   }
@@ -495,10 +493,6 @@ class SeveralExitDp {
   int blockBits_ = 0;
 };
 
-void DpBody::operator()(const tbb::blocked_range<std::size_t>& range) const {
-  dp_.load(std::memory_order_acquire)->runRange(range.begin(), range.end());
-}
-
 }  // namespace
 
 T1Outcome solveSingleRobotExits(MotionCostCache& motion, const Termination& termination) {
@@ -510,6 +504,7 @@ T1Outcome solveSingleRobotExits(MotionCostCache& motion, const Termination& term
     return out;
   }
   try {
+    const std::lock_guard lock(dpCallMutex);
     SeveralExitDp dp(motion, termination);
     const double t1 = dp.solve();
     if (!std::isfinite(t1)) {
