@@ -12,7 +12,7 @@
 // visited are a tiny fraction of 2^n, so a dense 2^n table would waste memory.
 // Several exits (MODEL.md "Reachable", the several-exit T1): the robot starts at exit 0, goes
 // out by a shortest path from the exit it is at and back by a shortest path in the free space
-// after the lift to the exit of its choice; SingleRobotExits.cpp solves that by a dense DP over
+// after the lift to the exit of its choice; SeveralExitDp.hpp solves that by a DP over
 // (remaining set, exit), without rules 2 and 3 (neither is exact with exits, see there), so it
 // refuses more than maxObjectsSeveralExits(E) objects (status TooLarge).
 #pragma once
@@ -48,7 +48,7 @@ struct T1Outcome {
 
 // T1 of the motion's instance (one exit or several).
 T1Outcome solveSingleRobot(MotionCostCache& motion, const Termination& termination);
-// The several-exit DP (SingleRobotExits.cpp); solveSingleRobot calls it when E > 1.
+// The several-exit DP (SeveralExitDp.hpp); solveSingleRobot calls it when E > 1.
 T1Outcome solveSingleRobotExits(MotionCostCache& motion, const Termination& termination);
 
 }  // namespace mrcr

@@ -40,15 +40,13 @@
 //   window_exits all (default): with several exits a window's A* branches over every trip's
 //                return exit (exact over exits too); best: each trip returns where its drop ends
 //                earliest, a search E times smaller (LnsWindowSolve.hpp).
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <numeric>
 #include <optional>
 
 #include "engine/model/InputError.hpp"
-#include "engine/motion/TsanHandOff.hpp"
+#include "engine/motion/ParallelRanges.hpp"
 #include "engine/plan/PlanJson.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
@@ -233,21 +231,13 @@ class LnsPlanner final : public Planner {
       }
       ++stats.rounds;
       std::vector<LnsCandidate> candidates(windows.size());
-      TsanHandOff handOff;
-      handOff.publish();
-      // The blocked_range form: TBB copies this body into its task, where the index form keeps a
-      // reference to the caller's lambda, which TSan cannot see published (TsanHandOff.hpp).
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, windows.size(), 1),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          const TsanHandOff::Body body(handOff);
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            const Termination windowTerm = term.child(opt.window_time);
-                            candidates[i].window = solver.solve(*current, windows[i], windowTerm);
-                            if (candidates[i].window.sequences)
-                              candidates[i].schedule = retime(model, *candidates[i].window.sequences);
-                          }
-                        });
-      handOff.join();
+      parallelRanges(windows.size(), 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i != end; ++i) {
+          const Termination windowTerm = term.child(opt.window_time);
+          candidates[i].window = solver.solve(*current, windows[i], windowTerm);
+          if (candidates[i].window.sequences) candidates[i].schedule = retime(model, *candidates[i].window.sequences);
+        }
+      });
       for (const LnsCandidate& c : candidates) {
         ++stats.windows;
         stats.expanded += c.window.expanded;

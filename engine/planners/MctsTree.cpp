@@ -1,15 +1,12 @@
 #include "engine/planners/MctsTree.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cassert>
 #include <cmath>
 #include <limits>
 
-#include "engine/motion/TsanHandOff.hpp"
+#include "engine/motion/ParallelRanges.hpp"
 
 namespace mrcr {
 namespace {
@@ -85,11 +82,8 @@ void MctsTree::expand(int x, const Termination* stop) {
     objects.clear();
     s.unassigned.forEach([&](int o) { objects.push_back(o); });
     slots.assign(objects.size(), std::nullopt);
-    TsanHandOff handOff;
-    handOff.publish();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects.size()), [&](const auto& range) {
-      const TsanHandOff::Body body(handOff);
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+    parallelRanges(objects.size(), 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i != end; ++i) {
         if (stop && stop->expired()) {
           abandoned.store(true, std::memory_order_relaxed);
           return;
@@ -111,7 +105,6 @@ void MctsTree::expand(int x, const Termination* stop) {
         if (std::isfinite(c.makespan)) slots[i] = std::move(c);
       }
     });
-    handOff.join();
     if (abandoned.load()) {
       rollouts_ += simulated.load();
       return;

@@ -1,0 +1,248 @@
+// SeveralExitDp: the several-exit T1's DP over (remaining set, exit), its reached-states fill and
+// its recovery (SeveralExitDp.hpp; the dense fill is SeveralExitDense.cpp).
+#include "heuristics/SeveralExitDp.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "engine/motion/ParallelRanges.hpp"
+
+namespace mrcr {
+
+SeveralExitDp::SeveralExitDp(MotionCostCache& motion, const Termination& term)
+    : motion_(motion),
+      term_(term),
+      n_(motion.instance().size()),
+      exits_(motion.instance().exitCount()),
+      tables_(std::size_t(n_) * exits_) {
+  const Instance& in = motion.instance();
+  fixed_ = in.robot.pick_time + in.robot.drop_time;
+  speed_ = in.robot.max_speed;
+  for (auto& t : tables_) t.rebuild(0, exits_);
+  for (std::size_t i = 0; i < tables_.size(); ++i) buried_.emplace_back(false);
+}
+
+// Marks the states reachable from (all, 0), then fills their values; returns T(all, 0).
+double SeveralExitDp::solve() {
+  const std::size_t sets = std::size_t{1} << n_;
+  const std::size_t states = sets * exits_;
+  if (!term_.memoryAllows(states * sizeof(double) + sets * sizeof(std::uint16_t) + tableBytes()))
+    throw ExitDpStop{T1Status::OutOfMemory};
+  // The values are not initialised: only reached sets are written or read, so in clutter most
+  // of their pages are never touched.
+  value_.reset(new double[states]);
+  reached_ = std::make_unique<std::atomic<std::uint16_t>[]>(sets);  // all 0
+  layers_.assign(n_ + 1, {});
+  unreachable_.assign(n_ + 1, {});
+  const Mask all = sets - 1;
+  reached_[all].store(1, std::memory_order_relaxed);
+  layers_[n_].push_back(static_cast<std::uint32_t>(all));
+  for (int p = n_; p > 0; --p) {
+    if (anyBuried()) unreachable_[p].assign(layers_[p].size() * exits_, 0);
+    runLayer(Phase::Mark, p);
+    std::vector<std::uint32_t> next;
+    for (auto& part : found_) next.insert(next.end(), part.begin(), part.end());
+    std::sort(next.begin(), next.end());
+    layers_[p - 1] = std::move(next);
+    widenKeys();
+    if (p - 1 == n_ - kDenseCheckDepth && n_ >= 2 * kDenseCheckDepth &&
+        double(layers_[p - 1].size()) >= kDenseShare * binomial(n_, p - 1))
+      return solveDense();
+  }
+  for (int p = 0; p <= n_; ++p) {
+    runLayer(Phase::Compute, p);
+    widenKeys();
+  }
+  return value_[all * exits_];
+}
+
+// An optimal order and its exits, by finding at each state the choice that gives its value.
+void SeveralExitDp::recover(SingleRobotSolution& s) {
+  Mask r = (Mask{1} << n_) - 1;
+  int a = 0;
+  std::array<double, kMaxExitsInDp> c{};
+  while (r) {
+    const int p = std::popcount(r);
+    const auto at = std::lower_bound(layers_[p].begin(), layers_[p].end(), static_cast<std::uint32_t>(r));
+    const auto i = static_cast<std::size_t>(at - layers_[p].begin());
+    const double target = value_[r * exits_ + a];
+    bool found = false;
+    for (Mask bits = r; bits && !found; bits &= bits - 1) {
+      const int o = std::countr_zero(bits);
+      const double* below = &value_[(r & ~(Mask{1} << o)) * exits_];
+      tripCosts(o, a, r, c.data(), unreachableAt(p, i, a));
+      for (int b = 0; b < exits_ && !found; ++b)
+        if (c[b] + below[b] == target) {
+          s.order.push_back(o);
+          s.exits.push_back(b);
+          r &= ~(Mask{1} << o);
+          a = b;
+          found = true;
+        }
+    }
+    if (!found) throw ExitDpStop{T1Status::Infeasible};  // cannot happen: the value came from a choice
+  }
+}
+
+// The reached states (R, a): the ones whose value was computed.
+std::uint64_t SeveralExitDp::states() const {
+  if (dense_) return (std::uint64_t{1} << n_) * exits_;
+  std::uint64_t count = 0;
+  for (const auto& layer : layers_)
+    for (const std::uint32_t r : layer) count += std::popcount(unsigned{reached_[r].load(std::memory_order_relaxed)});
+  return count;
+}
+
+double SeveralExitDp::binomial(int n, int k) {
+  double b = 1;
+  for (int i = 1; i <= k; ++i) b = b * (n - k + i) / i;
+  return b;
+}
+
+std::size_t SeveralExitDp::tableBytes() const {
+  std::size_t b = 0;
+  for (const auto& t : tables_) b += t.bytes(exits_);
+  return b;
+}
+
+// Runs the phase on every set of layers_[p], in parallel chunks of kChunk sets; each chunk's
+// finds go to found_[chunk].
+void SeveralExitDp::runLayer(Phase phase, int p) {
+  phase_ = phase;
+  layer_ = p;
+  const std::size_t chunks = (layers_[p].size() + kChunk - 1) / kChunk;
+  found_.assign(chunks, {});
+  runParallel(chunks);
+}
+
+void SeveralExitDp::runParallel(std::size_t count) {
+  stopped_.store(false, std::memory_order_relaxed);
+  parallelRanges(count, 1, [this](std::size_t begin, std::size_t end) { runRange(begin, end); });
+  if (stopped_.load(std::memory_order_relaxed)) throw ExitDpStop{T1Status::Timeout};
+}
+
+// One body's share of the current phase: chunks of layers_[layer_], or blocks of *blocks_.
+void SeveralExitDp::runRange(std::size_t begin, std::size_t end) {
+  for (std::size_t k = begin; k != end; ++k) {
+    if (stopped_.load(std::memory_order_relaxed) || term_.expired()) {
+      stopped_.store(true, std::memory_order_relaxed);
+      break;
+    }
+    if (phase_ == Phase::Dense) {
+      computeBlock((*blocks_)[k] << blockBits_, Mask{1} << blockBits_);
+      continue;
+    }
+    const std::vector<std::uint32_t>& layer = layers_[layer_];
+    const std::size_t last = std::min(layer.size(), (k + 1) * kChunk);
+    for (std::size_t i = k * kChunk; i != last; ++i) {
+      if (phase_ == Phase::Mark)
+        markSuccessors(layer_, i, layer[i], found_[k]);
+      else
+        computeState(layer_, i, layer[i]);
+    }
+  }
+}
+
+// Forward pass: every (r \ {o}, b) a trip from a reached (r, a) leads to is reached; the sets
+// reached first here go to `found`.
+void SeveralExitDp::markSuccessors(int p, std::size_t i, Mask r, std::vector<std::uint32_t>& found) {
+  std::array<double, kMaxExitsInDp> c{};
+  const unsigned from = reached_[r].load(std::memory_order_relaxed);
+  if (!unreachable_[p].empty()) {
+    std::vector<ObjectSet> ask(exits_);  // per exit: the table cannot answer them, and they have been unreachable
+    bool any = false;
+    for (int a = 0; a < exits_; ++a) {
+      if (!(from >> a & 1)) continue;
+      for (Mask bits = r; bits; bits &= bits - 1) {
+        const int o = std::countr_zero(bits);
+        if (buried_[std::size_t(o) * exits_ + a].load(std::memory_order_relaxed) && !tabledAt(o, a, r)) {
+          ask[a].set(o);
+          any = true;
+        }
+      }
+    }
+    if (any) {
+      const std::vector<ObjectSet> found = motion_.oracle().unreachableAmong(ObjectSet::fromMask(r), ask);
+      for (int a = 0; a < exits_; ++a) unreachable_[p][i * exits_ + a] = static_cast<std::uint32_t>(found[a].low64());
+    }
+  }
+  for (Mask bits = r; bits; bits &= bits - 1) {
+    const int o = std::countr_zero(bits);
+    unsigned to = 0;
+    for (int a = 0; a < exits_; ++a) {
+      if (!(from >> a & 1)) continue;
+      tripCosts(o, a, r, c.data(), unreachableAt(p, i, a));
+      for (int b = 0; b < exits_; ++b)
+        if (c[b] < kInf) to |= 1U << b;
+    }
+    if (to == 0) continue;
+    const Mask rest = r & ~(Mask{1} << o);
+    if (reached_[rest].fetch_or(static_cast<std::uint16_t>(to), std::memory_order_relaxed) == 0)
+      found.push_back(static_cast<std::uint32_t>(rest));
+  }
+}
+
+// Backward pass: T(r, a) for every reached exit a of r, from the reached states below.
+void SeveralExitDp::computeState(int p, std::size_t i, Mask r) {
+  std::array<double, kMaxExitsInDp> c{};
+  std::array<double, kMaxExitsInDp> best{};
+  double* out = &value_[r * exits_];
+  const unsigned at = reached_[r].load(std::memory_order_relaxed);
+  if (r == 0) {
+    std::fill(out, out + exits_, 0.0);
+    return;
+  }
+  std::fill(best.begin(), best.begin() + exits_, kInf);
+  for (Mask bits = r; bits; bits &= bits - 1) {
+    const int o = std::countr_zero(bits);
+    const Mask rest = r & ~(Mask{1} << o);
+    const double* below = &value_[rest * exits_];
+    const unsigned there = reached_[rest].load(std::memory_order_relaxed);
+    for (int a = 0; a < exits_; ++a) {
+      if (!(at >> a & 1)) continue;
+      tripCosts(o, a, r, c.data(), unreachableAt(p, i, a));
+      for (int b = 0; b < exits_; ++b)
+        if (c[b] < kInf && (there >> b & 1)) best[a] = std::min(best[a], c[b] + below[b]);
+    }
+  }
+  std::copy(best.begin(), best.begin() + exits_, out);
+}
+
+// The costs from the cache's answers; returns the union of their care masks.
+SeveralExitDp::Mask SeveralExitDp::askCache(int o, int a, Mask r, double* out) {
+  const MotionResult& approach = motion_.query(o, ObjectSet::fromMask(r), a);
+  Mask care = approach.care.low64();
+  if (!approach.reachable) {
+    buried_[std::size_t(o) * exits_ + a].store(true, std::memory_order_relaxed);
+    std::fill(out, out + exits_, kInf);
+    return care;
+  }
+  const ObjectSet rest = ObjectSet::fromMask(r & ~(Mask{1} << o));
+  for (int b = 0; b < exits_; ++b) {
+    const MotionResult& back = motion_.queryReturn(approach, o, rest, b);
+    care |= back.care.low64();
+    out[b] = back.reachable ? (approach.length + back.length) / speed_ + fixed_ : kInf;
+  }
+  return care & ~(Mask{1} << o);
+}
+
+// Between layers (no thread reads the tables): widen each table's keys by the care bits its
+// lookups met outside them, or give it up for the cache when that makes it too large.
+void SeveralExitDp::widenKeys() {
+  for (auto& t : tables_) {
+    const Mask wanted = t.wanted.exchange(0, std::memory_order_relaxed);
+    if (!t.tabled || (wanted & ~t.keys) == 0) continue;
+    const Mask keys = t.keys | wanted;
+    if (std::popcount(keys) > kMaxKeyBits ||
+        !term_.memoryAllows((std::size_t{1} << n_) * exits_ * sizeof(double) + tableBytes() +
+                            (std::size_t{1} << std::popcount(keys)) * exits_ * sizeof(double))) {
+      t.tabled = false;
+      t.cost.reset();
+      continue;
+    }
+    t.rebuild(keys, exits_);
+  }
+}
+
+}  // namespace mrcr
