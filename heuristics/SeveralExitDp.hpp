@@ -74,7 +74,7 @@ class SeveralExitDp {
   double solve();
   // An optimal order and its exits, by finding at each state the choice that gives its value.
   void recover(SingleRobotSolution& s);
-  // The reached states (R, a): the ones whose value was computed.
+  // The reached states (R, a): the ones whose value the last round computed.
   std::uint64_t states() const;
 
  private:
@@ -85,9 +85,10 @@ class SeveralExitDp {
   // After kDenseCheckDepth objects are gone, a forward pass that has reached kDenseShare of the
   // sets or more goes over to the dense fill (solveDense).
   static constexpr int kDenseCheckDepth = 4;
-  static constexpr double kDenseShare = 0.9;
+  static constexpr double kDenseShare = 0.25;
   static constexpr int kMaxKeyBits = 20;  // a cost table of 2^20 E doubles per (object, exit) at most
 
+  double solveWithin();
   double solveDense();
   void computeBlock(Mask first, Mask count);
   static double binomial(int n, int k);
@@ -99,6 +100,10 @@ class SeveralExitDp {
   void markSuccessors(int p, std::size_t i, Mask r, std::vector<std::uint32_t>& found);
   void computeState(int p, std::size_t i, Mask r);
   Mask askCache(int o, int a, Mask r, double* out);
+  double greedyUpperBound();
+  double minimalRest(Mask r) const;
+  double forwardValue(Mask r, int a) const;
+  void lowerForwardValue(Mask r, int b, double g);
   void widenKeys();
 
   // Inline: the fills' innermost calls.
@@ -163,6 +168,15 @@ class SeveralExitDp {
   std::deque<std::atomic<bool>> buried_;
   bool dense_ = false;  // solveDense: every state filled, nothing marked
   std::atomic<bool> stopped_{false};
+  // The bound pruning of the marked fill (SeveralExitDp.cpp, "Pruning"): per object its least
+  // trip time p_o, the upper bound, and per state its forward value g (0: not reached, else the
+  // bits of g + 1, so that integer order is the order of g).
+  std::vector<double> minTrip_;
+  double upper_ = kInf;
+  struct FreeDeleter {
+    void operator()(std::uint64_t* p) const;
+  };
+  std::unique_ptr<std::uint64_t[], FreeDeleter> forward_;
   // The phase runParallel's bodies run, and its data.
   Phase phase_ = Phase::Mark;
   int layer_ = 0;

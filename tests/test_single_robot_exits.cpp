@@ -136,6 +136,31 @@ TEST_CASE("several-exit T1 equals a memoised DP where its cost tables are in use
   }
 }
 
+TEST_CASE("several-exit T1's bound pruning keeps the optimum of the unpruned DP", "[t1][exits]") {
+  // Cluttered rooms, where the rounds of the bounded fill can start below T1 and must fail
+  // before one succeeds, with 2 and 3 exits.
+  int pruned = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    for (const int exits : {2, 3}) {
+      const Instance in = test::generatedRoomWithExits(LayoutKind::Cluttered, 12, seed, exits);
+      INFO(in.name);
+      MotionOracle oracle(in);
+      MotionCostCache cache(oracle);
+      const T1Outcome out = solveSingleRobot(cache, Termination(Limits{}));
+      REQUIRE(out.solution);
+      std::unordered_map<std::uint64_t, double> memo;
+      const double unpruned = memoisedExitsT1(cache, (std::uint64_t{1} << 12) - 1, 0, memo);
+      CHECK(out.solution->t1 == Approx(unpruned).epsilon(1e-12));
+      // The memo holds every state reachable from (all, 0) but the E empty ones; the dense fill
+      // (taken where the bounded one still reaches a quarter of the sets) counts every state.
+      const std::uint64_t dense = (std::uint64_t{1} << 12) * exits;
+      CHECK((out.solution->states <= memo.size() + exits || out.solution->states == dense));
+      pruned += out.solution->states < memo.size();
+      checkSolutionAchievesT1(cache, *out.solution);
+    }
+  CHECK(pruned >= 4);
+}
+
 TEST_CASE("several-exit T1 refuses beyond its table and honours its limits", "[t1][exits]") {
   CHECK(maxObjectsSeveralExits(2) == 26);
   CHECK(maxObjectsSeveralExits(4) == 25);
