@@ -52,11 +52,4 @@ bool ConvexPolygon::segmentEntersInterior(const Vec2& a, const Vec2& b, double t
   return true;
 }
 
-double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
 }  // namespace mrcr

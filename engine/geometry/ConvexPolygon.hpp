@@ -39,7 +39,4 @@ class ConvexPolygon {
   double radius_ = 0;
 };
 
-// Distance from p to the segment a-b.
-double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b);
-
 }  // namespace mrcr

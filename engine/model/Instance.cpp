@@ -22,6 +22,13 @@ std::array<Vec2, 4> Object::corners() const {
   return {center - a * u - b * w, center + a * u - b * w, center + a * u + b * w, center - a * u + b * w};
 }
 
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
 double Object::distanceTo(const Vec2& p) const {
   const Vec2 d = p - center;
   const double c = std::cos(yaw), s = std::sin(yaw);

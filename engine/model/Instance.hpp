@@ -11,6 +11,10 @@ namespace mrcr {
 
 using Vec2 = Eigen::Vector2d;
 
+// Distance from p to the segment a-b: the one such function of the engine (the generator's
+// placement test and the motion layer's segment tests).
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b);
+
 enum class Side { South, North, West, East };
 const char* toString(Side s);
 

@@ -64,14 +64,6 @@ std::vector<Vec2> clipByRectangle(std::vector<Vec2> subject, const std::array<Ve
   return subject;
 }
 
-// Distance from p to the segment [a, b].
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
 // The distance between two convex counter-clockwise quadrilaterals: 0 unless an edge normal of one
 // of them separates them strictly (the separating-axis theorem: for convex polygons the edge
 // normals are the only axes to try); then the least vertex-to-edge distance, both ways.
@@ -91,8 +83,8 @@ double quadDistance(const std::array<Vec2, 4>& ca, const std::array<Vec2, 4>& cb
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < 4; ++i) {
     for (std::size_t j = 0; j < 4; ++j) {
-      best = std::min(best, pointSegmentDistance(ca[i], cb[j], cb[(j + 1) % 4]));
-      best = std::min(best, pointSegmentDistance(cb[i], ca[j], ca[(j + 1) % 4]));
+      best = std::min(best, distanceToSegment(ca[i], cb[j], cb[(j + 1) % 4]));
+      best = std::min(best, distanceToSegment(cb[i], ca[j], ca[(j + 1) % 4]));
     }
   }
   return best;
