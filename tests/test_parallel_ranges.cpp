@@ -59,6 +59,7 @@ TEST_CASE("parallelRanges nests deeper than its slots, and runs from several thr
   CHECK(detail::parallelRangesSlotsInUse() == 0);
   std::vector<std::size_t> results(4, 0);
   std::vector<std::thread> threads;
+  threads.reserve(results.size());
   for (std::size_t& result : results) threads.emplace_back([&result] { result = nestedCount(5, 3); });
   for (auto& th : threads) th.join();
   for (const std::size_t r : results) CHECK(r == 243);
