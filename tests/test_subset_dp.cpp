@@ -93,7 +93,15 @@ TEST_CASE("SubsetNumbering: rank and unrank are inverse, colex order is numeric 
         REQUIRE(num.predecessorRanks(mask, bits, preds) == m);
         for (int i = 0; i < m; ++i) REQUIRE(preds[i] == num.rank(mask & ~(1ULL << bits[i])));
         const std::uint64_t next = SubsetNumbering::next(mask);
-        if (r + 1 < num.layerSize(m)) REQUIRE(next > mask);
+        if (r + 1 < num.layerSize(m)) {
+          REQUIRE(next > mask);
+          // The incremental walk equals predecessorRanks of the next mask.
+          int bits2[64];
+          std::uint64_t preds2[64];
+          REQUIRE(num.nextPredecessorRanks(mask, m, bits, preds) == next);
+          REQUIRE(num.predecessorRanks(next, bits2, preds2) == m);
+          for (int i = 0; i < m; ++i) REQUIRE((bits[i] == bits2[i] && preds[i] == preds2[i]));
+        }
         mask = next;
       }
     }

@@ -46,10 +46,16 @@ class SubPlanModel {
   int stride() const { return k_ + exitSlots_; }
   // Seconds from departure to the arrival home with the object.
   SubPlanTime tripTime(double length) const { return static_cast<SubPlanTime>(2 * length / speed_) + pick_; }
-  SubPlanTime makespan(const SubPlanTime* v) const { return v[k_ - 1]; }
+  // K > 0: the same with k = K known to the compiler (the caller checked robots() == K), so
+  // that the DP's hot loop for a fixed k has its loops unrolled; the arithmetic is the same.
+  template <int K = 0>
+  SubPlanTime makespan(const SubPlanTime* v) const {
+    return v[robotsOr<K>() - 1];
+  }
+  template <int K = 0>
   SubPlanTime releaseSum(const SubPlanTime* v) const {
     SubPlanTime s = 0;
-    for (int i = 0; i < k_; ++i) s += v[i];
+    for (int i = 0; i < robotsOr<K>(); ++i) s += v[i];
     return s;
   }
   // Slots worth trying from `v`: robots with equal release times are interchangeable.
@@ -57,24 +63,27 @@ class SubPlanModel {
 
   // out = from after the robot in `slot` makes a trip of `trip` seconds; returns the position
   // the robot takes among the sorted releases of `out`.
+  template <int K = 0>
   int extend(const SubPlanTime* from, int slot, SubPlanTime trip, SubPlanTime* out) const {
+    const int k = robotsOr<K>();
     const SubPlanTime home = from[slot] + trip;
     SubPlanTime start = home;
     if (exitSlots_)
-      start = std::max(home, from[k_]);
+      start = std::max(home, from[k]);
     else if (singleDrop_)
-      start = std::max(home, from[k_ - 1]);
+      start = std::max(home, from[k - 1]);
     const SubPlanTime end = start + drop_;
-    const int pos = insertReplacing(from, k_, slot, end, out);
+    const int pos = insertReplacing(from, k, slot, end, out);
     // The drop that ended first leaves the last-c window (every new drop ends after it).
-    if (exitSlots_) insertReplacing(from + k_, exitSlots_, 0, end, out + k_);
+    if (exitSlots_) insertReplacing(from + k, exitSlots_, 0, end, out + k);
     return pos;
   }
 
   // (makespan, release sum) lexicographically smaller: the paper's C(M) order.
+  template <int K = 0>
   bool better(const SubPlanTime* a, const SubPlanTime* b) const {
-    const SubPlanTime ma = makespan(a), mb = makespan(b);
-    return ma < mb || (ma == mb && releaseSum(a) < releaseSum(b));
+    const SubPlanTime ma = makespan<K>(a), mb = makespan<K>(b);
+    return ma < mb || (ma == mb && releaseSum<K>(a) < releaseSum<K>(b));
   }
   bool dominates(const SubPlanTime* a, const SubPlanTime* b) const {
     for (int i = 0, s = stride(); i < s; ++i)
@@ -93,6 +102,11 @@ class SubPlanModel {
     }
     if (pos < 0) out[pos = w] = x;
     return pos;
+  }
+
+  template <int K>
+  int robotsOr() const {
+    return K > 0 ? K : k_;
   }
 
   int k_, exitSlots_;

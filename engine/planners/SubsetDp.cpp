@@ -2,18 +2,17 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <iterator>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
-#include "engine/motion/TsanHandOff.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDpLayer.hpp"
 #include "engine/planners/SubsetDpMotion.hpp"
@@ -31,26 +30,20 @@ std::string gib(double bytes) {
   return s.str();
 }
 
-int strideFor(int robots, int exitCapacity) { return SubPlanModel(robots, exitCapacity, 1, 0, 0).stride(); }
-
-double memoryNeed(int n, int robots, int exitCapacity, int frontCap) {
-  if (n > kMaxSubsetDpObjects) return std::numeric_limits<double>::infinity();
-  const SubsetNumbering numbering(n);
-  const double subsets = std::ldexp(1.0, n);
-  const double chunks = std::ceil(subsets / SubsetDpLayer::kChunk) + n + 1;
-  double bytes = subsets * sizeof(SubPlanBack) + subsets / 8 + chunks * sizeof(SubsetDpLayer::Chunk) +
-                 (n + 1) * (sizeof(SubsetDpLayer) + sizeof(std::uint64_t));
-  if (frontCap > 1) bytes += (subsets + chunks) * sizeof(std::uint32_t);
-  double widest = 0;  // two live layers of release vectors
-  for (int m = 0; m <= n; ++m)
-    widest = std::max(widest, double(numbering.layerSize(m)) + (m > 0 ? double(numbering.layerSize(m - 1)) : 0.0));
-  return bytes + widest * strideFor(robots, exitCapacity) * sizeof(SubPlanTime);
-}
-
 struct ChunkStats {
   std::uint64_t feasible = 0, entries = 0, capped = 0;
   int maxFront = 0;
 };
+
+// The TBB bodies below capture nothing: they reach the running DP through currentRunner, an
+// atomic of our own code, and every body's end is a release on the runner's done_ that the
+// caller acquires after the loop, so ThreadSanitizer sees both hand-offs (see
+// engine/motion/AllApproachLengths.cpp: a capturing body is copied into oneTBB's tasks, and a
+// thief's read of that copy is ordered only inside libtbb.so). One DP at a time (dpCallMutex,
+// held by runSubsetDp): each already uses every core.
+class SubsetDpRunner;
+std::mutex dpCallMutex;
+std::atomic<SubsetDpRunner*> currentRunner{nullptr};
 
 class SubsetDpRunner {
  public:
@@ -84,7 +77,7 @@ class SubsetDpRunner {
     SubsetDpRun out;
     SubsetDpStats& st = out.stats;
     const int cap = settings_.front_cap;
-    const double need = memoryNeed(n_, settings_.robots, pooledExitCapacity(instance_), cap);
+    const double need = subsetDpMemoryNeedBytes(n_, settings_.robots, pooledExitCapacity(instance_), cap);
     st.memory_need = std::isfinite(need) ? static_cast<std::size_t>(need) : std::numeric_limits<std::size_t>::max();
     if (n_ > kMaxSubsetDpObjects)
       return refuse(out, "subset DP: " + std::to_string(n_) + " objects is more than it can index (at most " +
@@ -121,28 +114,29 @@ class SubsetDpRunner {
                                  std::to_string(m) + " (about " + gib(projected) + ")");
       }
       layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap);
-      std::vector<ChunkStats> chunkStats(layers_[m].chunkCount());
-      std::atomic<bool> stopped{false};
-      TsanHandOff handOff;
-      handOff.publish();
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layers_[m].chunkCount(), 1),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          const TsanHandOff::Body body(handOff);
-                          for (std::size_t c = range.begin(); c != range.end(); ++c) {
-                            if (stopped.load(std::memory_order_relaxed)) return;
-                            if (cap == 1)
-                              computeChunk<false>(m, c, chunkStats[c], stopped);
-                            else
-                              computeChunk<true>(m, c, chunkStats[c], stopped);
-                          }
-                        });
-      handOff.join();
-      if (stopped) {
+      if (cap == 1) layers_[m].adoptValues(valuePool_);
+      layer_ = m;
+      chunkStats_.assign(layers_[m].chunkCount(), ChunkStats{});
+      stopped_.store(false, std::memory_order_relaxed);
+      runParallel(layers_[m].chunkCount(), [](const tbb::blocked_range<std::size_t>& range) {
+        SubsetDpRunner& dp = *currentRunner.load(std::memory_order_acquire);
+        for (std::size_t c = range.begin(); c != range.end(); ++c) {
+          if (dp.stopped_.load(std::memory_order_relaxed)) break;
+          if (dp.settings_.front_cap > 1)
+            dp.computeChunk<true, 0>(dp.layer_, c, dp.chunkStats_[c]);
+          else if (dp.model_.robots() == 2)  // the paper's and the figures' k
+            dp.computeChunk<false, 2>(dp.layer_, c, dp.chunkStats_[c]);
+          else
+            dp.computeChunk<false, 0>(dp.layer_, c, dp.chunkStats_[c]);
+        }
+        dp.done_.fetch_add(1, std::memory_order_release);
+      });
+      if (stopped_.load(std::memory_order_relaxed)) {
         layers_.pop_back();
         return timeout(out, "time limit reached in layer " + std::to_string(m));
       }
       std::uint64_t feasible = 0;
-      for (const ChunkStats& cs : chunkStats) {
+      for (const ChunkStats& cs : chunkStats_) {
         feasible += cs.feasible;
         st.sub_plans += cs.entries;
         st.capped_fronts += cs.capped;
@@ -162,7 +156,10 @@ class SubsetDpRunner {
         return refuse(out, "subset DP: stopped by the memory budget of " + gib(budget) + " at layer " +
                                std::to_string(m) + " (" + gib(double(bytes)) + " used)");
       bytes -= layers_[m - 1].bytes();
-      layers_[m - 1].dropValues();
+      if (cap == 1)
+        layers_[m - 1].recycleValues(valuePool_);
+      else
+        layers_[m - 1].dropValues();
       bytes += layers_[m - 1].bytes();
     }
     const SubsetDpLayer& top = layers_[n_];
@@ -185,35 +182,51 @@ class SubsetDpRunner {
       minTrip[o] = std::isfinite(len) ? model_.tripTime(len) + drop : 0;
       allTrips += minTrip[o];
     }
-    const SubsetDpLayer& layer = layers_[m];
-    struct Best {
-      double score = std::numeric_limits<double>::infinity();
-      std::uint64_t rank = 0;
-    };
-    TsanHandOff handOff;
-    handOff.publish();
-    const Best best = tbb::parallel_reduce(
-        tbb::blocked_range<std::uint64_t>(0, layer.size(), SubsetDpLayer::kChunk), Best{},
-        [&](const tbb::blocked_range<std::uint64_t>& range, Best b) {
-          const TsanHandOff::Body body(handOff);
-          std::uint64_t mask = numbering_.unrank(range.begin(), m);
-          for (std::uint64_t r = range.begin(); r != range.end(); ++r, mask = SubsetNumbering::next(mask)) {
-            if (layer.count(r) == 0) continue;
-            double rest = allTrips;
-            for (std::uint64_t b2 = mask; b2; b2 &= b2 - 1) rest -= minTrip[std::countr_zero(b2)];
-            const SubPlanTime* v = layer.value(r, 0);
-            const double score = std::max<double>(model_.makespan(v), (model_.releaseSum(v) + rest) / model_.robots());
-            if (score < b.score || (score == b.score && r < b.rank)) b = {score, r};
-          }
-          return b;
-        },
-        [&](const Best& a, const Best& b) {
-          const TsanHandOff::Body body(handOff);
-          return b.score < a.score || (b.score == a.score && b.rank < a.rank) ? b : a;
-        });
-    handOff.join();
+    // Per chunk of the layer its best subset, then the best of them here; the order (score, then
+    // rank) is total, so the result does not depend on how the chunks were shared out.
+    minTrip_ = std::move(minTrip);
+    allTrips_ = allTrips;
+    layer_ = m;
+    chunkBest_.assign(layers_[m].chunkCount(), Best{});
+    runParallel(layers_[m].chunkCount(), [](const tbb::blocked_range<std::size_t>& range) {
+      SubsetDpRunner& dp = *currentRunner.load(std::memory_order_acquire);
+      for (std::size_t c = range.begin(); c != range.end(); ++c) dp.chunkBest_[c] = dp.bestOfChunk(c);
+      dp.done_.fetch_add(1, std::memory_order_release);
+    });
+    Best best;
+    for (const Best& b : chunkBest_)
+      if (b.score < best.score || (b.score == best.score && b.rank < best.rank)) best = b;
     if (std::isfinite(best.score)) out.candidates.push_back(candidate(m, best.rank, 0));
     return out;
+  }
+
+  struct Best {
+    double score = std::numeric_limits<double>::infinity();
+    std::uint64_t rank = 0;
+  };
+
+  // The timeout's score of every feasible subset of chunk c of layer layer_.
+  Best bestOfChunk(std::size_t c) const {
+    const SubsetDpLayer& layer = layers_[layer_];
+    Best b;
+    std::uint64_t mask = numbering_.unrank(layer.chunkBegin(c), layer_);
+    for (std::uint64_t r = layer.chunkBegin(c); r != layer.chunkEnd(c); ++r, mask = SubsetNumbering::next(mask)) {
+      if (layer.count(r) == 0) continue;
+      double rest = allTrips_;
+      for (std::uint64_t b2 = mask; b2; b2 &= b2 - 1) rest -= minTrip_[std::countr_zero(b2)];
+      const SubPlanTime* v = layer.value(r, 0);
+      const double score = std::max<double>(model_.makespan(v), (model_.releaseSum(v) + rest) / model_.robots());
+      if (score < b.score || (score == b.score && r < b.rank)) b = {score, r};
+    }
+    return b;
+  }
+
+  // body(range) over [0, count) in parallel; the body captures nothing (see currentRunner).
+  template <class Body>
+  void runParallel(std::size_t count, const Body& body) {
+    currentRunner.store(this, std::memory_order_release);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), body);
+    (void)done_.load(std::memory_order_acquire);
   }
 
   SubsetDpCandidate candidate(int m, std::uint64_t rank, int entry) const {
@@ -231,59 +244,89 @@ class SubsetDpRunner {
     return c;
   }
 
-  template <bool Pareto>
-  void computeChunk(int m, std::size_t c, ChunkStats& cs, std::atomic<bool>& stopped) {
+  // Fills chunk c of layer m. Its counts go to `cs` once at the end: the ChunkStats of
+  // neighbouring chunks share cache lines, and two threads' chunks meet at every boundary.
+  // K > 0: k = K at compile time (SubPlanModel's K), the same arithmetic unrolled.
+  template <bool Pareto, int K>
+  void computeChunk(int m, std::size_t c, ChunkStats& cs) {
     const SubsetDpLayer& prev = layers_[m - 1];
     SubsetDpLayer& cur = layers_[m];
     SubsetDpLayer::Chunk& out = cur.chunk(c);
     const std::uint64_t first = cur.chunkBegin(c), last = cur.chunkEnd(c);
-    const int k = model_.robots(), stride = model_.stride();
+    const int k = K > 0 ? K : model_.robots(), stride = model_.stride();
     SubsetDpMotion::Memo& memo = memo_.local();
+    ChunkStats local;
     SubPlanTime bufA[kMaxStride], bufB[kMaxStride];
-    int bits[64];
-    std::uint64_t preds[64];
     SubPlanFront front(model_, settings_.front_cap);
     if constexpr (Pareto) {
       out.start.reserve(last - first + 1);
     } else {
       out.backs.resize(last - first);
-      out.values.resize((last - first) * stride);
+      out.values.resize((last - first) * stride);  // no-op on a recycled buffer (adoptValues)
     }
+    // The trip of the last length seen per object: a subset's objects mostly get the length
+    // their previous subset got (SubsetDpMotion's last answer), so the division is mostly saved.
+    double tripLength[64];
+    SubPlanTime tripTime[64];
+    std::fill(std::begin(tripLength), std::end(tripLength), std::numeric_limits<double>::quiet_NaN());
 
-    // Software-pipelined by one subset: the predecessors of the next subset are ranked and
-    // prefetched (SubsetDpLayer::prefetch) before this one is evaluated, so their loads overlap
-    // this subset's motion queries and extensions.
-    int bitsNext[64];
-    std::uint64_t predsNext[64];
+    // Software-pipelined by one subset: the predecessors of the next subset are ranked (from
+    // those of this one, SubsetNumbering::nextPredecessorRanks), the
+    // infeasible ones dropped and the others' entries prefetched (SubsetDpLayer::entryAddress) before
+    // this one is evaluated, so their loads overlap this subset's motion queries and extensions.
+    // Kept in increasing order of the removed object, as before: ties keep the first sub-plan.
+    int bitsAll[64];
+    std::uint64_t predsAll[64];
+    int objA[64], objB[64];
+    std::uint64_t predA[64], predB[64];
+    int* objs = objA;
+    std::uint64_t* preds = predA;
+    int* objsNext = objB;
+    std::uint64_t* predsNext = predB;
+    const auto keepFeasible = [&](int* objOut, std::uint64_t* predOut) {
+      int kept = 0;
+      for (int i = 0; i < m; ++i) {
+        if (!prev.feasible(predsAll[i])) continue;
+        __builtin_prefetch(prev.entryAddress(predsAll[i]));
+        objOut[kept] = bitsAll[i];
+        predOut[kept++] = predsAll[i];
+      }
+      return kept;
+    };
     std::uint64_t mask = numbering_.unrank(first, m);
-    int sizeNext = numbering_.predecessorRanks(mask, bitsNext, predsNext);
+    std::uint64_t ranked = mask;  // the mask bitsAll and predsAll are of
+    numbering_.predecessorRanks(ranked, bitsAll, predsAll);
+    int sizeNext = keepFeasible(objsNext, predsNext);
     for (std::uint64_t r = first; r != last; ++r, mask = r != last ? SubsetNumbering::next(mask) : mask) {
       if (((r - first) & 255) == 0 && term_.expired()) {
-        stopped.store(true, std::memory_order_relaxed);
+        stopped_.store(true, std::memory_order_relaxed);
         return;
       }
       const int size = sizeNext;
-      std::copy(bitsNext, bitsNext + size, bits);
-      std::copy(predsNext, predsNext + size, preds);
+      std::swap(objs, objsNext);
+      std::swap(preds, predsNext);
       if (r + 1 != last) {
-        sizeNext = numbering_.predecessorRanks(SubsetNumbering::next(mask), bitsNext, predsNext);
-        for (int i = 0; i < sizeNext; ++i) prev.prefetch(predsNext[i]);
+        ranked = numbering_.nextPredecessorRanks(ranked, m, bitsAll, predsAll);
+        sizeNext = keepFeasible(objsNext, predsNext);
       }
       const std::uint64_t present = full_ & ~mask;  // d(o, All \ M): o's own bit is ignored
+      const auto trip = [&](int o, double len) {
+        if (len != tripLength[o]) tripLength[o] = len, tripTime[o] = model_.tripTime(len);
+        return tripTime[o];
+      };
       if constexpr (Pareto) {
         front.clear();
         for (int i = 0; i < size; ++i) {
-          if (!prev.feasible(preds[i])) continue;
           const int count = prev.count(preds[i]);
-          const int o = bits[i];
+          const int o = objs[i];
           const double len = memo.length(o, present);
           if (!std::isfinite(len)) continue;
-          const SubPlanTime trip = model_.tripTime(len);
+          const SubPlanTime t = trip(o, len);
           for (int p = 0; p < count; ++p) {
             const SubPlanTime* v = prev.value(preds[i], p);
             for (int s = 0; s < k; ++s) {
               if (!model_.distinctSlot(v, s)) continue;
-              model_.extend(v, s, trip, bufA);
+              model_.extend(v, s, t, bufA);
               const SubPlanBack back{static_cast<std::uint8_t>(o), static_cast<std::uint8_t>(s),
                                      static_cast<std::uint8_t>(p)};
               if (p == 0) front.offerChain(bufA, back);
@@ -298,25 +341,24 @@ class SubsetDpRunner {
           out.values.insert(out.values.end(), front.value(e), front.value(e) + stride);
         }
         if (front.size() > 0) cur.markFeasible(r);
-        cs.feasible += front.size() > 0;
-        cs.entries += front.size();
-        cs.capped += front.capped();
-        cs.maxFront = std::max(cs.maxFront, front.size());
+        local.feasible += front.size() > 0;
+        local.entries += front.size();
+        local.capped += front.capped();
+        local.maxFront = std::max(local.maxFront, front.size());
       } else {
         SubPlanTime* best = bufA;
         SubPlanTime* cand = bufB;
         SubPlanBack bestBack{kNoSubPlan, 0, 0};
         for (int i = 0; i < size; ++i) {
-          if (!prev.feasible(preds[i])) continue;
-          const int o = bits[i];
+          const int o = objs[i];
           const double len = memo.length(o, present);
           if (!std::isfinite(len)) continue;
-          const SubPlanTime trip = model_.tripTime(len);
+          const SubPlanTime t = trip(o, len);
           const SubPlanTime* v = prev.value(preds[i], 0);
           for (int s = 0; s < k; ++s) {
             if (!model_.distinctSlot(v, s)) continue;
-            model_.extend(v, s, trip, cand);
-            if (bestBack.object == kNoSubPlan || model_.better(cand, best)) {
+            model_.extend<K>(v, s, t, cand);
+            if (bestBack.object == kNoSubPlan || model_.better<K>(cand, best)) {
               std::swap(best, cand);
               bestBack = {static_cast<std::uint8_t>(o), static_cast<std::uint8_t>(s), 0};
             }
@@ -327,9 +369,9 @@ class SubsetDpRunner {
         if (bestBack.object != kNoSubPlan) {
           std::copy(best, best + stride, &out.values[l * stride]);
           cur.markFeasible(r);
-          ++cs.feasible;
-          ++cs.entries;
-          cs.maxFront = 1;
+          ++local.feasible;
+          ++local.entries;
+          local.maxFront = 1;
         }
       }
     }
@@ -338,6 +380,7 @@ class SubsetDpRunner {
       out.backs.shrink_to_fit();
       out.values.shrink_to_fit();
     }
+    cs = local;
   }
 
   const Instance& instance_;
@@ -349,40 +392,22 @@ class SubsetDpRunner {
   SubsetDpMotion memo_;
   std::uint64_t full_;
   std::vector<SubsetDpLayer> layers_;
+  std::vector<std::vector<SubPlanTime>> valuePool_;  // release vectors between two layers (recycleValues)
+  // What the parallel bodies read (through currentRunner): the layer in work, its chunks'
+  // counts, the stop flag; the timeout's scores.
+  int layer_ = 0;
+  std::vector<ChunkStats> chunkStats_;
+  std::atomic<bool> stopped_{false};
+  std::vector<double> minTrip_;
+  double allTrips_ = 0;
+  std::vector<Best> chunkBest_;
+  std::atomic<int> done_{0};  // bumped (release) at the end of every body
 };
 
 }  // namespace
 
-std::size_t subsetDpMemoryNeed(int objects, int robots, int exitCapacity, int frontCap) {
-  const double need = memoryNeed(objects, robots, exitCapacity, frontCap);
-  return need < 1.8e19 ? static_cast<std::size_t>(need) : std::numeric_limits<std::size_t>::max();
-}
-
-std::size_t machineAvailableMemory() {
-  std::size_t avail = 0;
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string key; meminfo >> key;) {
-    std::size_t kb = 0;
-    meminfo >> kb;
-    if (key == "MemAvailable:") {
-      avail = kb * 1024;
-      break;
-    }
-    meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  }
-  // A cgroup (v2) limit, when there is one, caps what this process may use.
-  std::ifstream maxFile("/sys/fs/cgroup/memory.max"), curFile("/sys/fs/cgroup/memory.current");
-  std::string max;
-  std::size_t current = 0;
-  if (maxFile >> max && max != "max" && curFile >> current) {
-    const std::size_t limit = std::stoull(max);
-    const std::size_t left = limit > current ? limit - current : 0;
-    avail = avail ? std::min(avail, left) : left;
-  }
-  return avail;
-}
-
 SubsetDpRun runSubsetDp(MotionCostCache& motion, const SubsetDpSettings& settings, const Termination& term) {
+  const std::lock_guard lock(dpCallMutex);
   return SubsetDpRunner(motion, settings, term).run();
 }
 

@@ -67,20 +67,41 @@ class SubsetDpLayer {
   bool feasible(std::uint64_t r) const { return (feasible_[r >> 6] >> (r & 63)) & 1; }
   void markFeasible(std::uint64_t r) { feasible_[r >> 6] |= std::uint64_t{1} << (r & 63); }
 
-  // Asks the memory system for a feasible subset's entry (its release vector, or its front's
-  // offsets) ahead of use, so that the loads overlap the work on the subset before.
-  void prefetch(std::uint64_t r) const {
-    if (!feasible(r)) return;
+  // The first byte a feasible subset's sub-plans are read from (its release vector, or its
+  // front's offsets), for the DP to prefetch ahead of use so that the loads overlap the work on
+  // the subset before. The caller issues the prefetch itself: GCC judges a function that only
+  // prefetches to have no effect and deletes the calls to it, and the earlier prefetch() here
+  // had vanished so from the optimised DP.
+  const void* entryAddress(std::uint64_t r) const {
     const Chunk& c = chunks_[r >> kChunkBits];
     const std::size_t l = r & (kChunk - 1);
-    if (capacity_ == 1)
-      __builtin_prefetch(c.values.data() + l * static_cast<std::size_t>(stride_));
-    else
-      __builtin_prefetch(c.start.data() + l);
+    if (capacity_ == 1) return c.values.data() + l * static_cast<std::size_t>(stride_);
+    return c.start.data() + l;
   }
 
   void dropValues() {
     for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
+  }
+  // Front capacity 1: moves the release vectors of the whole chunks (kChunk entries) into `pool`
+  // and frees the rest, for the next layer's adoptValues. Fresh memory costs a page fault and the
+  // kernel's zeroing per 4 KiB, and value-initialisation writes it once more before the DP does:
+  // with two layers alive at a time, all but the two widest layers can live in memory that is
+  // already mapped.
+  void recycleValues(std::vector<std::vector<SubPlanTime>>& pool) {
+    for (Chunk& c : chunks_) {
+      if (c.values.size() == kChunk * static_cast<std::size_t>(stride_)) pool.push_back(std::move(c.values));
+      std::vector<SubPlanTime>().swap(c.values);
+    }
+  }
+  // Gives the whole chunks of this (not yet computed) layer release vectors from `pool`, already
+  // of their final size, so computing them writes each value once; frees what is left over.
+  void adoptValues(std::vector<std::vector<SubPlanTime>>& pool) {
+    for (std::size_t c = 0; c < chunks_.size() && !pool.empty(); ++c)
+      if (chunkEnd(c) - chunkBegin(c) == kChunk) {
+        chunks_[c].values = std::move(pool.back());
+        pool.pop_back();
+      }
+    std::vector<std::vector<SubPlanTime>>().swap(pool);
   }
   std::size_t bytes() const {
     std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t);

@@ -33,7 +33,11 @@ void SubsetDpMotion::pathBlockers(int o, const std::vector<Vec2>& path, std::vec
 }
 
 SubsetDpMotion::Memo::Memo(const SubsetDpMotion& owner, int objects)
-    : owner_(&owner), trees_(objects), answers_(objects), last_(objects) {}
+    : owner_(&owner),
+      tree_(owner.mode_ == DpMotionMode::BlockerTree),
+      trees_(objects),
+      answers_(objects),
+      last_(objects) {}
 
 std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
   const MotionResult& m = *owner_->cache_.queryNearest(o, ObjectSet::fromMask(standing)).answer;
@@ -49,25 +53,26 @@ std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
   return static_cast<std::int32_t>(trees_[o].size() - 1);
 }
 
-double SubsetDpMotion::Memo::length(int o, std::uint64_t present) {
-  present &= ~(1ULL << o);
-  if (owner_->mode_ == DpMotionMode::Exact) return exact(o, present);
+double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
+  if (!tree_) return exact(o, present);
   Last& last = last_[o];
-  if ((present & last.care) == last.key) return last.length;
   std::vector<Node>& tree = trees_[o];
   if (tree.empty()) build(o, 0);
   std::int32_t at = 0;
   std::uint64_t standing = 0;  // T of node `at`
-  std::uint64_t seen = 0;      // G: the blockers of every node visited
+  std::uint64_t seen = 0;      // G: the objects whose presence decided the descent
   for (;;) {
     const Node& node = tree[at];
-    seen |= node.blockers;
-    if ((node.blockers & present) == 0) {  // free in S (or T unreachable)
+    if ((node.blockers & present) == 0) {  // free in S (or T unreachable): all its blockers decide
+      seen |= node.blockers;
       last = {seen, present & seen, node.length};
       return node.length;
     }
+    // Only order[0..i] decide the branch: the first present blocker along the path, and that
+    // the ones before it are absent.
     std::size_t i = 0;
-    while (!(present >> node.order[i] & 1)) ++i;
+    while (!(present >> node.order[i] & 1)) seen |= 1ULL << node.order[i++];
+    seen |= 1ULL << node.order[i];
     standing |= 1ULL << node.order[i];
     std::int32_t next = node.child[i];
     if (next < 0) {

@@ -44,8 +44,16 @@ class SubsetDpMotion {
   class Memo {
    public:
     // d(o, S) in metres for the objects of `present` standing (o's own bit is ignored);
-    // +infinity when o cannot be reached.
-    double length(int o, std::uint64_t present);
+    // +infinity when o cannot be reached. Inline for the hit on the last answer (below), which
+    // answers nearly every query of a DP layer walked in colex order; the rest goes out of line.
+    double length(int o, std::uint64_t present) {
+      present &= ~(1ULL << o);
+      if (tree_) {
+        const Last& last = last_[o];
+        if ((present & last.care) == last.key) return last.length;
+      }
+      return lengthMiss(o, present);
+    }
     std::uint64_t nodes() const;
 
    private:
@@ -60,19 +68,22 @@ class SubsetDpMotion {
       std::uint64_t care, key;
       double length;
     };
-    // Per object, the last tree answer and the set G of every blocker of the nodes its descent
-    // visited: a query S' with (S' & G) == (S & G) takes the same branch at every one of those
-    // nodes and ends at the same leaf, so its answer is equal without the descent. The DP walks
-    // each layer in colex order, in which neighbouring sets mostly differ in objects outside G.
+    // Per object, the last tree answer and the set G of the objects that decided its descent:
+    // at each inner node the blockers along the path up to the first present one, at the leaf
+    // all of its blockers. A query S' with (S' & G) == (S & G) takes the same branch at every one
+    // of those nodes and ends at the same leaf, so its answer is equal without the descent. The
+    // DP walks each layer in colex order, in which neighbouring sets mostly differ outside G.
     struct Last {
       std::uint64_t care = 0, key = ~0ULL;  // key ~0: nothing kept yet (a key is a subset of care)
       double length = 0;
     };
     Memo(const SubsetDpMotion& owner, int objects);
+    double lengthMiss(int o, std::uint64_t present);  // `present` without o's bit
     std::int32_t build(int o, std::uint64_t standing);
     double exact(int o, std::uint64_t present);
 
     const SubsetDpMotion* owner_;
+    bool tree_;  // BlockerTree mode (the owner's mode, kept here for the inline hit)
     std::vector<std::vector<Node>> trees_;      // per object; node 0 is the root
     std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
     std::vector<Last> last_;                    // per object, BlockerTree mode

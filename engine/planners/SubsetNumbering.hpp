@@ -49,11 +49,12 @@ class SubsetNumbering {
     return mask;
   }
 
-  // The next mask of the same popcount in numeric (= colex) order (Gosper's hack).
+  // The next mask of the same popcount in numeric (= colex) order (Gosper's hack; the division
+  // by the lowest bit is a shift, a 64-bit division took a few per cent of the DP).
   static std::uint64_t next(std::uint64_t mask) {
     const std::uint64_t low = mask & -mask;
     const std::uint64_t ripple = mask + low;
-    return ripple | (((mask ^ ripple) >> 2) / low);
+    return ripple | (((mask ^ ripple) >> 2) >> std::countr_zero(mask));
   }
 
   // The members of `mask` in increasing order (bits[i]) and the rank of mask \ {bits[i]} in the
@@ -73,6 +74,39 @@ class SubsetNumbering {
       below += binom_[bits[i]][i + 1];
     }
     return m;
+  }
+
+  // Moves (bits, out) of predecessorRanks from `mask` to next(mask), given the m bits of
+  // `mask`; returns next(mask). The next mask's lowest L bits differ (L = the length of `mask`'s
+  // lowest run of ones) and the others keep their position, so only the first L entries are
+  // recomputed, and the ranks of the others all move by one difference (the change of the low
+  // members' part of the rank): O(L) table reads and m additions, where predecessorRanks reads
+  // the table 2m times. A layer in colex order has L = 1 for most masks. Unsigned arithmetic
+  // wraps, so the difference may be negative.
+  std::uint64_t nextPredecessorRanks(std::uint64_t mask, int m, int* bits, std::uint64_t* out) const {
+    const int t = std::countr_zero(mask);
+    const int L = std::countr_one(mask >> t);
+    // Old: A = sum over j < L - 1 of C(b_j, j + 1) (b_j = t + j), low = A + C(b_(L-1), L).
+    std::uint64_t a = 0;
+    for (int j = 0; j < L - 1; ++j) a += binom_[t + j][j + 1];
+    const std::uint64_t oldLow = a + binom_[t + L - 1][L];
+    const std::uint64_t suffix = out[L - 1] - a;  // sum over j >= L of C(b_j, j)
+    // New low members: 0 .. L-2, then t + L.
+    for (int j = 0; j < L - 1; ++j) bits[j] = j;
+    bits[L - 1] = t + L;
+    std::uint64_t below = 0;  // sum over j < i of C(b'_j, j + 1)
+    for (int i = 0; i < L; ++i) {
+      out[i] = below;
+      below += binom_[bits[i]][i + 1];
+    }
+    std::uint64_t above = suffix;  // sum over j > i of C(b'_j, j)
+    for (int i = L - 1; i >= 0; --i) {
+      out[i] += above;
+      above += binom_[bits[i]][i];
+    }
+    const std::uint64_t delta = below - oldLow;
+    for (int i = L; i < m; ++i) out[i] += delta;
+    return next(mask);
   }
 
  private:
