@@ -92,10 +92,15 @@ class SubsetDpRunner {
 
     layers_.reserve(n_ + 1);
     layers_.emplace_back(1, model_.stride(), cap);  // the empty set: everyone released at 0
-    auto& zero = layers_[0].chunk(0);
-    if (cap > 1) zero.start = {0, 1};
-    zero.backs = {SubPlanBack{0, 0, 0}};
-    zero.values.assign(model_.stride(), 0);
+    if (cap == 1) {
+      layers_[0].adoptValues(valueSpare_);  // zeroed
+      layers_[0].setBack(0, SubPlanBack{0, 0, 0});
+    } else {
+      auto& zero = layers_[0].chunk(0);
+      zero.start = {0, 1};
+      zero.backs = {SubPlanBack{0, 0, 0}};
+      zero.values.assign(model_.stride(), 0);
+    }
     layers_[0].markFeasible(0);
     std::size_t bytes = layers_[0].bytes();
     st.states = st.feasible_states = st.sub_plans = 1;
@@ -114,7 +119,7 @@ class SubsetDpRunner {
                                  std::to_string(m) + " (about " + gib(projected) + ")");
       }
       layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap);
-      if (cap == 1) layers_[m].adoptValues(valuePool_);
+      if (cap == 1) layers_[m].adoptValues(valueSpare_);
       layer_ = m;
       chunkStats_.assign(layers_[m].chunkCount(), ChunkStats{});
       stopped_.store(false, std::memory_order_relaxed);
@@ -157,7 +162,7 @@ class SubsetDpRunner {
                                std::to_string(m) + " (" + gib(double(bytes)) + " used)");
       bytes -= layers_[m - 1].bytes();
       if (cap == 1)
-        layers_[m - 1].recycleValues(valuePool_);
+        layers_[m - 1].recycleValues(valueSpare_);
       else
         layers_[m - 1].dropValues();
       bytes += layers_[m - 1].bytes();
@@ -234,7 +239,7 @@ class SubsetDpRunner {
     c.estimate = model_.makespan(layers_[m].value(rank, entry));
     std::uint64_t mask = numbering_.unrank(rank, m);
     for (int level = m; level >= 1; --level) {
-      const SubPlanBack& b = layers_[level].back(rank, entry);
+      const SubPlanBack b = layers_[level].back(rank, entry);
       c.steps.push_back({b.object, b.slot});
       mask &= ~(1ULL << b.object);
       rank = numbering_.rank(mask);
@@ -258,12 +263,7 @@ class SubsetDpRunner {
     ChunkStats local;
     SubPlanTime bufA[kMaxStride], bufB[kMaxStride];
     SubPlanFront front(model_, settings_.front_cap);
-    if constexpr (Pareto) {
-      out.start.reserve(last - first + 1);
-    } else {
-      out.backs.resize(last - first);
-      out.values.resize((last - first) * stride);  // no-op on a recycled buffer (adoptValues)
-    }
+    if constexpr (Pareto) out.start.reserve(last - first + 1);
     // The trip of the last length seen per object: a subset's objects mostly get the length
     // their previous subset got (SubsetDpMotion's last answer), so the division is mostly saved.
     double tripLength[64];
@@ -364,10 +364,9 @@ class SubsetDpRunner {
             }
           }
         }
-        const std::size_t l = r - first;
-        out.backs[l] = bestBack;
+        cur.setBack(r, bestBack);
         if (bestBack.object != kNoSubPlan) {
-          std::copy(best, best + stride, &out.values[l * stride]);
+          std::copy(best, best + stride, cur.denseValues() + r * static_cast<std::size_t>(stride));
           cur.markFeasible(r);
           ++local.feasible;
           ++local.entries;
@@ -392,7 +391,7 @@ class SubsetDpRunner {
   SubsetDpMotion memo_;
   std::uint64_t full_;
   std::vector<SubsetDpLayer> layers_;
-  std::vector<std::vector<SubPlanTime>> valuePool_;  // release vectors between two layers (recycleValues)
+  MappedArray<SubPlanTime> valueSpare_;  // release vectors between two layers (recycleValues)
   // What the parallel bodies read (through currentRunner): the layer in work, its chunks'
   // counts, the stop flag; the timeout's scores.
   int layer_ = 0;

@@ -3,8 +3,9 @@
 // Subsets are addressed by their colex rank within the layer (SubsetNumbering). The layer is cut
 // into chunks of 2^chunkBits consecutive ranks, each filled by exactly one TBB task, so no two
 // threads ever write the same memory and the result does not depend on the thread count.
-//  - front capacity 1 (`dp`): per subset one back-pointer and one release vector, dense; an
-//    empty slot (no valid order removes that subset first) has object == kNoSubPlan;
+//  - front capacity 1 (`dp`): per subset one back-pointer and one release vector, each in one
+//    array of the whole layer (MappedArray: zeroed pages from the kernel, huge pages), indexed by
+//    rank; an empty slot (no valid order removes that subset first) has object == kNoSubPlan;
 //  - capacity > 1 (`dp-pareto`): per chunk an offsets array and the fronts' entries packed.
 // Back-pointers (and offsets) stay for every layer: they recover the plan. The release times are
 // only read by the next layer, so dropValues() frees them once it is done: only two layers of
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/planners/MappedArray.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 
 namespace mrcr {
@@ -24,8 +26,14 @@ class SubsetDpLayer {
   static constexpr int kChunkBits = 12;
   static constexpr std::uint64_t kChunk = 1ULL << kChunkBits;
 
-  struct Chunk {
-    std::vector<std::uint32_t> start;  // capacity > 1: entries of local subset i are [start[i], start[i+1])
+  // Capacity 1: a back-pointer without `pred` (always entry 0), 2 bytes a subset instead of 3:
+  // the back-pointers of every layer stay, 2^n of them (2 GiB instead of 3 at n = 30).
+  struct DenseBack {
+    std::uint8_t object, slot;
+  };
+
+  struct Chunk {                       // capacity > 1
+    std::vector<std::uint32_t> start;  // entries of local subset i are [start[i], start[i+1])
     std::vector<SubPlanBack> backs;
     std::vector<SubPlanTime> values;  // stride floats per entry
   };
@@ -35,25 +43,33 @@ class SubsetDpLayer {
         stride_(stride),
         capacity_(capacity),
         chunks_((size + kChunk - 1) / kChunk),
-        feasible_((size + 63) / 64, 0) {}
+        feasible_((size + 63) / 64, 0) {
+    if (capacity == 1) denseBacks_ = MappedArray<DenseBack>(size);
+  }
 
   std::uint64_t size() const { return size_; }
   std::size_t chunkCount() const { return chunks_.size(); }
   std::uint64_t chunkBegin(std::size_t c) const { return c * kChunk; }
   std::uint64_t chunkEnd(std::size_t c) const { return std::min(size_, (c + 1) * kChunk); }
   Chunk& chunk(std::size_t c) { return chunks_[c]; }
+  // Capacity 1: the layer's back-pointers and release vectors (stride floats per subset), by
+  // rank; the values exist between adoptValues and dropValues / recycleValues.
+  void setBack(std::uint64_t r, SubPlanBack b) { denseBacks_[r] = {b.object, b.slot}; }
+  SubPlanTime* denseValues() { return denseValues_.data(); }
 
   int count(std::uint64_t r) const {
+    if (capacity_ == 1) return denseBacks_[r].object != kNoSubPlan;
     const Chunk& c = chunks_[r >> kChunkBits];
     const std::size_t l = r & (kChunk - 1);
-    if (capacity_ == 1) return c.backs[l].object != kNoSubPlan;
     return static_cast<int>(c.start[l + 1] - c.start[l]);
   }
-  const SubPlanBack& back(std::uint64_t r, int i) const {
+  SubPlanBack back(std::uint64_t r, int i) const {
+    if (capacity_ == 1) return {denseBacks_[r].object, denseBacks_[r].slot, 0};
     const Chunk& c = chunks_[r >> kChunkBits];
     return c.backs[entry(c, r, i)];
   }
   const SubPlanTime* value(std::uint64_t r, int i) const {
+    if (capacity_ == 1) return denseValues_.data() + r * static_cast<std::size_t>(stride_);
     const Chunk& c = chunks_[r >> kChunkBits];
     return &c.values[entry(c, r, i) * stride_];
   }
@@ -73,44 +89,37 @@ class SubsetDpLayer {
   // prefetches to have no effect and deletes the calls to it, and the earlier prefetch() here
   // had vanished so from the optimised DP.
   const void* entryAddress(std::uint64_t r) const {
-    const Chunk& c = chunks_[r >> kChunkBits];
-    const std::size_t l = r & (kChunk - 1);
-    if (capacity_ == 1) return c.values.data() + l * static_cast<std::size_t>(stride_);
-    return c.start.data() + l;
+    if (capacity_ == 1) return denseValues_.data() + r * static_cast<std::size_t>(stride_);
+    return chunks_[r >> kChunkBits].start.data() + (r & (kChunk - 1));
   }
 
+  // Capacity 1: the release vectors of this (not yet computed) layer, in `spare` (the layer
+  // before the last one's, recycleValues) resized to this layer's size. Fresh pages cost a page
+  // fault and the kernel's zeroing each (a tenth of the CPU time of the early layers at n = 30),
+  // so only the pages beyond the largest two layers so far are fresh; no more memory is alive
+  // than the two layers.
+  void adoptValues(MappedArray<SubPlanTime>& spare) {
+    spare.resize(size_ * static_cast<std::size_t>(stride_));
+    denseValues_ = std::move(spare);
+  }
+  // Capacity 1: hands the release vectors to `spare` once the next layer is done with them.
+  void recycleValues(MappedArray<SubPlanTime>& spare) { spare = std::move(denseValues_); }
   void dropValues() {
+    denseValues_ = MappedArray<SubPlanTime>();
     for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
   }
-  // Front capacity 1: moves the release vectors of the whole chunks (kChunk entries) into `pool`
-  // and frees the rest, for the next layer's adoptValues. Fresh memory costs a page fault and the
-  // kernel's zeroing per 4 KiB, and value-initialisation writes it once more before the DP does:
-  // with two layers alive at a time, all but the two widest layers can live in memory that is
-  // already mapped.
-  void recycleValues(std::vector<std::vector<SubPlanTime>>& pool) {
-    for (Chunk& c : chunks_) {
-      if (c.values.size() == kChunk * static_cast<std::size_t>(stride_)) pool.push_back(std::move(c.values));
-      std::vector<SubPlanTime>().swap(c.values);
-    }
-  }
-  // Gives the whole chunks of this (not yet computed) layer release vectors from `pool`, already
-  // of their final size, so computing them writes each value once; frees what is left over.
-  void adoptValues(std::vector<std::vector<SubPlanTime>>& pool) {
-    for (std::size_t c = 0; c < chunks_.size() && !pool.empty(); ++c)
-      if (chunkEnd(c) - chunkBegin(c) == kChunk) {
-        chunks_[c].values = std::move(pool.back());
-        pool.pop_back();
-      }
-    std::vector<std::vector<SubPlanTime>>().swap(pool);
-  }
+  // As the table had them in vectors of the chunks (the figure the memory budget is checked
+  // against): the chunk headers are there in both cases.
   std::size_t bytes() const {
-    std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t);
+    std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t) +
+                    denseBacks_.size() * sizeof(DenseBack) + denseValues_.size() * sizeof(SubPlanTime);
     for (const Chunk& c : chunks_)
       b += c.start.capacity() * sizeof(std::uint32_t) + c.backs.capacity() * sizeof(SubPlanBack) +
            c.values.capacity() * sizeof(SubPlanTime);
     return b;
   }
   std::uint64_t entries() const {
+    if (capacity_ == 1) return size_;
     std::uint64_t e = 0;
     for (const Chunk& c : chunks_) e += c.backs.size();
     return e;
@@ -124,7 +133,9 @@ class SubsetDpLayer {
 
   std::uint64_t size_;
   int stride_, capacity_;
-  std::vector<Chunk> chunks_;
+  std::vector<Chunk> chunks_;  // capacity 1: empty, one per chunk all the same
+  MappedArray<DenseBack> denseBacks_;
+  MappedArray<SubPlanTime> denseValues_;
   std::vector<std::uint64_t> feasible_;
 };
 

@@ -18,7 +18,8 @@ double subsetDpMemoryNeedBytes(int n, int robots, int exitCapacity, int frontCap
   const SubsetNumbering numbering(n);
   const double subsets = std::ldexp(1.0, n);
   const double chunks = std::ceil(subsets / SubsetDpLayer::kChunk) + n + 1;
-  double bytes = subsets * sizeof(SubPlanBack) + subsets / 8 + chunks * sizeof(SubsetDpLayer::Chunk) +
+  const double back = frontCap > 1 ? sizeof(SubPlanBack) : sizeof(SubsetDpLayer::DenseBack);
+  double bytes = subsets * back + subsets / 8 + chunks * sizeof(SubsetDpLayer::Chunk) +
                  (n + 1) * (sizeof(SubsetDpLayer) + sizeof(std::uint64_t));
   if (frontCap > 1) bytes += (subsets + chunks) * sizeof(std::uint32_t);
   double widest = 0;  // two live layers of release vectors

@@ -83,7 +83,7 @@ class SubsetDpMotion {
     double exact(int o, std::uint64_t present);
 
     const SubsetDpMotion* owner_;
-    bool tree_;  // BlockerTree mode (the owner's mode, kept here for the inline hit)
+    bool tree_;                                 // BlockerTree mode (the owner's mode, kept here for the inline hit)
     std::vector<std::vector<Node>> trees_;      // per object; node 0 is the root
     std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
     std::vector<Last> last_;                    // per object, BlockerTree mode
