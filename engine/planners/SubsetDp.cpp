@@ -11,10 +11,10 @@
 #include <iterator>
 #include <limits>
 #include <mutex>
-#include <sstream>
 
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDpLayer.hpp"
+#include "engine/planners/SubsetDpMemory.hpp"
 #include "engine/planners/SubsetDpMotion.hpp"
 #include "engine/planners/SubsetNumbering.hpp"
 
@@ -22,13 +22,6 @@ namespace mrcr {
 namespace {
 
 constexpr int kMaxStride = 128;  // k + exit slots, k <= 64 (Solve.cpp)
-
-std::string gib(double bytes) {
-  std::ostringstream s;
-  s.precision(3);
-  s << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB";
-  return s.str();
-}
 
 struct ChunkStats {
   std::uint64_t feasible = 0, entries = 0, capped = 0;
@@ -79,16 +72,8 @@ class SubsetDpRunner {
     const int cap = settings_.front_cap;
     const double need = subsetDpMemoryNeedBytes(n_, settings_.robots, pooledExitCapacity(instance_), cap);
     st.memory_need = std::isfinite(need) ? static_cast<std::size_t>(need) : std::numeric_limits<std::size_t>::max();
-    if (n_ > kMaxSubsetDpObjects)
-      return refuse(out, "subset DP: " + std::to_string(n_) + " objects is more than it can index (at most " +
-                             std::to_string(kMaxSubsetDpObjects) + ")");
+    if (const std::string why = subsetDpRefusal(n_, need, term_); !why.empty()) return refuse(out, why);
     const double budget = term_.limits().memory_mb * 1024.0 * 1024.0;
-    if (!term_.memoryAllows(st.memory_need))
-      return refuse(out, "subset DP: needs " + gib(need) + " for " + std::to_string(n_) +
-                             " objects, over the memory budget of " + gib(budget));
-    if (const double avail = double(machineAvailableMemory()); avail > 0 && need > avail)
-      return refuse(out, "subset DP: needs " + gib(need) + " for " + std::to_string(n_) +
-                             " objects, more than the machine has available (" + gib(avail) + ")");
 
     layers_.reserve(n_ + 1);
     layers_.emplace_back(1, model_.stride(), cap);  // the empty set: everyone released at 0
@@ -115,8 +100,8 @@ class SubsetDpRunner {
             double(numbering_.layerSize(m)) *
                 (sizeof(std::uint32_t) + perSubset * (sizeof(SubPlanBack) + model_.stride() * sizeof(SubPlanTime)));
         if (!term_.memoryAllows(static_cast<std::size_t>(projected)))
-          return refuse(out, "subset DP: fronts would outgrow the memory budget of " + gib(budget) + " at layer " +
-                                 std::to_string(m) + " (about " + gib(projected) + ")");
+          return refuse(out, "subset DP: fronts would outgrow the memory budget of " + gibText(budget) + " at layer " +
+                                 std::to_string(m) + " (about " + gibText(projected) + ")");
       }
       layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap);
       if (cap == 1) layers_[m].adoptValues(valueSpare_);
@@ -158,8 +143,8 @@ class SubsetDpRunner {
         return out;
       }
       if (!term_.memoryAllows(bytes))
-        return refuse(out, "subset DP: stopped by the memory budget of " + gib(budget) + " at layer " +
-                               std::to_string(m) + " (" + gib(double(bytes)) + " used)");
+        return refuse(out, "subset DP: stopped by the memory budget of " + gibText(budget) + " at layer " +
+                               std::to_string(m) + " (" + gibText(double(bytes)) + " used)");
       bytes -= layers_[m - 1].bytes();
       if (cap == 1)
         layers_[m - 1].recycleValues(valueSpare_);

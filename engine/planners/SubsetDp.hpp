@@ -96,8 +96,6 @@ inline constexpr int kMaxSubsetDpObjects = 62;
 // Bytes the table needs when every subset has one sub-plan (exact for front_cap 1 up to vector
 // headers; with a larger cap the fronts grow on top of it and are checked layer by layer).
 std::size_t subsetDpMemoryNeed(int objects, int robots, int exitCapacity, int frontCap);
-// The same in bytes unrounded, +infinity beyond kMaxSubsetDpObjects (for messages).
-double subsetDpMemoryNeedBytes(int objects, int robots, int exitCapacity, int frontCap);
 
 // Bytes of physical memory the machine has available now (MemAvailable), 0 if unknown.
 std::size_t machineAvailableMemory();

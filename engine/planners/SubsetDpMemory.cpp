@@ -4,11 +4,13 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDp.hpp"
 #include "engine/planners/SubsetDpLayer.hpp"
+#include "engine/planners/SubsetDpMemory.hpp"
 #include "engine/planners/SubsetNumbering.hpp"
 
 namespace mrcr {
@@ -27,6 +29,27 @@ double subsetDpMemoryNeedBytes(int n, int robots, int exitCapacity, int frontCap
     widest = std::max(widest, double(numbering.layerSize(m)) + (m > 0 ? double(numbering.layerSize(m - 1)) : 0.0));
   const int stride = SubPlanModel(robots, exitCapacity, 1, 0, 0).stride();
   return bytes + widest * stride * sizeof(SubPlanTime);
+}
+
+std::string gibText(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB";
+  return s.str();
+}
+
+std::string subsetDpRefusal(int n, double need, const Termination& term) {
+  if (n > kMaxSubsetDpObjects)
+    return "subset DP: " + std::to_string(n) + " objects is more than it can index (at most " +
+           std::to_string(kMaxSubsetDpObjects) + ")";
+  const double budget = term.limits().memory_mb * 1024.0 * 1024.0;
+  if (!term.memoryAllows(static_cast<std::size_t>(need)))
+    return "subset DP: needs " + gibText(need) + " for " + std::to_string(n) + " objects, over the memory budget of " +
+           gibText(budget);
+  if (const double avail = double(machineAvailableMemory()); avail > 0 && need > avail)
+    return "subset DP: needs " + gibText(need) + " for " + std::to_string(n) +
+           " objects, more than the machine has available (" + gibText(avail) + ")";
+  return {};
 }
 
 std::size_t subsetDpMemoryNeed(int objects, int robots, int exitCapacity, int frontCap) {
