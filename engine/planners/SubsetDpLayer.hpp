@@ -86,8 +86,8 @@ class SubsetDpLayer {
   // The first byte a feasible subset's sub-plans are read from (its release vector, or its
   // front's offsets), for the DP to prefetch ahead of use so that the loads overlap the work on
   // the subset before. The caller issues the prefetch itself: GCC judges a function that only
-  // prefetches to have no effect and deletes the calls to it, and the earlier prefetch() here
-  // had vanished so from the optimised DP.
+  // prefetches to have no effect and deletes the calls to it, so the prefetch() this layer had
+  // before never reached the optimised DP (objdump: not one prefetch instruction in it).
   const void* entryAddress(std::uint64_t r) const {
     if (capacity_ == 1) return denseValues_.data() + r * static_cast<std::size_t>(stride_);
     return chunks_[r >> kChunkBits].start.data() + (r & (kChunk - 1));
@@ -108,8 +108,8 @@ class SubsetDpLayer {
     denseValues_ = MappedArray<SubPlanTime>();
     for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
   }
-  // As the table had them in vectors of the chunks (the figure the memory budget is checked
-  // against): the chunk headers are there in both cases.
+  // Bytes held (the figure the memory budget is checked against): chunk headers, feasibility
+  // bits and entries (of a MappedArray its elements, not the rest of its last page).
   std::size_t bytes() const {
     std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t) +
                     denseBacks_.size() * sizeof(DenseBack) + denseValues_.size() * sizeof(SubPlanTime);
@@ -133,7 +133,7 @@ class SubsetDpLayer {
 
   std::uint64_t size_;
   int stride_, capacity_;
-  std::vector<Chunk> chunks_;  // capacity 1: empty, one per chunk all the same
+  std::vector<Chunk> chunks_;  // capacity 1: all empty (kept for chunkCount and bytes)
   MappedArray<DenseBack> denseBacks_;
   MappedArray<SubPlanTime> denseValues_;
   std::vector<std::uint64_t> feasible_;
