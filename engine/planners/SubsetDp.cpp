@@ -1,8 +1,5 @@
 #include "engine/planners/SubsetDp.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -10,8 +7,8 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <mutex>
 
+#include "engine/motion/ParallelRanges.hpp"
 #include "engine/planners/SubPlanFront.hpp"
 #include "engine/planners/SubsetDpLayer.hpp"
 #include "engine/planners/SubsetDpMemory.hpp"
@@ -27,16 +24,6 @@ struct ChunkStats {
   std::uint64_t feasible = 0, entries = 0, capped = 0;
   int maxFront = 0;
 };
-
-// The TBB bodies below capture nothing: they reach the running DP through currentRunner, an
-// atomic of our own code, and every body's end is a release on the runner's done_ that the
-// caller acquires after the loop, so ThreadSanitizer sees both hand-offs (see
-// engine/motion/AllApproachLengths.cpp: a capturing body is copied into oneTBB's tasks, and a
-// thief's read of that copy is ordered only inside libtbb.so). One DP at a time (dpCallMutex,
-// held by runSubsetDp): each already uses every core.
-class SubsetDpRunner;
-std::mutex dpCallMutex;
-std::atomic<SubsetDpRunner*> currentRunner{nullptr};
 
 class SubsetDpRunner {
  public:
@@ -108,18 +95,16 @@ class SubsetDpRunner {
       layer_ = m;
       chunkStats_.assign(layers_[m].chunkCount(), ChunkStats{});
       stopped_.store(false, std::memory_order_relaxed);
-      runParallel(layers_[m].chunkCount(), [](const tbb::blocked_range<std::size_t>& range) {
-        SubsetDpRunner& dp = *currentRunner.load(std::memory_order_acquire);
-        for (std::size_t c = range.begin(); c != range.end(); ++c) {
-          if (dp.stopped_.load(std::memory_order_relaxed)) break;
-          if (dp.settings_.front_cap > 1)
-            dp.computeChunk<true, 0>(dp.layer_, c, dp.chunkStats_[c]);
-          else if (dp.model_.robots() == 2)  // the paper's and the figures' k
-            dp.computeChunk<false, 2>(dp.layer_, c, dp.chunkStats_[c]);
+      parallelRanges(layers_[m].chunkCount(), 1, [this](std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c != end; ++c) {
+          if (stopped_.load(std::memory_order_relaxed)) break;
+          if (settings_.front_cap > 1)
+            computeChunk<true, 0>(layer_, c, chunkStats_[c]);
+          else if (model_.robots() == 2)  // the paper's and the figures' k
+            computeChunk<false, 2>(layer_, c, chunkStats_[c]);
           else
-            dp.computeChunk<false, 0>(dp.layer_, c, dp.chunkStats_[c]);
+            computeChunk<false, 0>(layer_, c, chunkStats_[c]);
         }
-        dp.done_.fetch_add(1, std::memory_order_release);
       });
       if (stopped_.load(std::memory_order_relaxed)) {
         layers_.pop_back();
@@ -178,10 +163,8 @@ class SubsetDpRunner {
     allTrips_ = allTrips;
     layer_ = m;
     chunkBest_.assign(layers_[m].chunkCount(), Best{});
-    runParallel(layers_[m].chunkCount(), [](const tbb::blocked_range<std::size_t>& range) {
-      SubsetDpRunner& dp = *currentRunner.load(std::memory_order_acquire);
-      for (std::size_t c = range.begin(); c != range.end(); ++c) dp.chunkBest_[c] = dp.bestOfChunk(c);
-      dp.done_.fetch_add(1, std::memory_order_release);
+    parallelRanges(layers_[m].chunkCount(), 1, [this](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c != end; ++c) chunkBest_[c] = bestOfChunk(c);
     });
     Best best;
     for (const Best& b : chunkBest_)
@@ -209,14 +192,6 @@ class SubsetDpRunner {
       if (score < b.score || (score == b.score && r < b.rank)) b = {score, r};
     }
     return b;
-  }
-
-  // body(range) over [0, count) in parallel; the body captures nothing (see currentRunner).
-  template <class Body>
-  void runParallel(std::size_t count, const Body& body) {
-    currentRunner.store(this, std::memory_order_release);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), body);
-    (void)done_.load(std::memory_order_acquire);
   }
 
   SubsetDpCandidate candidate(int m, std::uint64_t rank, int entry) const {
@@ -385,13 +360,11 @@ class SubsetDpRunner {
   std::vector<double> minTrip_;
   double allTrips_ = 0;
   std::vector<Best> chunkBest_;
-  std::atomic<int> done_{0};  // bumped (release) at the end of every body
 };
 
 }  // namespace
 
 SubsetDpRun runSubsetDp(MotionCostCache& motion, const SubsetDpSettings& settings, const Termination& term) {
-  const std::lock_guard lock(dpCallMutex);
   return SubsetDpRunner(motion, settings, term).run();
 }
 
