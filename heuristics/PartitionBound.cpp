@@ -25,7 +25,9 @@ struct SplitValue {
   }
 };
 
-double enumerateAll(const std::vector<double>& p, const SplitValue& value) {
+// Both searches below return as soon as their least value is <= `stop`: the caller takes the
+// max with a floor >= stop, so the value found then is the value the full search would give.
+double enumerateAll(const std::vector<double>& p, const SplitValue& value, double stop) {
   const int m = static_cast<int>(p.size());
   double best = std::numeric_limits<double>::infinity(), sumA = 0;
   const std::uint32_t splits = std::uint32_t{1} << m;
@@ -34,6 +36,7 @@ double enumerateAll(const std::vector<double>& p, const SplitValue& value) {
     const std::uint32_t gray = i ^ (i >> 1);
     sumA += (gray >> flip) & 1u ? p[flip] : -p[flip];
     if (gray != splits - 1) best = std::min(best, value(sumA));
+    if (best <= stop) return best;
   }
   return best;
 }
@@ -60,7 +63,7 @@ void sortedSubsetSums(const std::vector<double>& p, int from, int to, std::vecto
   }
 }
 
-double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value) {
+double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value, double stop) {
   const int m = static_cast<int>(p.size()), h = m / 2;
   thread_local std::vector<double> left, right, scratch;
   sortedSubsetSums(p, 0, h, left, scratch);
@@ -79,6 +82,7 @@ double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value) {
       while (j > 0 && right[j - 1] >= want) --j;
       if (j < right.size()) best = std::min(best, value(s1 + right[j]));
       if (j > 0) best = std::min(best, value(s1 + right[j - 1]));
+      if (best <= stop) return best;
     }
   }
   // The empty and the full split were valued as two-sided splits, which is never below their
@@ -89,21 +93,28 @@ double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value) {
 }  // namespace
 
 double PartitionBound::operator()(const DecisionState& s) const {
-  const double base = bounds_.remaining(s);
+  return atLeast(s, bounds_.remaining(s));
+}
+
+double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   const int m = s.unassigned.count();
-  if (s.robots() != 2 || m < 2 || m > kMaxObjects) return base;
+  if (s.robots() != 2 || m < 2 || m > kMaxObjects) return floor;
   thread_local std::vector<double> p;
   p.clear();
   s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
   double total = 0;
   for (double x : p) total += x;
   const SplitValue value{s.release[0], s.release[1], total, bounds_.exitCapacity() == 1 ? bounds_.dropTime() : 0.0};
+  // The bound is best * (1 - 1e-10) (below), never above best: once best <= floor the result is
+  // floor whatever the rest of the search would find, so the searches stop there.
+  const double stop = floor;
   // The two one-sided splits: one robot takes every remaining trip.
   double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
-  best = std::min(best, m <= kEnumerateAll ? enumerateAll(p, value) : meetInTheMiddle(p, value));
+  if (best > stop)
+    best = std::min(best, m <= kEnumerateAll ? enumerateAll(p, value, stop) : meetInTheMiddle(p, value, stop));
   // Sums drift by at most one rounding per addition; shaving a relative 1e-10 keeps the bound
   // below the exact value (2^kMaxObjects additions at 1e-16 each are far less).
-  return std::max(base, best * (1 - 1e-10));
+  return std::max(floor, best * (1 - 1e-10));
 }
 
 }  // namespace mrcr

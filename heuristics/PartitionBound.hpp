@@ -30,6 +30,10 @@ class PartitionBound {
   // max(bounds.remaining(s), the partition bound) when s has two robots and at most kMaxObjects
   // unassigned objects; bounds.remaining(s) otherwise.
   double operator()(const DecisionState& s) const;
+  // max(floor, the partition bound), where floor is already a bound of s (A*'s f, which includes
+  // bounds.remaining(s)): equal to max(floor, operator()(s)), but it skips remaining() and stops
+  // its split search at the first split whose value is <= floor (the rest cannot raise it).
+  double atLeast(const DecisionState& s, double floor) const;
 
  private:
   const TripTimeBounds& bounds_;

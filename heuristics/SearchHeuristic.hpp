@@ -25,7 +25,9 @@ namespace mrcr {
 // Thread-safe: A* workers call one instance concurrently.
 struct SearchHeuristic {
   std::function<double(const DecisionState&)> estimate;
-  std::function<double(const DecisionState&)> refine;  // may be empty
+  // refine(s, f): max(f, a bound of s), given f >= estimate(s) (A*'s f of s); it may stop early
+  // once its bound is known not to exceed f, so the result is exact, not the bound itself.
+  std::function<double(const DecisionState&, double)> refine;  // may be empty
 };
 
 struct HeuristicInfo {
@@ -36,7 +38,7 @@ struct HeuristicInfo {
 
 const std::vector<HeuristicInfo>& heuristicRegistry();
 // The heuristic called `name`, bound to `bounds` (which must outlive it); throws InputError
-// naming the known heuristics. `refine`, when set, is never below `estimate`.
+// naming the known heuristics. `refine(s, f)`, when set, is never below f.
 SearchHeuristic makeHeuristic(const std::string& name, const TripTimeBounds& bounds);
 
 }  // namespace mrcr

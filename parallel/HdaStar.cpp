@@ -3,62 +3,27 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <chrono>
-#include <condition_variable>
 #include <mutex>
 #include <thread>
 
 #include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime, not in <ctime>
 
-#include "parallel/StateTable.hpp"
+#include "parallel/SearchWorker.hpp"
 
 namespace mrcr {
 namespace {
+
+using hda::ExpandLater;
+using hda::nodeRef;
+using hda::OpenEntry;
+using hda::Worker;
 
 double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-
-// A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
-std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
-
-struct OpenEntry {
-  double f;
-  std::uint16_t depth;    // decisions made: deeper first among equal f, to reach goals sooner
-  std::uint16_t refined;  // f includes SearchHeuristic::refine
-  std::uint32_t id;
-};
-// std::push_heap keeps the greatest on top; "greater" here means "expand first".
-struct ExpandLater {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.depth != b.depth) return a.depth < b.depth;
-    return a.id > b.id;
-  }
-};
-
-// A batch is a run of records: [length | action << 32][f][parent][hash][length words].
-constexpr std::size_t kRecordHeader = 4;
-
-struct Mailbox {
-  std::mutex mutex;
-  std::condition_variable wake;
-  std::vector<std::vector<std::uint64_t>> batches;
-};
-
-struct Worker {
-  StateTable table;
-  std::vector<OpenEntry> open;                  // a heap under ExpandLater
-  std::vector<std::vector<std::uint64_t>> out;  // per destination worker
-  std::vector<std::size_t> outStates;
-  Mailbox box;
-  std::size_t reportedBytes = 0;
-  double cpu = 0;  // CPU seconds of the thread that ran this worker (warm-up not included)
-  std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0, refined = 0;
-};
 
 struct Goal {
   double makespan = std::numeric_limits<double>::infinity();
@@ -79,7 +44,10 @@ class Search {
         incumbent_(settings.incumbent),
         busy_(settings.threads) {
     for (auto& w : workers_) {
-      w.out.resize(workers_.size());
+      // Room for a full batch of typical states (a few words each), so that filling one rarely
+      // reallocates.
+      w.pool.setReserve(settings.batchStates * (kRecordHeader + 12));
+      for (std::size_t i = 0; i < workers_.size(); ++i) w.out.push_back(workers_.size() > 1 ? w.pool.take() : Batch{});
       w.outStates.assign(workers_.size(), 0);
     }
   }
@@ -88,7 +56,7 @@ class Search {
     const auto start = std::chrono::steady_clock::now();
     SearchOutcome out;
     out.rootBound = heuristic_.estimate(root);
-    if (heuristic_.refine) out.rootBound = std::max(out.rootBound, heuristic_.refine(root));
+    if (heuristic_.refine) out.rootBound = heuristic_.refine(root, out.rootBound);
     std::vector<std::uint64_t> enc;
     const auto len = static_cast<std::uint32_t>(codec_.encode(root, enc));
     const std::uint64_t h = StateCodec::hash(enc.data(), len);
@@ -140,12 +108,14 @@ class Search {
   }
 
   std::size_t bytesOf(const Worker& w) const {
-    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry);
+    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry) + w.pool.bytes() +
+                    w.kids.capacity() * sizeof(std::uint64_t);
     for (const auto& o : w.out) b += o.capacity() * sizeof(std::uint64_t);
     return b;
   }
   void reportBytes(Worker& w) {
     const std::size_t now = bytesOf(w);
+    if (now == w.reportedBytes) return;  // no write to the shared counters (their line is shared)
     const std::size_t total = bytes_.fetch_add(now - w.reportedBytes) + (now - w.reportedBytes);
     w.reportedBytes = now;
     std::size_t peak = peakBytes_.load(std::memory_order_relaxed);
@@ -167,7 +137,7 @@ class Search {
       return;
     }
     const std::size_t extra = w.table.insertGrowthBytes(length) +
-                              (w.open.size() == w.open.capacity() ? 2 * w.open.capacity() * sizeof(OpenEntry) : 0);
+                              (w.open.size() == w.open.capacity() ? std::max<std::size_t>(w.open.capacity(), 256) * sizeof(OpenEntry) : 0);
     if (extra > 0 && !term_.memoryAllows(bytes_.load() + extra)) {
       stop(SearchOutcome::End::OutOfMemory);
       // The state is lost; remember its f so that the reported bound stays a bound.
@@ -199,7 +169,7 @@ class Search {
       dest.box.batches.push_back(std::move(w.out[to]));
     }
     dest.box.wake.notify_one();
-    w.out[to] = {};
+    w.out[to] = w.pool.take();
     w.outStates[to] = 0;
     ++w.batches;
   }
@@ -209,22 +179,20 @@ class Search {
 
   // Stores every batch in the mailbox; returns whether there was any.
   bool drain(Worker& w) {
-    std::vector<std::vector<std::uint64_t>> taken;
+    thread_local std::vector<Batch> taken;  // the worker's thread's, so its capacity is reused
     {
       std::lock_guard lock(w.box.mutex);
+      if (w.box.batches.empty()) return false;
       taken.swap(w.box.batches);
     }
     for (const auto& batch : taken) {
-      for (std::size_t i = 0; i < batch.size();) {
-        const auto length = static_cast<std::uint32_t>(batch[i] & 0xFFFFFFFFu);
-        const int action = static_cast<std::int32_t>(batch[i] >> 32);
-        receive(w, batch.data() + i + kRecordHeader, length, std::bit_cast<double>(batch[i + 1]), batch[i + 2],
-                batch[i + 3], action);
-        i += kRecordHeader + length;
-      }
+      forEachRecord(batch, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
+                               std::uint64_t hash, int action) { receive(w, words, length, f, parent, hash, action); });
     }
-    if (!taken.empty()) busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
-    return !taken.empty();
+    busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
+    for (auto& batch : taken) w.pool.give(std::move(batch));
+    taken.clear();
+    return true;
   }
 
   void recordGoal(std::uint64_t parent, int action, double makespan) {
@@ -256,17 +224,21 @@ class Search {
       const std::uint64_t h = StateCodec::hash(enc.data(), length);
       const int to = owner(h);
       if (to == me || serialPhase_) {  // alone, a worker may store into any table
-        receive(workers_[to], enc.data(), length, f, parent, h, action);
+        // Stored after the expansion: the table's index line is fetched meanwhile (the lookups
+        // were cache misses, a tenth of the time per expansion), and a goal found among the
+        // siblings prunes the others before they take room.
+        workers_[to].table.prefetch(h);
+        appendRecord(w.kids, enc.data(), length, action, f, parent, h);
         return;
       }
-      auto& buf = w.out[to];
-      buf.push_back(length | (std::uint64_t(static_cast<std::uint32_t>(action)) << 32));
-      buf.push_back(std::bit_cast<std::uint64_t>(f));
-      buf.push_back(parent);
-      buf.push_back(h);
-      buf.insert(buf.end(), enc.begin(), enc.end());
+      appendRecord(w.out[to], enc.data(), length, action, f, parent, h);
       if (++w.outStates[to] >= settings_.batchStates) flush(me, to);
     });
+    forEachRecord(w.kids, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t from,
+                              std::uint64_t hash, int action) {
+      receive(workers_[serialPhase_ ? owner(hash) : me], words, length, f, from, hash, action);
+    });
+    w.kids.clear();
   }
 
   // Serial A* over the workers' tables until settings_.warmupExpansions states are expanded:
@@ -307,7 +279,7 @@ class Search {
     if (!e.refined && heuristic_.refine) {
       // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
       ++w.refined;
-      const double f = std::max(e.f, heuristic_.refine(s));
+      const double f = heuristic_.refine(s, e.f);
       e.refined = 1;
       if (f > e.f) {
         e.f = f;
@@ -368,14 +340,11 @@ class Search {
   // mailbox, in an outgoing buffer, or lost to the memory budget.
   double unexploredBound() const {
     double b = lost_;
-    auto scan = [&b](const std::vector<std::uint64_t>& batch) {
-      for (std::size_t i = 0; i < batch.size(); i += kRecordHeader + (batch[i] & 0xFFFFFFFFu))
-        b = std::min(b, std::bit_cast<double>(batch[i + 1]));
-    };
     for (const auto& w : workers_) {
       for (const auto& e : w.open) b = std::min(b, e.f);
-      for (const auto& batch : w.box.batches) scan(batch);
-      for (const auto& batch : w.out) scan(batch);
+      for (const auto& batch : w.box.batches) b = leastF(batch, b);
+      for (const auto& batch : w.out) b = leastF(batch, b);
+      b = leastF(w.kids, b);
     }
     return b;
   }
@@ -385,7 +354,7 @@ class Search {
     for (std::uint64_t ref = g.parent;;) {
       const auto& node = workers_[ref >> 32].table.node(static_cast<std::uint32_t>(ref & 0xFFFFFFFFu));
       if (node.parent == StateTable::kNoParent) break;
-      actions.push_back(node.action);
+      actions.push_back(node.action());
       ref = node.parent;
     }
     std::reverse(actions.begin(), actions.end());

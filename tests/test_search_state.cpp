@@ -144,9 +144,9 @@ TEST_CASE("StateCodec: permuted states have the same successors", "[search]") {
 TEST_CASE("StateTable: stores each distinct encoding once, across chunk and index growth", "[search]") {
   StateTable table;
   std::vector<std::vector<std::uint64_t>> states;
-  // Enough states of varying length to fill several arena chunks (2^15 words) and node chunks
-  // (2^13 nodes), and to double the index (4096 slots) several times.
-  for (std::uint64_t i = 0; i < 40000; ++i) {
+  // Enough states of varying length to move the arena and the nodes from malloc to mapped pages
+  // (1 MiB) and to remap them, and to double the index (4096 slots) several times.
+  for (std::uint64_t i = 0; i < 300000; ++i) {
     std::vector<std::uint64_t> w(1 + i % 7);
     for (std::size_t j = 0; j < w.size(); ++j) w[j] = i * 0x9E3779B97F4A7C15ULL + j;
     states.push_back(std::move(w));
@@ -157,7 +157,8 @@ TEST_CASE("StateTable: stores each distinct encoding once, across chunk and inde
     const auto len = static_cast<std::uint32_t>(w.size());
     const std::size_t mayGrow = table.insertGrowthBytes(len);
     const std::uint32_t id = table.insert(w.data(), len, StateCodec::hash(w.data(), len),
-                                          i ? i - 1 : StateTable::kNoParent, static_cast<int>(i % 100));
+                                          i ? i - 1 : StateTable::kNoParent,
+                                          i % 7 == 3 ? -1 : static_cast<int>(i % 100));  // kIdle too
     REQUIRE(id == i);
     CHECK(table.bytes() <= bytes + mayGrow);
     bytes = table.bytes();
@@ -169,8 +170,8 @@ TEST_CASE("StateTable: stores each distinct encoding once, across chunk and inde
     const auto len = static_cast<std::uint32_t>(w.size());
     CHECK(table.insert(w.data(), len, StateCodec::hash(w.data(), len), 0, 0) == StateTable::kPresent);
     const auto id = static_cast<std::uint32_t>(i);
-    CHECK(table.node(id).length == len);
-    CHECK(table.node(id).action == static_cast<int>(i % 100));
+    CHECK(table.node(id).length() == len);
+    CHECK(table.node(id).action() == (i % 7 == 3 ? -1 : static_cast<int>(i % 100)));
     CHECK(table.node(id).parent == (i ? i - 1 : StateTable::kNoParent));
     CHECK(std::equal(w.begin(), w.end(), table.words(id)));
   }

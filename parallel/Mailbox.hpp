@@ -1,0 +1,90 @@
+// Mailbox: how HDA* workers (parallel/HdaStar.hpp) hand generated states to their owners, in
+// batches (Kishimoto et al.: one lock per batch, not per state).
+// A batch is a run of records, [length | action << 32][f][parent][hash][length words]; the same
+// format holds a worker's own children between their generation and their storing.
+// Batch buffers are recycled: a worker keeps the buffers of the batches it has stored and fills
+// them with its next outgoing batches, so that a batch costs neither an allocation nor the
+// reallocations of a vector grown from empty, nor a free on another thread than the one that
+// allocated it (glibc returns such a free to the owning arena under its lock).
+#pragma once
+#include <algorithm>
+#include <bit>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+namespace mrcr {
+
+using Batch = std::vector<std::uint64_t>;
+
+inline constexpr std::size_t kRecordHeader = 4;
+
+inline void appendRecord(Batch& b, const std::uint64_t* words, std::uint32_t length, int action, double f,
+                         std::uint64_t parent, std::uint64_t hash) {
+  b.push_back(length | (std::uint64_t(static_cast<std::uint32_t>(action)) << 32));
+  b.push_back(std::bit_cast<std::uint64_t>(f));
+  b.push_back(parent);
+  b.push_back(hash);
+  b.insert(b.end(), words, words + length);
+}
+
+// Calls visit(words, length, f, parent, hash, action) for each record of `b`.
+template <class Visit>
+void forEachRecord(const Batch& b, Visit&& visit) {
+  for (std::size_t i = 0; i < b.size();) {
+    const auto length = static_cast<std::uint32_t>(b[i] & 0xFFFFFFFFu);
+    const int action = static_cast<std::int32_t>(b[i] >> 32);
+    visit(b.data() + i + kRecordHeader, length, std::bit_cast<double>(b[i + 1]), b[i + 2], b[i + 3], action);
+    i += kRecordHeader + length;
+  }
+}
+
+// The least f of the records of `b`.
+inline double leastF(const Batch& b, double least) {
+  for (std::size_t i = 0; i < b.size(); i += kRecordHeader + (b[i] & 0xFFFFFFFFu))
+    least = std::min(least, std::bit_cast<double>(b[i + 1]));
+  return least;
+}
+
+struct Mailbox {
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::vector<Batch> batches;
+};
+
+// A worker's spare batch buffers (never shared).
+class BatchPool {
+ public:
+  explicit BatchPool(std::size_t reserveWords = 0) : reserve_(reserveWords) {}
+  void setReserve(std::size_t words) { reserve_ = words; }
+  // An empty buffer with room for a batch.
+  Batch take() {
+    if (spare_.empty()) {
+      Batch b;
+      b.reserve(reserve_);
+      return b;
+    }
+    Batch b = std::move(spare_.back());
+    spare_.pop_back();
+    return b;
+  }
+  // Keeps a stored batch's buffer (up to kKeep of them; more are freed).
+  void give(Batch&& b) {
+    if (spare_.size() >= kKeep) return;
+    b.clear();
+    spare_.push_back(std::move(b));
+  }
+  std::size_t bytes() const {
+    std::size_t n = 0;
+    for (const auto& b : spare_) n += b.capacity() * sizeof(std::uint64_t);
+    return n;
+  }
+
+ private:
+  static constexpr std::size_t kKeep = 16;
+  std::size_t reserve_;
+  std::vector<Batch> spare_;
+};
+
+}  // namespace mrcr
