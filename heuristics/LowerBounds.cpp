@@ -41,18 +41,34 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
 double TripTimeBounds::remaining(const DecisionState& s) const {
   double lb = s.makespan;
   if (s.unassigned.empty()) return lb;
-  thread_local std::vector<double> p;
-  p.clear();
-  for (int o : byTripDescending_)
-    if (s.unassigned.test(o)) p.push_back(minTrip_[o]);
   const int k = s.robots();
-  const int m = static_cast<int>(p.size());
   const double rmin = s.earliestRelease();
   const double rsum = std::accumulate(s.release.begin(), s.release.end(), 0.0);
-  const double psum = std::accumulate(p.begin(), p.end(), 0.0);
-  lb = std::max(lb, rmin + p[0]);
+  // One pass over the remaining trips, longest first (p_1 >= p_2 >= ...): their sum, the few
+  // largest, and the exit term. The drops of the last j objects (by earliest possible drop start)
+  // all start after the j-th latest such start and need ceil(j / c) rounds of `drop` seconds:
+  // max_j e_(j) + ceil(j / c) drop with e_(j) = r_min + p_j - drop. Each term is computed as
+  // it always was (the sum adds the trips longest first), so the bound is the same to the bit.
+  double psum = 0, p1 = 0, pk = 0, pk1 = 0, exitTerm = -std::numeric_limits<double>::infinity();
+  int m = 0, rounds = 0, left = 0;  // ceil(m / c) kept without a division per trip
+  for (int o : byTripDescending_) {
+    if (!s.unassigned.test(o)) continue;
+    const double p = minTrip_[o];
+    ++m;
+    psum += p;
+    if (m == 1) p1 = p;
+    if (m == k) pk = p;
+    if (m == k + 1) pk1 = p;
+    if (left == 0) {
+      ++rounds;
+      left = capacity_;
+    }
+    --left;
+    exitTerm = std::max(exitTerm, (rmin + p - drop_) + rounds * drop_);
+  }
+  lb = std::max(lb, rmin + p1);
   lb = std::max(lb, (rsum + psum) / k);
-  if (m > k) lb = std::max(lb, rmin + p[k - 1] + p[k]);
+  if (m > k) lb = std::max(lb, rmin + pk + pk1);
   // Last drops: let F be the robots that take a future trip (|F| = f >= 1). Robot i in F ends
   // with a drop at e_i >= r_i + (its share of sum p), and no more than c drops share an instant,
   // so the j-th latest of those ends is at most M - floor((j - 1) / c) * drop. Summing over F,
@@ -61,9 +77,16 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
   // k M >= sum r + sum p + drop * g(f). F is unknown, so take the least over f (for each f the
   // f earliest releases give the least sum_F r_i).
   {
-    thread_local std::vector<double> r;
-    r.assign(s.release.begin(), s.release.end());
-    std::sort(r.begin(), r.end());
+    constexpr int kOnStack = 8;
+    double onStack[kOnStack];
+    thread_local std::vector<double> onHeap;
+    double* r = onStack;
+    if (k > kOnStack) {
+      onHeap.resize(k);
+      r = onHeap.data();
+    }
+    std::copy(s.release.begin(), s.release.end(), r);
+    std::sort(r, r + k);
     double spaced = std::numeric_limits<double>::infinity(), prefix = 0, g = 0;
     for (int f = 1; f <= std::min(k, m); ++f) {
       prefix += r[f - 1];
@@ -73,14 +96,7 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
     }
     lb = std::max(lb, spaced);
   }
-  // Exit: the drops of the last j objects (by earliest possible drop start) all start after
-  // the j-th latest such start and need ceil(j / c) rounds of `drop` seconds.
-  for (int j = 1; j <= m; ++j) {
-    const double e = rmin + p[j - 1] - drop_;  // p sorted descending: e_(m-j+1) ascending view
-    const int rounds = (j + capacity_ - 1) / capacity_;
-    lb = std::max(lb, e + rounds * drop_);
-  }
-  return lb;
+  return std::max(lb, exitTerm);
 }
 
 double TripTimeBounds::paperHeuristic(const DecisionState& s) const {

@@ -1,7 +1,10 @@
 #include "engine/timing/TimingModel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "engine/geometry/RoundedRect.hpp"
 
@@ -18,8 +21,16 @@ constexpr double kWaitSetback = 1e-4;
 
 }  // namespace
 
+namespace {
+std::atomic<std::uint64_t> nextModelSerial{1};
+}  // namespace
+
 TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, SeparationBooking* separation)
-    : instance_(motion.instance()), motion_(motion), lookahead_(lookahead), separation_(separation) {}
+    : instance_(motion.instance()),
+      motion_(motion),
+      lookahead_(lookahead),
+      separation_(separation),
+      serial_(nextModelSerial.fetch_add(1, std::memory_order_relaxed)) {}
 
 TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, FixedTrips fixed)
     : instance_(motion.instance()),
@@ -27,7 +38,8 @@ TimingModel::TimingModel(MotionCostCache& motion, bool lookahead, FixedTrips fix
       lookahead_(lookahead),
       separation_(nullptr),
       fixed_(std::move(fixed)),
-      hasFixed_(true) {}
+      hasFixed_(true),
+      serial_(nextModelSerial.fetch_add(1, std::memory_order_relaxed)) {}
 
 ObjectSet TimingModel::fixedObstacles(const DecisionState& state, double t0) const {
   ObjectSet s = fixed_.standing;
@@ -61,6 +73,40 @@ double TimingModel::earliestDropStart(const DecisionState& state, double t, int 
   return candidates.back();  // unreachable: after the last booking the exit is free
 }
 
+double TimingModel::waitArc(const MotionResult& m, int object) const {
+  // Memoised per thread: a search plans the same approach past the same pending object for many
+  // states (A* spent a twentieth of its time per expansion here). The key holds this model's
+  // serial, unique in the process, so an entry of a model gone (whose cache may have reused the
+  // address of `m`) never answers; the answer depends on nothing but the path and the object.
+  struct Entry {
+    std::uint64_t model = 0;  // 0: empty
+    const MotionResult* motion = nullptr;
+    int object = -1;
+    double arc = 0;
+  };
+  constexpr std::size_t kSlots = std::size_t{1} << 12;
+  thread_local std::vector<Entry> memo(kSlots);
+  const std::uint64_t key = (reinterpret_cast<std::uintptr_t>(&m) ^ static_cast<std::uint64_t>(object) << 48) *
+                           0x9E3779B97F4A7C15ULL;
+  Entry& e = memo[key >> 52];
+  if (e.model == serial_ && e.motion == &m && e.object == object) return e.arc;
+  double arc = std::numeric_limits<double>::quiet_NaN();
+  const double footprint = instance_.robot.radius * (1 + 1e-6) + 1e-9;
+  if (const auto entry = firstEntryArcLength(m.path, instance_.objects[object], footprint)) {
+    // Arc lengths of the path's vertices, to place the wait just before the footprint.
+    thread_local std::vector<double> vertexArc;
+    vertexArc.assign(m.path.size(), 0.0);
+    for (std::size_t i = 1; i < m.path.size(); ++i)
+      vertexArc[i] = vertexArc[i - 1] + (m.path[i] - m.path[i - 1]).norm();
+    arc = std::max(0.0, *entry - kWaitSetback);
+    const auto it = std::upper_bound(vertexArc.begin(), vertexArc.end(), arc);
+    const double before = *std::prev(it);
+    if (arc - before < kWaitSetback) arc = before;
+  }
+  e = {serial_, &m, object, arc};
+  return arc;
+}
+
 std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object, double depart,
                                             const ObjectSet& obstacles, std::span<const PendingLift> crossed,
                                             int exit) const {
@@ -74,19 +120,9 @@ std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robo
   tp.depart = depart;
   tp.motion = &m;
   if (!crossed.empty()) {
-    // Arc lengths of the path's vertices, to place each wait just before the footprint it waits for.
-    thread_local std::vector<double> vertexArc;
-    vertexArc.assign(m.path.size(), 0.0);
-    for (std::size_t i = 1; i < m.path.size(); ++i)
-      vertexArc[i] = vertexArc[i - 1] + (m.path[i] - m.path[i - 1]).norm();
-    const double footprint = instance_.robot.radius * (1 + 1e-6) + 1e-9;
     for (const auto& c : crossed) {
-      const auto entry = firstEntryArcLength(m.path, instance_.objects[c.object], footprint);
-      if (!entry) continue;  // the path never comes near it: no wait
-      double arc = std::max(0.0, *entry - kWaitSetback);
-      const auto it = std::upper_bound(vertexArc.begin(), vertexArc.end(), arc);
-      const double before = *std::prev(it);
-      if (arc - before < kWaitSetback) arc = before;
+      const double arc = waitArc(m, c.object);
+      if (std::isnan(arc)) continue;  // the path never comes near it: no wait
       tp.waits.push_back({arc, c.lift});
     }
     std::sort(tp.waits.begin(), tp.waits.end(), [](auto& a, auto& b) { return a.arc < b.arc; });

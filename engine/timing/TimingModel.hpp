@@ -22,6 +22,7 @@
 // apply() books it: the model then follows one sequence of decisions (replay), not a search
 // tree, because the booked trajectories are history that DecisionState does not hold.
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -114,6 +115,9 @@ class TimingModel {
   // A sub-problem's obstacles beyond the state's for a trip of a robot released at t0: the
   // standing objects and the pending ones whose lift it does not know (FixedTrips).
   ObjectSet fixedObstacles(const DecisionState& state, double t0) const;
+  // Where a trip on approach `m` waits for `object`'s lift: just before its footprint (snapped to
+  // a vertex closer than the setback), or NaN if the path never comes near it.
+  double waitArc(const MotionResult& m, int object) const;
   bool liftKnown(int object, double t0) const { return fixed_.knownFrom.empty() || fixed_.knownFrom[object] <= t0; }
 
   const Instance& instance_;
@@ -122,6 +126,7 @@ class TimingModel {
   SeparationBooking* separation_;
   FixedTrips fixed_;
   bool hasFixed_ = false;
+  std::uint64_t serial_;  // unique per model in the process (waitArc's memo key)
 };
 
 // Replays a removal order (object, robot) through the timing model (separated, if the model
