@@ -71,19 +71,24 @@ double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value, do
   // The two minima of the value, as sums of robot a's trips.
   const double T = value.ra + value.rb + value.total;
   const double targets[2] = {(T - value.drop) / 2 - value.ra, (T + value.drop) / 2 - value.ra};
-  double best = std::numeric_limits<double>::infinity();
-  for (double t : targets) {
-    // For each left sum s1 the right sums next to t - s1. The left sums ascend, so t - s1
-    // descends and the first right sum >= t - s1 (what std::lower_bound finds) only moves left:
-    // one pass over both lists instead of a binary search per left sum.
-    std::size_t j = right.size();
-    for (double s1 : left) {
-      const double want = t - s1;
-      while (j > 0 && right[j - 1] >= want) --j;
-      if (j < right.size()) best = std::min(best, value(s1 + right[j]));
-      if (j > 0) best = std::min(best, value(s1 + right[j - 1]));
-      if (best <= stop) return best;
-    }
+  // For each left sum s1 the right sums next to t - s1, for both targets in one pass. The left
+  // sums ascend, so t - s1 descends and the first right sum >= t - s1 (what std::lower_bound
+  // finds) only moves left: one pass over both lists instead of a binary search per left sum.
+  // Sentinels -inf and +inf around the right sums end the moves without a bound check; a sum
+  // with a sentinel is valued +inf, so the least value is that of the real pairs.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  right.insert(right.begin(), -kInf);
+  right.push_back(kInf);
+  const double* r = right.data() + 1;  // r[-1] = -inf, r[R] = +inf
+  std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - 2, j1 = j0;
+  double best = kInf;
+  for (double s1 : left) {
+    const double want0 = targets[0] - s1, want1 = targets[1] - s1;
+    while (r[j0 - 1] >= want0) --j0;
+    while (r[j1 - 1] >= want1) --j1;
+    best = std::min(best, std::min(std::min(value(s1 + r[j0]), value(s1 + r[j0 - 1])),
+                                   std::min(value(s1 + r[j1]), value(s1 + r[j1 - 1]))));
+    if (best <= stop) return best;
   }
   // The empty and the full split were valued as two-sided splits, which is never below their
   // one-sided value (counted by the caller), so the least value is unchanged.

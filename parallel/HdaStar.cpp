@@ -14,7 +14,7 @@
 namespace mrcr {
 namespace {
 
-using hda::ExpandLater;
+using hda::expandsBefore;
 using hda::nodeRef;
 using hda::OpenEntry;
 using hda::Worker;
@@ -61,7 +61,7 @@ class Search {
     const auto len = static_cast<std::uint32_t>(codec_.encode(root, enc));
     const std::uint64_t h = StateCodec::hash(enc.data(), len);
     if (out.rootBound < incumbent_.load()) {
-      Worker& w = workers_[owner(h)];
+      Worker& w = workers_[owner(enc.data())];
       const std::uint32_t id = w.table.insert(enc.data(), len, h, StateTable::kNoParent, 0);
       pushOpen(w, {out.rootBound, 0, 1, id});
     }
@@ -100,11 +100,19 @@ class Search {
   }
 
  private:
-  int owner(std::uint64_t hash) const { return static_cast<int>(((hash >> 32) * workers_.size()) >> 32); }
+  // The worker that owns a state: picked by its unassigned objects alone (the first words of its
+  // encoding), so that the states with the same objects left, which plan the same trips among
+  // the same obstacles, meet in one worker and share its thread's memos (the motion-cost cache's,
+  // TimingModel's). Equal states have equal objects left, so duplicates still meet; the objects
+  // left change with every decision, so the work still spreads evenly.
+  int owner(const std::uint64_t* words) const {
+    if (workers_.size() == 1) return 0;
+    const std::uint64_t h = StateCodec::hash(words, static_cast<std::size_t>(codec_.setWords()));
+    return static_cast<int>(((h >> 32) * workers_.size()) >> 32);
+  }
 
   void pushOpen(Worker& w, OpenEntry e) {
-    w.open.push_back(e);
-    std::push_heap(w.open.begin(), w.open.end(), ExpandLater{});
+    w.open.push(e);
   }
 
   std::size_t bytesOf(const Worker& w) const {
@@ -186,6 +194,10 @@ class Search {
       taken.swap(w.box.batches);
     }
     for (const auto& batch : taken) {
+      // The index lines of the whole batch first, so that their cache misses overlap.
+      forEachRecord(batch, [&w](const std::uint64_t*, std::uint32_t, double, std::uint64_t, std::uint64_t hash, int) {
+        w.table.prefetch(hash);
+      });
       forEachRecord(batch, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
                                std::uint64_t hash, int action) { receive(w, words, length, f, parent, hash, action); });
     }
@@ -222,7 +234,7 @@ class Search {
       enc.clear();
       const auto length = static_cast<std::uint32_t>(codec_.encode(c, enc));
       const std::uint64_t h = StateCodec::hash(enc.data(), length);
-      const int to = owner(h);
+      const int to = owner(enc.data());
       if (to == me || serialPhase_) {  // alone, a worker may store into any table
         // Stored after the expansion: the table's index line is fetched meanwhile (the lookups
         // were cache misses, a tenth of the time per expansion), and a goal found among the
@@ -236,7 +248,7 @@ class Search {
     });
     forEachRecord(w.kids, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t from,
                               std::uint64_t hash, int action) {
-      receive(workers_[serialPhase_ ? owner(hash) : me], words, length, f, from, hash, action);
+      receive(workers_[serialPhase_ ? owner(words) : me], words, length, f, from, hash, action);
     });
     w.kids.clear();
   }
@@ -254,9 +266,9 @@ class Search {
       int best = -1;
       for (int i = 0; i < static_cast<int>(workers_.size()); ++i) {
         const auto& open = workers_[i].open;
-        if (!open.empty() && (best < 0 || ExpandLater{}(workers_[best].open.front(), open.front()))) best = i;
+        if (!open.empty() && (best < 0 || expandsBefore(open.top(), workers_[best].open.top()))) best = i;
       }
-      if (best < 0 || !(workers_[best].open.front().f < incumbent_.load())) {
+      if (best < 0 || !(workers_[best].open.top().f < incumbent_.load())) {
         stop(SearchOutcome::End::Exhausted);
         break;
       }
@@ -269,12 +281,10 @@ class Search {
     return !stop_.load();
   }
 
-  // Pops worker `me`'s best open state and refines or expands it.
+  // Takes worker `me`'s best open state and refines or expands it.
   void step(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
     Worker& w = workers_[me];
-    std::pop_heap(w.open.begin(), w.open.end(), ExpandLater{});
-    OpenEntry e = w.open.back();
-    w.open.pop_back();
+    OpenEntry e = w.open.top();
     codec_.decode(w.table.words(e.id), s);
     if (!e.refined && heuristic_.refine) {
       // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
@@ -285,12 +295,14 @@ class Search {
         e.f = f;
         if (f >= incumbent_.load(std::memory_order_relaxed)) {
           ++w.pruned;
+          w.open.pop();
         } else {
-          pushOpen(w, e);
+          w.open.replaceTop(e);  // back in one sift (the same list as a pop and a push)
         }
         return;
       }
     }
+    w.open.pop();
     expand(me, e, s, child, enc);
   }
 
@@ -301,7 +313,7 @@ class Search {
     std::uint64_t sinceCheck = 0;
     while (!stop_.load(std::memory_order_relaxed)) {
       drain(w);
-      if (!w.open.empty() && w.open.front().f < incumbent_.load(std::memory_order_relaxed)) {
+      if (!w.open.empty() && w.open.top().f < incumbent_.load(std::memory_order_relaxed)) {
         step(me, s, child, enc);
         if (++sinceCheck >= 16) {  // refinements count: one can cost as much as an expansion
           sinceCheck = 0;

@@ -119,6 +119,10 @@ class PodBuffer {
   }
   void pop_back() { --size_; }
   void clear() { size_ = 0; }
+  void resize(std::size_t n) {  // new elements are left as they are (zero, or what was there)
+    while (n > cap_) grow();
+    size_ = n;
+  }
   T& back() { return data_[size_ - 1]; }
   const T& front() const { return data_[0]; }
   T* begin() { return data_; }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "parallel/Mailbox.hpp"
+#include "parallel/OpenList.hpp"
 #include "parallel/PageBlock.hpp"
 #include "parallel/StateTable.hpp"
 
@@ -14,25 +15,10 @@ namespace mrcr::hda {
 // A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
 inline std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
 
-struct OpenEntry {
-  double f;
-  std::uint16_t depth;    // decisions made: deeper first among equal f, to reach goals sooner
-  std::uint16_t refined;  // f includes SearchHeuristic::refine
-  std::uint32_t id;
-};
-// std::push_heap keeps the greatest on top; "greater" here means "expand first".
-struct ExpandLater {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.depth != b.depth) return a.depth < b.depth;
-    return a.id > b.id;
-  }
-};
-
 struct Worker {
   StateTable table;
-  PodBuffer<OpenEntry> open;  // a heap under ExpandLater
-  std::vector<Batch> out;     // per destination worker
+  OpenList open;
+  std::vector<Batch> out;  // per destination worker
   std::vector<std::size_t> outStates;
   Batch kids;  // this worker's own children of the state it expands, until they are stored
   BatchPool pool;

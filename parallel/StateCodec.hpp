@@ -36,6 +36,7 @@ class StateCodec {
 
   int robots() const { return robots_; }
   int objects() const { return objects_; }
+  int setWords() const { return setWords_; }  // the leading words: the unassigned objects
 
   // Appends the canonical encoding of `s` to `out`; returns the number of words written.
   std::size_t encode(const DecisionState& s, std::vector<std::uint64_t>& out) const {
