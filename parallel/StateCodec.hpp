@@ -6,15 +6,18 @@
 // the timing model never looks at a robot's index, so replaying the recorded objects with
 // DecisionState::nextRobot() on the real states gives the same trips to the last bit.
 // Layout (64-bit words; doubles as their bit patterns, so equality is exact):
-//   [unassigned: ceil(n/64) words][release: k words, ascending][makespan]
-//   [lanes: 16-bit fields, four per word: #pending, #drops | explicit-ends flag << 15, then the
-//    pending objects][pending lifts][drop starts][drop ends, only with the flag]
+//   [unassigned: ceil(n/64) words][release: k words, ascending]
+//   [lanes: 16-bit fields, four per word: #pending, #drops | explicit-makespan flag << 14 |
+//    explicit-ends flag << 15, then the pending objects][makespan, only with its flag]
+//   [pending lifts][drop starts][drop ends, only with their flag]
 // With several exits (MODEL.md "A trip": a robot's future depends on the exit it is at too) the
 // robots are sorted by (release, exit), and the lanes go on with each robot's exit in that order
 // and each drop's exit; one-exit encodings are exactly as before.
 // Compact because A*'s memory is its states: an object index takes 16 bits, not a word, and a
 // drop's end is not stored when it is start + drop time (every drop the timing model books;
-// recomputing it gives the same bits), which made a typical state about a third smaller.
+// recomputing it gives the same bits), which made a typical state about a third smaller. Nor is
+// the makespan when it is the latest release (a robot's release is its last drop's end, unless
+// it idled: with lookahead on always), a word of the seven of a typical state.
 #pragma once
 #include <algorithm>
 #include <bit>
@@ -54,20 +57,24 @@ class StateCodec {
       for (double r : s.release) out.push_back(std::bit_cast<std::uint64_t>(r));
       std::sort(out.begin() + static_cast<std::ptrdiff_t>(releaseAt), out.end());
     }
-    out.push_back(std::bit_cast<std::uint64_t>(s.makespan));
+    // The latest release, read back from the words just written (the same bits as decode's).
+    std::uint64_t latest = 0;
+    for (int r = 0; r < robots_; ++r) latest = std::max(latest, out[releaseAt + static_cast<std::size_t>(r)]);
+    const bool explicitMakespan = std::bit_cast<std::uint64_t>(s.makespan) != latest;
     bool explicitEnds = false;
     for (const auto& d : s.drops) explicitEnds = explicitEnds || !(d.end == d.start + dropTime_);
     const std::size_t lanesAt = out.size();
     out.resize(lanesAt + laneWords(s.pending.size(), s.drops.size()), 0);
     auto lane = [&](std::size_t i, std::uint64_t v) { out[lanesAt + i / 4] |= v << (16 * (i % 4)); };
     lane(0, s.pending.size());
-    lane(1, s.drops.size() | (std::uint64_t{explicitEnds} << 15));
+    lane(1, s.drops.size() | (std::uint64_t{explicitMakespan} << 14) | (std::uint64_t{explicitEnds} << 15));
     for (std::size_t i = 0; i < s.pending.size(); ++i) lane(2 + i, static_cast<std::uint64_t>(s.pending[i].object));
     if (exits_ > 1) {
       std::size_t i = 2 + s.pending.size();
       for (const auto& [release, exit] : robots) lane(i++, static_cast<std::uint64_t>(exit));
       for (const auto& d : s.drops) lane(i++, static_cast<std::uint64_t>(d.exit));
     }
+    if (explicitMakespan) out.push_back(std::bit_cast<std::uint64_t>(s.makespan));
     for (const auto& p : s.pending) out.push_back(std::bit_cast<std::uint64_t>(p.lift));
     for (const auto& d : s.drops) out.push_back(std::bit_cast<std::uint64_t>(d.start));
     if (explicitEnds)
@@ -80,14 +87,18 @@ class StateCodec {
     s.unassigned = ObjectSet{};
     for (int w = 0; w < setWords_; ++w) s.unassigned.setWord(w, *words++);
     s.release.resize(robots_);
-    for (int r = 0; r < robots_; ++r) s.release[r] = std::bit_cast<double>(*words++);
-    s.makespan = std::bit_cast<double>(*words++);
+    std::uint64_t latest = 0;
+    for (int r = 0; r < robots_; ++r) {
+      latest = std::max(latest, *words);
+      s.release[r] = std::bit_cast<double>(*words++);
+    }
     const std::uint64_t* lanes = words;
     auto lane = [lanes](std::size_t i) { return (lanes[i / 4] >> (16 * (i % 4))) & 0xFFFFu; };
     const std::uint64_t drops = lane(1);
     const bool explicitEnds = (drops >> 15) != 0;
+    const bool explicitMakespan = ((drops >> 14) & 1u) != 0;
     s.pending.resize(lane(0));
-    s.drops.resize(drops & 0x7FFFu);
+    s.drops.resize(drops & 0x3FFFu);
     for (std::size_t i = 0; i < s.pending.size(); ++i) s.pending[i].object = static_cast<int>(lane(2 + i));
     if (exits_ > 1) {
       std::size_t i = 2 + s.pending.size();
@@ -98,6 +109,7 @@ class StateCodec {
       s.at_exit.clear();
     }
     words += laneWords(s.pending.size(), s.drops.size());
+    s.makespan = std::bit_cast<double>(explicitMakespan ? *words++ : latest);
     for (auto& p : s.pending) p.lift = std::bit_cast<double>(*words++);
     for (auto& d : s.drops) d.start = std::bit_cast<double>(*words++);
     for (auto& d : s.drops) d.end = explicitEnds ? std::bit_cast<double>(*words++) : d.start + dropTime_;

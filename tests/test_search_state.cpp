@@ -61,6 +61,14 @@ TEST_CASE("StateCodec: decode(encode(s)) is s with its releases sorted", "[searc
     CHECK(encoded(codec, back) == words);
     CHECK(codec.unassignedCount(words.data()) == s.unassigned.count());
     CHECK(codec.releaseSum(words.data()) == Approx(std::accumulate(s.release.begin(), s.release.end(), 0.0)));
+    // A makespan above the latest release (a robot that idled) is stored, one word more.
+    DecisionState idled = s;
+    idled.makespan = *std::max_element(s.release.begin(), s.release.end()) + 0.5;
+    const auto more = encoded(codec, idled);
+    CHECK(more.size() == words.size() + 1);
+    codec.decode(more.data(), back);
+    CHECK(back.makespan == idled.makespan);
+    CHECK(encoded(codec, back) == more);
   }
 }
 
