@@ -284,8 +284,13 @@ class Search {
   // Takes worker `me`'s best open state and refines or expands it.
   void step(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
     Worker& w = workers_[me];
-    OpenEntry e = w.open.top();
-    codec_.decode(w.table.words(e.id), s);
+    // The state's words are a cache miss (its node was prefetched by the step before): fetch
+    // them while the heap sifts, which misses too. The arena moves only on insert, not here.
+    OpenEntry e = w.open.pop();
+    const std::uint64_t* words = w.table.words(e.id);
+    __builtin_prefetch(words);
+    if (!w.open.empty()) w.table.prefetchNode(w.open.top().id);
+    codec_.decode(words, s);
     if (!e.refined && heuristic_.refine) {
       // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
       ++w.refined;
@@ -295,14 +300,12 @@ class Search {
         e.f = f;
         if (f >= incumbent_.load(std::memory_order_relaxed)) {
           ++w.pruned;
-          w.open.pop();
         } else {
-          w.open.replaceTop(e);  // back in one sift (the same list as a pop and a push)
+          w.open.push(e);
         }
         return;
       }
     }
-    w.open.pop();
     expand(me, e, s, child, enc);
   }
 

@@ -71,6 +71,8 @@ class StateTable {
     __builtin_prefetch(slots_.data() + ((hash & 0xFFFFFFFFu) & (slots_.size() - 1)));
   }
 
+  void prefetchNode(std::uint32_t id) const { __builtin_prefetch(nodes_.begin() + id); }
+
   const Node& node(std::uint32_t id) const { return nodes_.begin()[id]; }
   const std::uint64_t* words(std::uint32_t id) const { return arena_.begin() + node(id).offset(); }
   std::size_t size() const { return size_; }
