@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "engine/model/ObjectSet.hpp"
+
 namespace mrcr {
 namespace {
 
@@ -63,11 +65,28 @@ void sortedSubsetSums(const std::vector<double>& p, int from, int to, std::vecto
   }
 }
 
-double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value, double stop) {
+// The sorted subset sums of both halves of a set of remaining objects, with the sentinels
+// -inf and +inf around the right ones (see meetInTheMiddle), and the sum of all their trips.
+struct HalfSums {
+  std::uint64_t owner = 0;  // PartitionBound::serial_ of the bound they belong to; 0: empty
+  ObjectSet objects;
+  double total = 0;
+  std::vector<double> left, right;
+};
+
+void fillHalfSums(const std::vector<double>& p, HalfSums& hs) {
   const int m = static_cast<int>(p.size()), h = m / 2;
-  thread_local std::vector<double> left, right, scratch;
-  sortedSubsetSums(p, 0, h, left, scratch);
-  sortedSubsetSums(p, h, m, right, scratch);
+  thread_local std::vector<double> scratch;
+  sortedSubsetSums(p, 0, h, hs.left, scratch);
+  sortedSubsetSums(p, h, m, hs.right, scratch);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  hs.right.insert(hs.right.begin(), -kInf);
+  hs.right.push_back(kInf);
+}
+
+double meetInTheMiddle(const HalfSums& hs, const SplitValue& value, double stop) {
+  const std::vector<double>& left = hs.left;
+  const std::vector<double>& right = hs.right;
   // The two minima of the value, as sums of robot a's trips.
   const double T = value.ra + value.rb + value.total;
   const double targets[2] = {(T - value.drop) / 2 - value.ra, (T + value.drop) / 2 - value.ra};
@@ -77,8 +96,6 @@ double meetInTheMiddle(const std::vector<double>& p, const SplitValue& value, do
   // Sentinels -inf and +inf around the right sums end the moves without a bound check; a sum
   // with a sentinel is valued +inf, so the least value is that of the real pairs.
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  right.insert(right.begin(), -kInf);
-  right.push_back(kInf);
   const double* r = right.data() + 1;  // r[-1] = -inf, r[R] = +inf
   std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - 2, j1 = j0;
   double best = kInf;
@@ -101,14 +118,38 @@ double PartitionBound::operator()(const DecisionState& s) const {
   return atLeast(s, bounds_.remaining(s));
 }
 
+std::atomic<std::uint64_t> PartitionBound::nextSerial_{1};
+
 double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   const int m = s.unassigned.count();
   if (s.robots() != 2 || m < 2 || m > kMaxObjects) return floor;
+  // The half sums depend on the remaining objects alone, and A* refines many states with the
+  // same objects left soon after one another (those that differ in the order the others went:
+  // on scattered-n22-s2, 584 000 refinements of 7 to 16 objects saw 50 000 sets, 64% of them
+  // again within 256 refinements), so they are memoised per thread by the set (keyed by this
+  // bound's serial too, unique in the process).
+  constexpr std::size_t kMemoSlots = 256;
+  thread_local std::vector<HalfSums> memo(kMemoSlots);
   thread_local std::vector<double> p;
-  p.clear();
-  s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
+  HalfSums* hs = nullptr;
   double total = 0;
-  for (double x : p) total += x;
+  if (m > kEnumerateAll) {
+    hs = &memo[(s.unassigned.hash() * 0x9E3779B97F4A7C15ULL) >> 56];
+    if (hs->owner != serial_ || hs->objects != s.unassigned) {
+      p.clear();
+      s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
+      hs->total = 0;
+      for (double x : p) hs->total += x;
+      fillHalfSums(p, *hs);
+      hs->owner = serial_;
+      hs->objects = s.unassigned;
+    }
+    total = hs->total;
+  } else {
+    p.clear();
+    s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
+    for (double x : p) total += x;
+  }
   const SplitValue value{s.release[0], s.release[1], total, bounds_.exitCapacity() == 1 ? bounds_.dropTime() : 0.0};
   // The bound is best * (1 - 1e-10) (below), never above best: once best <= floor the result is
   // floor whatever the rest of the search would find, so the searches stop there.
@@ -116,7 +157,7 @@ double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   // The two one-sided splits: one robot takes every remaining trip.
   double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
   if (best > stop)
-    best = std::min(best, m <= kEnumerateAll ? enumerateAll(p, value, stop) : meetInTheMiddle(p, value, stop));
+    best = std::min(best, hs ? meetInTheMiddle(*hs, value, stop) : enumerateAll(p, value, stop));
   // Sums drift by at most one rounding per addition; shaving a relative 1e-10 keeps the bound
   // below the exact value (2^kMaxObjects additions at 1e-16 each are far less).
   return std::max(floor, best * (1 - 1e-10));

@@ -17,6 +17,9 @@
 // measurable gain in f (its lower bound after 5 s agreed to 1e-4 s), and scattered-n22-s1
 // proved with 99 303 expansions with it against 99 446 without it above 16.
 #pragma once
+#include <atomic>
+#include <cstdint>
+
 #include "heuristics/LowerBounds.hpp"
 
 namespace mrcr {
@@ -25,7 +28,8 @@ class PartitionBound {
  public:
   static constexpr int kMaxObjects = 16;
 
-  explicit PartitionBound(const TripTimeBounds& bounds) : bounds_(bounds) {}
+  explicit PartitionBound(const TripTimeBounds& bounds)
+      : bounds_(bounds), serial_(nextSerial_.fetch_add(1, std::memory_order_relaxed)) {}
 
   // max(bounds.remaining(s), the partition bound) when s has two robots and at most kMaxObjects
   // unassigned objects; bounds.remaining(s) otherwise.
@@ -36,7 +40,9 @@ class PartitionBound {
   double atLeast(const DecisionState& s, double floor) const;
 
  private:
+  static std::atomic<std::uint64_t> nextSerial_;
   const TripTimeBounds& bounds_;
+  std::uint64_t serial_;  // unique per bound in the process: the key of its memoised half sums
 };
 
 }  // namespace mrcr
