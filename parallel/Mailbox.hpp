@@ -47,7 +47,7 @@ inline double leastF(const Batch& b, double least) {
   return least;
 }
 
-struct Mailbox {
+struct alignas(64) Mailbox {  // a line of its own: the sending and the owning thread both write it
   std::mutex mutex;
   std::condition_variable wake;
   std::vector<Batch> batches;

@@ -15,7 +15,9 @@ namespace mrcr::hda {
 // A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
 inline std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
 
-struct Worker {
+// Aligned to cache lines: another thread writes this worker's mailbox, and its own counters
+// and buffers are written at every step; neither should share a line with the other's.
+struct alignas(64) Worker {
   StateTable table;
   OpenList open;
   std::vector<Batch> out;  // per destination worker

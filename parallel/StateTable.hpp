@@ -40,7 +40,7 @@ class StateTable {
   // Stores the state unless an equal one is stored; returns its new index, or kPresent.
   std::uint32_t insert(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash, std::uint64_t parent,
                        int action) {
-    if (2 * (size_ + 1) > slots_.size()) grow();
+    if (mustGrow()) grow();
     const std::uint64_t tag = hash & 0xFFFFFFFFu;
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
@@ -84,7 +84,7 @@ class StateTable {
   // must allow this on top.
   std::size_t insertGrowthBytes(std::size_t length) const {
     std::size_t extra = arena_.growthBytes(length) + nodes_.growthBytes(1);
-    if (2 * (size_ + 1) > slots_.size()) extra += 2 * slots_.size() * sizeof(std::uint64_t);
+    if (mustGrow()) extra += 2 * slots_.size() * sizeof(std::uint64_t);
     return extra;
   }
 
@@ -98,6 +98,11 @@ class StateTable {
   static constexpr int kOffsetBits = 37;
   static constexpr std::uint64_t kLengthMask = (1 << 11) - 1;
   static constexpr int kActionShift = kOffsetBits + 11;
+  // The index doubles above a load of 0.7: linear probing then looks at about two slots for a
+  // stored state and six for a new one, mostly in the cache line prefetch() fetched, and the
+  // index takes 11-23 bytes per state instead of 16-32 (every byte is a page the kernel zeroes).
+  bool mustGrow() const { return 10 * (size_ + 1) > 7 * slots_.size(); }
+
   void grow() {
     PageBlock<std::uint64_t> bigger(slots_.size() * 2);
     const std::size_t mask = bigger.size() - 1;
