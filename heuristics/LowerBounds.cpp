@@ -1,6 +1,8 @@
 #include "heuristics/LowerBounds.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <numeric>
@@ -36,6 +38,11 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
   std::iota(byTripDescending_.begin(), byTripDescending_.end(), 0);
   std::stable_sort(byTripDescending_.begin(), byTripDescending_.end(),
                    [this](int a, int b) { return minTrip_[a] > minTrip_[b]; });
+  rank_.resize(minTrip_.size());
+  for (std::size_t r = 0; r < byTripDescending_.size(); ++r) {
+    rank_[byTripDescending_[r]] = static_cast<int>(r);
+    tripByRank_.push_back(minTrip_[byTripDescending_[r]]);
+  }
 }
 
 double TripTimeBounds::remaining(const DecisionState& s) const {
@@ -51,9 +58,7 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
   // it always was (the sum adds the trips longest first), so the bound is the same to the bit.
   double psum = 0, p1 = 0, pk = 0, pk1 = 0, exitTerm = -std::numeric_limits<double>::infinity();
   int m = 0, rounds = 0, left = 0;  // ceil(m / c) kept without a division per trip
-  for (int o : byTripDescending_) {
-    if (!s.unassigned.test(o)) continue;
-    const double p = minTrip_[o];
+  const auto take = [&](double p) {
     ++m;
     psum += p;
     if (m == 1) p1 = p;
@@ -65,6 +70,17 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
     }
     --left;
     exitTerm = std::max(exitTerm, (rmin + p - drop_) + rounds * drop_);
+  };
+  if (minTrip_.size() <= static_cast<std::size_t>(ObjectSet::kInlineBits)) {
+    // The remaining objects as a set of ranks (longest trip first), read in rank order: m steps
+    // of a predictable loop instead of n tests of a coin-toss branch.
+    std::uint64_t ranks[ObjectSet::kInlineWords] = {};
+    s.unassigned.forEach([&](int o) { ranks[rank_[o] >> 6] |= std::uint64_t{1} << (rank_[o] & 63); });
+    for (int w = 0; w < ObjectSet::kInlineWords; ++w)
+      for (std::uint64_t b = ranks[w]; b; b &= b - 1) take(tripByRank_[w * 64 + std::countr_zero(b)]);
+  } else {
+    for (int o : byTripDescending_)
+      if (s.unassigned.test(o)) take(minTrip_[o]);
   }
   lb = std::max(lb, rmin + p1);
   lb = std::max(lb, (rsum + psum) / k);
