@@ -7,8 +7,6 @@
 #include <mutex>
 #include <thread>
 
-#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime, not in <ctime>
-
 #include "parallel/SearchWorker.hpp"
 
 namespace mrcr {
@@ -16,14 +14,9 @@ namespace {
 
 using hda::expandsBefore;
 using hda::nodeRef;
+using hda::threadCpuSeconds;
 using hda::OpenEntry;
 using hda::Worker;
-
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 struct Goal {
   double makespan = std::numeric_limits<double>::infinity();
@@ -79,17 +72,7 @@ class Search {
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.end = end_.load() < 0 ? SearchOutcome::End::Exhausted : static_cast<SearchOutcome::End>(end_.load());
-    for (auto& w : workers_) {
-      out.expanded += w.expanded;
-      out.generated += w.generated;
-      out.duplicates += w.duplicates;
-      out.pruned += w.pruned;
-      out.batches += w.batches;
-      out.refined += w.refined;
-      out.stored += w.table.size();
-      out.expandedPerThread.push_back(w.expanded);
-      out.cpuPerThread.push_back(w.cpu);
-    }
+    for (const auto& w : workers_) hda::addCounters(w, out);
     out.peakBytes = peakBytes_.load();
     if (out.end != SearchOutcome::End::Exhausted) out.openBound = unexploredBound();
     if (goal_.parent != StateTable::kNoParent) {
@@ -182,6 +165,7 @@ class Search {
     {
       std::lock_guard lock(dest.box.mutex);
       dest.box.batches.push_back(std::move(w.out[to]));
+      dest.box.waiting.store(dest.box.batches.size(), std::memory_order_release);
     }
     dest.box.wake.notify_one();
     w.out[to] = w.pool.take();
@@ -196,9 +180,14 @@ class Search {
   bool drain(Worker& w) {
     thread_local std::vector<Batch> taken;  // the worker's thread's, so its capacity is reused
     {
+      // A look before the lock: taking the mutex at every step moved its line between the cores
+      // at every step; the count is written once per batch. A batch missed here (sent since) is
+      // taken at the next step.
+      if (w.box.waiting.load(std::memory_order_acquire) == 0) return false;
       std::lock_guard lock(w.box.mutex);
       if (w.box.batches.empty()) return false;
       taken.swap(w.box.batches);
+      w.box.waiting.store(0, std::memory_order_relaxed);
     }
     for (const auto& batch : taken) {
       // The index lines of the whole batch first, so that their cache misses overlap.

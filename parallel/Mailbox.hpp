@@ -8,6 +8,7 @@
 // allocated it (glibc returns such a free to the owning arena under its lock).
 #pragma once
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <condition_variable>
 #include <cstdint>
@@ -51,6 +52,7 @@ struct alignas(64) Mailbox {  // a line of its own: the sending and the owning t
   std::mutex mutex;
   std::condition_variable wake;
   std::vector<Batch> batches;
+  std::atomic<std::size_t> waiting{0};  // batches.size(), written under the mutex, read without
 };
 
 // A worker's spare batch buffers (never shared).

@@ -110,8 +110,13 @@ double TimingModel::waitArc(const MotionResult& m, int object) const {
 std::optional<TripPlan> TimingModel::planAt(const DecisionState& state, int robot, int object, double depart,
                                             const ObjectSet& obstacles, std::span<const PendingLift> crossed,
                                             int exit) const {
+  return planOn(state, robot, object, depart, motion_.query(object, obstacles, state.exitOf(robot)), crossed, exit);
+}
+
+std::optional<TripPlan> TimingModel::planOn(const DecisionState& state, int robot, int object, double depart,
+                                            const MotionResult& m, std::span<const PendingLift> crossed,
+                                            int exit) const {
   const int from = state.exitOf(robot);
-  const MotionResult& m = motion_.query(object, obstacles, from);
   if (!m.reachable) return std::nullopt;
   TripPlan tp;
   tp.robot = robot;
@@ -234,10 +239,17 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
   }
   // Lookahead: cross the places of the first i pending lifts (waiting for them), avoid the rest.
   std::optional<TripPlan> best;
+  const MotionResult* previous = nullptr;
   for (std::size_t i = 0; i <= standing.size(); ++i) {
     ObjectSet obstacles = state.unassigned | fixed;
     for (std::size_t j = i; j < standing.size(); ++j) obstacles.set(standing[j].object);
-    auto tp = planAt(state, robot, object, t0, obstacles, std::span(standing).first(i), exit);
+    const MotionResult& m = motion_.query(object, obstacles, state.exitOf(robot));
+    // The same approach as the option before, and it never comes near the object this one also
+    // crosses: the same waits, so the same trip to the last bit, which cannot be strictly
+    // earlier (an unreachable one is nothing either way). Its timing is skipped.
+    if (&m == previous && (!m.reachable || std::isnan(waitArc(m, standing[i - 1].object)))) continue;
+    previous = &m;
+    auto tp = planOn(state, robot, object, t0, m, std::span(standing).first(i), exit);
     if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);
   }
   // The separated trip keeps the path of the best unseparated choice; only its timing changes.

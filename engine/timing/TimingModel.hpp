@@ -102,6 +102,9 @@ class TimingModel {
  private:
   std::optional<TripPlan> planAt(const DecisionState& state, int robot, int object, double depart,
                                  const ObjectSet& obstacles, std::span<const PendingLift> crossed, int exit) const;
+  // planAt with the approach already looked up.
+  std::optional<TripPlan> planOn(const DecisionState& state, int robot, int object, double depart,
+                                 const MotionResult& m, std::span<const PendingLift> crossed, int exit) const;
 
   // Arrival, lift, home and drop of a trip whose departure, waits and exits are set (with
   // several exits its return path is looked up here).
