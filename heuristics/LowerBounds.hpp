@@ -43,8 +43,8 @@ class TripTimeBounds {
   // Objects by minimal trip, longest first: remaining() filters it by the unassigned set instead
   // of sorting the remaining trips at every generated state.
   std::vector<int> byTripDescending_;
-  std::vector<int> rank_;            // per object, its place in byTripDescending_
-  std::vector<double> tripByRank_;   // minTrip_ in that order
+  std::vector<int> rank_;           // per object, its place in byTripDescending_
+  std::vector<double> tripByRank_;  // minTrip_ in that order
   double drop_ = 0;
   int capacity_ = 1;
 };

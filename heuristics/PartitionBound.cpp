@@ -114,9 +114,7 @@ double meetInTheMiddle(const HalfSums& hs, const SplitValue& value, double stop)
 
 }  // namespace
 
-double PartitionBound::operator()(const DecisionState& s) const {
-  return atLeast(s, bounds_.remaining(s));
-}
+double PartitionBound::operator()(const DecisionState& s) const { return atLeast(s, bounds_.remaining(s)); }
 
 std::atomic<std::uint64_t> PartitionBound::nextSerial_{1};
 
@@ -156,8 +154,7 @@ double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   const double stop = floor;
   // The two one-sided splits: one robot takes every remaining trip.
   double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
-  if (best > stop)
-    best = std::min(best, hs ? meetInTheMiddle(*hs, value, stop) : enumerateAll(p, value, stop));
+  if (best > stop) best = std::min(best, hs ? meetInTheMiddle(*hs, value, stop) : enumerateAll(p, value, stop));
   // Sums drift by at most one rounding per addition; shaving a relative 1e-10 keeps the bound
   // below the exact value (2^kMaxObjects additions at 1e-16 each are far less).
   return std::max(floor, best * (1 - 1e-10));

@@ -14,8 +14,8 @@ namespace {
 
 using hda::expandsBefore;
 using hda::nodeRef;
-using hda::threadCpuSeconds;
 using hda::OpenEntry;
+using hda::threadCpuSeconds;
 using hda::Worker;
 
 struct Goal {
@@ -101,9 +101,7 @@ class Search {
     return static_cast<int>(((h >> 32) * workers_.size()) >> 32);
   }
 
-  void pushOpen(Worker& w, OpenEntry e) {
-    w.open.push(e);
-  }
+  void pushOpen(Worker& w, OpenEntry e) { w.open.push(e); }
 
   std::size_t bytesOf(const Worker& w) const {
     std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry) + w.pool.bytes() +
@@ -134,8 +132,9 @@ class Search {
       ++w.pruned;
       return;
     }
-    const std::size_t extra = w.table.insertGrowthBytes(length) +
-                              (w.open.size() == w.open.capacity() ? std::max<std::size_t>(w.open.capacity(), 256) * sizeof(OpenEntry) : 0);
+    const std::size_t extra =
+        w.table.insertGrowthBytes(length) +
+        (w.open.size() == w.open.capacity() ? std::max<std::size_t>(w.open.capacity(), 256) * sizeof(OpenEntry) : 0);
     if (extra > 0 && !term_.memoryAllows(bytes_.load() + extra)) {
       stop(SearchOutcome::End::OutOfMemory);
       // The state is lost; remember its f so that the reported bound stays a bound.

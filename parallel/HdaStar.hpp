@@ -1,9 +1,11 @@
 // HdaStar: hash-distributed A* (Kishimoto, Fukunaga, Botea, "Evaluation of a simple, scalable,
 // parallel best-first search strategy", AIJ 2013) over the model's decision epochs, with an
 // incumbent. With one thread it is plain A* in the calling thread.
-//  - Each worker thread owns the states whose hash of their unassigned objects maps to it: its
-//    own open list (OpenList.hpp) and its own StateTable. A generated state is sent to its owner in batches through that
-//    owner's mailbox, so the threads share no search structure and synchronise once per batch.
+//  - Each worker thread owns the states whose hash of an abstraction (the odd-numbered
+//    unassigned objects; HdaStar.cpp says why) maps to it: its own open list (OpenList.hpp) and
+//    its own StateTable. A generated state is sent to its owner in batches through that owner's
+//    mailbox (Mailbox.hpp), so the threads share no search structure and synchronise once per
+//    batch.
 //  - Costs: a state holds its whole future (the makespan objective is a max, so there is no
 //    path cost to improve): a state reached twice is dropped, and no state is re-opened.
 //    f = max(f(parent), h(child)) (pathmax), still a bound on every completion of the child.

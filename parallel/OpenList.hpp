@@ -3,7 +3,7 @@
 // are cache misses once the list holds a million states, and the four children of a node share
 // a cache line (64 bytes of 16-byte entries, the array aligned to pages). replaceTop() lets a
 // refined state go back in one sift instead of a pop and a push (A* refines a state when it first
-// reaches the top, and the refinement raises f for most of them, Sec. IV-A's lazy evaluation).
+// reaches the top, and the refinement raises f for most of them: SearchHeuristic.hpp).
 // The order is a strict total order (f, then depth, then the unique id), so the states come out
 // in the same order from any correct heap: which heap is used changes no search.
 #pragma once

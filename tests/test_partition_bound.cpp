@@ -50,7 +50,8 @@ TEST_CASE("partition bound: the least split value, enumerated and met in the mid
         CHECK(partition(s) == Approx(exact).epsilon(1e-9));
         CHECK(partition(s) >= bounds.remaining(s));
         // The early-stopping form A* uses: max(floor, the bound) for floors below, at and above it.
-        for (const double floor : {bounds.remaining(s), std::max(bounds.remaining(s), exact - 1.0), exact, exact + 0.5, exact * (1 + 1e-12)})
+        for (const double floor :
+             {bounds.remaining(s), std::max(bounds.remaining(s), exact - 1.0), exact, exact + 0.5, exact * (1 + 1e-12)})
           CHECK(partition.atLeast(s, floor) == std::max(floor, partition(s)));
       }
     }

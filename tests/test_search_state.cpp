@@ -164,9 +164,9 @@ TEST_CASE("StateTable: stores each distinct encoding once, across chunk and inde
     const auto& w = states[i];
     const auto len = static_cast<std::uint32_t>(w.size());
     const std::size_t mayGrow = table.insertGrowthBytes(len);
-    const std::uint32_t id = table.insert(w.data(), len, StateCodec::hash(w.data(), len),
-                                          i ? i - 1 : StateTable::kNoParent,
-                                          i % 7 == 3 ? -1 : static_cast<int>(i % 100));  // kIdle too
+    const std::uint32_t id =
+        table.insert(w.data(), len, StateCodec::hash(w.data(), len), i ? i - 1 : StateTable::kNoParent,
+                     i % 7 == 3 ? -1 : static_cast<int>(i % 100));  // kIdle too
     REQUIRE(id == i);
     CHECK(table.bytes() <= bytes + mayGrow);
     bytes = table.bytes();

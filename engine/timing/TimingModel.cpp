@@ -86,8 +86,8 @@ double TimingModel::waitArc(const MotionResult& m, int object) const {
   };
   constexpr std::size_t kSlots = std::size_t{1} << 12;
   thread_local std::vector<Entry> memo(kSlots);
-  const std::uint64_t key = (reinterpret_cast<std::uintptr_t>(&m) ^ static_cast<std::uint64_t>(object) << 48) *
-                           0x9E3779B97F4A7C15ULL;
+  const std::uint64_t key =
+      (reinterpret_cast<std::uintptr_t>(&m) ^ static_cast<std::uint64_t>(object) << 48) * 0x9E3779B97F4A7C15ULL;
   Entry& e = memo[key >> 52];
   if (e.model == serial_ && e.motion == &m && e.object == object) return e.arc;
   double arc = std::numeric_limits<double>::quiet_NaN();
