@@ -1,9 +1,7 @@
 // OpenList: one HDA* worker's open states (parallel/HdaStar.hpp), best first. A 4-ary heap in
 // remapped memory (parallel/PageBlock.hpp): half the levels of a binary heap, whose deep levels
 // are cache misses once the list holds a million states, and the four children of a node share
-// a cache line (64 bytes of 16-byte entries, the array aligned to pages). replaceTop() lets a
-// refined state go back in one sift instead of a pop and a push (A* refines a state when it first
-// reaches the top, and the refinement raises f for most of them: SearchHeuristic.hpp).
+// a cache line (64 bytes of 16-byte entries, the array aligned to pages).
 // The order is a strict total order (f, then depth, then the unique id), so the states come out
 // in the same order from any correct heap: which heap is used changes no search.
 #pragma once
@@ -59,8 +57,6 @@ class OpenList {
     if (!empty()) siftDown(last);
     return first;
   }
-  // Replaces the top by `e`, which must not expand before it (a refined f is never lower).
-  void replaceTop(const OpenEntry& e) { siftDown(e); }
 
  private:
   static constexpr std::size_t kArity = 4;
