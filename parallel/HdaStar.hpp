@@ -1,8 +1,8 @@
 // HdaStar: hash-distributed A* (Kishimoto, Fukunaga, Botea, "Evaluation of a simple, scalable,
 // parallel best-first search strategy", AIJ 2013) over the model's decision epochs, with an
 // incumbent. With one thread it is plain A* in the calling thread.
-//  - Each worker thread owns the states whose hash of an abstraction (the odd-numbered
-//    unassigned objects; HdaStar.cpp says why) maps to it: its own open list (OpenList.hpp) and
+//  - Each worker thread owns the states whose hash of an abstraction (three in four of
+//    the unassigned objects; HdaStar.cpp says why) maps to it: its own open list (OpenList.hpp) and
 //    its own StateTable. A generated state is sent to its owner in batches through that owner's
 //    mailbox (Mailbox.hpp), so the threads share no search structure and synchronise once per
 //    batch.
