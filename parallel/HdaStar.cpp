@@ -3,62 +3,20 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <chrono>
-#include <condition_variable>
 #include <mutex>
 #include <thread>
 
-#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime, not in <ctime>
-
-#include "parallel/StateTable.hpp"
+#include "parallel/SearchWorker.hpp"
 
 namespace mrcr {
 namespace {
 
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
-std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
-
-struct OpenEntry {
-  double f;
-  std::uint16_t depth;    // decisions made: deeper first among equal f, to reach goals sooner
-  std::uint16_t refined;  // f includes SearchHeuristic::refine
-  std::uint32_t id;
-};
-// std::push_heap keeps the greatest on top; "greater" here means "expand first".
-struct ExpandLater {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.depth != b.depth) return a.depth < b.depth;
-    return a.id > b.id;
-  }
-};
-
-// A batch is a run of records: [length | action << 32][f][parent][hash][length words].
-constexpr std::size_t kRecordHeader = 4;
-
-struct Mailbox {
-  std::mutex mutex;
-  std::condition_variable wake;
-  std::vector<std::vector<std::uint64_t>> batches;
-};
-
-struct Worker {
-  StateTable table;
-  std::vector<OpenEntry> open;                  // a heap under ExpandLater
-  std::vector<std::vector<std::uint64_t>> out;  // per destination worker
-  std::vector<std::size_t> outStates;
-  Mailbox box;
-  std::size_t reportedBytes = 0;
-  double cpu = 0;  // CPU seconds of the thread that ran this worker (warm-up not included)
-  std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0, refined = 0;
-};
+using hda::expandsBefore;
+using hda::nodeRef;
+using hda::OpenEntry;
+using hda::threadCpuSeconds;
+using hda::Worker;
 
 struct Goal {
   double makespan = std::numeric_limits<double>::infinity();
@@ -79,7 +37,10 @@ class Search {
         incumbent_(settings.incumbent),
         busy_(settings.threads) {
     for (auto& w : workers_) {
-      w.out.resize(workers_.size());
+      // Room for a full batch of typical states (a few words each), so that filling one rarely
+      // reallocates.
+      w.pool.setReserve(settings.batchStates * (kRecordHeader + 12));
+      for (std::size_t i = 0; i < workers_.size(); ++i) w.out.push_back(workers_.size() > 1 ? w.pool.take() : Batch{});
       w.outStates.assign(workers_.size(), 0);
     }
   }
@@ -88,12 +49,12 @@ class Search {
     const auto start = std::chrono::steady_clock::now();
     SearchOutcome out;
     out.rootBound = heuristic_.estimate(root);
-    if (heuristic_.refine) out.rootBound = std::max(out.rootBound, heuristic_.refine(root));
+    if (heuristic_.refine) out.rootBound = heuristic_.refine(root, out.rootBound);
     std::vector<std::uint64_t> enc;
     const auto len = static_cast<std::uint32_t>(codec_.encode(root, enc));
     const std::uint64_t h = StateCodec::hash(enc.data(), len);
     if (out.rootBound < incumbent_.load()) {
-      Worker& w = workers_[owner(h)];
+      Worker& w = workers_[owner(enc.data())];
       const std::uint32_t id = w.table.insert(enc.data(), len, h, StateTable::kNoParent, 0);
       pushOpen(w, {out.rootBound, 0, 1, id});
     }
@@ -111,17 +72,7 @@ class Search {
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.end = end_.load() < 0 ? SearchOutcome::End::Exhausted : static_cast<SearchOutcome::End>(end_.load());
-    for (auto& w : workers_) {
-      out.expanded += w.expanded;
-      out.generated += w.generated;
-      out.duplicates += w.duplicates;
-      out.pruned += w.pruned;
-      out.batches += w.batches;
-      out.refined += w.refined;
-      out.stored += w.table.size();
-      out.expandedPerThread.push_back(w.expanded);
-      out.cpuPerThread.push_back(w.cpu);
-    }
+    for (const auto& w : workers_) hda::addCounters(w, out);
     out.peakBytes = peakBytes_.load();
     if (out.end != SearchOutcome::End::Exhausted) out.openBound = unexploredBound();
     if (goal_.parent != StateTable::kNoParent) {
@@ -132,20 +83,36 @@ class Search {
   }
 
  private:
-  int owner(std::uint64_t hash) const { return static_cast<int>(((hash >> 32) * workers_.size()) >> 32); }
-
-  void pushOpen(Worker& w, OpenEntry e) {
-    w.open.push_back(e);
-    std::push_heap(w.open.begin(), w.open.end(), ExpandLater{});
+  // The worker that owns a state: picked by which objects are still unassigned, leaving out
+  // those whose index is 3 mod 4 (Jinnai and Fukunaga's abstract Zobrist hashing: the hash of an
+  // abstraction of the state). Equal states have equal objects left, so duplicates still meet;
+  // states with the same objects left, which plan the same trips among the same obstacles, meet
+  // in one worker and share its thread's memos (the motion-cost cache's, TimingModel's,
+  // PartitionBound's); and a decision that takes an object left out keeps its child with its
+  // parent's owner, so five children in eight stay with the worker that made them instead of
+  // one in two (each one sent costs a copy into a batch and cache misses on the other core).
+  // Leaving out one object in two kept three in four but split scattered-n22-s2's expansions
+  // 53:47 between two workers; one in four splits them 50:50.
+  int owner(const std::uint64_t* words) const {
+    if (workers_.size() == 1) return 0;
+    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+    for (int i = 0; i < codec_.setWords(); ++i) h = (h ^ (words[i] & 0x7777777777777777ULL)) * 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 31;
+    h *= 0x94D049BB133111EBULL;
+    return static_cast<int>(((h >> 32) * workers_.size()) >> 32);
   }
 
+  void pushOpen(Worker& w, OpenEntry e) { w.open.push(e); }
+
   std::size_t bytesOf(const Worker& w) const {
-    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry);
+    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry) + w.pool.bytes() +
+                    w.kids.capacity() * sizeof(std::uint64_t);
     for (const auto& o : w.out) b += o.capacity() * sizeof(std::uint64_t);
     return b;
   }
   void reportBytes(Worker& w) {
     const std::size_t now = bytesOf(w);
+    if (now == w.reportedBytes) return;  // no write to the shared counters (their line is shared)
     const std::size_t total = bytes_.fetch_add(now - w.reportedBytes) + (now - w.reportedBytes);
     w.reportedBytes = now;
     std::size_t peak = peakBytes_.load(std::memory_order_relaxed);
@@ -166,8 +133,9 @@ class Search {
       ++w.pruned;
       return;
     }
-    const std::size_t extra = w.table.insertGrowthBytes(length) +
-                              (w.open.size() == w.open.capacity() ? 2 * w.open.capacity() * sizeof(OpenEntry) : 0);
+    const std::size_t extra =
+        w.table.insertGrowthBytes(length) +
+        (w.open.size() == w.open.capacity() ? std::max<std::size_t>(w.open.capacity(), 256) * sizeof(OpenEntry) : 0);
     if (extra > 0 && !term_.memoryAllows(bytes_.load() + extra)) {
       stop(SearchOutcome::End::OutOfMemory);
       // The state is lost; remember its f so that the reported bound stays a bound.
@@ -197,9 +165,10 @@ class Search {
     {
       std::lock_guard lock(dest.box.mutex);
       dest.box.batches.push_back(std::move(w.out[to]));
+      dest.box.waiting.store(dest.box.batches.size(), std::memory_order_release);
     }
     dest.box.wake.notify_one();
-    w.out[to] = {};
+    w.out[to] = w.pool.take();
     w.outStates[to] = 0;
     ++w.batches;
   }
@@ -209,22 +178,29 @@ class Search {
 
   // Stores every batch in the mailbox; returns whether there was any.
   bool drain(Worker& w) {
-    std::vector<std::vector<std::uint64_t>> taken;
+    thread_local std::vector<Batch> taken;  // the worker's thread's, so its capacity is reused
     {
+      // A look before the lock: taking the mutex at every step moved its line between the cores
+      // at every step; the count is written once per batch. A batch missed here (sent since) is
+      // taken at the next step.
+      if (w.box.waiting.load(std::memory_order_acquire) == 0) return false;
       std::lock_guard lock(w.box.mutex);
+      if (w.box.batches.empty()) return false;
       taken.swap(w.box.batches);
+      w.box.waiting.store(0, std::memory_order_relaxed);
     }
     for (const auto& batch : taken) {
-      for (std::size_t i = 0; i < batch.size();) {
-        const auto length = static_cast<std::uint32_t>(batch[i] & 0xFFFFFFFFu);
-        const int action = static_cast<std::int32_t>(batch[i] >> 32);
-        receive(w, batch.data() + i + kRecordHeader, length, std::bit_cast<double>(batch[i + 1]), batch[i + 2],
-                batch[i + 3], action);
-        i += kRecordHeader + length;
-      }
+      // The index lines of the whole batch first, so that their cache misses overlap.
+      forEachRecord(batch, [&w](const std::uint64_t*, std::uint32_t, double, std::uint64_t, std::uint64_t hash, int) {
+        w.table.prefetch(hash);
+      });
+      forEachRecord(batch, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
+                               std::uint64_t hash, int action) { receive(w, words, length, f, parent, hash, action); });
     }
-    if (!taken.empty()) busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
-    return !taken.empty();
+    busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
+    for (auto& batch : taken) w.pool.give(std::move(batch));
+    taken.clear();
+    return true;
   }
 
   void recordGoal(std::uint64_t parent, int action, double makespan) {
@@ -254,19 +230,23 @@ class Search {
       enc.clear();
       const auto length = static_cast<std::uint32_t>(codec_.encode(c, enc));
       const std::uint64_t h = StateCodec::hash(enc.data(), length);
-      const int to = owner(h);
+      const int to = owner(enc.data());
       if (to == me || serialPhase_) {  // alone, a worker may store into any table
-        receive(workers_[to], enc.data(), length, f, parent, h, action);
+        // Stored after the expansion: the table's index line is fetched meanwhile (the lookups
+        // were cache misses, a tenth of the time per expansion), and a goal found among the
+        // siblings prunes the others before they take room.
+        workers_[to].table.prefetch(h);
+        appendRecord(w.kids, enc.data(), length, action, f, parent, h);
         return;
       }
-      auto& buf = w.out[to];
-      buf.push_back(length | (std::uint64_t(static_cast<std::uint32_t>(action)) << 32));
-      buf.push_back(std::bit_cast<std::uint64_t>(f));
-      buf.push_back(parent);
-      buf.push_back(h);
-      buf.insert(buf.end(), enc.begin(), enc.end());
+      appendRecord(w.out[to], enc.data(), length, action, f, parent, h);
       if (++w.outStates[to] >= settings_.batchStates) flush(me, to);
     });
+    forEachRecord(w.kids, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t from,
+                              std::uint64_t hash, int action) {
+      receive(workers_[serialPhase_ ? owner(words) : me], words, length, f, from, hash, action);
+    });
+    w.kids.clear();
   }
 
   // Serial A* over the workers' tables until settings_.warmupExpansions states are expanded:
@@ -282,9 +262,9 @@ class Search {
       int best = -1;
       for (int i = 0; i < static_cast<int>(workers_.size()); ++i) {
         const auto& open = workers_[i].open;
-        if (!open.empty() && (best < 0 || ExpandLater{}(workers_[best].open.front(), open.front()))) best = i;
+        if (!open.empty() && (best < 0 || expandsBefore(open.top(), workers_[best].open.top()))) best = i;
       }
-      if (best < 0 || !(workers_[best].open.front().f < incumbent_.load())) {
+      if (best < 0 || !(workers_[best].open.top().f < incumbent_.load())) {
         stop(SearchOutcome::End::Exhausted);
         break;
       }
@@ -297,24 +277,27 @@ class Search {
     return !stop_.load();
   }
 
-  // Pops worker `me`'s best open state and refines or expands it.
+  // Takes worker `me`'s best open state and refines or expands it.
   void step(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
     Worker& w = workers_[me];
-    std::pop_heap(w.open.begin(), w.open.end(), ExpandLater{});
-    OpenEntry e = w.open.back();
-    w.open.pop_back();
-    codec_.decode(w.table.words(e.id), s);
+    // The state's words are a cache miss (its node was prefetched by the step before): fetch
+    // them while the heap sifts, which misses too. The arena moves only on insert, not here.
+    OpenEntry e = w.open.pop();
+    const std::uint64_t* words = w.table.words(e.id);
+    __builtin_prefetch(words);
+    if (!w.open.empty()) w.table.prefetchNode(w.open.top().id);
+    codec_.decode(words, s);
     if (!e.refined && heuristic_.refine) {
       // Lazy evaluation: the expensive bound once per state, when it is about to be expanded.
       ++w.refined;
-      const double f = std::max(e.f, heuristic_.refine(s));
+      const double f = heuristic_.refine(s, e.f);
       e.refined = 1;
       if (f > e.f) {
         e.f = f;
         if (f >= incumbent_.load(std::memory_order_relaxed)) {
           ++w.pruned;
         } else {
-          pushOpen(w, e);
+          w.open.push(e);
         }
         return;
       }
@@ -329,7 +312,7 @@ class Search {
     std::uint64_t sinceCheck = 0;
     while (!stop_.load(std::memory_order_relaxed)) {
       drain(w);
-      if (!w.open.empty() && w.open.front().f < incumbent_.load(std::memory_order_relaxed)) {
+      if (!w.open.empty() && w.open.top().f < incumbent_.load(std::memory_order_relaxed)) {
         step(me, s, child, enc);
         if (++sinceCheck >= 16) {  // refinements count: one can cost as much as an expansion
           sinceCheck = 0;
@@ -368,14 +351,11 @@ class Search {
   // mailbox, in an outgoing buffer, or lost to the memory budget.
   double unexploredBound() const {
     double b = lost_;
-    auto scan = [&b](const std::vector<std::uint64_t>& batch) {
-      for (std::size_t i = 0; i < batch.size(); i += kRecordHeader + (batch[i] & 0xFFFFFFFFu))
-        b = std::min(b, std::bit_cast<double>(batch[i + 1]));
-    };
     for (const auto& w : workers_) {
       for (const auto& e : w.open) b = std::min(b, e.f);
-      for (const auto& batch : w.box.batches) scan(batch);
-      for (const auto& batch : w.out) scan(batch);
+      for (const auto& batch : w.box.batches) b = leastF(batch, b);
+      for (const auto& batch : w.out) b = leastF(batch, b);
+      b = leastF(w.kids, b);
     }
     return b;
   }
@@ -385,7 +365,7 @@ class Search {
     for (std::uint64_t ref = g.parent;;) {
       const auto& node = workers_[ref >> 32].table.node(static_cast<std::uint32_t>(ref & 0xFFFFFFFFu));
       if (node.parent == StateTable::kNoParent) break;
-      actions.push_back(node.action);
+      actions.push_back(node.action());
       ref = node.parent;
     }
     std::reverse(actions.begin(), actions.end());
