@@ -64,7 +64,8 @@ inline void* resize(void* p, std::size_t from, std::size_t to) {
 }
 }  // namespace page_block
 
-// A zeroed array of `count` elements that never moves.
+// A zeroed array of `count` elements (A*'s state index; the subset DP's dense layers,
+// SubsetDpLayer.hpp). It moves only when resized.
 template <class T>
 class PageBlock {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -74,10 +75,20 @@ class PageBlock {
   explicit PageBlock(std::size_t count)
       : data_(static_cast<T*>(page_block::allocZeroed(count * sizeof(T)))), count_(count) {}
   PageBlock(PageBlock&& o) noexcept : data_(std::exchange(o.data_, nullptr)), count_(std::exchange(o.count_, 0)) {}
-  PageBlock& operator=(PageBlock&& o) noexcept {
-    std::swap(data_, o.data_);
-    std::swap(count_, o.count_);
+  PageBlock& operator=(PageBlock&& o) noexcept {  // releases this block at once
+    if (this != &o) {
+      page_block::release(data_, count_ * sizeof(T));
+      data_ = std::exchange(o.data_, nullptr);
+      count_ = std::exchange(o.count_, 0);
+    }
     return *this;
+  }
+  // Keeps the first min(count, size()) elements; elements on fresh pages are zero, the others
+  // hold what the block last held there. A mapped block moves by remapping (mremap), never by
+  // copying, so a reused buffer costs page faults only beyond its old size.
+  void resize(std::size_t count) {
+    data_ = static_cast<T*>(page_block::resize(data_, count_ * sizeof(T), count * sizeof(T)));
+    count_ = count;
   }
   PageBlock(const PageBlock&) = delete;
   PageBlock& operator=(const PageBlock&) = delete;

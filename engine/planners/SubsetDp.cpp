@@ -351,7 +351,7 @@ class SubsetDpRunner {
   SubsetDpMotion memo_;
   std::uint64_t full_;
   std::vector<SubsetDpLayer> layers_;
-  MappedArray<SubPlanTime> valueSpare_;  // release vectors between two layers (recycleValues)
+  PageBlock<SubPlanTime> valueSpare_;  // release vectors between two layers (recycleValues)
   // What the parallel bodies read (through currentRunner): the layer in work, its chunks'
   // counts, the stop flag; the timeout's scores.
   int layer_ = 0;

@@ -4,8 +4,8 @@
 // into chunks of 2^chunkBits consecutive ranks, each filled by exactly one TBB task, so no two
 // threads ever write the same memory and the result does not depend on the thread count.
 //  - front capacity 1 (`dp`): per subset one back-pointer and one release vector, each in one
-//    array of the whole layer (MappedArray: zeroed pages from the kernel, huge pages), indexed by
-//    rank; an empty slot (no valid order removes that subset first) has object == kNoSubPlan;
+//    array of the whole layer (PageBlock, parallel/PageBlock.hpp: zeroed pages from the kernel,
+//    huge pages), indexed by rank; an empty slot (no valid order removes that subset first) has object == kNoSubPlan;
 //  - capacity > 1 (`dp-pareto`): per chunk an offsets array and the fronts' entries packed.
 // Back-pointers (and offsets) stay for every layer: they recover the plan. The release times are
 // only read by the next layer, so dropValues() frees them once it is done: only two layers of
@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/planners/MappedArray.hpp"
 #include "engine/planners/SubPlanFront.hpp"
+#include "parallel/PageBlock.hpp"
 
 namespace mrcr {
 
@@ -44,7 +44,7 @@ class SubsetDpLayer {
         capacity_(capacity),
         chunks_((size + kChunk - 1) / kChunk),
         feasible_((size + 63) / 64, 0) {
-    if (capacity == 1) denseBacks_ = MappedArray<DenseBack>(size);
+    if (capacity == 1) denseBacks_ = PageBlock<DenseBack>(size);
   }
 
   std::uint64_t size() const { return size_; }
@@ -98,18 +98,18 @@ class SubsetDpLayer {
   // fault and the kernel's zeroing each (a tenth of the CPU time of the early layers at n = 30),
   // so only the pages beyond the largest two layers so far are fresh; no more memory is alive
   // than the two layers.
-  void adoptValues(MappedArray<SubPlanTime>& spare) {
+  void adoptValues(PageBlock<SubPlanTime>& spare) {
     spare.resize(size_ * static_cast<std::size_t>(stride_));
     denseValues_ = std::move(spare);
   }
   // Capacity 1: hands the release vectors to `spare` once the next layer is done with them.
-  void recycleValues(MappedArray<SubPlanTime>& spare) { spare = std::move(denseValues_); }
+  void recycleValues(PageBlock<SubPlanTime>& spare) { spare = std::move(denseValues_); }
   void dropValues() {
-    denseValues_ = MappedArray<SubPlanTime>();
+    denseValues_ = PageBlock<SubPlanTime>();
     for (Chunk& c : chunks_) std::vector<SubPlanTime>().swap(c.values);
   }
   // Bytes held (the figure the memory budget is checked against): chunk headers, feasibility
-  // bits and entries (of a MappedArray its elements, not the rest of its last page).
+  // bits and entries (of a PageBlock its elements, not the rest of its last page).
   std::size_t bytes() const {
     std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t) +
                     denseBacks_.size() * sizeof(DenseBack) + denseValues_.size() * sizeof(SubPlanTime);
@@ -134,8 +134,8 @@ class SubsetDpLayer {
   std::uint64_t size_;
   int stride_, capacity_;
   std::vector<Chunk> chunks_;  // capacity 1: all empty (kept for chunkCount and bytes)
-  MappedArray<DenseBack> denseBacks_;
-  MappedArray<SubPlanTime> denseValues_;
+  PageBlock<DenseBack> denseBacks_;
+  PageBlock<SubPlanTime> denseValues_;
   std::vector<std::uint64_t> feasible_;
 };
 
