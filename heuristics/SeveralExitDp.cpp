@@ -31,14 +31,16 @@ SeveralExitDp::SeveralExitDp(MotionCostCache& motion, const Termination& term)
 void SeveralExitDp::FreeDeleter::operator()(std::uint64_t* p) const { std::free(p); }
 
 // Rounds of the bounded fill under a growing bound U (see "Pruning" below): a round whose U is
-// below T1 ends with T(all, 0) = +inf, having dropped every state, and the next one allows four
+// below T1 ends with T(all, 0) = +inf, having dropped every state, and the next one allows 1.5
 // times the slack over h(all); the last allows the greedy order's time, which is at least T1.
-// The slack starts at 0.1 %: in clutter T1 is often within it, and a round costs about the
-// states within its bound, so the rounds before the one that succeeds cost less than it does.
+// The slack starts at 0.1 %: in clutter T1 lies 0.2-0.6 % over h(all). The states within a
+// bound grow so steeply with it that what counts is how far the succeeding round's U overshoots
+// T1, not the failed rounds: on five cluttered n = 25 rooms with 2 exits a factor of 1.5 took
+// 0.16-0.65 of the time of a factor of 2 (1.25: overshot more often, and more rounds).
 double SeveralExitDp::solve() {
   const Mask all = (Mask{1} << n_) - 1;
   const double greedy = greedyUpperBound(), floor = minimalRest(all);
-  for (double slack = 1e-3;; slack *= 2) {
+  for (double slack = 1e-3;; slack *= 1.5) {
     const double bound = std::min(greedy, floor * (1 + slack));
     upper_ = bound < kInf ? bound * (1 + 1e-9) : kInf;
     const double t1 = solveWithin();
