@@ -38,7 +38,33 @@ std::vector<Instance> obstacleRooms() {
           test::generatedRoomWith(LayoutKind::Scattered, 6, 2, 1, 4)};
 }
 
+// Several exits and obstacles at once (MODEL.md "Instance": robot i starts at exit i mod E).
+std::vector<Instance> obstacleRoomsWithExits() {
+  return {test::generatedRoomWith(LayoutKind::Cluttered, 6, 2, 2, 3),
+          test::generatedRoomWith(LayoutKind::Scattered, 6, 3, 2, 3)};
+}
+
 }  // namespace
+
+TEST_CASE("every planner plans rooms with 2 exits and obstacles into valid plans; astar is never beaten",
+          "[obstacles][exits]") {
+  for (const Instance& in : obstacleRoomsWithExits()) {
+    INFO(in.name);
+    REQUIRE_FALSE(in.obstacles.empty());
+    REQUIRE(in.exitCount() == 2);
+    const Plan astar = test::solveValidated(in, {.planner = "astar"});
+    REQUIRE(astar.status == PlanStatus::Solved);
+    CHECK(astar.lower_bound == astar.makespan);
+    for (const char* planner : {"greedy", "mcts", "astar", "crp-dp", "dp", "dp-pareto", "lns"}) {
+      INFO(planner);
+      const Plan p = test::solveValidated(in, {.planner = planner});
+      REQUIRE(p.status == PlanStatus::Solved);
+      CHECK(p.trips.size() == static_cast<std::size_t>(in.size()));
+      CHECK(p.lower_bound <= astar.makespan * (1 + 1e-9));
+      CHECK(test::noWorse(astar.makespan, p.makespan));
+    }
+  }
+}
 
 TEST_CASE("every planner plans rooms with obstacles into valid plans; astar is never beaten", "[obstacles]") {
   for (const Instance& in : obstacleRooms()) {
