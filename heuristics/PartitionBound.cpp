@@ -84,32 +84,42 @@ void fillHalfSums(const std::vector<double>& p, HalfSums& hs) {
   hs.right.push_back(kInf);
 }
 
+// The least value of a two-sided split, met in the middle. With u = x - y, the value is
+// max((T + |u|) / 2, (T - |u|) / 2 + drop) = (T + drop) / 2 + ||u| - drop| / 2, and |u| = drop at
+// sumA = t0, t1 (the two minima, SplitValue), where ||u| - drop| / 2 is the distance from sumA to
+// the nearer of them: so the least value is (T + drop) / 2 plus the least distance of a sum of
+// robot a's trips to {t0, t1}, and the scan below looks for that distance alone (two
+// subtractions per neighbour instead of a split value's four maxima and minima, which were most
+// of the bound's time: 85% of A*'s refinements raise f, and each of those scans every left sum).
 double meetInTheMiddle(const HalfSums& hs, const SplitValue& value, double stop) {
   const std::vector<double>& left = hs.left;
   const std::vector<double>& right = hs.right;
-  // The two minima of the value, as sums of robot a's trips.
   const double T = value.ra + value.rb + value.total;
-  const double targets[2] = {(T - value.drop) / 2 - value.ra, (T + value.drop) / 2 - value.ra};
+  const double base = (T + value.drop) / 2;
+  const double t0 = (T - value.drop) / 2 - value.ra, t1 = (T + value.drop) / 2 - value.ra;
+  // Once the distance is <= stopAt the least value is <= stop (up to a rounding, which the
+  // caller's relative shave of 1e-10 covers): the caller returns its floor then.
+  const double stopAt = stop - base;
   // For each left sum s1 the right sums next to t - s1, for both targets in one pass. The left
   // sums ascend, so t - s1 descends and the first right sum >= t - s1 (what std::lower_bound
   // finds) only moves left: one pass over both lists instead of a binary search per left sum.
-  // Sentinels -inf and +inf around the right sums end the moves without a bound check; a sum
-  // with a sentinel is valued +inf, so the least value is that of the real pairs.
+  // Sentinels -inf and +inf around the right sums end the moves without a bound check; a
+  // sentinel's distance is +inf, so the least distance is that of the real pairs.
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double* r = right.data() + 1;  // r[-1] = -inf, r[R] = +inf
   std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - 2, j1 = j0;
   double best = kInf;
   for (double s1 : left) {
-    const double want0 = targets[0] - s1, want1 = targets[1] - s1;
+    const double want0 = t0 - s1, want1 = t1 - s1;
     while (r[j0 - 1] >= want0) --j0;
     while (r[j1 - 1] >= want1) --j1;
-    best = std::min(best, std::min(std::min(value(s1 + r[j0]), value(s1 + r[j0 - 1])),
-                                   std::min(value(s1 + r[j1]), value(s1 + r[j1 - 1]))));
-    if (best <= stop) return best;
+    // r[j - 1] < want <= r[j]: both distances are >= 0.
+    best = std::min(best, std::min(std::min(r[j0] - want0, want0 - r[j0 - 1]), std::min(r[j1] - want1, want1 - r[j1 - 1])));
+    if (best <= stopAt) return stop;
   }
   // The empty and the full split were valued as two-sided splits, which is never below their
   // one-sided value (counted by the caller), so the least value is unchanged.
-  return best;
+  return base + best;
 }
 
 }  // namespace
