@@ -65,8 +65,16 @@ void sortedSubsetSums(const std::vector<double>& p, int from, int to, std::vecto
   }
 }
 
-// The sorted subset sums of both halves of a set of remaining objects, with the sentinels
-// -inf and +inf around the right ones (see meetInTheMiddle), and the sum of all their trips.
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Sorted subset sums between the sentinels -inf and +inf (see meetInTheMiddle).
+void withSentinels(std::vector<double>& sums) {
+  sums.insert(sums.begin(), -kInf);
+  sums.push_back(kInf);
+}
+
+// The sorted subset sums of both halves of a set of remaining objects, each between sentinels,
+// and the sum of all their trips.
 struct HalfSums {
   std::uint64_t owner = 0;  // PartitionBound::serial_ of the bound they belong to; 0: empty
   ObjectSet objects;
@@ -79,10 +87,18 @@ void fillHalfSums(const std::vector<double>& p, HalfSums& hs) {
   thread_local std::vector<double> scratch;
   sortedSubsetSums(p, 0, h, hs.left, scratch);
   sortedSubsetSums(p, h, m, hs.right, scratch);
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  hs.right.insert(hs.right.begin(), -kInf);
-  hs.right.push_back(kInf);
+  withSentinels(hs.left);
+  withSentinels(hs.right);
 }
+
+// The sorted subset sums (between sentinels) of the remaining objects of one of the two fixed
+// groups of objects (PartitionBound.hpp), and their total.
+struct GroupSums {
+  std::uint64_t owner = 0;  // as HalfSums::owner
+  ObjectSet objects;
+  double total = 0;
+  std::vector<double> sums;
+};
 
 // The least value of a two-sided split, met in the middle. With u = x - y, the value is
 // max((T + |u|) / 2, (T - |u|) / 2 + drop) = (T + drop) / 2 + ||u| - drop| / 2, and |u| = drop at
@@ -91,9 +107,13 @@ void fillHalfSums(const std::vector<double>& p, HalfSums& hs) {
 // robot a's trips to {t0, t1}, and the scan below looks for that distance alone (two
 // subtractions per neighbour instead of a split value's four maxima and minima, which were most
 // of the bound's time: 85% of A*'s refinements raise f, and each of those scans every left sum).
-double meetInTheMiddle(const HalfSums& hs, const SplitValue& value, double stop) {
-  const std::vector<double>& left = hs.left;
-  const std::vector<double>& right = hs.right;
+// `left` and `right`: the subset sums of two disjoint parts of the remaining objects, each
+// sorted and between sentinels; every split is a sum of one and a sum of the other.
+double meetInTheMiddle(const std::vector<double>& left, const std::vector<double>& right, const SplitValue& value,
+                       double stop) {
+  // The longer list inside: every left sum costs a step, and the walk in the right sums costs one
+  // step per right sum over the whole scan; a left list many times shorter binary-searches.
+  if (left.size() > right.size()) return meetInTheMiddle(right, left, value, stop);
   const double T = value.ra + value.rb + value.total;
   const double base = (T + value.drop) / 2;
   const double t0 = (T - value.drop) / 2 - value.ra, t1 = (T + value.drop) / 2 - value.ra;
@@ -105,14 +125,21 @@ double meetInTheMiddle(const HalfSums& hs, const SplitValue& value, double stop)
   // finds) only moves left: one pass over both lists instead of a binary search per left sum.
   // Sentinels -inf and +inf around the right sums end the moves without a bound check; a
   // sentinel's distance is +inf, so the least distance is that of the real pairs.
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const double* r = right.data() + 1;  // r[-1] = -inf, r[R] = +inf
   std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - 2, j1 = j0;
   double best = kInf;
-  for (double s1 : left) {
+  const bool binary = 16 * left.size() < right.size();
+  for (std::size_t i = 1; i + 1 < left.size(); ++i) {
+    const double s1 = left[i];
     const double want0 = t0 - s1, want1 = t1 - s1;
-    while (r[j0 - 1] >= want0) --j0;
-    while (r[j1 - 1] >= want1) --j1;
+    if (binary) {
+      const double* end = right.data() + right.size() - 1;
+      j0 = std::lower_bound(r, end, want0) - r;
+      j1 = std::lower_bound(r + j0, end, want1) - r;
+    } else {
+      while (r[j0 - 1] >= want0) --j0;
+      while (r[j1 - 1] >= want1) --j1;
+    }
     // r[j - 1] < want <= r[j]: both distances are >= 0.
     best = std::min(best, std::min(std::min(r[j0] - want0, want0 - r[j0 - 1]), std::min(r[j1] - want1, want1 - r[j1 - 1])));
     if (best <= stopAt) return stop;
@@ -124,6 +151,11 @@ double meetInTheMiddle(const HalfSums& hs, const SplitValue& value, double stop)
 
 }  // namespace
 
+PartitionBound::PartitionBound(const TripTimeBounds& bounds)
+    : bounds_(bounds), serial_(nextSerial_.fetch_add(1, std::memory_order_relaxed)) {
+  for (std::size_t o = 0; o < bounds.minimalTrips().size(); o += 2) group_.set(static_cast<int>(o));
+}
+
 double PartitionBound::operator()(const DecisionState& s) const { return atLeast(s, bounds_.remaining(s)); }
 
 std::atomic<std::uint64_t> PartitionBound::nextSerial_{1};
@@ -131,28 +163,60 @@ std::atomic<std::uint64_t> PartitionBound::nextSerial_{1};
 double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   const int m = s.unassigned.count();
   if (s.robots() != 2 || m < 2 || m > kMaxObjects) return floor;
-  // The half sums depend on the remaining objects alone, and A* refines many states with the
-  // same objects left soon after one another (those that differ in the order the others went:
-  // on scattered-n22-s2, 584 000 refinements of 7 to 16 objects saw 50 000 sets, 64% of them
-  // again within 256 refinements), so they are memoised per thread by the set (keyed by this
-  // bound's serial too, unique in the process).
-  constexpr std::size_t kMemoSlots = 256;
-  thread_local std::vector<HalfSums> memo(kMemoSlots);
-  thread_local std::vector<double> p;
-  HalfSums* hs = nullptr;
+  // The subset sums depend on the remaining objects alone, so they are memoised per thread by
+  // set (keyed by this bound's serial too, unique in the process). The remaining objects are
+  // split by the two fixed groups of objects when neither has more than kGroupMax of them: a
+  // decision removes one object, which leaves the other group's sums as they were, and the
+  // states A* refines one after another differ in a few objects, so one group's sets recur far
+  // more often than whole sets (scattered-n22-s2: 39% of whole sets missed a memo of 256 slots,
+  // 23% one of 4096). Otherwise the set is split in two halves by index and memoised whole.
+  constexpr int kMemoBits = 12;
+  constexpr int kGroupMax = 11;
+  thread_local std::vector<HalfSums> memo(std::size_t{1} << 8);
+  thread_local std::vector<GroupSums> groupMemo(std::size_t{1} << kMemoBits);
+  thread_local std::vector<double> p, scratch;
+  const std::vector<double>* left = nullptr;
+  const std::vector<double>* right = nullptr;
   double total = 0;
-  if (m > kEnumerateAll) {
-    hs = &memo[(s.unassigned.hash() * 0x9E3779B97F4A7C15ULL) >> 56];
-    if (hs->owner != serial_ || hs->objects != s.unassigned) {
+  // Group 0's sets in even slots, group 1's in odd ones: the two lookups never evict each other.
+  const auto groupSums = [&](const ObjectSet& g, std::size_t group) -> const GroupSums& {
+    GroupSums& e = groupMemo[((g.hash() * 0x9E3779B97F4A7C15ULL) >> (65 - kMemoBits)) * 2 + group];
+    if (e.owner != serial_ || e.objects != g) {
       p.clear();
-      s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
-      hs->total = 0;
-      for (double x : p) hs->total += x;
-      fillHalfSums(p, *hs);
-      hs->owner = serial_;
-      hs->objects = s.unassigned;
+      g.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
+      e.total = 0;
+      for (double x : p) e.total += x;
+      sortedSubsetSums(p, 0, static_cast<int>(p.size()), e.sums, scratch);
+      withSentinels(e.sums);
+      e.owner = serial_;
+      e.objects = g;
     }
-    total = hs->total;
+    return e;
+  };
+  if (m > kEnumerateAll) {
+    const ObjectSet a = s.unassigned & group_, b = s.unassigned - group_;
+    const int ma = a.count();
+    if (ma <= kGroupMax && m - ma <= kGroupMax) {
+      const GroupSums& ga = groupSums(a, 0);
+      const GroupSums& gb = groupSums(b, 1);
+      left = &ga.sums;
+      right = &gb.sums;
+      total = ga.total + gb.total;
+    } else {
+      HalfSums* hs = &memo[(s.unassigned.hash() * 0x9E3779B97F4A7C15ULL) >> 56];
+      if (hs->owner != serial_ || hs->objects != s.unassigned) {
+        p.clear();
+        s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
+        hs->total = 0;
+        for (double x : p) hs->total += x;
+        fillHalfSums(p, *hs);
+        hs->owner = serial_;
+        hs->objects = s.unassigned;
+      }
+      left = &hs->left;
+      right = &hs->right;
+      total = hs->total;
+    }
   } else {
     p.clear();
     s.unassigned.forEach([&](int o) { p.push_back(bounds_.minimalTrip(o)); });
@@ -164,7 +228,7 @@ double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   const double stop = floor;
   // The two one-sided splits: one robot takes every remaining trip.
   double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
-  if (best > stop) best = std::min(best, hs ? meetInTheMiddle(*hs, value, stop) : enumerateAll(p, value, stop));
+  if (best > stop) best = std::min(best, left ? meetInTheMiddle(*left, *right, value, stop) : enumerateAll(p, value, stop));
   // Sums drift by at most one rounding per addition; shaving a relative 1e-10 keeps the bound
   // below the exact value (2^kMaxObjects additions at 1e-16 each are far less).
   return std::max(floor, best * (1 - 1e-10));

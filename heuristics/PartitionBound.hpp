@@ -20,6 +20,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "engine/model/ObjectSet.hpp"
 #include "heuristics/LowerBounds.hpp"
 
 namespace mrcr {
@@ -28,8 +29,7 @@ class PartitionBound {
  public:
   static constexpr int kMaxObjects = 16;
 
-  explicit PartitionBound(const TripTimeBounds& bounds)
-      : bounds_(bounds), serial_(nextSerial_.fetch_add(1, std::memory_order_relaxed)) {}
+  explicit PartitionBound(const TripTimeBounds& bounds);
 
   // max(bounds.remaining(s), the partition bound) when s has two robots and at most kMaxObjects
   // unassigned objects; bounds.remaining(s) otherwise.
@@ -42,7 +42,11 @@ class PartitionBound {
  private:
   static std::atomic<std::uint64_t> nextSerial_;
   const TripTimeBounds& bounds_;
-  std::uint64_t serial_;  // unique per bound in the process: the key of its memoised half sums
+  std::uint64_t serial_;  // unique per bound in the process: the key of its memoised sums
+  // The objects of even index: the remaining objects of this group and of the others are the
+  // two sides of the meet in the middle (their subset sums memoised per group) when neither side
+  // is much larger than the other.
+  ObjectSet group_;
 };
 
 }  // namespace mrcr

@@ -57,3 +57,32 @@ TEST_CASE("partition bound: the least split value, enumerated and met in the mid
     }
   }
 }
+
+TEST_CASE("partition bound: remaining objects split by group, lopsided or not", "[astar][heuristic]") {
+  // 24 objects: 12 of even index (one group), 12 of odd. Left: 11 even and 2 odd (groups of 11
+  // and 2, the short side binary-searched), then all 12 even and 2 odd (a group above its limit:
+  // halves by index).
+  const int n = 24;
+  const Instance in = test::randomRoom(n, 77);
+  MotionOracle oracle(in);
+  MotionCostCache cache(oracle);
+  const TripTimeBounds bounds(cache);
+  const PartitionBound partition(bounds);
+  for (const int evens : {11, 12}) {
+    DecisionState s = DecisionState::initial(2, n);
+    s.unassigned = ObjectSet{};
+    for (int o = 0; o < 2 * evens; o += 2) s.unassigned.set(o);
+    s.unassigned.set(5);
+    s.unassigned.set(9);
+    for (const double ra : {0.0, 6.5}) {
+      s.release = {ra, 3.0};
+      s.makespan = std::max(ra, 3.0);
+      INFO("evens " << evens << " r_a " << ra);
+      const double exact = bruteForce(bounds, s);
+      CHECK(partition(s) <= exact);
+      CHECK(partition(s) == Approx(exact).epsilon(1e-9));
+      for (const double floor : {bounds.remaining(s), exact - 0.25, exact + 0.5})
+        CHECK(partition.atLeast(s, floor) == std::max(floor, partition(s)));
+    }
+  }
+}
