@@ -141,7 +141,8 @@ double meetInTheMiddle(const std::vector<double>& left, const std::vector<double
       while (r[j1 - 1] >= want1) --j1;
     }
     // r[j - 1] < want <= r[j]: both distances are >= 0.
-    best = std::min(best, std::min(std::min(r[j0] - want0, want0 - r[j0 - 1]), std::min(r[j1] - want1, want1 - r[j1 - 1])));
+    best = std::min(best,
+                    std::min(std::min(r[j0] - want0, want0 - r[j0 - 1]), std::min(r[j1] - want1, want1 - r[j1 - 1])));
     if (best <= stopAt) return stop;
   }
   // The empty and the full split were valued as two-sided splits, which is never below their
@@ -228,7 +229,8 @@ double PartitionBound::atLeast(const DecisionState& s, double floor) const {
   const double stop = floor;
   // The two one-sided splits: one robot takes every remaining trip.
   double best = std::min(std::max(value.ra + total, value.rb), std::max(value.ra, value.rb + total));
-  if (best > stop) best = std::min(best, left ? meetInTheMiddle(*left, *right, value, stop) : enumerateAll(p, value, stop));
+  if (best > stop)
+    best = std::min(best, left ? meetInTheMiddle(*left, *right, value, stop) : enumerateAll(p, value, stop));
   // Sums drift by at most one rounding per addition; shaving a relative 1e-10 keeps the bound
   // below the exact value (2^kMaxObjects additions at 1e-16 each are far less).
   return std::max(floor, best * (1 - 1e-10));
