@@ -1,6 +1,7 @@
 #include "heuristics/LowerBounds.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstdint>
 #include <functional>
@@ -45,18 +46,25 @@ TripTimeBounds::TripTimeBounds(const MotionCostCache& motion) {
   }
 }
 
-double TripTimeBounds::remaining(const DecisionState& s) const {
-  double lb = s.makespan;
-  if (s.unassigned.empty()) return lb;
-  const int k = s.robots();
-  const double rmin = s.earliestRelease();
-  const double rsum = std::accumulate(s.release.begin(), s.release.end(), 0.0);
-  // One pass over the remaining trips, longest first (p_1 >= p_2 >= ...): their sum, the few
-  // largest, and the exit term. The drops of the last j objects (by earliest possible drop start)
-  // all start after the j-th latest such start and need ceil(j / c) rounds of `drop` seconds:
-  // max_j e_(j) + ceil(j / c) drop with e_(j) = r_min + p_j - drop. Each term is computed as
-  // it always was (the sum adds the trips longest first), so the bound is the same to the bit.
-  double psum = 0, p1 = 0, pk = 0, pk1 = 0, exitTerm = -std::numeric_limits<double>::infinity();
+std::atomic<std::uint64_t> TripTimeBounds::nextSerial_{1};
+
+namespace {
+// What remaining() needs of the remaining objects alone (for k robots): see there.
+struct SetTerms {
+  std::uint64_t owner = 0;  // TripTimeBounds::serial_; 0: empty
+  int k = 0;
+  ObjectSet objects;
+  int m = 0;
+  double psum = 0, p1 = 0, pk = 0, pk1 = 0;
+  double exitMax = 0;  // max_j (p_j - drop) + ceil(j / c) drop: the exit term less r_min
+};
+
+// One pass over the remaining trips, longest first (p_1 >= p_2 >= ...): their sum (added longest
+// first, as it always was), the few largest, and the exit term less r_min.
+void fillTerms(const std::vector<double>& minTrip, const std::vector<int>& rank, const std::vector<double>& tripByRank,
+               const std::vector<int>& byTripDescending, const ObjectSet& objects, int k, int capacity, double drop,
+               SetTerms& t) {
+  double psum = 0, p1 = 0, pk = 0, pk1 = 0, exitMax = -std::numeric_limits<double>::infinity();
   int m = 0, rounds = 0, left = 0;  // ceil(m / c) kept without a division per trip
   const auto take = [&](double p) {
     ++m;
@@ -66,22 +74,59 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
     if (m == k + 1) pk1 = p;
     if (left == 0) {
       ++rounds;
-      left = capacity_;
+      left = capacity;
     }
     --left;
-    exitTerm = std::max(exitTerm, (rmin + p - drop_) + rounds * drop_);
+    exitMax = std::max(exitMax, (p - drop) + rounds * drop);
   };
-  if (minTrip_.size() <= static_cast<std::size_t>(ObjectSet::kInlineBits)) {
+  if (rank.size() <= static_cast<std::size_t>(ObjectSet::kInlineBits)) {
     // The remaining objects as a set of ranks (longest trip first), read in rank order: m steps
     // of a predictable loop instead of n tests of a coin-toss branch.
     std::uint64_t ranks[ObjectSet::kInlineWords] = {};
-    s.unassigned.forEach([&](int o) { ranks[rank_[o] >> 6] |= std::uint64_t{1} << (rank_[o] & 63); });
+    objects.forEach([&](int o) { ranks[rank[o] >> 6] |= std::uint64_t{1} << (rank[o] & 63); });
     for (int w = 0; w < ObjectSet::kInlineWords; ++w)
-      for (std::uint64_t b = ranks[w]; b; b &= b - 1) take(tripByRank_[w * 64 + std::countr_zero(b)]);
+      for (std::uint64_t bits = ranks[w]; bits; bits &= bits - 1) take(tripByRank[w * 64 + std::countr_zero(bits)]);
   } else {
-    for (int o : byTripDescending_)
-      if (s.unassigned.test(o)) take(minTrip_[o]);
+    for (int o : byTripDescending)
+      if (objects.test(o)) take(minTrip[o]);
   }
+  t.m = m;
+  t.psum = psum;
+  t.p1 = p1;
+  t.pk = pk;
+  t.pk1 = pk1;
+  t.exitMax = exitMax;
+}
+
+}  // namespace
+
+double TripTimeBounds::remaining(const DecisionState& s) const {
+  double lb = s.makespan;
+  if (s.unassigned.empty()) return lb;
+  const int k = s.robots();
+  const double rmin = s.earliestRelease();
+  const double rsum = std::accumulate(s.release.begin(), s.release.end(), 0.0);
+  // The terms that depend on the remaining objects alone are memoised per thread by the set (and
+  // this bound's serial, unique in the process): A* generates many states with the same objects
+  // left (those that differ in the order the others went), and the pass over them was most of
+  // this bound's cost, once per generated state.
+  constexpr int kMemoBits = 12;
+  thread_local std::vector<SetTerms> memo(std::size_t{1} << kMemoBits);
+  SetTerms& t = memo[(s.unassigned.hash() * 0x9E3779B97F4A7C15ULL) >> (64 - kMemoBits)];
+  if (t.owner != serial_ || t.k != k || t.objects != s.unassigned) {
+    fillTerms(minTrip_, rank_, tripByRank_, byTripDescending_, s.unassigned, k, capacity_, drop_, t);
+    t.owner = serial_;
+    t.k = k;
+    t.objects = s.unassigned;
+  }
+  const int m = t.m;
+  const double psum = t.psum, p1 = t.p1, pk = t.pk, pk1 = t.pk1;
+  // The drops of the last j objects (by earliest possible drop start) all start after the j-th
+  // latest such start and need ceil(j / c) rounds of `drop` seconds:
+  // max_j e_(j) + ceil(j / c) drop with e_(j) = r_min + p_j - drop; r_min is added last, so a
+  // term may differ from the one summed in that order by a rounding (a few 1e-14 s), far below
+  // anything the search compares.
+  const double exitTerm = rmin + t.exitMax;
   lb = std::max(lb, rmin + p1);
   lb = std::max(lb, (rsum + psum) / k);
   if (m > k) lb = std::max(lb, rmin + pk + pk1);

@@ -6,6 +6,8 @@
 // and the exits add a resource bound on the drops: at most the sum of their capacities drop at
 // one instant (MODEL.md "A trip", step 4). All bounds here are admissible for A*.
 #pragma once
+#include <atomic>
+#include <cstdint>
 #include <vector>
 
 #include "engine/motion/MotionCostCache.hpp"
@@ -47,6 +49,10 @@ class TripTimeBounds {
   std::vector<double> tripByRank_;  // minTrip_ in that order
   double drop_ = 0;
   int capacity_ = 1;
+  // Unique per bound in the process: the key of remaining()'s per-thread memo of the terms that
+  // depend on the remaining objects alone.
+  static std::atomic<std::uint64_t> nextSerial_;
+  std::uint64_t serial_ = nextSerial_.fetch_add(1, std::memory_order_relaxed);
 };
 
 // The best bound on an instance's k-robot makespan known without search; t1 <= 0 means unknown.
