@@ -207,7 +207,15 @@ class Search {
     std::lock_guard lock(goalMutex_);
     if (makespan >= goal_.makespan || makespan >= incumbent_.load()) return;
     goal_ = {makespan, parent, action};
-    incumbent_.store(makespan);
+    lowerIncumbent(makespan);
+  }
+  // The incumbent only falls (a goal and SearchSettings::sharedIncumbent may lower it at once).
+  void lowerIncumbent(double makespan) {
+    double now = incumbent_.load();
+    while (makespan < now && !incumbent_.compare_exchange_weak(now, makespan)) {}
+  }
+  void pullSharedIncumbent() {
+    if (settings_.sharedIncumbent) lowerIncumbent(settings_.sharedIncumbent->load(std::memory_order_relaxed));
   }
 
   // Expands the decoded state `s` of entry `e`.
@@ -269,7 +277,10 @@ class Search {
         break;
       }
       step(best, s, child, enc);
-      if (done % 16 == 15 && term_.expired()) stop(SearchOutcome::End::Timeout);
+      if (done % 16 == 15) {
+        pullSharedIncumbent();
+        if (term_.expired()) stop(SearchOutcome::End::Timeout);
+      }
       if (stop_.load()) break;
     }
     serialPhase_ = false;
@@ -318,6 +329,7 @@ class Search {
           sinceCheck = 0;
           flushAll(me);  // keep the others fed even while this worker has work of its own
           reportBytes(w);
+          pullSharedIncumbent();
           if (term_.expired()) stop(SearchOutcome::End::Timeout);
         }
         continue;

@@ -22,6 +22,7 @@
 //  - Heuristics are evaluated lazily in two stages (SearchHeuristic: `estimate` on generation,
 //    `refine` once, when a state first reaches the top of an open list).
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -61,6 +62,10 @@ struct SearchSettings {
   // With threads > 1: states expanded serially (best first over all workers' lists) before the
   // threads start; a search that ends sooner never starts them. 0: parallel from the root.
   std::uint64_t warmupExpansions = 2000;
+  // A makespan of a known plan that may fall while the search runs (a seed planner running beside
+  // it, engine/planners/AStar.cpp): the workers read it every few steps and prune with the lower
+  // of it and their own incumbent. Not owned; nullptr: none.
+  const std::atomic<double>* sharedIncumbent = nullptr;
 };
 
 // Runs the search from `root` (not a goal) until exhausted, expired or out of memory budget.

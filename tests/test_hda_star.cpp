@@ -1,5 +1,6 @@
 // Hash-distributed A* (parallel/HdaStar): the same makespan as serial A* for 1,
-// 2 and 3 worker threads, valid plans, and the anytime stops under several threads. Run under
+// 2 and 3 worker threads (with seeds before the search or beside it), valid plans, and the
+// anytime stops under several threads. Run under
 // TSan in CI (tag [parallel]).
 #include <catch2/catch.hpp>
 
@@ -18,8 +19,9 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
   for (const auto& in : instances) {
     for (const bool lookahead : {true, false}) {
       // Without an incumbent the workers race to find goals, which is what the stopping rule
-      // must survive; with the greedy one most states are pruned.
-      for (const char* incumbent : {"none", "greedy"}) {
+      // must survive; with the greedy one most states are pruned; with greedy,dp under several
+      // threads dp runs beside the search and its plan may lower the incumbent while it runs.
+      for (const char* incumbent : {"none", "greedy", "greedy,dp"}) {
         // warmup 0: parallel from the root; 25: serial first, then the threads take over.
         const int warmup = incumbent[0] == 'n' ? 0 : 25;
         INFO(in.name << " lookahead " << lookahead << " incumbent " << incumbent << " warmup " << warmup);
@@ -34,6 +36,7 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
           REQUIRE(parallel.status == PlanStatus::Solved);
           CHECK(parallel.makespan == serial.makespan);
           CHECK(parallel.stats.at("search_threads") == threads);
+          CHECK(parallel.stats.at("seeds").size() == serial.stats.at("seeds").size());
         }
       }
     }

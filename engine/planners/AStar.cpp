@@ -32,6 +32,9 @@
 //              limit returns a plan no worse than the subset DP's (Sec. IV-B) whenever the DP
 //              finishes in its share: on two-robot rooms of 25 objects the DP's plan is better
 //              than greedy's by 1-3% and takes seconds, while A* may need minutes to find one.
+//              With --threads > 1 only the first seed runs before the search; the others run
+//              beside it, on one thread (a plan of theirs lowers the incumbent as soon as it is
+//              found), so that no core waits for them.
 //              A seed that refuses the room (dp with several exits or beyond its object limit)
 //              or runs out of memory or time gives no plan and costs (nearly) nothing. dp-pareto
 //              is not in the default: it costs about ten times dp's time for a few tenths of a
@@ -44,10 +47,14 @@
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
@@ -153,6 +160,50 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
   }
 };
 
+// One seeding planner's plan (none if it refuses the instance or `term` has expired), given a
+// fifth of the time left and `threads` threads.
+SolveResult runSeed(const std::string& name, const Problem& problem, const SolveRequest& request,
+                    const Termination& term, int threads) {
+  SolveRequest seedRequest = request;
+  seedRequest.options = nlohmann::json::object();
+  seedRequest.limits.threads = threads;
+  // A child: a stop of this search (its clock, or one from outside) also ends the seeding.
+  seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
+  const Termination seedTerm = term.child(seedRequest.limits.time_s);
+  if (seedTerm.expired()) return SolveResult{};  // stopped already: dp would still return its greedy fallback
+  try {
+    return runPlanner(name, problem, seedRequest, seedTerm);
+  } catch (const InputError&) {
+    return SolveResult{};  // a seed that refuses the instance (crp-dp beyond its several-exit limit)
+  }
+}
+
+// Records a seed's makespan (null: no plan) and keeps its plan if it beats the incumbent.
+void takeSeed(const std::string& name, SolveResult r, SolveResult& incumbent, std::string& source,
+              nlohmann::json& seeds) {
+  seeds[name] = r.trips.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.makespan);
+  if (!r.trips.empty() && (incumbent.trips.empty() || r.makespan < incumbent.makespan)) {
+    incumbent = std::move(r);
+    source = name;
+  }
+}
+
+// The thread of the seeds that run beside the search; stopped and joined however the search ends
+// (an exception of the search included).
+struct SeedThread {
+  explicit SeedThread(const Termination& t) : stop(t) {}
+  const Termination& stop;
+  std::thread thread;
+  void stopAndJoin() {
+    if (!thread.joinable()) return;
+    stop.requestStop();
+    thread.join();
+  }
+  SeedThread(const SeedThread&) = delete;
+  SeedThread& operator=(const SeedThread&) = delete;
+  ~SeedThread() { stopAndJoin(); }
+};
+
 class AStarPlanner final : public Planner {
  public:
   SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
@@ -169,42 +220,57 @@ class AStarPlanner final : public Planner {
     SolveResult result;
     if (root.done()) return result;
 
-    // The incumbent: the best plan of the seeding planners.
+    // The incumbent: the best plan of the seeding planners. With one thread they run one after
+    // another before the search. With more, only the first does: the others run on a thread of
+    // their own beside the search (one thread each, one after another), and each plan that beats
+    // the incumbent reaches the workers through `shared` (SearchSettings::sharedIncumbent). A
+    // seed before the search left every thread but one idle for its whole run (the subset DP's
+    // three seconds of a scattered room of 24 objects, a sixth of its one-thread solve, scale
+    // 1.4 times on two), so the search's speedup could not reach two.
     SolveResult incumbent;
     incumbent.status = PlanStatus::Infeasible;
     std::string source = "none";
     nlohmann::json seeds = nlohmann::json::object();
-    for (const auto& name : opt.incumbent) {
-      SolveRequest seedRequest = request;
-      seedRequest.options = nlohmann::json::object();
-      // A child: a stop of this search (its clock, or one from outside) also ends the seeding.
-      seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
-      const Termination seedTerm = term.child(seedRequest.limits.time_s);
-      SolveResult r;
-      if (seedTerm.expired()) {  // stopped already: dp would still return its greedy fallback
-        seeds[name] = nullptr;
-        continue;
-      }
-      try {
-        r = runPlanner(name, problem, seedRequest, seedTerm);
-      } catch (const InputError&) {
-        r = SolveResult{};  // a seed that refuses the instance (crp-dp beyond its several-exit limit)
-      }
-      seeds[name] = r.trips.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.makespan);
-      if (!r.trips.empty() && (incumbent.trips.empty() || r.makespan < incumbent.makespan)) {
-        incumbent = std::move(r);
-        source = name;
-      }
+    const bool beside = request.limits.threads > 1 && opt.incumbent.size() > 1;
+    const std::size_t before = beside ? 1 : opt.incumbent.size();
+    for (std::size_t i = 0; i < before; ++i) {
+      SolveResult r = runSeed(opt.incumbent[i], problem, request, term, request.limits.threads);
+      takeSeed(opt.incumbent[i], std::move(r), incumbent, source, seeds);
     }
+    std::atomic<double> shared{incumbent.trips.empty() ? std::numeric_limits<double>::infinity() : incumbent.makespan};
+    const Termination seedsTerm = term.child(term.remaining());  // stopped once the search ends
+    std::vector<SolveResult> late(opt.incumbent.size());
+    std::exception_ptr lateError;
+    SeedThread lateSeeds{seedsTerm};
+    if (beside)
+      lateSeeds.thread = std::thread([&] {
+        try {
+          for (std::size_t i = before; i < opt.incumbent.size(); ++i) {
+            late[i] = runSeed(opt.incumbent[i], problem, request, seedsTerm, 1);
+            if (!late[i].trips.empty() && late[i].makespan < shared.load()) shared.store(late[i].makespan);
+          }
+        } catch (...) {
+          lateError = std::current_exception();
+        }
+      });
 
     SearchSettings settings;
     settings.threads = request.limits.threads;
     settings.batchStates = static_cast<std::size_t>(opt.batch);
     settings.warmupExpansions = static_cast<std::uint64_t>(opt.warmup);
     if (!incumbent.trips.empty()) settings.incumbent = incumbent.makespan;
+    settings.sharedIncumbent = beside ? &shared : nullptr;
     const SearchOutcome out = hdaStar(successors, codec, heuristic, root, settings, term);
+    if (beside) {
+      lateSeeds.stopAndJoin();  // the search has proved or stopped: a seed still running is moot
+      if (lateError) std::rethrow_exception(lateError);
+      for (std::size_t i = before; i < opt.incumbent.size(); ++i)
+        takeSeed(opt.incumbent[i], std::move(late[i]), incumbent, source, seeds);
+    }
 
-    const bool improved = !out.actions.empty();
+    // A goal of the search beats the incumbent it knew when it found it, not necessarily a plan
+    // a seed beside it found later.
+    const bool improved = !out.actions.empty() && (incumbent.trips.empty() || out.best < incumbent.makespan);
     if (improved) {
       result.trips = replayActions(successors, root, out.actions, out.best);
       result.makespan = out.best;
