@@ -51,6 +51,11 @@ ObjectSet TimingModel::fixedObstacles(const DecisionState& state, double t0) con
 double TimingModel::earliestDropStart(const DecisionState& state, double t, int exit) const {
   const int capacity = instance_.exits.at(exit).capacity;
   const double d = instance_.robot.drop_time;
+  // No booking of this exit occupies it at or after t (the common case: a drop that follows the
+  // exit's last one): the drop starts at t, as the search below would find, without its buffer.
+  bool busyAfter = false;
+  for (const auto& b : state.drops) busyAfter = busyAfter || (b.exit == exit && b.end + kDropGap > t);
+  if (!busyAfter) return t;
   // Reused across calls: this runs for every trip every planner times (A*: every successor).
   thread_local std::vector<double> candidates;
   candidates.assign(1, t);
@@ -258,12 +263,25 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
 }
 
 namespace {
+// Sorts a short vector in place by `before`, stably: a state holds a few pending lifts and drops,
+// and std::sort's call and set-up cost more than the sort (it sorts them the same way: below 16
+// elements it is an insertion sort too).
+template <class T, class Before>
+void insertionSort(std::vector<T>& v, Before before) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    T x = v[i];
+    std::size_t j = i;
+    for (; j > 0 && before(x, v[j - 1]); --j) v[j] = v[j - 1];
+    v[j] = x;
+  }
+}
+
 void prune(DecisionState& s) {
   const double t = s.earliestRelease();
   std::erase_if(s.pending, [t](const PendingLift& p) { return p.lift <= t; });
   std::erase_if(s.drops, [t](const DropBooking& b) { return b.end + kDropGap <= t; });
-  std::sort(s.pending.begin(), s.pending.end(), [](auto& a, auto& b) { return a.object < b.object; });
-  std::sort(s.drops.begin(), s.drops.end(), [](auto& a, auto& b) { return a.start < b.start; });
+  insertionSort(s.pending, [](const PendingLift& a, const PendingLift& b) { return a.object < b.object; });
+  insertionSort(s.drops, [](const DropBooking& a, const DropBooking& b) { return a.start < b.start; });
 }
 }  // namespace
 
