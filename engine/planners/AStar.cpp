@@ -50,11 +50,11 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
@@ -62,6 +62,7 @@
 #include "heuristics/LowerBounds.hpp"
 #include "heuristics/SearchHeuristic.hpp"
 #include "instances/io/JsonFile.hpp"
+#include "parallel/BesideThread.hpp"
 #include "parallel/DecisionSuccessors.hpp"
 #include "parallel/HdaStar.hpp"
 #include "parallel/StateCodec.hpp"
@@ -188,22 +189,6 @@ void takeSeed(const std::string& name, SolveResult r, SolveResult& incumbent, st
   }
 }
 
-// The thread of the seeds that run beside the search; stopped and joined however the search ends
-// (an exception of the search included).
-struct SeedThread {
-  explicit SeedThread(const Termination& t) : stop(t) {}
-  const Termination& stop;
-  std::thread thread;
-  void stopAndJoin() {
-    if (!thread.joinable()) return;
-    stop.requestStop();
-    thread.join();
-  }
-  SeedThread(const SeedThread&) = delete;
-  SeedThread& operator=(const SeedThread&) = delete;
-  ~SeedThread() { stopAndJoin(); }
-};
-
 class AStarPlanner final : public Planner {
  public:
   SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
@@ -241,9 +226,9 @@ class AStarPlanner final : public Planner {
     const Termination seedsTerm = term.child(term.remaining());  // stopped once the search ends
     std::vector<SolveResult> late(opt.incumbent.size());
     std::exception_ptr lateError;
-    SeedThread lateSeeds{seedsTerm};
+    std::function<void()> lateTask;
     if (beside)
-      lateSeeds.thread = std::thread([&] {
+      lateTask = [&] {
         try {
           for (std::size_t i = before; i < opt.incumbent.size(); ++i) {
             late[i] = runSeed(opt.incumbent[i], problem, request, seedsTerm, 1);
@@ -252,7 +237,8 @@ class AStarPlanner final : public Planner {
         } catch (...) {
           lateError = std::current_exception();
         }
-      });
+      };
+    BesideThread lateSeeds(seedsTerm, std::move(lateTask));
 
     SearchSettings settings;
     settings.threads = request.limits.threads;
