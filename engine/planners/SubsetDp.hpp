@@ -58,7 +58,7 @@ struct SubsetDpStats {
   int layers = 0;                    // popcount layers completed (n when solved)
   std::size_t memory_bytes = 0;      // peak bytes of the DP table
   std::size_t memory_need = 0;       // the bound checked before allocating
-  std::uint64_t motion_answers = 0;  // blocker-tree nodes (or exact answers) of all threads
+  std::uint64_t motion_answers = 0;  // blocker-tree nodes (shared), or exact answers of all threads
   double seconds = 0;
 };
 

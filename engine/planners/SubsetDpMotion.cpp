@@ -3,13 +3,18 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 #include "engine/motion/VisibilityGraph.hpp"
 
 namespace mrcr {
 
 SubsetDpMotion::SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode)
-    : cache_(cache), mode_(mode), memos_([this] { return Memo(*this, cache_.instance().size()); }) {
+    : cache_(cache),
+      mode_(mode),
+      trees_(std::make_unique<Tree[]>(static_cast<std::size_t>(cache.instance().size()))),
+      memos_([this] { return Memo(*this, cache_.instance().size()); }) {
   for (int o = 0; o < cache.instance().size(); ++o) polygons_.emplace_back(cache.oracle().inflatedPolygon(o));
 }
 
@@ -32,54 +37,59 @@ void SubsetDpMotion::pathBlockers(int o, const std::vector<Vec2>& path, std::vec
     }
 }
 
-SubsetDpMotion::Memo::Memo(const SubsetDpMotion& owner, int objects)
-    : owner_(&owner),
-      tree_(owner.mode_ == DpMotionMode::BlockerTree),
-      trees_(objects),
-      answers_(objects),
-      last_(objects) {}
+SubsetDpMotion::Memo::Memo(SubsetDpMotion& owner, int objects)
+    : owner_(&owner), tree_(owner.mode_ == DpMotionMode::BlockerTree), answers_(objects), last_(objects) {}
 
-std::int32_t SubsetDpMotion::Memo::build(int o, std::uint64_t standing) {
-  const MotionResult& m = *owner_->cache_.queryNearest(o, ObjectSet::fromMask(standing)).answer;
-  Node node;
+std::unique_ptr<SubsetDpMotion::Node> SubsetDpMotion::build(int o, std::uint64_t standing) const {
+  const MotionResult& m = *cache_.queryNearest(o, ObjectSet::fromMask(standing)).answer;
+  auto node = std::make_unique<Node>();
   if (m.reachable) {
-    node.length = m.length;
-    owner_->pathBlockers(o, m.path, node.order, node.blockers);
-    node.child.assign(node.order.size(), -1);
+    node->length = m.length;
+    pathBlockers(o, m.path, node->order, node->blockers);
+    node->child = std::make_unique<std::atomic<const Node*>[]>(node->order.size());
+    for (std::size_t i = 0; i < node->order.size(); ++i) node->child[i].store(nullptr, std::memory_order_relaxed);
   } else {
-    node.length = std::numeric_limits<double>::infinity();
+    node->length = std::numeric_limits<double>::infinity();
   }
-  trees_[o].push_back(std::move(node));
-  return static_cast<std::int32_t>(trees_[o].size() - 1);
+  return node;
+}
+
+const SubsetDpMotion::Node* SubsetDpMotion::publish(int o, std::atomic<const Node*>& slot, std::unique_ptr<Node> node) {
+  Tree& tree = trees_[static_cast<std::size_t>(o)];
+  const std::lock_guard<std::mutex> lock(tree.publishing);
+  // Under the lock a relaxed load sees any earlier publication of this slot (made under it too).
+  if (const Node* there = slot.load(std::memory_order_relaxed)) return there;
+  const Node* mine = node.get();
+  tree.nodes.push_back(std::move(node));
+  slot.store(mine, std::memory_order_release);  // the node's fields happen before any reader's acquire
+  return mine;
 }
 
 double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
   if (!tree_) return exact(o, present);
   Last& last = last_[o];
-  std::vector<Node>& tree = trees_[o];
-  if (tree.empty()) build(o, 0);
-  std::int32_t at = 0;
-  std::uint64_t standing = 0;  // T of node `at`
+  SubsetDpMotion& owner = *owner_;
+  std::atomic<const Node*>& root = owner.trees_[static_cast<std::size_t>(o)].root;
+  const Node* node = root.load(std::memory_order_acquire);
+  if (!node) node = owner.publish(o, root, owner.build(o, 0));
+  std::uint64_t standing = 0;  // T of `node`
   std::uint64_t seen = 0;      // G: the objects whose presence decided the descent
   for (;;) {
-    const Node& node = tree[at];
-    if ((node.blockers & present) == 0) {  // free in S (or T unreachable): all its blockers decide
-      seen |= node.blockers;
-      last = {seen, present & seen, node.length};
-      return node.length;
+    if ((node->blockers & present) == 0) {  // free in S (or T unreachable): all its blockers decide
+      seen |= node->blockers;
+      last = {seen, present & seen, node->length};
+      return node->length;
     }
     // Only order[0..i] decide the branch: the first present blocker along the path, and that
     // the ones before it are absent.
     std::size_t i = 0;
-    while (!(present >> node.order[i] & 1)) seen |= 1ULL << node.order[i++];
-    seen |= 1ULL << node.order[i];
-    standing |= 1ULL << node.order[i];
-    std::int32_t next = node.child[i];
-    if (next < 0) {
-      next = build(o, standing);  // may reallocate the tree: no reference to `node` below
-      tree[at].child[i] = next;
-    }
-    at = next;
+    while (!(present >> node->order[i] & 1)) seen |= 1ULL << node->order[i++];
+    seen |= 1ULL << node->order[i];
+    standing |= 1ULL << node->order[i];
+    std::atomic<const Node*>& slot = node->child[i];
+    const Node* next = slot.load(std::memory_order_acquire);
+    if (!next) next = owner.publish(o, slot, owner.build(o, standing));
+    node = next;
   }
 }
 
@@ -106,7 +116,6 @@ double SubsetDpMotion::Memo::exact(int o, std::uint64_t present) {
 
 std::uint64_t SubsetDpMotion::Memo::nodes() const {
   std::uint64_t total = 0;
-  for (const auto& t : trees_) total += t.size();
   for (const auto& a : answers_) total += a.size();
   return total;
 }
@@ -114,6 +123,12 @@ std::uint64_t SubsetDpMotion::Memo::nodes() const {
 std::uint64_t SubsetDpMotion::answers() const {
   std::uint64_t total = 0;
   for (const auto& memo : memos_) total += memo.nodes();
+  const int n = cache_.instance().size();
+  for (int o = 0; o < n; ++o) {
+    Tree& tree = trees_[static_cast<std::size_t>(o)];
+    const std::lock_guard<std::mutex> lock(tree.publishing);
+    total += tree.nodes.size();
+  }
   return total;
 }
 

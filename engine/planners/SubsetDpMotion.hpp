@@ -12,8 +12,14 @@
 // or T alone leaves o unreachable (then so does S). A node is one oracle query (through the
 // shared MotionCostCache) with a small present set; a query is a few mask tests per level.
 // The answer depends only on S, never on which queries came first, so the DP's result does not
-// depend on the thread count. Per thread one set of trees (enumerable_thread_specific): no locks
-// on the hot path; the trees of different threads are equal node for node.
+// depend on the thread count. The trees are shared by all threads: every thread's descents meet
+// the same nodes, and per-thread trees had each thread build (and look up in the cache) the same
+// nodes again, which on the motion-bound rooms was most of the second thread's work
+// (cluttered-n22-s1: 205k nodes for 2 threads, 125k for one). A node is published once, whole,
+// through an atomic child pointer (release, read with acquire), and never changes or moves, so
+// the descent takes no lock; a thread that finds a child missing builds it outside any lock and
+// publishes it under the object's mutex unless another thread was first (both are equal).
+// The last answer per object (below) stays per thread (enumerable_thread_specific).
 //
 // Exactness: the oracle approximates the grasp band (ApproachSearch), so its d is not exactly
 // monotone (cluttered-n14-s1, object 5: d(o, S = 0x2bdf) = 8.3992 m but d(o, S - {8}) = 8.5210 m).
@@ -26,7 +32,10 @@
 #pragma once
 #include <tbb/enumerable_thread_specific.h>
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "engine/geometry/ConvexPolygon.hpp"
@@ -58,12 +67,6 @@ class SubsetDpMotion {
 
    private:
     friend class SubsetDpMotion;
-    struct Node {
-      std::uint64_t blockers = 0;       // objects the node's path runs through
-      std::vector<std::int8_t> order;   // the same, in order along the path
-      std::vector<std::int32_t> child;  // per entry of `order`: node T + {order[i]}, -1 until built
-      double length = 0;                // d(o, T), +infinity if unreachable
-    };
     struct Answer {  // Exact mode: one cache answer, valid where (S & care) == key
       std::uint64_t care, key;
       double length;
@@ -77,29 +80,48 @@ class SubsetDpMotion {
       std::uint64_t care = 0, key = ~0ULL;  // key ~0: nothing kept yet (a key is a subset of care)
       double length = 0;
     };
-    Memo(const SubsetDpMotion& owner, int objects);
+    Memo(SubsetDpMotion& owner, int objects);
     double lengthMiss(int o, std::uint64_t present);  // `present` without o's bit
-    std::int32_t build(int o, std::uint64_t standing);
     double exact(int o, std::uint64_t present);
 
-    const SubsetDpMotion* owner_;
+    SubsetDpMotion* owner_;
     bool tree_;                                 // BlockerTree mode (the owner's mode, kept here for the inline hit)
-    std::vector<std::vector<Node>> trees_;      // per object; node 0 is the root
     std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
     std::vector<Last> last_;                    // per object, BlockerTree mode
   };
 
   Memo& local() { return memos_.local(); }
-  // Tree nodes (or Exact answers) held by all threads together.
+  // Nodes of the shared trees (or Exact answers of all threads).
   std::uint64_t answers() const;
 
  private:
+  // A node of an object's blocker tree: d(o, T) and its path's blockers. Immutable once
+  // published, except that its children are published one by one.
+  struct Node {
+    std::uint64_t blockers = 0;      // objects the node's path runs through
+    std::vector<std::int8_t> order;  // the same, in order along the path
+    // Per entry of `order`: node T + {order[i]}, null until built.
+    std::unique_ptr<std::atomic<const Node*>[]> child;
+    double length = 0;  // d(o, T), +infinity if unreachable
+  };
+  struct Tree {
+    std::atomic<const Node*> root{nullptr};
+    std::mutex publishing;                     // guards `nodes` and the publication of a child
+    std::vector<std::unique_ptr<Node>> nodes;  // owns every published node
+  };
+
+  // The node of object o for T = `standing`, built from one cache query (not yet published).
+  std::unique_ptr<Node> build(int o, std::uint64_t standing) const;
+  // Publishes `node` at `slot` (a child pointer or the root) unless another thread was first;
+  // returns the node now there.
+  const Node* publish(int o, std::atomic<const Node*>& slot, std::unique_ptr<Node> node);
   // The objects other than o whose inflated polygon `path` enters, in order along it.
   void pathBlockers(int o, const std::vector<Vec2>& path, std::vector<std::int8_t>& order, std::uint64_t& mask) const;
 
   MotionCostCache& cache_;
   DpMotionMode mode_;
   std::vector<ConvexPolygon> polygons_;
+  std::unique_ptr<Tree[]> trees_;  // per object (a mutex cannot live in a vector)
   tbb::enumerable_thread_specific<Memo> memos_;
 };
 
