@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <new>
 
 #include "engine/motion/VisibilityGraph.hpp"
 
@@ -40,29 +41,45 @@ void SubsetDpMotion::pathBlockers(int o, const std::vector<Vec2>& path, std::vec
 SubsetDpMotion::Memo::Memo(SubsetDpMotion& owner, int objects)
     : owner_(&owner), tree_(owner.mode_ == DpMotionMode::BlockerTree), answers_(objects), last_(objects) {}
 
-std::unique_ptr<SubsetDpMotion::Node> SubsetDpMotion::build(int o, std::uint64_t standing) const {
+void SubsetDpMotion::build(int o, std::uint64_t standing, Draft& draft) const {
   const MotionResult& m = *cache_.queryNearest(o, ObjectSet::fromMask(standing)).answer;
-  auto node = std::make_unique<Node>();
+  draft.order.clear();
+  draft.blockers = 0;
   if (m.reachable) {
-    node->length = m.length;
-    pathBlockers(o, m.path, node->order, node->blockers);
-    node->child = std::make_unique<std::atomic<const Node*>[]>(node->order.size());
-    for (std::size_t i = 0; i < node->order.size(); ++i) node->child[i].store(nullptr, std::memory_order_relaxed);
+    draft.length = m.length;
+    pathBlockers(o, m.path, draft.order, draft.blockers);
   } else {
-    node->length = std::numeric_limits<double>::infinity();
+    draft.length = std::numeric_limits<double>::infinity();
   }
-  return node;
 }
 
-const SubsetDpMotion::Node* SubsetDpMotion::publish(int o, std::atomic<const Node*>& slot, std::unique_ptr<Node> node) {
+const SubsetDpMotion::Node* SubsetDpMotion::publish(int o, std::atomic<const Node*>& slot, const Draft& draft) {
   Tree& tree = trees_[static_cast<std::size_t>(o)];
   const std::lock_guard<std::mutex> lock(tree.publishing);
   // Under the lock a relaxed load sees any earlier publication of this slot (made under it too).
   if (const Node* there = slot.load(std::memory_order_relaxed)) return there;
-  const Node* mine = node.get();
-  tree.nodes.push_back(std::move(node));
-  slot.store(mine, std::memory_order_release);  // the node's fields happen before any reader's acquire
-  return mine;
+  const std::size_t size = draft.order.size();
+  using Child = std::atomic<const Node*>;
+  static_assert(alignof(Child) <= alignof(Node) && sizeof(Node) % alignof(Child) == 0);
+  const std::size_t bytes =
+      (sizeof(Node) + size * (sizeof(Child) + 1) + alignof(Node) - 1) / alignof(Node) * alignof(Node);
+  if (bytes > tree.left) {
+    const std::size_t block = std::max(kBlockBytes, bytes);
+    tree.blocks.push_back(std::make_unique<std::byte[]>(block));
+    tree.free = tree.blocks.back().get();
+    tree.left = block;
+  }
+  std::byte* at = tree.free;
+  tree.free += bytes;
+  tree.left -= bytes;
+  ++tree.nodes;
+  auto* child = reinterpret_cast<Child*>(at + sizeof(Node));
+  for (std::size_t i = 0; i < size; ++i) new (child + i) Child(nullptr);
+  auto* order = reinterpret_cast<std::int8_t*>(child + size);
+  std::copy(draft.order.begin(), draft.order.end(), order);
+  const Node* node = new (at) Node{draft.blockers, draft.length, static_cast<std::uint32_t>(size), order, child};
+  slot.store(node, std::memory_order_release);  // the node's fields happen before any reader's acquire
+  return node;
 }
 
 double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
@@ -71,7 +88,10 @@ double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
   SubsetDpMotion& owner = *owner_;
   std::atomic<const Node*>& root = owner.trees_[static_cast<std::size_t>(o)].root;
   const Node* node = root.load(std::memory_order_acquire);
-  if (!node) node = owner.publish(o, root, owner.build(o, 0));
+  if (!node) {
+    owner.build(o, 0, draft_);
+    node = owner.publish(o, root, draft_);
+  }
   std::uint64_t standing = 0;  // T of `node`
   std::uint64_t seen = 0;      // G: the objects whose presence decided the descent
   for (;;) {
@@ -88,7 +108,10 @@ double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
     standing |= 1ULL << node->order[i];
     std::atomic<const Node*>& slot = node->child[i];
     const Node* next = slot.load(std::memory_order_acquire);
-    if (!next) next = owner.publish(o, slot, owner.build(o, standing));
+    if (!next) {
+      owner.build(o, standing, draft_);
+      next = owner.publish(o, slot, draft_);
+    }
     node = next;
   }
 }
@@ -127,7 +150,7 @@ std::uint64_t SubsetDpMotion::answers() const {
   for (int o = 0; o < n; ++o) {
     Tree& tree = trees_[static_cast<std::size_t>(o)];
     const std::lock_guard<std::mutex> lock(tree.publishing);
-    total += tree.nodes.size();
+    total += tree.nodes;
   }
   return total;
 }

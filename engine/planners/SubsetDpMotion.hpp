@@ -33,6 +33,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -46,6 +47,37 @@ namespace mrcr {
 enum class DpMotionMode { BlockerTree, Exact };
 
 class SubsetDpMotion {
+ private:
+  // A node of an object's blocker tree: d(o, T) and its path's blockers. Immutable once
+  // published, except that its children are published one by one. Nodes live in their tree's
+  // blocks (below), `order` and `child` right behind the node.
+  struct Node {
+    std::uint64_t blockers;           // objects the node's path runs through
+    double length;                    // d(o, T), +infinity if unreachable
+    std::uint32_t size;               // entries of `order` and `child`
+    const std::int8_t* order;         // the blockers in order along the path
+    std::atomic<const Node*>* child;  // per entry of `order`: node T + {order[i]}, null until built
+  };
+  // A node being built, before it is published (outside any lock).
+  struct Draft {
+    double length = 0;
+    std::uint64_t blockers = 0;
+    std::vector<std::int8_t> order;
+  };
+  // Nodes are carved from large blocks, never from the heap one by one: the cache allocates its
+  // answers and certificate lists as the nodes are built, and a node's three heap blocks between
+  // every two of them spread the lists the cache walks over four times the cache lines (10% more
+  // time on cluttered-n22-s1, nearly all of it in the cache's lookups).
+  struct Tree {
+    std::atomic<const Node*> root{nullptr};
+    std::mutex publishing;  // guards the blocks and the publication of a child
+    std::vector<std::unique_ptr<std::byte[]>> blocks;
+    std::byte* free = nullptr;  // the unused tail of the last block
+    std::size_t left = 0;
+    std::uint64_t nodes = 0;
+  };
+  static constexpr std::size_t kBlockBytes = std::size_t{1} << 16;
+
  public:
   SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode);
 
@@ -88,6 +120,7 @@ class SubsetDpMotion {
     bool tree_;                                 // BlockerTree mode (the owner's mode, kept here for the inline hit)
     std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
     std::vector<Last> last_;                    // per object, BlockerTree mode
+    Draft draft_;                               // scratch of lengthMiss
   };
 
   Memo& local() { return memos_.local(); }
@@ -95,26 +128,11 @@ class SubsetDpMotion {
   std::uint64_t answers() const;
 
  private:
-  // A node of an object's blocker tree: d(o, T) and its path's blockers. Immutable once
-  // published, except that its children are published one by one.
-  struct Node {
-    std::uint64_t blockers = 0;      // objects the node's path runs through
-    std::vector<std::int8_t> order;  // the same, in order along the path
-    // Per entry of `order`: node T + {order[i]}, null until built.
-    std::unique_ptr<std::atomic<const Node*>[]> child;
-    double length = 0;  // d(o, T), +infinity if unreachable
-  };
-  struct Tree {
-    std::atomic<const Node*> root{nullptr};
-    std::mutex publishing;                     // guards `nodes` and the publication of a child
-    std::vector<std::unique_ptr<Node>> nodes;  // owns every published node
-  };
-
-  // The node of object o for T = `standing`, built from one cache query (not yet published).
-  std::unique_ptr<Node> build(int o, std::uint64_t standing) const;
-  // Publishes `node` at `slot` (a child pointer or the root) unless another thread was first;
+  // The node of object o for T = `standing`, from one cache query.
+  void build(int o, std::uint64_t standing, Draft& draft) const;
+  // Publishes `draft` at `slot` (a child pointer or the root) unless another thread was first;
   // returns the node now there.
-  const Node* publish(int o, std::atomic<const Node*>& slot, std::unique_ptr<Node> node);
+  const Node* publish(int o, std::atomic<const Node*>& slot, const Draft& draft);
   // The objects other than o whose inflated polygon `path` enters, in order along it.
   void pathBlockers(int o, const std::vector<Vec2>& path, std::vector<std::int8_t>& order, std::uint64_t& mask) const;
 
