@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <numeric>
+#include <random>
 
 #include "engine/planner/Solve.hpp"
 #include "engine/planners/SubPlanFront.hpp"
@@ -129,6 +131,38 @@ TEST_CASE("SubPlanFront keeps dp's entry and only non-dominated extras", "[subse
   CHECK(extras == std::vector<int>{1, 3});
   CHECK(front.capped());
   CHECK(front.best() == 2 - (front.back(1).object == 1));  // b has the least makespan
+}
+
+TEST_CASE("dp's pair kernel for k = 2 and one exit slot chooses as SubPlanModel does, bit for bit", "[subset_dp]") {
+  const SubPlanModel model(2, 1, 0.7, 3.5, 2.25);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> time(0, 50), tripTime(0, 20);
+  for (int round = 0; round < 2000; ++round) {
+    PairOneDropBest pair(model.dropTime());
+    SubPlanTime bufA[2], bufB[2];
+    SubPlanTime* best = bufA;
+    SubPlanTime* cand = bufB;
+    SubPlanBack back{kNoSubPlan, 0, 0};
+    for (int o = 0; o < 6; ++o) {
+      SubPlanTime v[2] = {time(rng), round % 3 == 0 ? 0 : time(rng)};
+      if (round % 3 == 0) v[1] = v[0];  // equal releases: slot 1 is not distinct
+      if (v[1] < v[0]) std::swap(v[0], v[1]);
+      const SubPlanTime t = o % 2 ? tripTime(rng) : std::floor(tripTime(rng));  // ties too
+      pair.offer(v[0], v[1], t, o);
+      for (int s = 0; s < 2; ++s) {
+        if (!model.distinctSlot(v, s)) continue;
+        model.extend<2>(v, s, t, cand);
+        if (back.object == kNoSubPlan || model.better<2>(cand, best)) {
+          std::swap(best, cand);
+          back = {static_cast<std::uint8_t>(o), static_cast<std::uint8_t>(s), 0};
+        }
+      }
+    }
+    CHECK(pair.back.object == back.object);
+    CHECK(pair.back.slot == back.slot);
+    CHECK(pair.a == best[0]);
+    CHECK(pair.b == best[1]);
+  }
 }
 
 TEST_CASE("dp-pareto uncapped finds the optimum of the DP's cost model; dp never beats it", "[subset_dp]") {

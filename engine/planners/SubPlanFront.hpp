@@ -44,6 +44,9 @@ class SubPlanModel {
 
   int robots() const { return k_; }
   int stride() const { return k_ + exitSlots_; }
+  // The exit takes one drop at a time (capacity 1): a drop waits for the latest release.
+  bool singleDrop() const { return singleDrop_; }
+  SubPlanTime dropTime() const { return drop_; }
   // Seconds from departure to the arrival home with the object.
   SubPlanTime tripTime(double length) const { return static_cast<SubPlanTime>(2 * length / speed_) + pick_; }
   // K > 0: the same with k = K known to the compiler (the caller checked robots() == K), so
@@ -113,6 +116,33 @@ class SubPlanModel {
   bool singleDrop_;
   double speed_;
   SubPlanTime pick_, drop_;
+};
+
+// The best extension of `dp` (front capacity 1) for k = 2 and an exit of capacity 1:
+// SubPlanModel::extend and better written out for a pair (a, b), a <= b, with the same float
+// operations in the same order, so the DP's choice is bit for bit the one of the general code.
+// Slot 0 gives (b, max(a + t, b) + drop) and slot 1 (if b != a) gives (a, max(b + t, b) + drop):
+// the new drop ends after b, so it is the larger entry. The general code's loops and branches
+// on the model were most of the DP's instructions per predecessor (cluttered-n26-s1: 10% of the
+// time).
+struct PairOneDropBest {
+  explicit PairOneDropBest(SubPlanTime dropTime) : drop(dropTime) {}
+  void offer(SubPlanTime a0, SubPlanTime b0, SubPlanTime trip, int object) {
+    put(b0, std::max(a0 + trip, b0) + drop, object, 0);
+    if (b0 != a0) put(a0, std::max(b0 + trip, b0) + drop, object, 1);
+  }
+  SubPlanTime drop;
+  SubPlanTime a = 0, b = 0;  // the best so far (releases in increasing order)
+  SubPlanBack back{kNoSubPlan, 0, 0};
+
+ private:
+  // SubPlanModel::better, releaseSum included: (0 + x0) + x1.
+  void put(SubPlanTime x0, SubPlanTime x1, int object, int slot) {
+    if (back.object == kNoSubPlan || x1 < b || (x1 == b && (0 + x0) + x1 < (0 + a) + b)) {
+      a = x0, b = x1;
+      back = {static_cast<std::uint8_t>(object), static_cast<std::uint8_t>(slot), 0};
+    }
+  }
 };
 
 class SubPlanFront {

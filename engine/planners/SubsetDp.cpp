@@ -100,7 +100,9 @@ class SubsetDpRunner {
           if (stopped_.load(std::memory_order_relaxed)) break;
           if (settings_.front_cap > 1)
             computeChunk<true, 0>(layer_, c, chunkStats_[c]);
-          else if (model_.robots() == 2)  // the paper's and the figures' k
+          else if (model_.robots() == 2 && model_.singleDrop())  // the paper's and the figures' k, one exit slot
+            computeChunk<false, 2, true>(layer_, c, chunkStats_[c]);
+          else if (model_.robots() == 2)
             computeChunk<false, 2>(layer_, c, chunkStats_[c]);
           else
             computeChunk<false, 0>(layer_, c, chunkStats_[c]);
@@ -212,13 +214,15 @@ class SubsetDpRunner {
   // Fills chunk c of layer m. Its counts go to `cs` once at the end: the ChunkStats of
   // neighbouring chunks share cache lines, and two threads' chunks meet at every boundary.
   // K > 0: k = K at compile time (SubPlanModel's K), the same arithmetic unrolled.
-  template <bool Pareto, int K>
+  template <bool Pareto, int K, bool OneDrop = false>
   void computeChunk(int m, std::size_t c, ChunkStats& cs) {
     const SubsetDpLayer& prev = layers_[m - 1];
     SubsetDpLayer& cur = layers_[m];
     SubsetDpLayer::Chunk& out = cur.chunk(c);
     const std::uint64_t first = cur.chunkBegin(c), last = cur.chunkEnd(c);
     const int k = K > 0 ? K : model_.robots(), stride = model_.stride();
+    const SubPlanTime drop = model_.dropTime();
+    const SubPlanTime* dense = Pareto ? nullptr : prev.denseValues();
     SubsetDpMotion::Memo& memo = memo_.local();
     ChunkStats local;
     SubPlanTime bufA[kMaxStride], bufB[kMaxStride];
@@ -246,10 +250,11 @@ class SubsetDpRunner {
     const auto keepFeasible = [&](int* objOut, std::uint64_t* predOut) {
       int kept = 0;
       for (int i = 0; i < m; ++i) {
-        if (!prev.feasible(predsAll[i])) continue;
-        __builtin_prefetch(prev.entryAddress(predsAll[i]));
+        const std::uint64_t p = predsAll[i];
+        if (!prev.feasible(p)) continue;
+        __builtin_prefetch(Pareto ? prev.entryAddress(p) : static_cast<const void*>(dense + p * stride));
         objOut[kept] = bitsAll[i];
-        predOut[kept++] = predsAll[i];
+        predOut[kept++] = p;
       }
       return kept;
     };
@@ -305,6 +310,24 @@ class SubsetDpRunner {
         local.entries += front.size();
         local.capped += front.capped();
         local.maxFront = std::max(local.maxFront, front.size());
+      } else if constexpr (OneDrop) {
+        const SubPlanTime* values = prev.denseValues();
+        PairOneDropBest best(drop);
+        for (int i = 0; i < size; ++i) {
+          const int o = objs[i];
+          const double len = memo.length(o, present);
+          if (!std::isfinite(len)) continue;
+          best.offer(values[2 * preds[i]], values[2 * preds[i] + 1], trip(o, len), o);
+        }
+        cur.setBack(r, best.back);
+        if (best.back.object != kNoSubPlan) {
+          SubPlanTime* w = cur.denseValues() + 2 * r;
+          w[0] = best.a, w[1] = best.b;
+          cur.markFeasible(r);
+          ++local.feasible;
+          ++local.entries;
+          local.maxFront = 1;
+        }
       } else {
         SubPlanTime* best = bufA;
         SubPlanTime* cand = bufB;

@@ -56,6 +56,7 @@ class SubsetDpLayer {
   // rank; the values exist between adoptValues and dropValues / recycleValues.
   void setBack(std::uint64_t r, SubPlanBack b) { denseBacks_[r] = {b.object, b.slot}; }
   SubPlanTime* denseValues() { return denseValues_.data(); }
+  const SubPlanTime* denseValues() const { return denseValues_.data(); }
 
   int count(std::uint64_t r) const {
     if (capacity_ == 1) return denseBacks_[r].object != kNoSubPlan;
