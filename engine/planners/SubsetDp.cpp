@@ -63,7 +63,7 @@ class SubsetDpRunner {
     const double budget = term_.limits().memory_mb * 1024.0 * 1024.0;
 
     layers_.reserve(n_ + 1);
-    layers_.emplace_back(1, model_.stride(), cap);  // the empty set: everyone released at 0
+    layers_.emplace_back(1, model_.stride(), cap, model_.robots());  // the empty set: everyone released at 0
     if (cap == 1) {
       layers_[0].adoptValues(valueSpare_);  // zeroed
       layers_[0].setBack(0, SubPlanBack{0, 0, 0});
@@ -90,7 +90,7 @@ class SubsetDpRunner {
           return refuse(out, "subset DP: fronts would outgrow the memory budget of " + gibText(budget) + " at layer " +
                                  std::to_string(m) + " (about " + gibText(projected) + ")");
       }
-      layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap);
+      layers_.emplace_back(numbering_.layerSize(m), model_.stride(), cap, model_.robots());
       if (cap == 1) layers_[m].adoptValues(valueSpare_);
       layer_ = m;
       chunkStats_.assign(layers_[m].chunkCount(), ChunkStats{});

@@ -26,11 +26,13 @@ class SubsetDpLayer {
   static constexpr int kChunkBits = 12;
   static constexpr std::uint64_t kChunk = 1ULL << kChunkBits;
 
-  // Capacity 1: a back-pointer without `pred` (always entry 0), 2 bytes a subset instead of 3:
-  // the back-pointers of every layer stay, 2^n of them (2 GiB instead of 3 at n = 30).
-  struct DenseBack {
-    std::uint8_t object, slot;
-  };
+  // Capacity 1: a back-pointer without `pred` (always entry 0). For k <= 4 in one byte, the
+  // object in the low 6 bits (n <= 62) and the slot in the top 2, else two bytes (object, slot):
+  // the back-pointers of every layer stay, 2^n of them, 1 GiB instead of 2 at n = 30, and every
+  // page of them is a fresh page the kernel zeroes.
+  static constexpr int kPackedRobots = 4;
+  static int denseBackBytes(int robots) { return robots <= kPackedRobots ? 1 : 2; }
+  static constexpr std::uint8_t kPackedEmpty = 0xFF;  // object 63 never occurs
 
   struct Chunk {                       // capacity > 1
     std::vector<std::uint32_t> start;  // entries of local subset i are [start[i], start[i+1])
@@ -38,13 +40,14 @@ class SubsetDpLayer {
     std::vector<SubPlanTime> values;  // stride floats per entry
   };
 
-  SubsetDpLayer(std::uint64_t size, int stride, int capacity)
+  SubsetDpLayer(std::uint64_t size, int stride, int capacity, int robots)
       : size_(size),
         stride_(stride),
         capacity_(capacity),
+        backBytes_(denseBackBytes(robots)),
         chunks_((size + kChunk - 1) / kChunk),
         feasible_((size + 63) / 64, 0) {
-    if (capacity == 1) denseBacks_ = PageBlock<DenseBack>(size);
+    if (capacity == 1) denseBacks_ = PageBlock<std::uint8_t>(size * static_cast<std::uint64_t>(backBytes_));
   }
 
   std::uint64_t size() const { return size_; }
@@ -54,18 +57,30 @@ class SubsetDpLayer {
   Chunk& chunk(std::size_t c) { return chunks_[c]; }
   // Capacity 1: the layer's back-pointers and release vectors (stride floats per subset), by
   // rank; the values exist between adoptValues and dropValues / recycleValues.
-  void setBack(std::uint64_t r, SubPlanBack b) { denseBacks_[r] = {b.object, b.slot}; }
+  void setBack(std::uint64_t r, SubPlanBack b) {
+    if (backBytes_ == 1) {
+      denseBacks_[r] = b.object == kNoSubPlan ? kPackedEmpty : static_cast<std::uint8_t>(b.object | b.slot << 6);
+    } else {
+      denseBacks_[2 * r] = b.object;
+      denseBacks_[2 * r + 1] = b.slot;
+    }
+  }
   SubPlanTime* denseValues() { return denseValues_.data(); }
   const SubPlanTime* denseValues() const { return denseValues_.data(); }
 
   int count(std::uint64_t r) const {
-    if (capacity_ == 1) return denseBacks_[r].object != kNoSubPlan;
+    if (capacity_ == 1) return backBytes_ == 1 ? denseBacks_[r] != kPackedEmpty : denseBacks_[2 * r] != kNoSubPlan;
     const Chunk& c = chunks_[r >> kChunkBits];
     const std::size_t l = r & (kChunk - 1);
     return static_cast<int>(c.start[l + 1] - c.start[l]);
   }
   SubPlanBack back(std::uint64_t r, int i) const {
-    if (capacity_ == 1) return {denseBacks_[r].object, denseBacks_[r].slot, 0};
+    if (capacity_ == 1 && backBytes_ == 1) {
+      const std::uint8_t code = denseBacks_[r];
+      if (code == kPackedEmpty) return {kNoSubPlan, 0, 0};
+      return {static_cast<std::uint8_t>(code & 63), static_cast<std::uint8_t>(code >> 6), 0};
+    }
+    if (capacity_ == 1) return {denseBacks_[2 * r], denseBacks_[2 * r + 1], 0};
     const Chunk& c = chunks_[r >> kChunkBits];
     return c.backs[entry(c, r, i)];
   }
@@ -113,7 +128,7 @@ class SubsetDpLayer {
   // bits and entries (of a PageBlock its elements, not the rest of its last page).
   std::size_t bytes() const {
     std::size_t b = chunks_.capacity() * sizeof(Chunk) + feasible_.capacity() * sizeof(std::uint64_t) +
-                    denseBacks_.size() * sizeof(DenseBack) + denseValues_.size() * sizeof(SubPlanTime);
+                    denseBacks_.size() + denseValues_.size() * sizeof(SubPlanTime);
     for (const Chunk& c : chunks_)
       b += c.start.capacity() * sizeof(std::uint32_t) + c.backs.capacity() * sizeof(SubPlanBack) +
            c.values.capacity() * sizeof(SubPlanTime);
@@ -134,8 +149,9 @@ class SubsetDpLayer {
 
   std::uint64_t size_;
   int stride_, capacity_;
+  int backBytes_;              // capacity 1: bytes per back-pointer (denseBackBytes)
   std::vector<Chunk> chunks_;  // capacity 1: all empty (kept for chunkCount and bytes)
-  PageBlock<DenseBack> denseBacks_;
+  PageBlock<std::uint8_t> denseBacks_;
   PageBlock<SubPlanTime> denseValues_;
   std::vector<std::uint64_t> feasible_;
 };
