@@ -35,7 +35,7 @@ class SubsetDpRunner {
         model_(settings.robots, pooledExitCapacity(instance_), instance_.robot.max_speed, instance_.robot.pick_time,
                instance_.robot.drop_time),
         numbering_(std::min(n_, kMaxSubsetDpObjects)),
-        memo_(motion, settings.motion),
+        memo_(motion, settings.motion, [this](double length) { return model_.tripTime(length); }),
         full_(n_ >= 64 ? ~0ULL : (1ULL << n_) - 1) {}
 
   SubsetDpRun run() {
@@ -315,9 +315,9 @@ class SubsetDpRunner {
         PairOneDropBest best(drop);
         for (int i = 0; i < size; ++i) {
           const int o = objs[i];
-          const double len = memo.length(o, present);
-          if (!std::isfinite(len)) continue;
-          best.offer(values[2 * preds[i]], values[2 * preds[i] + 1], trip(o, len), o);
+          const SubPlanTime t = memo.trip(o, present);  // +infinity exactly when d is
+          if (!std::isfinite(t)) continue;
+          best.offer(values[2 * preds[i]], values[2 * preds[i] + 1], t, o);
         }
         cur.setBack(r, best.back);
         if (best.back.object != kNoSubPlan) {

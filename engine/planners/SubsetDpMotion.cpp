@@ -11,9 +11,10 @@
 
 namespace mrcr {
 
-SubsetDpMotion::SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode)
+SubsetDpMotion::SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode, std::function<float(double)> tripTime)
     : cache_(cache),
       mode_(mode),
+      tripTime_(std::move(tripTime)),
       trees_(std::make_unique<Tree[]>(static_cast<std::size_t>(cache.instance().size()))),
       memos_([this] { return Memo(*this, cache_.instance().size()); }) {
   for (int o = 0; o < cache.instance().size(); ++o) polygons_.emplace_back(cache.oracle().inflatedPolygon(o));
@@ -77,7 +78,8 @@ const SubsetDpMotion::Node* SubsetDpMotion::publish(int o, std::atomic<const Nod
   for (std::size_t i = 0; i < size; ++i) new (child + i) Child(nullptr);
   auto* order = reinterpret_cast<std::int8_t*>(child + size);
   std::copy(draft.order.begin(), draft.order.end(), order);
-  const Node* node = new (at) Node{draft.blockers, draft.length, static_cast<std::uint32_t>(size), order, child};
+  const Node* node = new (at)
+      Node{draft.blockers, draft.length, tripTime_(draft.length), static_cast<std::uint32_t>(size), order, child};
   slot.store(node, std::memory_order_release);  // the node's fields happen before any reader's acquire
   return node;
 }
@@ -97,7 +99,7 @@ double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
   for (;;) {
     if ((node->blockers & present) == 0) {  // free in S (or T unreachable): all its blockers decide
       seen |= node->blockers;
-      last = {seen, present & seen, node->length};
+      last = {seen, present & seen, node->length, node->trip};
       return node->length;
     }
     // Only order[0..i] decide the branch: the first present blocker along the path, and that

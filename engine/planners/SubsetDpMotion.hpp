@@ -35,6 +35,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -54,6 +55,7 @@ class SubsetDpMotion {
   struct Node {
     std::uint64_t blockers;           // objects the node's path runs through
     double length;                    // d(o, T), +infinity if unreachable
+    float trip;                       // the DP's trip time of `length` (tripTime), once per node
     std::uint32_t size;               // entries of `order` and `child`
     const std::int8_t* order;         // the blockers in order along the path
     std::atomic<const Node*>* child;  // per entry of `order`: node T + {order[i]}, null until built
@@ -79,7 +81,8 @@ class SubsetDpMotion {
   static constexpr std::size_t kBlockBytes = std::size_t{1} << 16;
 
  public:
-  SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode);
+  // tripTime: the DP's trip time of a length (SubPlanModel::tripTime), computed once per node.
+  SubsetDpMotion(MotionCostCache& cache, DpMotionMode mode, std::function<float(double)> tripTime);
 
   // One thread's memo; obtain it once per chunk of work with local().
   class Memo {
@@ -94,6 +97,18 @@ class SubsetDpMotion {
         if ((present & last.care) == last.key) return last.length;
       }
       return lengthMiss(o, present);
+    }
+    // The DP's trip time of d(o, S) (the owner's tripTime, +infinity when unreachable), kept
+    // with each node and answer: the DP's division per changed length was a few per cent of it.
+    float trip(int o, std::uint64_t present) {
+      present &= ~(1ULL << o);
+      if (tree_) {
+        const Last& last = last_[o];
+        if ((present & last.care) == last.key) return last.trip;
+        lengthMiss(o, present);
+        return last.trip;
+      }
+      return owner_->tripTime_(exact(o, present));
     }
     std::uint64_t nodes() const;
 
@@ -111,6 +126,7 @@ class SubsetDpMotion {
     struct Last {
       std::uint64_t care = 0, key = ~0ULL;  // key ~0: nothing kept yet (a key is a subset of care)
       double length = 0;
+      float trip = 0;
     };
     Memo(SubsetDpMotion& owner, int objects);
     double lengthMiss(int o, std::uint64_t present);  // `present` without o's bit
@@ -139,6 +155,7 @@ class SubsetDpMotion {
   MotionCostCache& cache_;
   DpMotionMode mode_;
   std::vector<ConvexPolygon> polygons_;
+  std::function<float(double)> tripTime_;
   std::unique_ptr<Tree[]> trees_;  // per object (a mutex cannot live in a vector)
   tbb::enumerable_thread_specific<Memo> memos_;
 };
