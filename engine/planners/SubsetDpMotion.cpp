@@ -40,7 +40,10 @@ void SubsetDpMotion::pathBlockers(int o, const std::vector<Vec2>& path, std::vec
 }
 
 SubsetDpMotion::Memo::Memo(SubsetDpMotion& owner, int objects)
-    : owner_(&owner), tree_(owner.mode_ == DpMotionMode::BlockerTree), answers_(objects), last_(objects) {}
+    : owner_(&owner),
+      tree_(owner.mode_ == DpMotionMode::BlockerTree),
+      answers_(objects),
+      last_(2 * static_cast<std::size_t>(objects)) {}
 
 void SubsetDpMotion::build(int o, std::uint64_t standing, Draft& draft) const {
   const MotionResult& m = *cache_.queryNearest(o, ObjectSet::fromMask(standing)).answer;
@@ -86,7 +89,13 @@ const SubsetDpMotion::Node* SubsetDpMotion::publish(int o, std::atomic<const Nod
 
 double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
   if (!tree_) return exact(o, present);
-  Last& last = last_[o];
+  Last* last = &last_[2 * static_cast<std::size_t>(o)];
+  // The answer before the last one: colex order toggles the low objects back and forth, so a
+  // query that misses the last answer sometimes meets the one before it (they swap places).
+  if ((present & last[1].care) == last[1].key) {
+    std::swap(last[0], last[1]);
+    return last[0].length;
+  }
   SubsetDpMotion& owner = *owner_;
   std::atomic<const Node*>& root = owner.trees_[static_cast<std::size_t>(o)].root;
   const Node* node = root.load(std::memory_order_acquire);
@@ -99,7 +108,8 @@ double SubsetDpMotion::Memo::lengthMiss(int o, std::uint64_t present) {
   for (;;) {
     if ((node->blockers & present) == 0) {  // free in S (or T unreachable): all its blockers decide
       seen |= node->blockers;
-      last = {seen, present & seen, node->length, node->trip};
+      last[1] = last[0];
+      last[0] = {seen, present & seen, node->length, node->trip};
       return node->length;
     }
     // Only order[0..i] decide the branch: the first present blocker along the path, and that

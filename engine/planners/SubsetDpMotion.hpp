@@ -93,7 +93,7 @@ class SubsetDpMotion {
     double length(int o, std::uint64_t present) {
       present &= ~(1ULL << o);
       if (tree_) {
-        const Last& last = last_[o];
+        const Last& last = last_[2 * static_cast<std::size_t>(o)];
         if ((present & last.care) == last.key) return last.length;
       }
       return lengthMiss(o, present);
@@ -103,7 +103,7 @@ class SubsetDpMotion {
     float trip(int o, std::uint64_t present) {
       present &= ~(1ULL << o);
       if (tree_) {
-        const Last& last = last_[o];
+        const Last& last = last_[2 * static_cast<std::size_t>(o)];
         if ((present & last.care) == last.key) return last.trip;
         lengthMiss(o, present);
         return last.trip;
@@ -135,7 +135,7 @@ class SubsetDpMotion {
     SubsetDpMotion* owner_;
     bool tree_;                                 // BlockerTree mode (the owner's mode, kept here for the inline hit)
     std::vector<std::vector<Answer>> answers_;  // per object, Exact mode
-    std::vector<Last> last_;                    // per object, BlockerTree mode
+    std::vector<Last> last_;                    // per object its last two answers, BlockerTree mode
     Draft draft_;                               // scratch of lengthMiss
   };
 
