@@ -83,24 +83,8 @@ class Search {
   }
 
  private:
-  // The worker that owns a state: picked by which objects are still unassigned, leaving out
-  // those whose index is 3 mod 4 (Jinnai and Fukunaga's abstract Zobrist hashing: the hash of an
-  // abstraction of the state). Equal states have equal objects left, so duplicates still meet;
-  // states with the same objects left, which plan the same trips among the same obstacles, meet
-  // in one worker and share its thread's memos (the motion-cost cache's, TimingModel's,
-  // PartitionBound's); and a decision that takes an object left out keeps its child with its
-  // parent's owner, so five children in eight stay with the worker that made them instead of
-  // one in two (each one sent costs a copy into a batch and cache misses on the other core).
-  // Leaving out one object in two kept three in four but split scattered-n22-s2's expansions
-  // 53:47 between two workers; one in four splits them 50:50.
-  int owner(const std::uint64_t* words) const {
-    if (workers_.size() == 1) return 0;
-    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
-    for (int i = 0; i < codec_.setWords(); ++i) h = (h ^ (words[i] & 0x7777777777777777ULL)) * 0xBF58476D1CE4E5B9ULL;
-    h ^= h >> 31;
-    h *= 0x94D049BB133111EBULL;
-    return static_cast<int>(((h >> 32) * workers_.size()) >> 32);
-  }
+  // The worker that owns a state (hda::ownerOf says how it is picked).
+  int owner(const std::uint64_t* words) const { return hda::ownerOf(words, codec_.setWords(), workers_.size()); }
 
   void pushOpen(Worker& w, OpenEntry e) { w.open.push(e); }
 
@@ -214,6 +198,9 @@ class Search {
     double now = incumbent_.load();
     while (makespan < now && !incumbent_.compare_exchange_weak(now, makespan)) {}
   }
+  bool overBudget(const Worker& w) const {
+    return settings_.expansionBudget > 0 && w.expanded >= settings_.expansionBudget;
+  }
   void pullSharedIncumbent() {
     if (settings_.sharedIncumbent) lowerIncumbent(settings_.sharedIncumbent->load(std::memory_order_relaxed));
   }
@@ -280,6 +267,7 @@ class Search {
       if (done % 16 == 15) {
         pullSharedIncumbent();
         if (term_.expired()) stop(SearchOutcome::End::Timeout);
+        if (overBudget(workers_[best])) stop(SearchOutcome::End::Budget);
       }
       if (stop_.load()) break;
     }
@@ -331,6 +319,7 @@ class Search {
           reportBytes(w);
           pullSharedIncumbent();
           if (term_.expired()) stop(SearchOutcome::End::Timeout);
+          if (overBudget(w)) stop(SearchOutcome::End::Budget);
         }
         continue;
       }

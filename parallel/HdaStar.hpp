@@ -2,7 +2,7 @@
 // parallel best-first search strategy", AIJ 2013) over the model's decision epochs, with an
 // incumbent. With one thread it is plain A* in the calling thread.
 //  - Each worker thread owns the states whose hash of an abstraction (three in four of
-//    the unassigned objects; HdaStar.cpp says why) maps to it: its own open list (OpenList.hpp) and
+//    the unassigned objects; SearchWorker.hpp says why) maps to it: its own open list (OpenList.hpp) and
 //    its own StateTable. A generated state is sent to its owner in batches through that owner's
 //    mailbox (Mailbox.hpp), so the threads share no search structure and synchronise once per
 //    batch.
@@ -35,7 +35,7 @@
 namespace mrcr {
 
 struct SearchOutcome {
-  enum class End { Exhausted, Timeout, OutOfMemory };
+  enum class End { Exhausted, Timeout, OutOfMemory, Budget };  // Budget: SearchSettings::expansionBudget
   End end = End::Exhausted;
   // The best goal found, if it beats the incumbent the search started with: its makespan and
   // its decisions from the root (objects, or DecisionSuccessors::kIdle).
@@ -66,6 +66,9 @@ struct SearchSettings {
   // it, engine/planners/AStar.cpp): the workers read it every few steps and prune with the lower
   // of it and their own incumbent. Not owned; nullptr: none.
   const std::atomic<double>* sharedIncumbent = nullptr;
+  // The search stops (End::Budget) once a worker has expanded this many states (with one thread:
+  // the search has); checked every 16 steps. 0: no budget.
+  std::uint64_t expansionBudget = 0;
 };
 
 // Runs the search from `root` (not a goal) until exhausted, expired or out of memory budget.

@@ -18,6 +18,25 @@ namespace mrcr::hda {
 // A reference to a node in some worker's table: worker in the high 32 bits, node in the low.
 inline std::uint64_t nodeRef(int worker, std::uint32_t id) { return (std::uint64_t(worker) << 32) | id; }
 
+// The worker that owns a state: picked by which objects are still unassigned, leaving out
+// those whose index is 3 mod 4 (Jinnai and Fukunaga's abstract Zobrist hashing: the hash of an
+// abstraction of the state). Equal states have equal objects left, so duplicates still meet;
+// states with the same objects left, which plan the same trips among the same obstacles, meet
+// in one worker and share its thread's memos (the motion-cost cache's, TimingModel's,
+// PartitionBound's); and a decision that takes an object left out keeps its child with its
+// parent's owner, so five children in eight stay with the worker that made them instead of
+// one in two (each one sent costs a copy into a batch and cache misses on the other core).
+// Leaving out one object in two kept three in four but split scattered-n22-s2's expansions
+// 53:47 between two workers; one in four splits them 50:50.
+inline int ownerOf(const std::uint64_t* words, int setWords, std::size_t workers) {
+  if (workers == 1) return 0;
+  std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+  for (int i = 0; i < setWords; ++i) h = (h ^ (words[i] & 0x7777777777777777ULL)) * 0xBF58476D1CE4E5B9ULL;
+  h ^= h >> 31;
+  h *= 0x94D049BB133111EBULL;
+  return static_cast<int>(((h >> 32) * workers) >> 32);
+}
+
 // Aligned to cache lines: another thread writes this worker's mailbox, and its own counters
 // and buffers are written at every step; neither should share a line with the other's.
 struct alignas(64) Worker {

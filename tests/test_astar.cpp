@@ -125,7 +125,11 @@ TEST_CASE("astar seeded with dp: under a time limit its plan is never worse than
     const Plan astar = test::solveValidated(in, {.planner = "astar", .time_s = 3});
     REQUIRE(!astar.trips.empty());
     CHECK(test::noWorse(astar.makespan, dp.makespan));
-    CHECK(astar.stats.at("seeds").at("dp").get<double>() == Approx(dp.makespan).epsilon(1e-12));
+    // dp seeded it, or the probe before dp proved the optimum (and skipped dp).
+    if (astar.stats.at("seeds").contains("dp"))
+      CHECK(astar.stats.at("seeds").at("dp").get<double>() == Approx(dp.makespan).epsilon(1e-12));
+    else
+      CHECK((astar.stats.at("probe").at("proved") == true && astar.status == PlanStatus::Solved));
     CHECK(astar.lower_bound <= astar.makespan * (1 + 1e-9));
     const double gap = astar.stats.at("gap").get<double>();
     CHECK(gap == Approx((astar.makespan - astar.lower_bound) / astar.makespan).margin(1e-12));
@@ -155,4 +159,28 @@ TEST_CASE("astar with one robot finds the single-robot optimum T1", "[astar]") {
     // The timing model rounds each leg's travel time up by a relative 1e-9.
     CHECK(out.plan.makespan == Approx(*out.plan.single_robot_optimum).epsilon(1e-8));
   }
+}
+
+TEST_CASE("astar's probe: the same optimum whether it proves it, gives up, or is off", "[astar]") {
+  const Instance in = test::generatedRoom(LayoutKind::Cluttered, 11, 2);
+  const Plan off = test::solveValidated(in, {.planner = "astar", .options = {{"probe", 0}}});
+  REQUIRE(off.status == PlanStatus::Solved);
+  CHECK(!off.stats.contains("probe"));
+  CHECK(off.stats.at("seeds").contains("dp"));
+  // A budget of one expansion stops the probe at its first check (16 steps, 8 expansions here),
+  // before the proof, which takes 88 expansions; then dp seeds the search as without a probe.
+  const Plan givesUp = test::solveValidated(in, {.planner = "astar", .options = {{"probe", 1}}});
+  REQUIRE(givesUp.status == PlanStatus::Solved);
+  CHECK(givesUp.makespan == off.makespan);
+  CHECK(givesUp.stats.at("probe").at("proved") == false);
+  CHECK(givesUp.stats.at("seeds").contains("dp"));
+  // The default budget: the probe proves the optimum and dp never runs.
+  const Plan probed = test::solveValidated(in, {.planner = "astar"});
+  REQUIRE(probed.status == PlanStatus::Solved);
+  CHECK(probed.makespan == off.makespan);
+  const auto& probe = probed.stats.at("probe");
+  CHECK(probe.at("proved") == true);
+  CHECK(probe.at("skipped_seeds") == nlohmann::json::array({"dp"}));
+  CHECK(!probed.stats.at("seeds").contains("dp"));
+  CHECK(probed.stats.at("expanded") == probe.at("expanded"));
 }

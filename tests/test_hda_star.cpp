@@ -36,7 +36,13 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
           REQUIRE(parallel.status == PlanStatus::Solved);
           CHECK(parallel.makespan == serial.makespan);
           CHECK(parallel.stats.at("search_threads") == threads);
-          CHECK(parallel.stats.at("seeds").size() == serial.stats.at("seeds").size());
+          // Every seed ran, beside the search or before it, unless one thread's probe proved the
+          // optimum first (engine/planners/AStar.cpp, option `probe`).
+          const std::size_t skipped =
+              serial.stats.contains("probe")
+                  ? serial.stats.at("probe").value("skipped_seeds", nlohmann::json::array()).size()
+                  : 0;
+          CHECK(parallel.stats.at("seeds").size() == serial.stats.at("seeds").size() + skipped);
         }
       }
     }

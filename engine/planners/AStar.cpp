@@ -46,6 +46,13 @@
 //   batch      integer >= 1, default 32: states per message between HDA* workers.
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
+//   probe      integer >= 0, default 5000: when seeds after the first run before the search (one
+//              thread), first a search of at most this many expansions with the first seed's
+//              incumbent. If it proves the optimum, the other seeds are skipped (stats.probe says
+//              which): on some cluttered rooms of 20-24 objects the search proves the optimum in
+//              200-1,400 states, while dp's seed takes 11-19 s. If not, the probe is dropped (its
+//              best goal, if any, kept as an incumbent), the seeds run, and the search starts
+//              again: about 0.05 s lost (the motion-cost cache it filled stays filled). 0: none.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -97,6 +104,7 @@ struct AStarOptions {
   std::vector<std::string> incumbent;
   int batch = 32;
   long long warmup = 2000;
+  long long probe = 5000;
 
   static OptionSchema schema() {
     return {
@@ -106,10 +114,14 @@ struct AStarOptions {
                          incumbentProblem),
         OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
+        OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first (one thread)"),
     };
   }
   explicit AStarOptions(const PlannerOptions& o)
-      : heuristic(o.text("heuristic")), batch(static_cast<int>(o.integer("batch"))), warmup(o.integer("warmup")) {
+      : heuristic(o.text("heuristic")),
+        batch(static_cast<int>(o.integer("batch"))),
+        warmup(o.integer("warmup")),
+        probe(o.integer("probe")) {
     std::stringstream names(o.text("incumbent"));
     for (std::string name; std::getline(names, name, ',');)
       if (name != "none" && !name.empty()) incumbent.push_back(name);
@@ -121,6 +133,7 @@ const char* endName(SearchOutcome::End e) {
     case SearchOutcome::End::Exhausted: return "exhausted";
     case SearchOutcome::End::Timeout: return "time";
     case SearchOutcome::End::OutOfMemory: return "memory";
+    case SearchOutcome::End::Budget: return "budget";
   }
   return "?";
 }
@@ -132,6 +145,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
   std::string stopped_by;        // exhausted | time | memory
   std::string incumbent_source;  // the seeding planner whose plan is returned, "search" or "none"
   nlohmann::json seeds;          // each seeding planner's makespan (null: no plan)
+  nlohmann::json probe;          // the probe search (option `probe`): expanded, proved, skipped seeds
   SearchOutcome search;
   int search_threads = 1;
   std::optional<double> best_makespan;  // out_of_memory: the best plan's makespan (its trips are dropped)
@@ -144,6 +158,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
     f("stopped_by", stopped_by);
     f("incumbent_source", incumbent_source);
     f("seeds", seeds);
+    if (!probe.is_null()) f("probe", probe);
     f("root_bound", search.rootBound);
     f("expanded", search.expanded);
     f("generated", search.generated);
@@ -218,7 +233,31 @@ class AStarPlanner final : public Planner {
     nlohmann::json seeds = nlohmann::json::object();
     const bool beside = request.limits.threads > 1 && opt.incumbent.size() > 1;
     const std::size_t before = beside ? 1 : opt.incumbent.size();
+    SearchSettings settings;
+    settings.threads = request.limits.threads;
+    settings.batchStates = static_cast<std::size_t>(opt.batch);
+    settings.warmupExpansions = static_cast<std::uint64_t>(opt.warmup);
+    std::optional<SearchOutcome> proved;  // the probe's search, when it proved the optimum
+    nlohmann::json probeStats;
     for (std::size_t i = 0; i < before; ++i) {
+      if (i == 1 && opt.probe > 0) {
+        // The probe (option `probe`): the search with the first seed's incumbent, on a budget.
+        SearchSettings probe = settings;
+        probe.expansionBudget = static_cast<std::uint64_t>(opt.probe);
+        if (!incumbent.trips.empty()) probe.incumbent = incumbent.makespan;
+        SearchOutcome tried = hdaStar(successors, codec, heuristic, root, probe, term);
+        probeStats = {{"expanded", tried.expanded}, {"proved", tried.end == SearchOutcome::End::Exhausted}};
+        if (tried.end == SearchOutcome::End::Exhausted) {
+          probeStats["skipped_seeds"] = std::vector<std::string>(opt.incumbent.begin() + 1, opt.incumbent.end());
+          proved = std::move(tried);
+          break;
+        }
+        if (!tried.actions.empty() && (incumbent.trips.empty() || tried.best < incumbent.makespan)) {
+          incumbent.trips = replayActions(successors, root, tried.actions, tried.best);
+          incumbent.makespan = tried.best;
+          source = "search";
+        }
+      }
       SolveResult r = runSeed(opt.incumbent[i], problem, request, term, request.limits.threads);
       takeSeed(opt.incumbent[i], std::move(r), incumbent, source, seeds);
     }
@@ -240,13 +279,9 @@ class AStarPlanner final : public Planner {
       };
     BesideThread lateSeeds(seedsTerm, std::move(lateTask));
 
-    SearchSettings settings;
-    settings.threads = request.limits.threads;
-    settings.batchStates = static_cast<std::size_t>(opt.batch);
-    settings.warmupExpansions = static_cast<std::uint64_t>(opt.warmup);
     if (!incumbent.trips.empty()) settings.incumbent = incumbent.makespan;
     settings.sharedIncumbent = beside ? &shared : nullptr;
-    const SearchOutcome out = hdaStar(successors, codec, heuristic, root, settings, term);
+    const SearchOutcome out = proved ? std::move(*proved) : hdaStar(successors, codec, heuristic, root, settings, term);
     if (beside) {
       lateSeeds.stopAndJoin();  // the search has proved or stopped: a seed still running is moot
       if (lateError) std::rethrow_exception(lateError);
@@ -279,6 +314,7 @@ class AStarPlanner final : public Planner {
         }
         break;
       case SearchOutcome::End::Timeout:
+      case SearchOutcome::End::Budget:  // only the probe has a budget, and it never ends here
       case SearchOutcome::End::OutOfMemory: {
         const bool memory = out.end == SearchOutcome::End::OutOfMemory;
         result.lower_bound =
@@ -309,6 +345,7 @@ class AStarPlanner final : public Planner {
     st.stopped_by = endName(out.end);
     st.incumbent_source = source;
     st.seeds = seeds;
+    st.probe = probeStats;
     st.search = out;
     st.search_threads = settings.threads;
     st.best_makespan = bestMakespan;
