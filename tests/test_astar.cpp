@@ -174,13 +174,13 @@ TEST_CASE("astar's probe: the same optimum whether it proves it, gives up, or is
   CHECK(givesUp.makespan == off.makespan);
   CHECK(givesUp.stats.at("probe").at("proved") == false);
   CHECK(givesUp.stats.at("seeds").contains("dp"));
-  // The default budget: the probe proves the optimum and dp never runs.
+  // The default budget: the probe proves the optimum and the later seeds never run.
   const Plan probed = test::solveValidated(in, {.planner = "astar"});
   REQUIRE(probed.status == PlanStatus::Solved);
   CHECK(probed.makespan == off.makespan);
   const auto& probe = probed.stats.at("probe");
   CHECK(probe.at("proved") == true);
-  CHECK(probe.at("skipped_seeds") == nlohmann::json::array({"dp"}));
+  CHECK(probe.at("skipped_seeds") == nlohmann::json::array({"beam", "dp"}));
   CHECK(!probed.stats.at("seeds").contains("dp"));
   CHECK(probed.stats.at("expanded") == probe.at("expanded"));
 }

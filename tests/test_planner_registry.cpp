@@ -154,7 +154,7 @@ TEST_CASE("option schema: an unknown key is refused, naming the known ones", "[p
 TEST_CASE("every planner registers itself, by name, with its options checked in one place", "[registry]") {
   std::set<std::string> names;
   for (const auto& p : plannerRegistry()) names.insert(p.name);
-  for (const char* name : {"astar", "crp-dp", "dp", "dp-pareto", "greedy", "mcts", "test-probe"}) {
+  for (const char* name : {"astar", "beam", "crp-dp", "dp", "dp-pareto", "greedy", "mcts", "test-probe"}) {
     INFO(name);
     CHECK(names.count(name) == 1);
   }

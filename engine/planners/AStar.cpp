@@ -26,12 +26,14 @@
 //              of those trips when a state is expanded; `paper` is the paper's H(s). All are
 //              admissible; bounds >= machines >= paper.
 //   incumbent  comma-separated planner names whose best plan seeds the search (default
-//              greedy,dp; for example greedy,dp,dp-pareto, greedy,crp-dp or mcts), or none. Each
-//              may use a fifth of the time left when it starts (anytime planners such as mcts
-//              would otherwise take it all). dp is in the default so that a search cut by its
-//              limit returns a plan no worse than the subset DP's (Sec. IV-B) whenever the DP
-//              finishes in its share: on two-robot rooms of 25 objects the DP's plan is better
-//              than greedy's by 1-3% and takes seconds, while A* may need minutes to find one.
+//              greedy,beam,dp; for example greedy,dp,dp-pareto, greedy,crp-dp or mcts), or none.
+//              Each may use a fifth of the time left when it starts (anytime planners such as
+//              mcts would otherwise take it all). beam (engine/planners/Beam.cpp) ranks by this
+//              search's own f and finds the optimum, or a plan within 0.02 % of it, in 0.05-2 s
+//              on rooms of 22-30 objects: A* then stores only about the states it expands
+//              (scattered-n25-s1: 15 M states and 1.3 GB instead of 27 M and 2.9 GB). dp is in
+//              the default so that a search cut by its limit returns a plan no worse than the
+//              subset DP's (Sec. IV-B) whenever the DP finishes in its share.
 //              With --threads > 1 only the first seed runs before the search; the others run
 //              beside it, on one thread (a plan of theirs lowers the incumbent as soon as it is
 //              found), so that no core waits for them.
@@ -110,8 +112,8 @@ struct AStarOptions {
     return {
         OptionSpec::oneOf("heuristic", "bounds", heuristicNames(),
                           "admissible estimate (heuristics/SearchHeuristic.hpp)"),
-        OptionSpec::text("incumbent", "greedy,dp", "comma-separated planners whose best plan seeds the search, or none",
-                         incumbentProblem),
+        OptionSpec::text("incumbent", "greedy,beam,dp",
+                         "comma-separated planners whose best plan seeds the search, or none", incumbentProblem),
         OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
         OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first (one thread)"),
