@@ -50,6 +50,7 @@ class Search {
     SearchOutcome out;
     out.rootBound = heuristic_.estimate(root);
     if (heuristic_.refine) out.rootBound = heuristic_.refine(root, out.rootBound);
+    eagerBelow_ = out.rootBound * (1 + settings_.eagerRefineGap);
     std::vector<std::uint64_t> enc;
     const auto len = static_cast<std::uint32_t>(codec_.encode(root, enc));
     const std::uint64_t h = StateCodec::hash(enc.data(), len);
@@ -132,7 +133,21 @@ class Search {
       return;
     }
     const int depth = codec_.objects() - codec_.unassignedCount(words);
-    pushOpen(w, {f, static_cast<std::uint16_t>(depth), 0, id});
+    std::uint16_t refined = 0;
+    if (heuristic_.refine && incumbent_.load(std::memory_order_relaxed) <= eagerBelow_) {
+      // SearchSettings::eagerRefineGap: the bound now, from the words just stored, so that a state
+      // it prunes never enters the open list.
+      ++w.refined;
+      codec_.decode(words, w.scratch);
+      f = heuristic_.refine(w.scratch, f);
+      refined = 1;
+      if (f >= incumbent_.load(std::memory_order_relaxed)) {
+        ++w.pruned;
+        if (extra > 0) reportBytes(w);
+        return;
+      }
+    }
+    pushOpen(w, {f, static_cast<std::uint16_t>(depth), refined, id});
     if (extra > 0) reportBytes(w);
   }
 
@@ -383,6 +398,7 @@ class Search {
   std::atomic<std::int64_t> busy_;  // busy workers + batches in flight
   std::atomic<bool> stop_{false};
   bool serialPhase_ = false;  // warmUp() is running: no thread but the caller's
+  double eagerBelow_ = 0;     // refine when storing while the incumbent is at most this
   std::atomic<int> end_{-1};  // SearchOutcome::End; -1 while running
   std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
   std::mutex goalMutex_;

@@ -69,6 +69,15 @@ struct SearchSettings {
   // The search stops (End::Budget) once a worker has expanded this many states (with one thread:
   // the search has); checked every 16 steps. 0: no budget.
   std::uint64_t expansionBudget = 0;
+  // SearchHeuristic::refine when a state is stored, not when it first reaches the top of the open
+  // list, while the incumbent is within this share of the root's bound (0: never; infinity:
+  // always). Lazily, a state is refined when popped, so states never popped cost no refinement;
+  // but with an incumbent that close to the optimum nearly every stored state is popped, and
+  // eagerly a state the refined bound prunes costs no push, pop and decode. On scattered-n23-s1
+  // (k = 2): with the optimum as incumbent 3.12 M states are stored, all of them popped, and the
+  // search takes 7-15 % less time eagerly; with dp's plan, 0.6 % above it, 5.14 M are stored,
+  // 3.12 M popped, and it takes 12-14 % more.
+  double eagerRefineGap = 0;
 };
 
 // Runs the search from `root` (not a goal) until exhausted, expired or out of memory budget.

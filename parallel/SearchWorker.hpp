@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/timing/DecisionState.hpp"
 #include "parallel/HdaStar.hpp"
 #include "parallel/Mailbox.hpp"
 #include "parallel/OpenList.hpp"
@@ -44,7 +45,8 @@ struct alignas(64) Worker {
   OpenList open;
   std::vector<Batch> out;  // per destination worker
   std::vector<std::size_t> outStates;
-  Batch kids;  // this worker's own children of the state it expands, until they are stored
+  Batch kids;             // this worker's own children of the state it expands, until they are stored
+  DecisionState scratch;  // a stored state decoded for SearchSettings::eagerRefine
   BatchPool pool;
   Mailbox box;
   std::size_t reportedBytes = 0;

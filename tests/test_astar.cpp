@@ -184,3 +184,24 @@ TEST_CASE("astar's probe: the same optimum whether it proves it, gives up, or is
   CHECK(!probed.stats.at("seeds").contains("dp"));
   CHECK(probed.stats.at("expanded") == probe.at("expanded"));
 }
+
+TEST_CASE("astar's refined bound, eager or lazy: the same optimum", "[astar]") {
+  for (const auto& in :
+       {test::generatedRoom(LayoutKind::Scattered, 10, 3), test::generatedRoom(LayoutKind::Pile, 9, 2)}) {
+    INFO(in.name);
+    const Plan lazy = test::solveValidated(in, {.planner = "astar", .options = {{"refine", "lazy"}}});
+    REQUIRE(lazy.status == PlanStatus::Solved);
+    for (const char* refine : {"eager", "auto"}) {
+      INFO(refine);
+      const Plan other = test::solveValidated(in, {.planner = "astar", .options = {{"refine", refine}}});
+      REQUIRE(other.status == PlanStatus::Solved);
+      CHECK(other.makespan == lazy.makespan);
+      // Eagerly every stored state but the root (refined before the search) is refined once.
+      const auto refined = other.stats.at("refined").get<std::uint64_t>();
+      const auto stored = other.stats.at("stored").get<std::uint64_t>();
+      if (std::string(refine) == "eager") CHECK(refined + 1 == stored);
+      CHECK(refined < stored);
+    }
+    CHECK(lazy.stats.at("refined").get<std::uint64_t>() < lazy.stats.at("stored").get<std::uint64_t>());
+  }
+}

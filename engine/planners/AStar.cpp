@@ -48,6 +48,11 @@
 //   batch      integer >= 1, default 32: states per message between HDA* workers.
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
+//   refine     auto (default) | eager | lazy: when the heuristic's refined bound (`bounds`: the
+//              partition) is computed: lazily when a state first reaches the top of its open
+//              list, or eagerly when it is stored (HdaStar.hpp, SearchSettings::eagerRefineGap
+//              says when each pays); auto is eager while the incumbent is within 0.01 % of the
+//              root's bound.
 //   probe      integer >= 0, default 5000: when seeds after the first run before the search (one
 //              thread), first a search of at most this many expansions with the first seed's
 //              incumbent. If it proves the optimum, the other seeds are skipped (stats.probe says
@@ -80,6 +85,9 @@ namespace mrcr {
 namespace {
 
 constexpr double kSeedTimeShare = 0.2;
+// refine=auto: eager refinement while the incumbent is within 0.01 % of the root's bound (beam's
+// plan usually is; dp's, 0.3-1 % above the optimum, is not). SearchSettings::eagerRefineGap.
+constexpr double kEagerRefineGap = 1e-4;
 
 // The `incumbent` option's check: every name a registered planner other than astar.
 std::string incumbentProblem(const std::string& names) {
@@ -107,6 +115,7 @@ struct AStarOptions {
   int batch = 32;
   long long warmup = 2000;
   long long probe = 5000;
+  std::string refine;
 
   static OptionSchema schema() {
     return {
@@ -117,13 +126,16 @@ struct AStarOptions {
         OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
         OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first (one thread)"),
+        OptionSpec::oneOf("refine", "auto", {"auto", "eager", "lazy"},
+                          "when the heuristic's refined bound is computed"),
     };
   }
   explicit AStarOptions(const PlannerOptions& o)
       : heuristic(o.text("heuristic")),
         batch(static_cast<int>(o.integer("batch"))),
         warmup(o.integer("warmup")),
-        probe(o.integer("probe")) {
+        probe(o.integer("probe")),
+        refine(o.text("refine")) {
     std::stringstream names(o.text("incumbent"));
     for (std::string name; std::getline(names, name, ',');)
       if (name != "none" && !name.empty()) incumbent.push_back(name);
@@ -239,6 +251,9 @@ class AStarPlanner final : public Planner {
     settings.threads = request.limits.threads;
     settings.batchStates = static_cast<std::size_t>(opt.batch);
     settings.warmupExpansions = static_cast<std::uint64_t>(opt.warmup);
+    settings.eagerRefineGap = opt.refine == "lazy"    ? 0.0
+                              : opt.refine == "eager" ? std::numeric_limits<double>::infinity()
+                                                      : kEagerRefineGap;
     std::optional<SearchOutcome> proved;  // the probe's search, when it proved the optimum
     nlohmann::json probeStats;
     for (std::size_t i = 0; i < before; ++i) {
