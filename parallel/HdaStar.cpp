@@ -127,26 +127,33 @@ class Search {
       lostBound(f);
       return;
     }
-    const std::uint32_t id = w.table.insert(words, length, hash, parent, action);
-    if (id == StateTable::kPresent) {
-      ++w.duplicates;
-      return;
-    }
-    const int depth = codec_.objects() - codec_.unassignedCount(words);
     std::uint16_t refined = 0;
     if (heuristic_.refine && incumbent_.load(std::memory_order_relaxed) <= eagerBelow_) {
-      // SearchSettings::eagerRefineGap: the bound now, from the words just stored, so that a state
-      // it prunes never enters the open list.
+      // SearchSettings::eagerRefineGap: the refined bound now, so that a state it prunes never
+      // enters the open list. Nor the table: it can be part of no plan better than the incumbent,
+      // which only falls, so a duplicate of it met later is pruned again by the same bound (one
+      // more refinement) instead of being found there. On scattered-n23-s1 the table then holds
+      // 1.33 M states instead of 3.12 M (115 MB instead of 287 MB, pages the kernel no longer
+      // zeroes), for 36 % more refinements, and the search takes 5-10 % less time.
+      if (w.table.contains(words, length, hash)) {
+        ++w.duplicates;
+        return;
+      }
       ++w.refined;
       codec_.decode(words, w.scratch);
       f = heuristic_.refine(w.scratch, f);
       refined = 1;
       if (f >= incumbent_.load(std::memory_order_relaxed)) {
         ++w.pruned;
-        if (extra > 0) reportBytes(w);
         return;
       }
     }
+    const std::uint32_t id = w.table.insert(words, length, hash, parent, action);
+    if (id == StateTable::kPresent) {
+      ++w.duplicates;
+      return;
+    }
+    const int depth = codec_.objects() - codec_.unassignedCount(words);
     pushOpen(w, {f, static_cast<std::uint16_t>(depth), refined, id});
     if (extra > 0) reportBytes(w);
   }

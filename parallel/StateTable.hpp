@@ -65,6 +65,20 @@ class StateTable {
     }
   }
 
+  // Whether an equal state is stored (a lookup without the insert).
+  bool contains(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash) const {
+    const std::uint64_t tag = hash & 0xFFFFFFFFu;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
+      const std::uint64_t slot = slots_[i];
+      if (slot == kEmpty) return false;
+      if ((slot >> 32) == tag) {
+        const Node& n = nodes_.begin()[(slot & 0xFFFFFFFFu) - 1];
+        if (StateCodec::equal(arena_.begin() + n.offset(), n.length(), words, length)) return true;
+      }
+    }
+  }
+
   // Brings the index line where a state of this hash would be looked up into the cache (the
   // workers prefetch a whole expansion's children before storing them).
   void prefetch(std::uint64_t hash) const {

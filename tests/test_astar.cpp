@@ -196,11 +196,12 @@ TEST_CASE("astar's refined bound, eager or lazy: the same optimum", "[astar]") {
       const Plan other = test::solveValidated(in, {.planner = "astar", .options = {{"refine", refine}}});
       REQUIRE(other.status == PlanStatus::Solved);
       CHECK(other.makespan == lazy.makespan);
-      // Eagerly every stored state but the root (refined before the search) is refined once.
+      // Eagerly every stored state but the root (refined before the search) was refined before
+      // it was stored, and the states it pruned were not stored.
       const auto refined = other.stats.at("refined").get<std::uint64_t>();
       const auto stored = other.stats.at("stored").get<std::uint64_t>();
-      if (std::string(refine) == "eager") CHECK(refined + 1 == stored);
-      CHECK(refined < stored);
+      if (std::string(refine) == "eager") CHECK(stored <= refined + 1);
+      CHECK(other.stats.at("expanded").get<std::uint64_t>() <= stored);
     }
     CHECK(lazy.stats.at("refined").get<std::uint64_t>() < lazy.stats.at("stored").get<std::uint64_t>());
   }
