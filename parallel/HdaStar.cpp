@@ -90,7 +90,7 @@ class Search {
   void pushOpen(Worker& w, OpenEntry e) { w.open.push(e); }
 
   std::size_t bytesOf(const Worker& w) const {
-    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry) + w.pool.bytes() +
+    std::size_t b = w.table.bytes() + w.open.capacity() * sizeof(OpenEntry) + w.pool.bytes() + w.prunedCache.bytes() +
                     w.kids.capacity() * sizeof(std::uint64_t);
     for (const auto& o : w.out) b += o.capacity() * sizeof(std::uint64_t);
     return b;
@@ -139,12 +139,17 @@ class Search {
         ++w.duplicates;
         return;
       }
+      if (w.prunedCache.contains(words, length, hash)) {
+        ++w.pruned;
+        return;
+      }
       ++w.refined;
       codec_.decode(words, w.scratch);
       f = heuristic_.refine(w.scratch, f);
       refined = 1;
       if (f >= incumbent_.load(std::memory_order_relaxed)) {
         ++w.pruned;
+        w.prunedCache.add(words, length, hash);
         return;
       }
     }

@@ -12,6 +12,7 @@
 #include "parallel/Mailbox.hpp"
 #include "parallel/OpenList.hpp"
 #include "parallel/PageBlock.hpp"
+#include "parallel/PrunedCache.hpp"
 #include "parallel/StateTable.hpp"
 
 namespace mrcr::hda {
@@ -45,8 +46,9 @@ struct alignas(64) Worker {
   OpenList open;
   std::vector<Batch> out;  // per destination worker
   std::vector<std::size_t> outStates;
-  Batch kids;             // this worker's own children of the state it expands, until they are stored
-  DecisionState scratch;  // a stored state decoded for SearchSettings::eagerRefine
+  Batch kids;               // this worker's own children of the state it expands, until they are stored
+  DecisionState scratch;    // a state decoded to be refined when stored (SearchSettings::eagerRefineGap)
+  PrunedCache prunedCache;  // states pruned then, not stored
   BatchPool pool;
   Mailbox box;
   std::size_t reportedBytes = 0;
