@@ -89,8 +89,8 @@ TEST_CASE("a stop of astar reaches its incumbent seeding", "[astar][termination]
   const SolveResult r = runPlanner("astar", problem, request, stopped);
   // The seeds run under a child of the stopped termination: none of them plans anything (a
   // greedy that ignored the stop would have planned all ten objects, and dp would have returned
-  // its greedy fallback).
-  for (const char* seed : {"greedy", "dp"}) {
+  // its greedy fallback). dp runs as the fallback of the cut search, under the same stop.
+  for (const char* seed : {"greedy", "beam", "dp"}) {
     REQUIRE(r.stats["seeds"].contains(seed));
     CHECK(r.stats["seeds"][seed].is_null());
   }
@@ -125,11 +125,13 @@ TEST_CASE("astar seeded with dp: under a time limit its plan is never worse than
     const Plan astar = test::solveValidated(in, {.planner = "astar", .time_s = 3});
     REQUIRE(!astar.trips.empty());
     CHECK(test::noWorse(astar.makespan, dp.makespan));
-    // dp seeded it, or the probe before dp proved the optimum (and skipped dp).
-    if (astar.stats.at("seeds").contains("dp"))
+    // Proved (then dp, its fallback, never ran), or cut by its limit and dp ran after it.
+    if (astar.status == PlanStatus::Solved) {
+      CHECK(astar.stats.at("fallback").at("skipped") == nlohmann::json::array({"dp"}));
+    } else {
+      CHECK(astar.stats.at("fallback").at("ran") == nlohmann::json::array({"dp"}));
       CHECK(astar.stats.at("seeds").at("dp").get<double>() == Approx(dp.makespan).epsilon(1e-12));
-    else
-      CHECK((astar.stats.at("probe").at("proved") == true && astar.status == PlanStatus::Solved));
+    }
     CHECK(astar.lower_bound <= astar.makespan * (1 + 1e-9));
     const double gap = astar.stats.at("gap").get<double>();
     CHECK(gap == Approx((astar.makespan - astar.lower_bound) / astar.makespan).margin(1e-12));
@@ -166,22 +168,25 @@ TEST_CASE("astar's probe: the same optimum whether it proves it, gives up, or is
   const Plan off = test::solveValidated(in, {.planner = "astar", .options = {{"probe", 0}}});
   REQUIRE(off.status == PlanStatus::Solved);
   CHECK(!off.stats.contains("probe"));
-  CHECK(off.stats.at("seeds").contains("dp"));
+  CHECK(off.stats.at("seeds").contains("beam"));
+  // Proved: the fallback (dp) never ran.
+  CHECK(off.stats.at("fallback").at("skipped") == nlohmann::json::array({"dp"}));
+  CHECK(!off.stats.at("seeds").contains("dp"));
   // A budget of one expansion stops the probe at its first check (16 steps, 8 expansions here),
-  // before the proof, which takes 88 expansions; then dp seeds the search as without a probe.
+  // before the proof, which takes 88 expansions; then beam seeds the search as without a probe.
   const Plan givesUp = test::solveValidated(in, {.planner = "astar", .options = {{"probe", 1}}});
   REQUIRE(givesUp.status == PlanStatus::Solved);
   CHECK(givesUp.makespan == off.makespan);
   CHECK(givesUp.stats.at("probe").at("proved") == false);
-  CHECK(givesUp.stats.at("seeds").contains("dp"));
+  CHECK(givesUp.stats.at("seeds").contains("beam"));
   // The default budget: the probe proves the optimum and the later seeds never run.
   const Plan probed = test::solveValidated(in, {.planner = "astar"});
   REQUIRE(probed.status == PlanStatus::Solved);
   CHECK(probed.makespan == off.makespan);
   const auto& probe = probed.stats.at("probe");
   CHECK(probe.at("proved") == true);
-  CHECK(probe.at("skipped_seeds") == nlohmann::json::array({"beam", "dp"}));
-  CHECK(!probed.stats.at("seeds").contains("dp"));
+  CHECK(probe.at("skipped_seeds") == nlohmann::json::array({"beam"}));
+  CHECK(!probed.stats.at("seeds").contains("beam"));
   CHECK(probed.stats.at("expanded") == probe.at("expanded"));
 }
 
@@ -205,4 +210,19 @@ TEST_CASE("astar's refined bound, eager or lazy: the same optimum", "[astar]") {
     }
     CHECK(lazy.stats.at("refined").get<std::uint64_t>() < lazy.stats.at("stored").get<std::uint64_t>());
   }
+}
+
+TEST_CASE("astar's fallback runs after a search its time limit cut, and only then", "[astar]") {
+  // The search needs about a second here (Release, this project's machine), far more than the
+  // four fifths of 0.4 s it gets; dp then runs in the time left (it may not finish: its entry in
+  // the seeds is then null).
+  const Instance in = test::generatedRoom(LayoutKind::Scattered, 22, 2);
+  const Plan cut = test::solveValidated(in, {.planner = "astar", .time_s = 0.4});
+  REQUIRE(cut.status == PlanStatus::Timeout);
+  CHECK(cut.stats.at("fallback").at("ran") == nlohmann::json::array({"dp"}));
+  CHECK(cut.stats.at("seeds").contains("dp"));
+  CHECK(cut.lower_bound <= cut.makespan * (1 + 1e-9));
+  const Plan none = test::solveValidated(in, {.planner = "astar", .time_s = 0.4, .options = {{"fallback", "none"}}});
+  CHECK(!none.stats.contains("fallback"));
+  CHECK(!none.stats.at("seeds").contains("dp"));
 }

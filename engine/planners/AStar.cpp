@@ -26,22 +26,27 @@
 //              of those trips when a state is expanded; `paper` is the paper's H(s). All are
 //              admissible; bounds >= machines >= paper.
 //   incumbent  comma-separated planner names whose best plan seeds the search (default
-//              greedy,beam,dp; for example greedy,dp,dp-pareto, greedy,crp-dp or mcts), or none.
+//              greedy,beam; for example greedy,beam,dp-pareto, greedy,crp-dp or mcts), or none.
 //              Each may use a fifth of the time left when it starts (anytime planners such as
 //              mcts would otherwise take it all). beam (engine/planners/Beam.cpp) ranks by this
 //              search's own f and finds the optimum, or a plan within 0.02 % of it, in 0.05-2 s
-//              on rooms of 22-30 objects: A* then stores only about the states it expands
-//              (scattered-n25-s1: 15 M states and 1.3 GB instead of 27 M and 2.9 GB). dp is in
-//              the default so that a search cut by its limit returns a plan no worse than the
-//              subset DP's (Sec. IV-B) whenever the DP finishes in its share.
+//              on rooms of 22-30 objects: A* then stores little more than the states it expands
+//              (scattered-n25-s1, with the refinement below: 15 M states and 1.3 GB instead of
+//              27 M and 2.9 GB with dp's plan).
 //              With --threads > 1 only the first seed runs before the search; the others run
 //              beside it, on one thread (a plan of theirs lowers the incumbent as soon as it is
 //              found), so that no core waits for them.
 //              A seed that refuses the room (dp with several exits or beyond its object limit)
-//              or runs out of memory or time gives no plan and costs (nearly) nothing. dp-pareto
-//              is not in the default: it costs about ten times dp's time for a few tenths of a
-//              percent. Any seed's plan is a valid plan of the same timing model, so pruning
-//              f >= its makespan keeps the search exact.
+//              or runs out of memory or time gives no plan and costs (nearly) nothing. Any seed's
+//              plan is a valid plan of the same timing model, so pruning f >= its makespan keeps
+//              the search exact.
+//   fallback   comma-separated planner names run only when the search is cut by its time limit
+//              (default dp), with the fifth of the time left at the search's start that the
+//              search then leaves them; their best plan is returned if it beats the search's. So a
+//              timed-out search returns a plan no worse than the subset DP's (Sec. IV-B) whenever
+//              the DP finishes in that time, and a search that proves the optimum never waits for
+//              the DP (3.5 s of scattered-n25-s1's 25 s on one thread; 11-19 s on cluttered rooms
+//              of 22-24 objects). none: no fallback, the search takes all the time.
 //
 // Stats: `gap` = (makespan - lower_bound) / makespan of the returned plan (0 when solved), so
 // that an anytime answer says how far from proven it is.
@@ -57,9 +62,10 @@
 //              thread), first a search of at most this many expansions with the first seed's
 //              incumbent. If it proves the optimum, the other seeds are skipped (stats.probe says
 //              which): on some cluttered rooms of 20-24 objects the search proves the optimum in
-//              200-1,400 states, while dp's seed takes 11-19 s. If not, the probe is dropped (its
-//              best goal, if any, kept as an incumbent), the seeds run, and the search starts
-//              again: about 0.05 s lost (the motion-cost cache it filled stays filled). 0: none.
+//              200-1,400 states, while beam's seed takes 0.7-0.9 s there. If not, the probe is
+//              dropped (its best goal, if any, kept as an incumbent), the seeds run, and the search
+//              starts again: about 0.05 s lost (the motion-cost cache it filled stays filled).
+//              0: none.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -73,6 +79,7 @@
 #include "engine/model/InputError.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
+#include "engine/planners/AStarSeeds.hpp"
 #include "heuristics/LowerBounds.hpp"
 #include "heuristics/SearchHeuristic.hpp"
 #include "instances/io/JsonFile.hpp"
@@ -84,23 +91,12 @@
 namespace mrcr {
 namespace {
 
-constexpr double kSeedTimeShare = 0.2;
+using astar_seeds::kTimeShare;
+namespace seeding = astar_seeds;
+
 // refine=auto: eager refinement while the incumbent is within 0.01 % of the root's bound (beam's
 // plan usually is; dp's, 0.3-1 % above the optimum, is not). SearchSettings::eagerRefineGap.
 constexpr double kEagerRefineGap = 1e-4;
-
-// The `incumbent` option's check: every name a registered planner other than astar.
-std::string incumbentProblem(const std::string& names) {
-  std::stringstream list(names);
-  for (std::string name; std::getline(list, name, ',');) {
-    if (name == "none" || name.empty()) continue;
-    if (name == "astar") return "--option incumbent: astar cannot seed itself";
-    const auto& registry = plannerRegistry();
-    if (std::none_of(registry.begin(), registry.end(), [&](const PlannerInfo& p) { return p.name == name; }))
-      return "--option incumbent: unknown planner '" + shownText(name, 60) + "' (known: " + knownPlanners() + ")";
-  }
-  return "";
-}
 
 std::vector<std::string> heuristicNames() {
   std::vector<std::string> names;
@@ -112,6 +108,7 @@ std::vector<std::string> heuristicNames() {
 struct AStarOptions {
   std::string heuristic;
   std::vector<std::string> incumbent;
+  std::vector<std::string> fallback;  // those not among `incumbent`
   int batch = 32;
   long long warmup = 2000;
   long long probe = 5000;
@@ -121,8 +118,11 @@ struct AStarOptions {
     return {
         OptionSpec::oneOf("heuristic", "bounds", heuristicNames(),
                           "admissible estimate (heuristics/SearchHeuristic.hpp)"),
-        OptionSpec::text("incumbent", "greedy,beam,dp",
-                         "comma-separated planners whose best plan seeds the search, or none", incumbentProblem),
+        OptionSpec::text("incumbent", "greedy,beam",
+                         "comma-separated planners whose best plan seeds the search, or none",
+                         [](const std::string& v) { return seeding::listProblem("incumbent", v); }),
+        OptionSpec::text("fallback", "dp", "planners run only after a search its time limit cut, or none",
+                         [](const std::string& v) { return seeding::listProblem("fallback", v); }),
         OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
         OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first (one thread)"),
@@ -139,6 +139,10 @@ struct AStarOptions {
     std::stringstream names(o.text("incumbent"));
     for (std::string name; std::getline(names, name, ',');)
       if (name != "none" && !name.empty()) incumbent.push_back(name);
+    std::stringstream late(o.text("fallback"));
+    for (std::string name; std::getline(late, name, ',');)
+      if (name != "none" && !name.empty() && std::find(incumbent.begin(), incumbent.end(), name) == incumbent.end())
+        fallback.push_back(name);
   }
 };
 
@@ -160,6 +164,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
   std::string incumbent_source;  // the seeding planner whose plan is returned, "search" or "none"
   nlohmann::json seeds;          // each seeding planner's makespan (null: no plan)
   nlohmann::json probe;          // the probe search (option `probe`): expanded, proved, skipped seeds
+  nlohmann::json fallback;       // option `fallback`: the planners that ran, or were skipped
   SearchOutcome search;
   int search_threads = 1;
   std::optional<double> best_makespan;  // out_of_memory: the best plan's makespan (its trips are dropped)
@@ -173,6 +178,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
     f("incumbent_source", incumbent_source);
     f("seeds", seeds);
     if (!probe.is_null()) f("probe", probe);
+    if (!fallback.is_null()) f("fallback", fallback);
     f("root_bound", search.rootBound);
     f("expanded", search.expanded);
     f("generated", search.generated);
@@ -189,34 +195,6 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
     f("search_threads", search_threads);
   }
 };
-
-// One seeding planner's plan (none if it refuses the instance or `term` has expired), given a
-// fifth of the time left and `threads` threads.
-SolveResult runSeed(const std::string& name, const Problem& problem, const SolveRequest& request,
-                    const Termination& term, int threads) {
-  SolveRequest seedRequest = request;
-  seedRequest.options = nlohmann::json::object();
-  seedRequest.limits.threads = threads;
-  // A child: a stop of this search (its clock, or one from outside) also ends the seeding.
-  seedRequest.limits.time_s = std::max(1e-3, term.remaining() * kSeedTimeShare);
-  const Termination seedTerm = term.child(seedRequest.limits.time_s);
-  if (seedTerm.expired()) return SolveResult{};  // stopped already: dp would still return its greedy fallback
-  try {
-    return runPlanner(name, problem, seedRequest, seedTerm);
-  } catch (const InputError&) {
-    return SolveResult{};  // a seed that refuses the instance (crp-dp beyond its several-exit limit)
-  }
-}
-
-// Records a seed's makespan (null: no plan) and keeps its plan if it beats the incumbent.
-void takeSeed(const std::string& name, SolveResult r, SolveResult& incumbent, std::string& source,
-              nlohmann::json& seeds) {
-  seeds[name] = r.trips.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.makespan);
-  if (!r.trips.empty() && (incumbent.trips.empty() || r.makespan < incumbent.makespan)) {
-    incumbent = std::move(r);
-    source = name;
-  }
-}
 
 class AStarPlanner final : public Planner {
  public:
@@ -275,8 +253,8 @@ class AStarPlanner final : public Planner {
           source = "search";
         }
       }
-      SolveResult r = runSeed(opt.incumbent[i], problem, request, term, request.limits.threads);
-      takeSeed(opt.incumbent[i], std::move(r), incumbent, source, seeds);
+      SolveResult r = seeding::run(opt.incumbent[i], problem, request, term, request.limits.threads);
+      seeding::take(opt.incumbent[i], std::move(r), incumbent, source, seeds);
     }
     std::atomic<double> shared{incumbent.trips.empty() ? std::numeric_limits<double>::infinity() : incumbent.makespan};
     const Termination seedsTerm = term.child(term.remaining());  // stopped once the search ends
@@ -287,7 +265,7 @@ class AStarPlanner final : public Planner {
       lateTask = [&] {
         try {
           for (std::size_t i = before; i < opt.incumbent.size(); ++i) {
-            late[i] = runSeed(opt.incumbent[i], problem, request, seedsTerm, 1);
+            late[i] = seeding::run(opt.incumbent[i], problem, request, seedsTerm, 1);
             if (!late[i].trips.empty() && late[i].makespan < shared.load()) shared.store(late[i].makespan);
           }
         } catch (...) {
@@ -298,12 +276,26 @@ class AStarPlanner final : public Planner {
 
     if (!incumbent.trips.empty()) settings.incumbent = incumbent.makespan;
     settings.sharedIncumbent = beside ? &shared : nullptr;
-    const SearchOutcome out = proved ? std::move(*proved) : hdaStar(successors, codec, heuristic, root, settings, term);
+    // A fifth of the time left is kept for the fallbacks, which run only if the search is cut.
+    const Termination searchTerm = term.child(term.remaining() * (opt.fallback.empty() ? 1.0 : 1 - kTimeShare));
+    const SearchOutcome out =
+        proved ? std::move(*proved) : hdaStar(successors, codec, heuristic, root, settings, searchTerm);
     if (beside) {
       lateSeeds.stopAndJoin();  // the search has proved or stopped: a seed still running is moot
       if (lateError) std::rethrow_exception(lateError);
       for (std::size_t i = before; i < opt.incumbent.size(); ++i)
-        takeSeed(opt.incumbent[i], std::move(late[i]), incumbent, source, seeds);
+        seeding::take(opt.incumbent[i], std::move(late[i]), incumbent, source, seeds);
+    }
+    nlohmann::json fallbackStats;
+    if (!opt.fallback.empty()) {
+      if (out.end == SearchOutcome::End::Timeout) {
+        for (const auto& name : opt.fallback)
+          seeding::take(name, seeding::run(name, problem, request, term, request.limits.threads, 1.0), incumbent,
+                        source, seeds);
+        fallbackStats = {{"ran", opt.fallback}};
+      } else {
+        fallbackStats = {{"skipped", opt.fallback}};
+      }
     }
 
     // A goal of the search beats the incumbent it knew when it found it, not necessarily a plan
@@ -363,6 +355,7 @@ class AStarPlanner final : public Planner {
     st.incumbent_source = source;
     st.seeds = seeds;
     st.probe = probeStats;
+    st.fallback = fallbackStats;
     st.search = out;
     st.search_threads = settings.threads;
     st.best_makespan = bestMakespan;
