@@ -10,7 +10,11 @@
 // optimum there at the root, so following the least f finds near-optimal plans where greedy and
 // the subset DP (Sec. IV-B), which rank by other costs, stop 0.6-3 % short.
 // Cost: about n * width * (successors per state) timing-model plans and estimates; the width is
-// the knob. Not exact: status `solved` means a plan was found.
+// the knob. Not exact: status `solved` means a plan was found. Its strength is the f it ranks by:
+// for k = 2 that includes the exact two-robot partition (heuristics/PartitionBound.hpp); for more
+// robots the bound is looser and the beam can end behind greedy (instances/large/
+// scattered-n100-s1-w20, k = 5: 1068 s against greedy's 1032 s, which is why astar keeps greedy
+// among its seeds).
 //
 // Options (`--option KEY=VALUE`; declared by BeamOptions::schema below, `mrcr planners beam`):
 //   width      integer >= 1, default 100: states kept per layer. 100 found the optimum of
