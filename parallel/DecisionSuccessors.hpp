@@ -17,6 +17,9 @@
 // A state with no unassigned object is a goal; its makespan is exact.
 #pragma once
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/timing/TimingModel.hpp"
 
@@ -64,6 +67,20 @@ class DecisionSuccessors {
     bool available = false;        // false: the action is not a successor of the state
     std::optional<TripPlan> trip;  // the committed trip (none for kIdle)
   };
+  // The trips of `actions` applied one after another from `s`, which ends in the state they
+  // reach; throws std::logic_error naming `who` if one is not a successor (a recorded plan that
+  // does not replay is a bug of its recorder).
+  std::vector<Trip> replay(DecisionState& s, const std::vector<int>& actions, const char* who) const {
+    std::vector<Trip> trips;
+    for (int a : actions) {
+      const auto next = step(s, a);
+      if (!next.available)
+        throw std::logic_error(std::string(who) + ": a recorded decision is not available on replay");
+      if (next.trip) trips.push_back(model_.materialize(*next.trip));
+    }
+    return trips;
+  }
+
   Step step(DecisionState& s, int action) const {
     const int robot = s.nextRobot();
     Step out;

@@ -371,12 +371,7 @@ class AStarPlanner final : public Planner {
   static std::vector<Trip> replayActions(const DecisionSuccessors& successors, const DecisionState& root,
                                          const std::vector<int>& actions, double makespan) {
     DecisionState s = root;
-    std::vector<Trip> trips;
-    for (int a : actions) {
-      const auto step = successors.step(s, a);
-      if (!step.available) throw std::logic_error("astar: a recovered decision is not available on replay");
-      if (step.trip) trips.push_back(successors.model().materialize(*step.trip));
-    }
+    std::vector<Trip> trips = successors.replay(s, actions, "astar");
     if (!s.done() || s.makespan != makespan)
       throw std::logic_error("astar: the replayed plan differs from the goal the search found");
     return trips;
@@ -385,7 +380,7 @@ class AStarPlanner final : public Planner {
 
 const RegisterPlanner aStarRegistration{{
     "astar",
-    "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy and dp",
+    "paper Sec. IV-A: exact A* over decision epochs (hash-distributed with --threads > 1), seeded with greedy and beam",
     {.exact = true, .threads = true, .seeded = false, .max_exits = 0, .max_objects = ObjectSet::kInlineBits},
     AStarOptions::schema(),
     [] { return std::make_unique<AStarPlanner>(); },

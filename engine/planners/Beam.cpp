@@ -152,11 +152,7 @@ class BeamPlanner final : public Planner {
       return result;
     }
     DecisionState s = model.initialState(request.robots);
-    for (int a : bestActions) {
-      const auto step = successors.step(s, a);
-      if (!step.available) throw std::logic_error("beam: a recorded decision is not available on replay");
-      if (step.trip) result.trips.push_back(model.materialize(*step.trip));
-    }
+    result.trips = successors.replay(s, bestActions, "beam");
     result.makespan = s.makespan;
     result.status = PlanStatus::Solved;
     return result;
