@@ -353,6 +353,7 @@ class Search {
       // Nothing here can beat the incumbent (which only falls): drop it, hand off, go idle.
       w.open.clear();
       flushAll(me);
+      if (awaitBatch(w)) continue;
       reportBytes(w);
       busy_.fetch_sub(1);
       for (;;) {
@@ -374,6 +375,22 @@ class Search {
       }
     }
   }
+
+  // Watches the mailbox for up to kSpin before the worker goes idle; returns whether a batch came.
+  // With a near-optimal incumbent a worker's open list runs dry thousands of times a second (its
+  // states pruned as they are stored), and going idle costs a futex wait and the sender's wake-up
+  // (scattered-n23-s1: 18,000 times in 3.9 s). Still busy meanwhile: the search cannot end during
+  // the spin, only after it.
+  bool awaitBatch(const Worker& w) const {
+    if (workers_.size() == 1) return false;
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    do {
+      for (int i = 0; i < 64; ++i)
+        if (w.box.waiting.load(std::memory_order_acquire) > 0 || stop_.load(std::memory_order_relaxed)) return true;
+    } while (std::chrono::steady_clock::now() < until);
+    return false;
+  }
+  static constexpr auto kSpin = std::chrono::microseconds(50);
 
   // The least f of any state that was generated, not pruned, and not expanded: open, in a
   // mailbox, in an outgoing buffer, or lost to the memory budget.
