@@ -225,6 +225,7 @@ class SubsetDpRunner {
     const SubPlanTime* dense = Pareto ? nullptr : prev.denseValues();
     SubsetDpMotion::Memo& memo = memo_.local();
     ChunkStats local;
+    SubsetDpLayer::FeasibleBits feasibleOut(cur);
     SubPlanTime bufA[kMaxStride], bufB[kMaxStride];
     SubPlanFront front(model_, settings_.front_cap);
     if constexpr (Pareto) out.start.reserve(last - first + 1);
@@ -305,7 +306,7 @@ class SubsetDpRunner {
           out.backs.push_back(front.back(e));
           out.values.insert(out.values.end(), front.value(e), front.value(e) + stride);
         }
-        if (front.size() > 0) cur.markFeasible(r);
+        if (front.size() > 0) feasibleOut.set(r);
         local.feasible += front.size() > 0;
         local.entries += front.size();
         local.capped += front.capped();
@@ -323,7 +324,7 @@ class SubsetDpRunner {
         if (best.back.object != kNoSubPlan) {
           SubPlanTime* w = cur.denseValues() + 2 * r;
           w[0] = best.a, w[1] = best.b;
-          cur.markFeasible(r);
+          feasibleOut.set(r);
           ++local.feasible;
           ++local.entries;
           local.maxFront = 1;
@@ -350,7 +351,7 @@ class SubsetDpRunner {
         cur.setBack(r, bestBack);
         if (bestBack.object != kNoSubPlan) {
           std::copy(best, best + stride, cur.denseValues() + r * static_cast<std::size_t>(stride));
-          cur.markFeasible(r);
+          feasibleOut.set(r);
           ++local.feasible;
           ++local.entries;
           local.maxFront = 1;

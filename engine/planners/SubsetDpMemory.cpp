@@ -19,7 +19,7 @@ double subsetDpMemoryNeedBytes(int n, int robots, int exitCapacity, int frontCap
   if (n > kMaxSubsetDpObjects) return std::numeric_limits<double>::infinity();
   const SubsetNumbering numbering(n);
   const double subsets = std::ldexp(1.0, n);
-  const double chunks = std::ceil(subsets / SubsetDpLayer::kChunk) + n + 1;
+  const double chunks = std::ceil(SubsetDpLayer::chunkBound(subsets, n));
   const double back = frontCap > 1 ? sizeof(SubPlanBack) : SubsetDpLayer::denseBackBytes(robots);
   double bytes = subsets * back + subsets / 8 + chunks * sizeof(SubsetDpLayer::Chunk) +
                  (n + 1) * (sizeof(SubsetDpLayer) + sizeof(std::uint64_t));
