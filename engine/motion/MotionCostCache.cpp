@@ -1,15 +1,18 @@
 // MotionCostCache: lazy shared cache of d(o, S) keyed by care masks.
 // An answer is valid for every S' with (S' & care) == (S & care) (engine/motion/CareMask.hpp).
-// Per object, two lock-free singly linked lists (newest first, so readers never wait for a
-// writer; writers add under a per-object mutex):
+// Per object two structures that readers search without a lock (writers add under a per-object
+// mutex):
 //  - unreachable answers, as their certificates B (B is part of S, so the condition reads
-//    "S' contains B"): tested with four word-wise ANDs each. They get a list of their own
-//    because certificates are nearly all distinct: as "levels" below they made hundreds of
-//    levels per object and every lookup paid one hash probe per level (bench_motion, n = 25:
-//    916 certificate levels against 39 reachable ones);
-//  - reachable answers, in "levels": one per distinct care mask (the ellipse masks take at most
-//    n + 1 values per object), each a concurrent map (S & care) -> answer.
-// Two threads may compute the same miss at once; both answers are equal, the first one kept.
+//    "S' contains B"), in a CertificateList (packed words, tested newest first). They get a list
+//    of their own because certificates are nearly all distinct: as "levels" below they made
+//    hundreds of levels per object and every lookup paid one hash probe per level (bench_motion,
+//    n = 25: 916 certificate levels against 39 reachable ones);
+//  - reachable answers, in "levels" (a lock-free singly linked list, newest first): one per
+//    distinct care mask (the ellipse masks take at most n + 1 values per object), each a
+//    concurrent map (S & care) -> answer.
+// Two threads may compute the same miss at once; both answers are equal, the first one kept
+// (an unreachable one is looked for again under the lock among the certificates added since the
+// lookup's own search, so the list is searched whole once per miss, not twice).
 // A lookup probes the levels before it walks the certificates: a reachable and an unreachable
 // answer can never both hold for one set, so the order changes no answer, and the levels are a
 // few hash probes where the certificates of a cluttered room are thousands (a several-exit DP
@@ -32,8 +35,11 @@
 #include <tbb/concurrent_unordered_map.h>
 
 #include <chrono>
+#include <deque>
 #include <mutex>
 #include <vector>
+
+#include "engine/motion/CertificateList.hpp"
 
 namespace mrcr {
 
@@ -47,19 +53,6 @@ struct Level {
   mutable tbb::concurrent_unordered_map<ObjectSet, MotionResult, ObjectSetHash> answers;
 };
 
-struct Blocked {
-  Blocked(const ObjectSet& c, MotionResult a, const Blocked* n) : certificate(c), answer(std::move(a)), next(n) {}
-  const ObjectSet certificate;
-  const MotionResult answer;
-  const Blocked* const next;
-};
-
-const Blocked* findBlocked(const Blocked* head, const ObjectSet& present) {
-  for (const Blocked* b = head; b; b = b->next)
-    if (present.containsAll(b->certificate)) return b;
-  return nullptr;
-}
-
 struct MemoEntry {
   std::uint64_t cache = 0;  // the serial of the cache the answer belongs to; 0: empty
   int object = -1;
@@ -71,8 +64,9 @@ constexpr std::size_t kMemoSlots = std::size_t{1} << 13;  // about 450 KiB per t
 std::atomic<std::uint64_t> nextSerial{1};
 
 struct ObjectLevels {
+  explicit ObjectLevels(int objects) : blocked(objects) {}
   std::atomic<const Level*> head{nullptr};
-  std::atomic<const Blocked*> blocked{nullptr};
+  CertificateList blocked;
   std::mutex adding;
 };
 
@@ -99,9 +93,9 @@ struct ReturnKeyHash {
 
 struct MotionCostCache::Impl {
   Impl(int n, int exit_count)
-      : exits(exit_count),
-        per_object(std::size_t(n) * exit_count),
-        serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {}
+      : objects(n), exits(exit_count), serial(nextSerial.fetch_add(1, std::memory_order_relaxed)) {
+    for (std::size_t i = 0; i < std::size_t(n) * exit_count; ++i) per_object.emplace_back(n);
+  }
   ~Impl() {
     for (ObjectLevels& levels : per_object) release(levels);
     for (auto& entry : returns) release(*entry.second);
@@ -112,24 +106,16 @@ struct MotionCostCache::Impl {
       delete l;
       l = next;
     }
-    for (const Blocked* b = levels.blocked.load(); b;) {
-      const Blocked* next = b->next;
-      delete b;
-      b = next;
-    }
   }
 
-  // The answer kept for an unreachable miss: an equivalent one another thread stored meanwhile,
-  // or this one.
-  const MotionResult& addBlocked(ObjectLevels& levels, const ObjectSet& present, MotionResult computed) {
+  // The answer kept for an unreachable miss: an equivalent one another thread stored meanwhile
+  // (among the certificates past the `searched` ones the caller's lookup tested), or this one.
+  const MotionResult& addBlocked(ObjectLevels& levels, const ObjectSet& present, MotionResult computed,
+                                 std::size_t searched) {
     std::lock_guard lock(levels.adding);
-    const Blocked* head = levels.blocked.load(std::memory_order_acquire);
-    if (const Blocked* b = findBlocked(head, present)) return b->answer;
-    const ObjectSet certificate = computed.care;
-    const Blocked* added = new Blocked(certificate, std::move(computed), head);
-    levels.blocked.store(added, std::memory_order_release);
+    if (const MotionResult* b = levels.blocked.find(present, searched, levels.blocked.size())) return *b;
     entries.fetch_add(1, std::memory_order_relaxed);
-    return added->answer;
+    return levels.blocked.add(std::move(computed));
   }
 
   const Level& levelFor(ObjectLevels& levels, const ObjectSet& care) {
@@ -158,8 +144,8 @@ struct MotionCostCache::Impl {
   // The shared structure's answer (no memo).
   const MotionResult& lookup(const MotionOracle& oracle, int o, const ObjectSet& present, int exit);
 
-  const int exits;
-  std::vector<ObjectLevels> per_object;  // slot o * exits + e
+  const int objects, exits;
+  std::deque<ObjectLevels> per_object;  // slot o * exits + e (a deque: the mutexes cannot move)
   // Per (approach answer, exit): the return levels (only their `head` and `adding` are used).
   tbb::concurrent_unordered_map<ReturnKey, std::unique_ptr<ObjectLevels>, ReturnKeyHash> returns;
   std::mutex adding_return;
@@ -202,7 +188,8 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
   if (found == impl_->returns.end()) {
     std::lock_guard lock(impl_->adding_return);
     found = impl_->returns.find(key);
-    if (found == impl_->returns.end()) found = impl_->returns.emplace(key, std::make_unique<ObjectLevels>()).first;
+    if (found == impl_->returns.end())
+      found = impl_->returns.emplace(key, std::make_unique<ObjectLevels>(impl_->objects)).first;
   }
   ObjectLevels& levels = *found->second;
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
@@ -212,9 +199,10 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
       return hit->second;
     }
   }
-  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+  const std::size_t searched = levels.blocked.size();
+  if (const MotionResult* b = levels.blocked.find(present, 0, searched)) {
     impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
-    return b->answer;
+    return *b;
   }
   const auto start = std::chrono::steady_clock::now();
   MotionResult computed = oracle_.computeReturn(o, approach.grasp, present, exit);
@@ -222,7 +210,7 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
   impl_->misses.fetch_add(1, std::memory_order_relaxed);
   impl_->miss_nanoseconds.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(),
                                     std::memory_order_relaxed);
-  if (!computed.reachable) return impl_->addBlocked(levels, present, std::move(computed));
+  if (!computed.reachable) return impl_->addBlocked(levels, present, std::move(computed), searched);
   const Level& level = impl_->levelFor(levels, computed.care);
   const ObjectSet k = present & computed.care;
   const auto [it, inserted] = level.answers.emplace(k, std::move(computed));
@@ -240,9 +228,10 @@ const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, in
       return found->second;
     }
   }
-  if (const Blocked* b = findBlocked(levels.blocked.load(std::memory_order_acquire), present)) {
+  const std::size_t searched = levels.blocked.size();
+  if (const MotionResult* b = levels.blocked.find(present, 0, searched)) {
     hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
-    return b->answer;
+    return *b;
   }
   const auto start = std::chrono::steady_clock::now();
   MotionResult computed = oracle.compute(o, present, exit);
@@ -250,7 +239,7 @@ const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, in
   misses.fetch_add(1, std::memory_order_relaxed);
   miss_nanoseconds.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count(),
                              std::memory_order_relaxed);
-  if (!computed.reachable) return addBlocked(levels, present, std::move(computed));
+  if (!computed.reachable) return addBlocked(levels, present, std::move(computed), searched);
   const Level& level = levelFor(levels, computed.care);
   const ObjectSet key = present & computed.care;
   const auto [it, inserted] = level.answers.emplace(key, std::move(computed));
