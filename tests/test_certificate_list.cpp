@@ -1,6 +1,7 @@
 // CertificateList: its search answers as a newest-first walk over every certificate would, for
 // one-word and wide (n > 256) sets, across segment boundaries and from a snapshot on, and
 // readers searching while a writer appends see only whole entries (engine/motion/CertificateList).
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <random>
 #include <thread>
@@ -66,6 +67,8 @@ TEST_CASE("CertificateList readers see whole entries while a writer appends", "[
   std::thread writer([&] {
     for (const ObjectSet& c : certificates) list.add(blocked(c));
   });
+  // Catch2's assertions are not thread-safe: the readers count, the test checks after the join.
+  std::atomic<int> found{0}, wrong{0};
   std::vector<std::thread> readers;
   readers.reserve(2);
   for (int t = 0; t < 2; ++t)
@@ -74,11 +77,15 @@ TEST_CASE("CertificateList readers see whole entries while a writer appends", "[
       for (int q = 0; q < 3000; ++q) {
         const ObjectSet present = randomSet(local, n, 0.8);
         const std::size_t to = list.size();
-        const MotionResult* found = list.find(present, 0, to);
-        if (found) CHECK(present.containsAll(found->care));
+        if (const MotionResult* answer = list.find(present, 0, to)) {
+          found.fetch_add(1, std::memory_order_relaxed);
+          if (!present.containsAll(answer->care)) wrong.fetch_add(1, std::memory_order_relaxed);
+        }
       }
     });
   writer.join();
   for (std::thread& r : readers) r.join();
   CHECK(list.size() == certificates.size());
+  CHECK(found.load() > 0);
+  CHECK(wrong.load() == 0);
 }
