@@ -154,9 +154,19 @@ class SubsetDpLayer {
   // before the last one's, recycleValues) resized to this layer's size. Fresh pages cost a page
   // fault and the kernel's zeroing each (a tenth of the CPU time of the early layers at n = 30),
   // so only the pages beyond the largest two layers so far are fresh; no more memory is alive
-  // than the two layers.
+  // than the two layers. The old contents are never read (a subset's vector is written before
+  // the next layer reads it; layer 0's block is fresh, so zeroed): a block too small for mremap
+  // (PageBlock's kMapFrom) is replaced, not copied. Its copy was 11 ms between the layers of
+  // cluttered-n20-s3 (layers of about 1 MB), serial while the other thread waited.
   void adoptValues(PageBlock<SubPlanTime>& spare) {
-    spare.resize(size_ * static_cast<std::size_t>(stride_));
+    const std::size_t need = size_ * static_cast<std::size_t>(stride_);
+    const bool remap = std::min(need, spare.size()) * sizeof(SubPlanTime) >= page_block::kMapFrom;
+    if (remap) {
+      spare.resize(need);
+    } else if (need != spare.size()) {
+      spare = PageBlock<SubPlanTime>();  // released before its successor is allocated
+      spare = PageBlock<SubPlanTime>(need);
+    }
     denseValues_ = std::move(spare);
   }
   // Capacity 1: hands the release vectors to `spare` once the next layer is done with them.
