@@ -130,11 +130,15 @@ struct MotionCostCache::Impl {
 
   // Hits are counted in cache-line-sized shards picked by thread: one shared counter would be
   // written by every query of every thread, and that line bouncing between cores cost parallel
-  // A* a sizeable share of its speedup. Misses are rare and stay plain atomics.
+  // A* a sizeable share of its speedup. A shard has one writer up to kHitShards threads, so a hit
+  // is a relaxed load and store, not a locked add (a full barrier on x86, some twenty cycles at
+  // each of the twenty-odd queries of an A* expansion); beyond, threads sharing a shard may lose
+  // a count of this statistic. Misses are rare and stay plain atomics.
   struct alignas(64) HitShard {
     std::atomic<std::uint64_t> n{0};
+    void count() { n.store(n.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
   };
-  static constexpr std::size_t kHitShards = 16;
+  static constexpr std::size_t kHitShards = 64;
   static std::size_t shardOfThisThread() {
     static std::atomic<std::size_t> next{0};
     thread_local const std::size_t shard = next.fetch_add(1, std::memory_order_relaxed) % kHitShards;
@@ -164,7 +168,7 @@ const MotionResult& MotionCostCache::query(int o, const ObjectSet& present, int 
   const int slot = o * impl_->exits + exit;  // o itself with one exit
   MemoEntry& e = memo[(present.hash() ^ (static_cast<std::size_t>(slot) * 0x9E3779B97F4A7C15ULL)) & (kMemoSlots - 1)];
   if (e.cache == impl_->serial && e.object == slot && e.present == present) {
-    impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    impl_->hits[Impl::shardOfThisThread()].count();
     return *e.answer;
   }
   const MotionResult& answer = impl_->lookup(oracle_, o, present, exit);
@@ -195,13 +199,13 @@ const MotionResult& MotionCostCache::queryReturn(const MotionResult& approach, i
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto hit = l->answers.find(present & l->care);
     if (hit != l->answers.end()) {
-      impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+      impl_->hits[Impl::shardOfThisThread()].count();
       return hit->second;
     }
   }
   const std::size_t searched = levels.blocked.size();
   if (const MotionResult* b = levels.blocked.find(present, 0, searched)) {
-    impl_->hits[Impl::shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    impl_->hits[Impl::shardOfThisThread()].count();
     return *b;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -224,13 +228,13 @@ const MotionResult& MotionCostCache::Impl::lookup(const MotionOracle& oracle, in
   for (const Level* l = levels.head.load(std::memory_order_acquire); l; l = l->next) {
     const auto found = l->answers.find(present & l->care);
     if (found != l->answers.end()) {
-      hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+      hits[shardOfThisThread()].count();
       return found->second;
     }
   }
   const std::size_t searched = levels.blocked.size();
   if (const MotionResult* b = levels.blocked.find(present, 0, searched)) {
-    hits[shardOfThisThread()].n.fetch_add(1, std::memory_order_relaxed);
+    hits[shardOfThisThread()].count();
     return *b;
   }
   const auto start = std::chrono::steady_clock::now();
