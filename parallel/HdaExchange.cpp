@@ -127,19 +127,4 @@ bool Search::drain(Worker& w) {
   return true;
 }
 
-// Watches the mailbox for up to kSpin before the worker goes idle; returns whether a batch came.
-// With a near-optimal incumbent a worker's open list runs dry thousands of times a second (its
-// states pruned as they are stored), and going idle costs a futex wait and the sender's wake-up
-// (scattered-n23-s1: 18,000 times in 3.9 s). Still busy meanwhile: the search cannot end during
-// the spin, only after it.
-bool Search::awaitBatch(const Worker& w) const {
-  if (workers_.size() == 1) return false;
-  const auto until = std::chrono::steady_clock::now() + kSpin;
-  do {
-    for (int i = 0; i < 64; ++i)
-      if (w.box.waiting.load(std::memory_order_acquire) > 0 || stop_.load(std::memory_order_relaxed)) return true;
-  } while (std::chrono::steady_clock::now() < until);
-  return false;
-}
-
 }  // namespace mrcr::hda

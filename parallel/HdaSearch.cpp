@@ -212,7 +212,6 @@ void Search::work(int me) {
     // Nothing here can beat the incumbent (which only falls): drop it, hand off, go idle.
     w.open.clear();
     flushAll(me);
-    if (awaitBatch(w)) continue;
     reportBytes(w);
     busy_.fetch_sub(1);
     for (;;) {

@@ -74,14 +74,6 @@ class Search {
 
   void work(int me);
 
-  // Watches the mailbox for up to kSpin before the worker goes idle; returns whether a batch came.
-  // With a near-optimal incumbent a worker's open list runs dry thousands of times a second (its
-  // states pruned as they are stored), and going idle costs a futex wait and the sender's wake-up
-  // (scattered-n23-s1: 18,000 times in 3.9 s). Still busy meanwhile: the search cannot end during
-  // the spin, only after it.
-  bool awaitBatch(const Worker& w) const;
-  static constexpr auto kSpin = std::chrono::microseconds(50);
-
   // The least f of any state that was generated, not pruned, and not expanded: open, in a
   // mailbox, in an outgoing buffer, or lost to the memory budget.
   double unexploredBound() const;
