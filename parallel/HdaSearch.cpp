@@ -194,14 +194,18 @@ void Search::work(int me) {
   Worker& w = workers_[me];
   DecisionState s, child;
   std::vector<std::uint64_t> enc;
-  std::uint64_t sinceCheck = 0;
+  std::uint64_t sinceCheck = 0, steps = 0;
   while (!stop_.load(std::memory_order_relaxed)) {
     drain(w);
     if (!w.open.empty() && w.open.top().f < incumbent_.load(std::memory_order_relaxed)) {
       step(me, s, child, enc);
+      // Keep the others fed even while this worker has work of its own, but in batches that have
+      // had time to fill: flushing every 16 steps sent batches of about 16 states whatever their
+      // size; every 64 (with SearchSettings::batchStates 128) scattered-n22-s3 and -n24-s1 took
+      // 7 % less time on two threads.
+      if (++steps % 64 == 0) flushAll(me);
       if (++sinceCheck >= 16) {  // refinements count: one can cost as much as an expansion
         sinceCheck = 0;
-        flushAll(me);  // keep the others fed even while this worker has work of its own
         reportBytes(w);
         pullSharedIncumbent();
         if (term_.expired()) stop(SearchOutcome::End::Timeout);

@@ -58,7 +58,7 @@ struct SearchOutcome {
 struct SearchSettings {
   int threads = 1;
   double incumbent = std::numeric_limits<double>::infinity();  // makespan of a known plan
-  std::size_t batchStates = 32;                                // states per message batch (HDA*: one lock per batch)
+  std::size_t batchStates = 128;                               // states per message batch (HDA*: one lock per batch)
   // With threads > 1: states expanded serially (best first over all workers' lists) before the
   // threads start; a search that ends sooner never starts them. 0: parallel from the root.
   std::uint64_t warmupExpansions = 2000;

@@ -50,7 +50,8 @@
 //
 // Stats: `gap` = (makespan - lower_bound) / makespan of the returned plan (0 when solved), so
 // that an anytime answer says how far from proven it is.
-//   batch      integer >= 1, default 32: states per message between HDA* workers.
+//   batch      integer >= 1, default 128: states per message between HDA* workers (32 and a flush
+//              every 16 steps sent batches of 16 states and took 7 % more time on two threads).
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
 //              the worker threads start (an easy instance ends before; 0 starts them at once).
 //   refine     auto (default) | eager | lazy: when the heuristic's refined bound (`bounds`: the
@@ -109,7 +110,7 @@ struct AStarOptions {
   std::string heuristic;
   std::vector<std::string> incumbent;
   std::vector<std::string> fallback;  // those not among `incumbent`
-  int batch = 32;
+  int batch = 128;
   long long warmup = 2000;
   long long probe = 5000;
   std::string refine;
@@ -123,7 +124,7 @@ struct AStarOptions {
                          [](const std::string& v) { return seeding::listProblem("incumbent", v); }),
         OptionSpec::text("fallback", "dp", "planners run only after a search its time limit cut, or none",
                          [](const std::string& v) { return seeding::listProblem("fallback", v); }),
-        OptionSpec::integer("batch", 32, 1, 1'000'000, "states per message between HDA* workers"),
+        OptionSpec::integer("batch", 128, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
         OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first (one thread)"),
         OptionSpec::oneOf("refine", "auto", {"auto", "eager", "lazy"},
