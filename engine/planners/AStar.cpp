@@ -31,8 +31,8 @@
 //              mcts would otherwise take it all). beam (engine/planners/Beam.cpp) ranks by this
 //              search's own f and finds the optimum, or a plan within 0.02 % of it, in 0.05-2 s
 //              on rooms of 22-30 objects: A* then stores little more than the states it expands
-//              (scattered-n25-s1, with the refinement below: 15 M states and 1.3 GB instead of
-//              27 M and 2.9 GB with dp's plan).
+//              (scattered-n25-s1, with refine=auto below: 6.35 M states and 0.6 GB, against 27 M
+//              and 2.9 GB with dp's plan as the incumbent and lazy refinement).
 //              With --threads > 1 only the first seed runs before the search; the others run
 //              beside it, on one thread (a plan of theirs lowers the incumbent as soon as it is
 //              found), so that no core waits for them.
