@@ -44,9 +44,9 @@ void Search::receive(Worker& w, const std::uint64_t* words, std::uint32_t length
     // SearchSettings::eagerRefineGap: the refined bound now, so that a state it prunes never
     // enters the open list. Nor the table: it can be part of no plan better than the incumbent,
     // which only falls, so a duplicate of it met later is pruned again by the same bound (one
-    // more refinement) instead of being found there. On scattered-n23-s1 the table then holds
-    // 1.33 M states instead of 3.12 M (115 MB instead of 287 MB, pages the kernel no longer
-    // zeroes), for 36 % more refinements, and the search takes 5-10 % less time.
+    // more refinement, unless the worker's PrunedCache still holds it) instead of being found
+    // there. On scattered-n23-s1 the table then holds 1.33 M states instead of 3.12 M (115 MB
+    // instead of 287 MB, pages the kernel no longer zeroes), for 1 % more refinements.
     if (w.table.contains(words, length, hash)) {
       ++w.duplicates;
       return;

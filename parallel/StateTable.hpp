@@ -41,42 +41,24 @@ class StateTable {
   std::uint32_t insert(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash, std::uint64_t parent,
                        int action) {
     if (mustGrow()) grow();
-    const std::uint64_t tag = hash & 0xFFFFFFFFu;
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
-      const std::uint64_t slot = slots_[i];
-      if (slot == kEmpty) {
-        if (length > kLengthMask || action + 1 < 0 || action + 1 > 0xFFFF || size_ >= kPresent - 1 ||
-            arena_.size() + length > (std::uint64_t{1} << kOffsetBits))
-          throw std::length_error("StateTable: a state beyond the node format");
-        const auto id = static_cast<std::uint32_t>(size_);
-        const std::uint64_t offset = arena_.size();
-        arena_.append(words, length);
-        nodes_.push_back({parent, offset | (std::uint64_t{length} << kOffsetBits) |
-                                      (static_cast<std::uint64_t>(action + 1) << kActionShift)});
-        ++size_;
-        slots_[i] = (tag << 32) | (std::uint64_t{id} + 1);
-        return id;
-      }
-      if ((slot >> 32) == tag) {
-        const Node& n = nodes_.begin()[(slot & 0xFFFFFFFFu) - 1];
-        if (StateCodec::equal(arena_.begin() + n.offset(), n.length(), words, length)) return kPresent;
-      }
-    }
+    const Probe at = probe(words, length, hash);
+    if (at.found) return kPresent;
+    if (length > kLengthMask || action + 1 < 0 || action + 1 > 0xFFFF || size_ >= kPresent - 1 ||
+        arena_.size() + length > (std::uint64_t{1} << kOffsetBits))
+      throw std::length_error("StateTable: a state beyond the node format");
+    const auto id = static_cast<std::uint32_t>(size_);
+    const std::uint64_t offset = arena_.size();
+    arena_.append(words, length);
+    nodes_.push_back({parent, offset | (std::uint64_t{length} << kOffsetBits) |
+                                  (static_cast<std::uint64_t>(action + 1) << kActionShift)});
+    ++size_;
+    slots_[at.slot] = ((hash & 0xFFFFFFFFu) << 32) | (std::uint64_t{id} + 1);
+    return id;
   }
 
   // Whether an equal state is stored (a lookup without the insert).
   bool contains(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash) const {
-    const std::uint64_t tag = hash & 0xFFFFFFFFu;
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
-      const std::uint64_t slot = slots_[i];
-      if (slot == kEmpty) return false;
-      if ((slot >> 32) == tag) {
-        const Node& n = nodes_.begin()[(slot & 0xFFFFFFFFu) - 1];
-        if (StateCodec::equal(arena_.begin() + n.offset(), n.length(), words, length)) return true;
-      }
-    }
+    return probe(words, length, hash).found;
   }
 
   // Brings the index line where a state of this hash would be looked up into the cache (the
@@ -116,6 +98,25 @@ class StateTable {
   // stored state and six for a new one, mostly in the cache line prefetch() fetched, and the
   // index takes 11-23 bytes per state instead of 16-32 (every byte is a page the kernel zeroes).
   bool mustGrow() const { return 10 * (size_ + 1) > 7 * slots_.size(); }
+
+  // Linear probing from the hash's slot: the slot holding an equal state (found), or the empty
+  // slot that ends the run, where the state would go.
+  struct Probe {
+    std::size_t slot;
+    bool found;
+  };
+  Probe probe(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash) const {
+    const std::uint64_t tag = hash & 0xFFFFFFFFu;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
+      const std::uint64_t slot = slots_[i];
+      if (slot == kEmpty) return {i, false};
+      if ((slot >> 32) == tag) {
+        const Node& n = nodes_.begin()[(slot & 0xFFFFFFFFu) - 1];
+        if (StateCodec::equal(arena_.begin() + n.offset(), n.length(), words, length)) return {i, true};
+      }
+    }
+  }
 
   void grow() {
     PageBlock<std::uint64_t> bigger(slots_.size() * 2);
