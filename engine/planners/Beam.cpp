@@ -102,7 +102,7 @@ class BeamPlanner final : public Planner {
     while (!layer.empty()) {
       if (term.expired()) {
         result.status = PlanStatus::Timeout;
-        result.message = "time limit reached before the beam reached a goal";
+        result.message = "time limit reached before the beam reached a goal";  // unless one was found
         break;
       }
       children.clear();
@@ -154,7 +154,11 @@ class BeamPlanner final : public Planner {
     DecisionState s = model.initialState(request.robots);
     result.trips = successors.replay(s, bestActions, "beam");
     result.makespan = s.makespan;
-    result.status = PlanStatus::Solved;
+    // Cut by its limit, it returns the best goal it reached, with status timeout (Planner.hpp).
+    if (result.status == PlanStatus::Timeout)
+      result.message = "time limit reached; returning the best goal the beam reached";
+    else
+      result.status = PlanStatus::Solved;
     return result;
   }
 
