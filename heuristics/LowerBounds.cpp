@@ -101,23 +101,45 @@ void fillTerms(const std::vector<double>& minTrip, const std::vector<int>& rank,
 }  // namespace
 
 double TripTimeBounds::remaining(const DecisionState& s) const {
-  double lb = s.makespan;
-  if (s.unassigned.empty()) return lb;
+  if (s.unassigned.empty()) return s.makespan;
+  return remainingOf(s.release.data(), s.robots(), s.unassigned, s.makespan);
+}
+
+double TripTimeBounds::remainingAfterTrip(const DecisionState& s, int robot, int object, double dropEnd) const {
+  constexpr int kOnStack = 8;
   const int k = s.robots();
-  const double rmin = s.earliestRelease();
-  const double rsum = std::accumulate(s.release.begin(), s.release.end(), 0.0);
+  double onStack[kOnStack];
+  thread_local std::vector<double> onHeap;
+  double* release = onStack;
+  if (k > kOnStack) {
+    onHeap.resize(k);
+    release = onHeap.data();
+  }
+  std::copy(s.release.begin(), s.release.end(), release);
+  release[robot] = dropEnd;
+  ObjectSet left = s.unassigned;
+  left.reset(object);
+  const double makespan = std::max(s.makespan, dropEnd);
+  if (left.empty()) return makespan;
+  return remainingOf(release, k, left, makespan);
+}
+
+double TripTimeBounds::remainingOf(const double* release, int k, const ObjectSet& unassigned, double makespan) const {
+  double lb = makespan;
+  const double rmin = *std::min_element(release, release + k);
+  const double rsum = std::accumulate(release, release + k, 0.0);
   // The terms that depend on the remaining objects alone are memoised per thread by the set (and
   // this bound's serial, unique in the process): A* generates many states with the same objects
   // left (those that differ in the order the others went), and the pass over them was most of
   // this bound's cost, once per generated state.
   constexpr int kMemoBits = 12;
   thread_local std::vector<SetTerms> memo(std::size_t{1} << kMemoBits);
-  SetTerms& t = memo[(s.unassigned.hash() * 0x9E3779B97F4A7C15ULL) >> (64 - kMemoBits)];
-  if (t.owner != serial_ || t.k != k || t.objects != s.unassigned) {
-    fillTerms(minTrip_, rank_, tripByRank_, byTripDescending_, s.unassigned, k, capacity_, drop_, t);
+  SetTerms& t = memo[(unassigned.hash() * 0x9E3779B97F4A7C15ULL) >> (64 - kMemoBits)];
+  if (t.owner != serial_ || t.k != k || t.objects != unassigned) {
+    fillTerms(minTrip_, rank_, tripByRank_, byTripDescending_, unassigned, k, capacity_, drop_, t);
     t.owner = serial_;
     t.k = k;
-    t.objects = s.unassigned;
+    t.objects = unassigned;
   }
   const int m = t.m;
   const double psum = t.psum, p1 = t.p1, pk = t.pk, pk1 = t.pk1;
@@ -146,7 +168,7 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
       onHeap.resize(k);
       r = onHeap.data();
     }
-    std::copy(s.release.begin(), s.release.end(), r);
+    std::copy(release, release + k, r);
     std::sort(r, r + k);
     double spaced = std::numeric_limits<double>::infinity(), prefix = 0, g = 0;
     for (int f = 1; f <= std::min(k, m); ++f) {

@@ -32,6 +32,10 @@ class TripTimeBounds {
   //        end together at an exit of capacity c ).
   // For k = 2 and c = 1 the last term adds drop / 2 to the load-balance bound.
   double remaining(const DecisionState& state) const;
+  // remaining(child), to the last bit, of the child of `state` in which `robot` takes `object`
+  // and drops it by `dropEnd` (TimingModel::apply: the robot's release becomes dropEnd), without
+  // building the child.
+  double remainingAfterTrip(const DecisionState& state, int robot, int object, double dropEnd) const;
 
   // The paper's f = g + H(s) (Sec. IV-A): the robots' unfinished work (release - now, the
   // paper's d(o_j) / v of the objects being retrieved) plus the remaining objects' minimal travel
@@ -40,6 +44,8 @@ class TripTimeBounds {
   double paperHeuristic(const DecisionState& state) const;
 
  private:
+  double remainingOf(const double* release, int k, const ObjectSet& unassigned, double makespan) const;
+
   std::vector<double> minTrip_;
   std::vector<double> minTravel_;  // 2 d(o,{o}) / v
   // Objects by minimal trip, longest first: remaining() filters it by the unassigned set instead

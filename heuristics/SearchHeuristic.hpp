@@ -28,6 +28,11 @@ struct SearchHeuristic {
   // refine(s, f): max(f, a bound of s), given f >= estimate(s) (A*'s f of s); it may stop early
   // once its bound is known not to exceed f, so the result is exact, not the bound itself.
   std::function<double(const DecisionState&, double)> refine;  // may be empty
+  // afterTrip(s, robot, o, dropEnd): estimate(child), to the last bit, of the child of s in which
+  // `robot` takes object o and drops it by dropEnd, without the child: A* prunes three quarters
+  // of the children it generates on their estimate, and building each (copies of the state's
+  // lists, their pruning and sorting) cost more than the estimate. May be empty.
+  std::function<double(const DecisionState&, int, int, double)> afterTrip;
 };
 
 struct HeuristicInfo {

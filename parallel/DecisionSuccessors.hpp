@@ -37,12 +37,18 @@ class DecisionSuccessors {
   // reusing it keeps the expansion loop free of allocations once its buffers have grown.
   template <class Emit>
   void expand(const DecisionState& s, DecisionState& child, Emit&& emit) const {
+    expand(s, child, emit, [](const TripPlan&) { return true; });
+  }
+  // The same, but each planned trip is first shown to screen(trip), and the child of a trip it
+  // rejects (returns false for) is neither built nor emitted.
+  template <class Emit, class Screen>
+  void expand(const DecisionState& s, DecisionState& child, Emit&& emit, Screen&& screen) const {
     const int robot = s.nextRobot();
     const int exits = model_.instance().exitCount();
     s.unassigned.forEach([&](int o) {
       if (exits == 1 || !allExits_) {
         const auto trip = model_.plan(s, robot, o);
-        if (!trip) return;
+        if (!trip || !screen(*trip)) return;
         child = s;
         model_.apply(child, *trip);
         emit(exits == 1 ? o : o * exits + trip->exit, static_cast<const DecisionState&>(child));
@@ -50,7 +56,7 @@ class DecisionSuccessors {
       }
       for (int e = 0; e < exits; ++e) {
         const auto trip = model_.plan(s, robot, o, e);
-        if (!trip) continue;
+        if (!trip || !screen(*trip)) continue;
         child = s;
         model_.apply(child, *trip);
         emit(o * exits + e, static_cast<const DecisionState&>(child));

@@ -2,6 +2,8 @@
 #include "parallel/HdaSearch.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <thread>
 
 namespace mrcr::hda {
@@ -97,13 +99,28 @@ void Search::expand(int me, const OpenEntry& e, const DecisionState& s, Decision
   Worker& w = workers_[me];
   ++w.expanded;
   const std::uint64_t parent = nodeRef(me, e.id);
+  // The estimate of the next child, when screen() computed it before the child was built; NaN
+  // otherwise (an idle action, or a heuristic without afterTrip).
+  double screened = std::numeric_limits<double>::quiet_NaN();
+  const auto screen = [&](const TripPlan& trip) {
+    if (!heuristic_.afterTrip) return true;
+    screened = heuristic_.afterTrip(s, trip.robot, trip.object, trip.drop_end);
+    if (std::max(e.f, screened) < incumbent_.load(std::memory_order_relaxed)) return true;
+    // The child's own test below, done before the child is built: pruned (a goal too, since
+    // the estimate of a goal is its makespan).
+    ++w.generated;
+    ++w.pruned;
+    return false;
+  };
   successors_.expand(s, child, [&](int action, const DecisionState& c) {
+    const double estimate = std::isnan(screened) ? heuristic_.estimate(c) : screened;
+    screened = std::numeric_limits<double>::quiet_NaN();
     ++w.generated;
     if (c.done()) {
       if (c.makespan < incumbent_.load()) recordGoal(parent, action, c.makespan);
       return;
     }
-    const double f = std::max(e.f, heuristic_.estimate(c));
+    const double f = std::max(e.f, estimate);
     if (f >= incumbent_.load(std::memory_order_relaxed)) {
       ++w.pruned;
       return;
@@ -122,7 +139,7 @@ void Search::expand(int me, const OpenEntry& e, const DecisionState& s, Decision
     }
     appendRecord(w.out[to], enc.data(), length, action, f, parent, h);
     if (++w.outStates[to] >= settings_.batchStates) flush(me, to);
-  });
+  }, screen);
   forEachRecord(w.kids, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t from,
                             std::uint64_t hash, int action) {
     receive(workers_[serialPhase_ ? owner(words) : me], words, length, f, from, hash, action);
