@@ -67,10 +67,27 @@ void sortedSubsetSums(const std::vector<double>& p, int from, int to, std::vecto
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Sorted subset sums between the sentinels -inf and +inf (see meetInTheMiddle).
+// Sorted subset sums between sentinels: kLowSentinels times -inf below, +inf above (see
+// meetInTheMiddle).
+constexpr int kLowSentinels = 8;
 void withSentinels(std::vector<double>& sums) {
-  sums.insert(sums.begin(), -kInf);
+  sums.insert(sums.begin(), kLowSentinels, -kInf);
   sums.push_back(kInf);
+}
+
+// The least j' <= j with r[j' - 1] < want, given r ascending and r[-kLowSentinels .. -1] = -inf:
+// how far a target's neighbour moves down the right sums for the next left sum. It counts the
+// sums >= want among the kLowSentinels below j (a suffix of them, r being sorted) instead of
+// stepping one at a time: a move of 0 to 3 places, at random, mispredicted the step loop's exit
+// about once per left sum and target, most of the bound's time; the count is branch-free, and
+// the loop repeats only after a move of a full kLowSentinels.
+std::ptrdiff_t moveDown(const double* r, std::ptrdiff_t j, double want) {
+  for (;;) {
+    int below = 0;
+    for (int d = 1; d <= kLowSentinels; ++d) below += r[j - d] >= want;
+    j -= below;
+    if (below < kLowSentinels) return j;
+  }
 }
 
 // The sorted subset sums of both halves of a set of remaining objects, each between sentinels,
@@ -125,11 +142,12 @@ double meetInTheMiddle(const std::vector<double>& left, const std::vector<double
   // finds) only moves left: one pass over both lists instead of a binary search per left sum.
   // Sentinels -inf and +inf around the right sums end the moves without a bound check; a
   // sentinel's distance is +inf, so the least distance is that of the real pairs.
-  const double* r = right.data() + 1;  // r[-1] = -inf, r[R] = +inf
-  std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - 2, j1 = j0;
+  const double* r = right.data() + kLowSentinels;  // r[-1] = -inf, r[R] = +inf
+  std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - kLowSentinels - 1, j1 = j0;
   double best = kInf;
-  const bool binary = 16 * left.size() < right.size();
-  for (std::size_t i = 1; i + 1 < left.size(); ++i) {
+  const std::size_t sentinels = kLowSentinels + 1;
+  const bool binary = 16 * (left.size() - sentinels) < right.size() - sentinels;
+  for (std::size_t i = kLowSentinels; i + 1 < left.size(); ++i) {
     const double s1 = left[i];
     const double want0 = t0 - s1, want1 = t1 - s1;
     if (binary) {
@@ -137,8 +155,8 @@ double meetInTheMiddle(const std::vector<double>& left, const std::vector<double
       j0 = std::lower_bound(r, end, want0) - r;
       j1 = std::lower_bound(r + j0, end, want1) - r;
     } else {
-      while (r[j0 - 1] >= want0) --j0;
-      while (r[j1 - 1] >= want1) --j1;
+      j0 = moveDown(r, j0, want0);
+      j1 = moveDown(r, j1, want1);
     }
     // r[j - 1] < want <= r[j]: both distances are >= 0.
     best = std::min(best,

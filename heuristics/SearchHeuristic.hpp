@@ -3,7 +3,7 @@
 // Fast Downward registers its heuristics, so that `astar` picks one with `heuristic=NAME`:
 //   bounds    (default, the strongest) TripTimeBounds::remaining when a state is generated, then,
 //             when it reaches the top of the open list, the exact two-robot partition of the
-//             remaining trips (heuristics/PartitionBound.hpp; k = 2 only, <= 18 objects left);
+//             remaining trips (heuristics/PartitionBound.hpp; k = 2 only, <= 16 objects left);
 //   machines  TripTimeBounds::remaining alone: parallel-machine bounds with release times,
 //             the exit's capacity and the robots' last drops (heuristics/LowerBounds.hpp);
 //   paper     the paper's H(s) (Sec. IV-A): unfinished work plus minimal travel, over k;
