@@ -65,6 +65,7 @@ MotionResult MotionOracle::compute(int o, const ObjectSet& present, int exit) co
     result.length = approach.length;
     result.grasp = approach.grasp;
     result.path = std::move(approach.path);
+    measureLegs(result);
     result.care = impl_->care[exit]->careFor(o, approach.length);
   } else {
     // The certificate may name obstacles (their walls bound home's component too); they stand in
@@ -84,6 +85,7 @@ MotionResult MotionOracle::computeReturn(int o, const Vec2& grasp, const ObjectS
   if (back.reachable) {
     result.length = back.length;
     result.path = std::move(back.path);
+    measureLegs(result);
     result.care = pathCare(impl_->graph, grasp, impl_->instance.home(exit), back.length, o);
   } else {
     // The approach's certificate (CareMask.hpp) for the home's component, the grasp point taking

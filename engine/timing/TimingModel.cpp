@@ -150,24 +150,27 @@ void TimingModel::finishTiming(const DecisionState& state, TripPlan& tp) const {
   const double v = instance_.robot.max_speed;
   const auto& path = tp.motion->path;
   if (tp.waits.empty()) {
-    tp.arrive = walkOutUnwaited(path, tp.depart, v);
+    // The path's measured legs when it has them (every answer of the oracle does).
+    const bool measured = tp.motion->legs.size() + 1 == path.size();
+    tp.arrive = measured ? walkLegsOut(tp.motion->legs, tp.depart, v) : walkOutUnwaited(path, tp.depart, v);
     tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
-    finishReturn(state, tp, path);
+    finishReturn(state, tp, path, measured ? &tp.motion->legs : nullptr);
   } else {
     const OutboundGeometry g = outboundGeometry(path, tp.waits);
     tp.arrive = walkOut(g, tp.depart, v, tp.waits, [](const Vec2&, double) {});
     tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
-    finishReturn(state, tp, g.points);
+    finishReturn(state, tp, g.points, nullptr);
   }
 }
 
-void TimingModel::finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound) const {
+void TimingModel::finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound,
+                               const std::vector<double>* legs) const {
   const double v = instance_.robot.max_speed;
   if (tp.back) {
     tp.home = walkForward(tp.back->path, tp.lift, v, [](const Vec2&, double) {});
   } else {
     if (instance_.exitCount() > 1) return;  // not chosen yet: chooseReturn() times it
-    tp.home = walkBack(outbound, tp.lift, v, [](const Vec2&, double) {});
+    tp.home = legs ? walkLegsBack(*legs, tp.lift, v) : walkBack(outbound, tp.lift, v, [](const Vec2&, double) {});
   }
   tp.drop_start = earliestDropStart(state, tp.home, tp.exit);
   tp.drop_end = tp.drop_start + instance_.robot.drop_time;

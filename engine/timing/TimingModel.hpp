@@ -113,7 +113,10 @@ class TimingModel {
   // path and the times after the lift; false if no wanted exit is reachable from the grasp point.
   bool chooseReturn(const DecisionState& state, TripPlan& tp, int exit) const;
   // Home and drop times of a trip whose lift and return are set.
-  void finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound) const;
+  // `legs`: the lengths of outbound's legs (MotionResult::legs) when outbound is the path itself;
+  // null otherwise.
+  void finishReturn(const DecisionState& state, TripPlan& tp, const std::vector<Vec2>& outbound,
+                    const std::vector<double>* legs) const;
   void separate(const DecisionState& state, TripPlan& tp) const;
   // A sub-problem's obstacles beyond the state's for a trip of a robot released at t0: the
   // standing objects and the pending ones whose lift it does not know (FixedTrips).

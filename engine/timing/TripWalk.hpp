@@ -85,6 +85,19 @@ inline double walkOutUnwaited(const std::vector<Vec2>& path, double depart, doub
   return t;
 }
 
+// The same two walks over a path's leg lengths (MotionResult::legs): out from `depart`, and back
+// (walkBack over the path's points) from `lift`. The same arrivals to the last bit.
+inline double walkLegsOut(const std::vector<double>& legs, double depart, double v) {
+  double t = depart;
+  for (const double len : legs) t = advance(t, len, v);
+  return t;
+}
+inline double walkLegsBack(const std::vector<double>& legs, double lift, double v) {
+  double t = lift;
+  for (std::size_t i = legs.size(); i-- > 0;) t = advance(t, legs[i], v);
+  return t;
+}
+
 // The return leg: the outbound points in reverse order, at top speed from `lift`.
 template <class Emit>
 double walkBack(const std::vector<Vec2>& points, double lift, double v, Emit&& emit) {
