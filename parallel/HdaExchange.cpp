@@ -117,6 +117,7 @@ bool Search::drain(Worker& w) {
     // The index lines of the whole batch first, so that their cache misses overlap.
     forEachRecord(batch, [&w](const std::uint64_t*, std::uint32_t, double, std::uint64_t, std::uint64_t hash, int) {
       w.table.prefetch(hash);
+      w.prunedCache.prefetch(hash);
     });
     forEachRecord(batch, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
                              std::uint64_t hash, int action) { receive(w, words, length, f, parent, hash, action); });

@@ -134,6 +134,7 @@ void Search::expand(int me, const OpenEntry& e, const DecisionState& s, Decision
       // were cache misses, a tenth of the time per expansion), and a goal found among the
       // siblings prunes the others before they take room.
       workers_[to].table.prefetch(h);
+      workers_[to].prunedCache.prefetch(h);
       appendRecord(w.kids, enc.data(), length, action, f, parent, h);
       return;
     }

@@ -26,6 +26,11 @@ class PrunedCache {
     e.length = length;
     std::copy(words, words + length, e.words);
   }
+  // The slot of `hash` fetched ahead of contains(): the cache is as large as a core's L2, and the
+  // slot's miss was most of the time a worker took to store a state.
+  void prefetch(std::uint64_t hash) const {
+    if (!entries_.empty()) __builtin_prefetch(&entries_[slot(hash)]);
+  }
   std::size_t bytes() const { return entries_.size() * sizeof(Entry); }
 
  private:
