@@ -257,6 +257,17 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
     // earlier (an unreachable one is nothing either way). Its timing is skipped.
     if (&m == previous && (!m.reachable || std::isnan(waitArc(m, standing[i - 1].object)))) continue;
     previous = &m;
+    // No trip along m ends before t0 + (|m| + its return) / v + pick + drop (waits and the exit
+    // only add; each leg's walk rounds up), its return being m retraced with one exit (with
+    // several it may end at another home: counted as 0). An option whose bound is not below the
+    // best one's drop end cannot be chosen, so it is not timed. The bound is shaved by a relative
+    // 1e-12 because m.length sums the legs in another order than the walks (a rounding).
+    if (best && m.reachable) {
+      const double legs = instance_.exitCount() == 1 ? 2 * m.length : m.length;
+      const double floor = t0 + (legs / instance_.robot.max_speed) * (1 - 1e-12) + instance_.robot.pick_time +
+                           instance_.robot.drop_time;
+      if (floor >= best->drop_end) continue;
+    }
     auto tp = planOn(state, robot, object, t0, m, std::span(standing).first(i), exit);
     if (tp && (!best || tp->drop_end < best->drop_end)) best = std::move(tp);
   }
