@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "parallel/StateCodec.hpp"
+
 namespace mrcr::hda {
 
 class PrunedCache {
@@ -16,7 +18,7 @@ class PrunedCache {
   bool contains(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash) const {
     if (entries_.empty() || length > kMaxWords) return false;
     const Entry& e = entries_[slot(hash)];
-    return e.hash == hash && e.length == length && std::equal(words, words + length, e.words);
+    return e.hash == hash && StateCodec::equal(words, length, e.words, e.length);
   }
   void add(const std::uint64_t* words, std::uint32_t length, std::uint64_t hash) {
     if (length > kMaxWords) return;

@@ -139,8 +139,13 @@ class StateCodec {
     return h ^ (h >> 31);
   }
 
+  // A word loop, not memcmp: encodings are a handful of words, and the library call (its size
+  // dispatch) cost more than the comparison on every duplicate lookup.
   static bool equal(const std::uint64_t* a, std::size_t la, const std::uint64_t* b, std::size_t lb) {
-    return la == lb && std::memcmp(a, b, la * sizeof(std::uint64_t)) == 0;
+    if (la != lb) return false;
+    std::uint64_t diff = 0;
+    for (std::size_t i = 0; i < la; ++i) diff |= a[i] ^ b[i];
+    return diff == 0;
   }
 
  private:
