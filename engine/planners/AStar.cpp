@@ -95,9 +95,12 @@ namespace {
 using astar_seeds::kTimeShare;
 namespace seeding = astar_seeds;
 
-// refine=auto: eager refinement while the incumbent is within 0.01 % of the root's bound (beam's
-// plan usually is; dp's, 0.3-1 % above the optimum, is not). SearchSettings::eagerRefineGap.
-constexpr double kEagerRefineGap = 1e-4;
+// refine=auto: eager refinement while the incumbent is within 0.2 % of the root's bound (beam's
+// plan usually is; greedy's, 1.5-4 % above the optimum, and dp's, 0.3-1 %, are not).
+// SearchSettings::eagerRefineGap. The root's bound is within 1e-6 of the optimum on most rooms,
+// but not all: on cluttered-n24-s2 it is 0.14 % below, and with beam's optimal plan the search
+// took 2.84 s lazily, 2.51 s eagerly (cluttered-n25-s1, beam 0.012 % above: 3.18 s, 2.98 s).
+constexpr double kEagerRefineGap = 2e-3;
 
 std::vector<std::string> heuristicNames() {
   std::vector<std::string> names;
