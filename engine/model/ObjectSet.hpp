@@ -149,7 +149,11 @@ class ObjectSet {
     return *this;
   }
   bool operator==(const ObjectSet& o) const {
-    if (w_ != o.w_) return false;
+    // The inline words XOR-ed word by word, not std::array's ==: that compiles to a memcmp call,
+    // and the memos of the motion-cost cache and the bounds compare sets at every lookup.
+    std::uint64_t diff = 0;
+    for (int i = 0; i < kInlineWords; ++i) diff |= w_[i] ^ o.w_[i];
+    if (diff != 0) return false;
     for (std::uint32_t i = 0, m = std::max(extra_, o.extra_); i < m; ++i)
       if (extraWord(i) != o.extraWord(i)) return false;
     return true;
