@@ -65,3 +65,39 @@ TEST_CASE("lower bounds never exceed the best makespan of the timing model", "[b
       }
     }
 }
+
+TEST_CASE("remainingAfterTrip is remaining() of the child the trip makes, to the last bit", "[bounds][astar]") {
+  // A* prunes children on remainingAfterTrip before it builds them (heuristics/SearchHeuristic.hpp,
+  // afterTrip): it must agree exactly with the bound of the child TimingModel::apply builds, over
+  // decision sequences of several depths, robot counts and exits.
+  for (const int exits : {1, 2}) {
+    GeneratorOptions g{LayoutKind::Scattered, 9, 4, ExitWidth::Narrow};
+    g.exits = exits;
+    const Instance in = generateInstance(g).instance;
+    MotionOracle oracle(in);
+    MotionCostCache cache(oracle);
+    const TripTimeBounds bounds(cache);
+    const TimingModel model(cache, true);
+    for (const int k : {2, 3}) {
+      DecisionState s = model.initialState(k);
+      int compared = 0;
+      while (!s.done()) {
+        const int robot = s.nextRobot();
+        std::optional<TripPlan> next;
+        s.unassigned.forEach([&](int o) {
+          const auto trip = model.plan(s, robot, o);
+          if (!trip) return;
+          DecisionState child = s;
+          model.apply(child, *trip);
+          INFO("exits " << exits << " k " << k << " object " << o);
+          CHECK(bounds.remainingAfterTrip(s, robot, o, trip->drop_end) == bounds.remaining(child));
+          ++compared;
+          if (!next) next = trip;
+        });
+        REQUIRE(next);
+        model.apply(s, *next);
+      }
+      CHECK(compared >= in.size());
+    }
+  }
+}

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "engine/timing/TimingModel.hpp"
+#include "engine/timing/TripWalk.hpp"
+#include "instances/generator/InstanceGenerator.hpp"
 #include "tests/support/Rooms.hpp"
 
 using namespace mrcr;
@@ -93,4 +95,24 @@ TEST_CASE("lookahead: a robot heads for the pocket's prize and waits for the plu
   CHECK(late->depart == plugTrip->lift);
   CHECK(late->waits.empty());
   CHECK(late->drop_end >= prizeTrip->drop_end);
+}
+
+TEST_CASE("walks over a path's measured legs time it exactly as walks over its points", "[timing]") {
+  // TimingModel times trips over MotionResult::legs; materialize() writes the points' walk.
+  const Instance in = generateInstance({LayoutKind::Scattered, 12, 3, ExitWidth::Narrow}).instance;
+  MotionOracle oracle(in);
+  MotionCostCache cache(oracle);
+  const double v = in.robot.max_speed;
+  int walked = 0;
+  for (int o = 0; o < in.size(); ++o) {
+    const MotionResult& m = cache.query(o, ObjectSet::firstN(in.size()));
+    if (!m.reachable) continue;
+    REQUIRE(m.legs.size() + 1 == m.path.size());
+    for (const double t : {0.0, 3.25, 187.123456789}) {
+      CHECK(walkLegsOut(m.legs, t, v) == walkOutUnwaited(m.path, t, v));
+      CHECK(walkLegsBack(m.legs, t, v) == walkBack(m.path, t, v, [](const Vec2&, double) {}));
+    }
+    ++walked;
+  }
+  CHECK(walked > 0);
 }
