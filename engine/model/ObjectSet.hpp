@@ -153,10 +153,7 @@ class ObjectSet {
     // and the memos of the motion-cost cache and the bounds compare sets at every lookup.
     std::uint64_t diff = 0;
     for (int i = 0; i < kInlineWords; ++i) diff |= w_[i] ^ o.w_[i];
-    if (diff != 0) return false;
-    for (std::uint32_t i = 0, m = std::max(extra_, o.extra_); i < m; ++i)
-      if (extraWord(i) != o.extraWord(i)) return false;
-    return true;
+    return diff == 0 && ((extra_ | o.extra_) == 0 || extraEqual(o));
   }
 
   // Calls f(i) for every member in increasing order.
@@ -182,6 +179,13 @@ class ObjectSet {
   }
 
  private:
+  // The words beyond the inline ones (out of line: rare, and it kept == from being inlined).
+  [[gnu::noinline]] bool extraEqual(const ObjectSet& o) const {
+    for (std::uint32_t i = 0, m = std::max(extra_, o.extra_); i < m; ++i)
+      if (extraWord(i) != o.extraWord(i)) return false;
+    return true;
+  }
+
   std::uint64_t extraWord(std::uint32_t i) const { return i < extra_ ? ext_[i] : 0; }
   std::uint64_t& mutableWord(int w) {
     if (w < kInlineWords) return w_[w];
