@@ -98,6 +98,23 @@ void fillTerms(const std::vector<double>& minTrip, const std::vector<int>& rank,
   t.exitMax = exitMax;
 }
 
+// A copy of k release times: on the stack up to kOnStack robots, beyond in `heap` (a per-thread
+// vector of the caller's own: remainingAfterTrip's copy is still read while remainingOf sorts its).
+struct ReleaseCopy {
+  static constexpr int kOnStack = 8;
+  double onStack[kOnStack];
+  double* data = onStack;
+  ReleaseCopy(const double* from, int k, std::vector<double>& heap) {
+    if (k > kOnStack) {
+      heap.resize(k);
+      data = heap.data();
+    }
+    std::copy(from, from + k, data);
+  }
+  ReleaseCopy(const ReleaseCopy&) = delete;
+  ReleaseCopy& operator=(const ReleaseCopy&) = delete;
+};
+
 }  // namespace
 
 double TripTimeBounds::remaining(const DecisionState& s) const {
@@ -106,16 +123,10 @@ double TripTimeBounds::remaining(const DecisionState& s) const {
 }
 
 double TripTimeBounds::remainingAfterTrip(const DecisionState& s, int robot, int object, double dropEnd) const {
-  constexpr int kOnStack = 8;
   const int k = s.robots();
-  double onStack[kOnStack];
   thread_local std::vector<double> onHeap;
-  double* release = onStack;
-  if (k > kOnStack) {
-    onHeap.resize(k);
-    release = onHeap.data();
-  }
-  std::copy(s.release.begin(), s.release.end(), release);
+  ReleaseCopy copy(s.release.data(), k, onHeap);
+  double* release = copy.data;
   release[robot] = dropEnd;
   ObjectSet left = s.unassigned;
   left.reset(object);
@@ -160,15 +171,9 @@ double TripTimeBounds::remainingOf(const double* release, int k, const ObjectSet
   // k M >= sum r + sum p + drop * g(f). F is unknown, so take the least over f (for each f the
   // f earliest releases give the least sum_F r_i).
   {
-    constexpr int kOnStack = 8;
-    double onStack[kOnStack];
     thread_local std::vector<double> onHeap;
-    double* r = onStack;
-    if (k > kOnStack) {
-      onHeap.resize(k);
-      r = onHeap.data();
-    }
-    std::copy(release, release + k, r);
+    ReleaseCopy copy(release, k, onHeap);
+    double* r = copy.data;
     std::sort(r, r + k);
     double spaced = std::numeric_limits<double>::infinity(), prefix = 0, g = 0;
     for (int f = 1; f <= std::min(k, m); ++f) {
