@@ -18,9 +18,9 @@ const std::vector<HeuristicInfo>& heuristicRegistry() {
   static const std::vector<HeuristicInfo> registry = {
       {"bounds", "machine bounds when generated, exact two-robot partition when expanded",
        [](const TripTimeBounds& b) {
-         return SearchHeuristic{
-             [&b](const DecisionState& s) { return b.remaining(s); },
-             [p = PartitionBound(b)](const DecisionState& s, double f) { return p.atLeast(s, f); }, afterTrip(b)};
+         return SearchHeuristic{[&b](const DecisionState& s) { return b.remaining(s); },
+                                [p = PartitionBound(b)](const DecisionState& s, double f) { return p.atLeast(s, f); },
+                                afterTrip(b)};
        }},
       {"machines", "parallel-machine, exit and last-drop bounds over minimal trip times, given release times",
        [](const TripTimeBounds& b) {

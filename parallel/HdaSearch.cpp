@@ -112,7 +112,7 @@ void Search::expand(int me, const OpenEntry& e, const DecisionState& s, Decision
     ++w.pruned;
     return false;
   };
-  successors_.expand(s, child, [&](int action, const DecisionState& c) {
+  const auto emit = [&](int action, const DecisionState& c) {
     const double estimate = std::isnan(screened) ? heuristic_.estimate(c) : screened;
     screened = std::numeric_limits<double>::quiet_NaN();
     ++w.generated;
@@ -140,7 +140,8 @@ void Search::expand(int me, const OpenEntry& e, const DecisionState& s, Decision
     }
     appendRecord(w.out[to], enc.data(), length, action, f, parent, h);
     if (++w.outStates[to] >= settings_.batchStates) flush(me, to);
-  }, screen);
+  };
+  successors_.expand(s, child, emit, screen);
   forEachRecord(w.kids, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t from,
                             std::uint64_t hash, int action) {
     receive(workers_[serialPhase_ ? owner(words) : me], words, length, f, from, hash, action);

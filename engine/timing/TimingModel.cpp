@@ -264,8 +264,8 @@ std::optional<TripPlan> TimingModel::plan(const DecisionState& state, int robot,
     // 1e-12 because m.length sums the legs in another order than the walks (a rounding).
     if (best && m.reachable) {
       const double legs = instance_.exitCount() == 1 ? 2 * m.length : m.length;
-      const double floor = t0 + (legs / instance_.robot.max_speed) * (1 - 1e-12) + instance_.robot.pick_time +
-                           instance_.robot.drop_time;
+      const double floor =
+          t0 + (legs / instance_.robot.max_speed) * (1 - 1e-12) + instance_.robot.pick_time + instance_.robot.drop_time;
       if (floor >= best->drop_end) continue;
     }
     auto tp = planOn(state, robot, object, t0, m, std::span(standing).first(i), exit);
