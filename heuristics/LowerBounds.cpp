@@ -50,11 +50,13 @@ std::atomic<std::uint64_t> TripTimeBounds::nextSerial_{1};
 
 namespace {
 // What remaining() needs of the remaining objects alone (for k robots): see there.
-struct SetTerms {
+// The key (owner, k, objects) fills the first cache line of an entry, the terms the second: a
+// lookup reads two lines, where the 112-byte entries packed end to end straddled up to three.
+struct alignas(64) SetTerms {
   std::uint64_t owner = 0;  // TripTimeBounds::serial_; 0: empty
   int k = 0;
-  ObjectSet objects;
   int m = 0;
+  ObjectSet objects;
   double psum = 0, p1 = 0, pk = 0, pk1 = 0;
   double exitMax = 0;  // max_j (p_j - drop) + ceil(j / c) drop: the exit term less r_min
 };
