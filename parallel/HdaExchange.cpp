@@ -96,6 +96,28 @@ void Search::flush(int me, int to) {
   ++w.batches;
 }
 
+// Load balance: the expansions a search needs are spread over the workers by the owners' hash,
+// and once one worker has none left below the incumbent it idles while another still has many
+// (scattered-n24-s2: 47.8 % and 52.2 % of the expansions, the first worker idle a twentieth of
+// the search). Any worker may expand a stored state (its children still go to their owners, its
+// node stays in its owner's table), so a busy worker hands its best open states to an idle one.
+void Search::donate(int me) {
+  constexpr std::size_t kDonate = 64;
+  Worker& w = workers_[me];
+  for (int to = 0; to < static_cast<int>(workers_.size()); ++to) {
+    if (to == me || !workers_[to].hungry.load(std::memory_order_relaxed)) continue;
+    if (w.open.size() < 4 * kDonate) return;
+    workers_[to].hungry.store(false, std::memory_order_relaxed);
+    flush(me, to);  // what this worker already had for it goes first
+    for (std::size_t n = 0; n < kDonate && w.open.top().f < incumbent_.load(std::memory_order_relaxed); ++n) {
+      const OpenEntry e = w.open.pop();
+      appendRecord(w.out[to], w.table.words(e.id), w.table.node(e.id).length(), e.refined ? kDonatedRefined : kDonated,
+                   e.f, nodeRef(me, e.id), 0);
+    }
+    flush(me, to);
+  }
+}
+
 void Search::flushAll(int me) {
   for (int to = 0; to < static_cast<int>(workers_.size()); ++to) flush(me, to);
 }
@@ -120,7 +142,12 @@ bool Search::drain(Worker& w) {
       w.prunedCache.prefetch(hash);
     });
     forEachRecord(batch, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
-                             std::uint64_t hash, int action) { receive(w, words, length, f, parent, hash, action); });
+                             std::uint64_t hash, int action) {
+      if (action == kDonated || action == kDonatedRefined)
+        appendRecord(w.donated, words, length, action, f, parent, hash);
+      else
+        receive(w, words, length, f, parent, hash, action);
+    });
   }
   busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
   for (auto& batch : taken) w.pool.give(std::move(batch));

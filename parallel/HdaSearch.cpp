@@ -2,6 +2,7 @@
 #include "parallel/HdaSearch.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -94,11 +95,11 @@ void Search::pullSharedIncumbent() {
 }
 
 // Expands the decoded state `s` of entry `e`.
-void Search::expand(int me, const OpenEntry& e, const DecisionState& s, DecisionState& child,
+void Search::expand(int me, const OpenEntry& e, std::uint64_t node, const DecisionState& s, DecisionState& child,
                     std::vector<std::uint64_t>& enc) {
   Worker& w = workers_[me];
   ++w.expanded;
-  const std::uint64_t parent = nodeRef(me, e.id);
+  const std::uint64_t parent = node;
   // The estimate of the next child, when screen() computed it before the child was built; NaN
   // otherwise (an idle action, or a heuristic without afterTrip).
   double screened = std::numeric_limits<double>::quiet_NaN();
@@ -206,7 +207,38 @@ void Search::step(int me, DecisionState& s, DecisionState& child, std::vector<st
       return;
     }
   }
-  expand(me, e, s, child, enc);
+  expand(me, e, nodeRef(me, e.id), s, child, enc);
+}
+
+void Search::stepDonated(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
+  Worker& w = workers_[me];
+  const Batch& d = w.donated;
+  const std::size_t i = w.donatedAt;
+  const auto length = static_cast<std::uint32_t>(d[i] & 0xFFFFFFFFu);
+  const int action = static_cast<std::int32_t>(d[i] >> 32);
+  const std::uint64_t node = d[i + 2];
+  OpenEntry e{std::bit_cast<double>(d[i + 1]), 0, static_cast<std::uint16_t>(action == kDonatedRefined), 0};
+  w.donatedAt += kRecordHeader + length;
+  codec_.decode(d.data() + i + kRecordHeader, s);
+  if (w.donatedAt == d.size()) {
+    w.donated.clear();
+    w.donatedAt = 0;
+  }
+  if (e.f >= incumbent_.load(std::memory_order_relaxed)) {
+    ++w.pruned;
+    return;
+  }
+  if (!e.refined && heuristic_.refine) {
+    // Expanded here whatever its refined f below the incumbent: the search's result does not
+    // depend on the order of expansions (HdaStar.hpp), and the state has no open list here.
+    ++w.refined;
+    e.f = heuristic_.refine(s, e.f);
+    if (e.f >= incumbent_.load(std::memory_order_relaxed)) {
+      ++w.pruned;
+      return;
+    }
+  }
+  expand(me, e, node, s, child, enc);
 }
 
 void Search::work(int me) {
@@ -216,8 +248,12 @@ void Search::work(int me) {
   std::uint64_t sinceCheck = 0, steps = 0;
   while (!stop_.load(std::memory_order_relaxed)) {
     drain(w);
-    if (!w.open.empty() && w.open.top().f < incumbent_.load(std::memory_order_relaxed)) {
-      step(me, s, child, enc);
+    const bool own = !w.open.empty() && w.open.top().f < incumbent_.load(std::memory_order_relaxed);
+    if (own || !w.donated.empty()) {
+      if (!w.donated.empty())
+        stepDonated(me, s, child, enc);
+      else
+        step(me, s, child, enc);
       // Keep the others fed even while this worker has work of its own, but in batches that have
       // had time to fill: flushing every 16 steps sent batches of about 16 states whatever their
       // size; every 64 (with SearchSettings::batchStates 128) scattered-n22-s3 and -n24-s1 took
@@ -229,6 +265,7 @@ void Search::work(int me) {
         pullSharedIncumbent();
         if (term_.expired()) stop(SearchOutcome::End::Timeout);
         if (overBudget(w)) stop(SearchOutcome::End::Budget);
+        donate(me);
       }
       continue;
     }
@@ -236,6 +273,7 @@ void Search::work(int me) {
     w.open.clear();
     flushAll(me);
     reportBytes(w);
+    w.hungry.store(true, std::memory_order_relaxed);
     busy_.fetch_sub(1);
     for (;;) {
       if (busy_.load() == 0) {  // every worker idle and no batch in flight: done, for good
@@ -250,6 +288,7 @@ void Search::work(int me) {
       std::unique_lock lock(w.box.mutex);
       if (!w.box.batches.empty()) {
         busy_.fetch_add(1);  // busy again before the batches stop counting as in flight
+        w.hungry.store(false, std::memory_order_relaxed);
         break;
       }
       w.box.wake.wait_for(lock, std::chrono::milliseconds(1));
@@ -265,6 +304,8 @@ double Search::unexploredBound() const {
     for (const auto& e : w.open) b = std::min(b, e.f);
     for (const auto& batch : w.box.batches) b = leastF(batch, b);
     for (const auto& batch : w.out) b = leastF(batch, b);
+    for (std::size_t i = w.donatedAt; i < w.donated.size(); i += kRecordHeader + (w.donated[i] & 0xFFFFFFFFu))
+      b = std::min(b, std::bit_cast<double>(w.donated[i + 1]));
     b = leastF(w.kids, b);
   }
   return b;

@@ -58,9 +58,15 @@ class Search {
   bool overBudget(const Worker& w) const;
   void pullSharedIncumbent();
 
-  // Expands the decoded state `s` of entry `e`.
-  void expand(int me, const OpenEntry& e, const DecisionState& s, DecisionState& child,
+  // Expands the decoded state `s` of entry `e`, whose node is `node` (nodeRef: in this worker's
+  // table, or in its donor's).
+  void expand(int me, const OpenEntry& e, std::uint64_t node, const DecisionState& s, DecisionState& child,
               std::vector<std::uint64_t>& enc);
+
+  // Hands up to kDonate of worker `me`'s best open states to each idle worker.
+  void donate(int me);
+  // Refines or expands the next donated state of worker `me`.
+  void stepDonated(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc);
 
   // Serial A* over the workers' tables until settings_.warmupExpansions states are expanded:
   // each step expands the best open state of any worker, as that worker, and stores children

@@ -20,6 +20,10 @@ namespace mrcr {
 using Batch = std::vector<std::uint64_t>;
 
 inline constexpr std::size_t kRecordHeader = 4;
+// The action of a donated record (HdaSearch: an owner's open state handed to an idle worker to
+// expand): its `parent` is the state's own node reference, and `f` its open entry's f.
+inline constexpr int kDonated = -2;         // not refined yet
+inline constexpr int kDonatedRefined = -3;  // refined
 
 inline void appendRecord(Batch& b, const std::uint64_t* words, std::uint32_t length, int action, double f,
                          std::uint64_t parent, std::uint64_t hash) {

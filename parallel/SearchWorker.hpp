@@ -4,6 +4,7 @@
 #pragma once
 #include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime, not in <ctime>
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -51,7 +52,12 @@ struct alignas(64) Worker {
   PrunedCache prunedCache;  // states pruned then, not stored
   BatchPool pool;
   Mailbox box;
-  std::size_t reportedBytes = 0;
+  // Set while the worker is idle, so that another with open states to spare donates some
+  // (HdaSearch.cpp, donate()); a line of its own: the others read it every few steps.
+  alignas(64) std::atomic<bool> hungry{false};
+  Batch donated;  // donated records to expand, from donatedAt on
+  std::size_t donatedAt = 0;
+  alignas(64) std::size_t reportedBytes = 0;
   double cpu = 0;  // CPU seconds of the thread that ran this worker (warm-up not included)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0, refined = 0;
 };
