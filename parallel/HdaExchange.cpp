@@ -113,6 +113,7 @@ void Search::donate(int me) {
       const OpenEntry e = w.open.pop();
       appendRecord(w.out[to], w.table.words(e.id), w.table.node(e.id).length(), e.refined ? kDonatedRefined : kDonated,
                    e.f, nodeRef(me, e.id), 0);
+      ++w.donations;
     }
     flush(me, to);
   }

@@ -47,6 +47,7 @@ struct SearchOutcome {
   double rootBound = 0;  // h(root)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, stored = 0, batches = 0;
   std::uint64_t refined = 0;  // states whose f SearchHeuristic::refine recomputed
+  std::uint64_t donated = 0;  // open states handed by a worker to an idle one (HdaExchange.cpp)
   std::vector<std::uint64_t> expandedPerThread;
   // CPU seconds each worker thread ran (threads > 1, after the warm-up): on a machine shared with
   // other jobs, the largest of them is what the search would take on free cores.

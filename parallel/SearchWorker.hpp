@@ -60,6 +60,7 @@ struct alignas(64) Worker {
   alignas(64) std::size_t reportedBytes = 0;
   double cpu = 0;  // CPU seconds of the thread that ran this worker (warm-up not included)
   std::uint64_t expanded = 0, generated = 0, duplicates = 0, pruned = 0, batches = 0, refined = 0;
+  std::uint64_t donations = 0;  // open states this worker handed to idle ones
 };
 
 // Adds a worker's counters to the search's.
@@ -70,6 +71,7 @@ inline void addCounters(const Worker& w, SearchOutcome& out) {
   out.pruned += w.pruned;
   out.batches += w.batches;
   out.refined += w.refined;
+  out.donated += w.donations;
   out.stored += w.table.size();
   out.expandedPerThread.push_back(w.expanded);
   out.cpuPerThread.push_back(w.cpu);

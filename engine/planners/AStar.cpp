@@ -191,6 +191,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
     f("stored", search.stored);
     f("batches", search.batches);
     f("refined", search.refined);
+    f("donated", search.donated);
     f("expanded_per_thread", search.expandedPerThread);
     if (search_threads > 1) f("cpu_s_per_thread", search.cpuPerThread);
     f("search_s", search.seconds);
