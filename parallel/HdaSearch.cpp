@@ -94,12 +94,11 @@ void Search::pullSharedIncumbent() {
   if (settings_.sharedIncumbent) lowerIncumbent(settings_.sharedIncumbent->load(std::memory_order_relaxed));
 }
 
-// Expands the decoded state `s` of entry `e`.
-void Search::expand(int me, const OpenEntry& e, std::uint64_t node, const DecisionState& s, DecisionState& child,
+// Expands the decoded state `s` of entry `e`, whose node is `parent` (see HdaSearch.hpp).
+void Search::expand(int me, const OpenEntry& e, std::uint64_t parent, const DecisionState& s, DecisionState& child,
                     std::vector<std::uint64_t>& enc) {
   Worker& w = workers_[me];
   ++w.expanded;
-  const std::uint64_t parent = node;
   // The estimate of the next child, when screen() computed it before the child was built; NaN
   // otherwise (an idle action, or a heuristic without afterTrip).
   double screened = std::numeric_limits<double>::quiet_NaN();

@@ -58,9 +58,9 @@ class Search {
   bool overBudget(const Worker& w) const;
   void pullSharedIncumbent();
 
-  // Expands the decoded state `s` of entry `e`, whose node is `node` (nodeRef: in this worker's
-  // table, or in its donor's).
-  void expand(int me, const OpenEntry& e, std::uint64_t node, const DecisionState& s, DecisionState& child,
+  // Expands the decoded state `s` of entry `e`, whose node is `parent` (nodeRef: in this worker's
+  // table, or in its donor's), the parent of the children it generates.
+  void expand(int me, const OpenEntry& e, std::uint64_t parent, const DecisionState& s, DecisionState& child,
               std::vector<std::uint64_t>& enc);
 
   // Hands up to kDonate of worker `me`'s best open states to each idle worker.

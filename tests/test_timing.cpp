@@ -109,7 +109,7 @@ TEST_CASE("walks over a path's measured legs time it exactly as walks over its p
     if (!m.reachable) continue;
     REQUIRE(m.legs.size() + 1 == m.path.size());
     for (const double t : {0.0, 3.25, 187.123456789}) {
-      CHECK(walkLegsOut(m.legs, t, v) == walkOutUnwaited(m.path, t, v));
+      CHECK(walkLegsOut(m.legs, t, v) == walkOut(outboundGeometry(m.path, {}), t, v, {}, [](const Vec2&, double) {}));
       CHECK(walkLegsBack(m.legs, t, v) == walkBack(m.path, t, v, [](const Vec2&, double) {}));
     }
     ++walked;

@@ -17,7 +17,8 @@ struct MotionResult {
   // legs[i] = |path[i + 1] - path[i]|, the expression every walk of the path evaluates (so a
   // walk over these lengths is the walk over the points, to the last bit): the timing model
   // walks a cached path out and back for every trip it plans, and the square roots of those
-  // walks were half of its time. Filled by measureLegs(); empty with the path.
+  // walks were half of its time. Filled by measureLegs() for every reachable answer
+  // (MotionOracle), which the timing model relies on; empty with the path.
   std::vector<double> legs;
   // Cache key: this answer holds for every present set S' with (S' & care) == (S & care).
   ObjectSet care;

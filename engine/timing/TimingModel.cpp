@@ -150,11 +150,10 @@ void TimingModel::finishTiming(const DecisionState& state, TripPlan& tp) const {
   const double v = instance_.robot.max_speed;
   const auto& path = tp.motion->path;
   if (tp.waits.empty()) {
-    // The path's measured legs when it has them (every answer of the oracle does).
-    const bool measured = tp.motion->legs.size() + 1 == path.size();
-    tp.arrive = measured ? walkLegsOut(tp.motion->legs, tp.depart, v) : walkOutUnwaited(path, tp.depart, v);
+    // Over the path's measured legs: every reachable answer of the oracle has them.
+    tp.arrive = walkLegsOut(tp.motion->legs, tp.depart, v);
     tp.lift = std::max(tp.lift, tp.arrive + instance_.robot.pick_time);
-    finishReturn(state, tp, path, measured ? &tp.motion->legs : nullptr);
+    finishReturn(state, tp, path, &tp.motion->legs);
   } else {
     const OutboundGeometry g = outboundGeometry(path, tp.waits);
     tp.arrive = walkOut(g, tp.depart, v, tp.waits, [](const Vec2&, double) {});

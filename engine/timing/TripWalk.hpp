@@ -76,17 +76,11 @@ double walkOut(const OutboundGeometry& g, double depart, double v, const std::ve
   return t;
 }
 
-// The outbound walk of a trip without waits, straight along `path`: the same arrival as walkOut
-// over outboundGeometry(path, {}) to the last bit (that geometry only merges repeated vertices,
-// and advance() over a zero length returns its start exactly), without building the geometry.
-inline double walkOutUnwaited(const std::vector<Vec2>& path, double depart, double v) {
-  double t = depart;
-  for (std::size_t j = 1; j < path.size(); ++j) t = advance(t, (path[j] - path[j - 1]).norm(), v);
-  return t;
-}
-
-// The same two walks over a path's leg lengths (MotionResult::legs): out from `depart`, and back
-// (walkBack over the path's points) from `lift`. The same arrivals to the last bit.
+// The walks of a trip without waits over its path's leg lengths (MotionResult::legs), without
+// building an OutboundGeometry: out from `depart`, the same arrival as walkOut over
+// outboundGeometry(path, {}) to the last bit (that geometry only merges repeated vertices, and
+// advance() over a zero length returns its start exactly); back from `lift`, the same as
+// walkBack over the path's points.
 inline double walkLegsOut(const std::vector<double>& legs, double depart, double v) {
   double t = depart;
   for (const double len : legs) t = advance(t, len, v);
