@@ -21,9 +21,14 @@
 //               the search (astar) or DP (dp) time;
 //   vs 1 thread wall-time speedup over the one-thread run of the same room and planner when
 //               both proved; otherwise the ratio of their states per second (marked `rate`).
+// --repeat N: each room and planner runs every thread count N times, the counts taking turns
+// (1, 2, 1, 2, ...), and a row shows the run of median wall time among its N (a run that did not
+// prove, if any did not). Why: on a shared machine one slow spell of a core moves a two-thread
+// run by 5-20 %; taking turns puts such a spell on both counts, and the median drops it.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -58,6 +63,15 @@ struct Row {
   double wall = 0, cpu = 0, peakMb = 0, tableMb = 0, bytesPerState = 0, states = 0, rate = 0, makespan = 0;
   bool proved() const { return status == "solved"; }
 };
+
+// The row of --repeat's runs that the table shows: the first that did not prove, else the one of
+// median wall time (the lower median for an even count).
+Row representative(std::vector<Row> runs) {
+  for (const Row& r : runs)
+    if (!r.proved()) return r;
+  std::sort(runs.begin(), runs.end(), [](const Row& a, const Row& b) { return a.wall < b.wall; });
+  return runs[(runs.size() - 1) / 2];
+}
 
 Row solve(const std::string& mrcr, const fs::path& room, const std::string& planner, int threads, int robots,
           double limit, double memoryMb, const fs::path& work) {
@@ -123,7 +137,7 @@ static int benchMain(int argc, char** argv) {
   CLI::App app{"Exact planners' frontier: time to prove, peak memory, states/s, 1 vs 2 threads"};
   std::string ns = "20-26", kinds = "scattered,cluttered", seeds = "1-3", planners = "astar,dp,dp-pareto",
               threads = "1,2", exit = "narrow", mrcr = selfDirectory() + "/mrcr";
-  int robots = 2;
+  int robots = 2, repeat = 1;
   double limit = 120, memoryMb = 0;
   app.add_option("--n", ns, "Object counts (list or ranges a-b)")->capture_default_str();
   app.add_option("--kinds", kinds, "scattered,cluttered")->capture_default_str();
@@ -134,6 +148,9 @@ static int benchMain(int argc, char** argv) {
   app.add_option("--exit", exit, "narrow|wide")->capture_default_str();
   app.add_option("--time-limit", limit, "Seconds per solve; a run it cuts is reported as such")->capture_default_str();
   app.add_option("--memory-limit", memoryMb, "MB per solve (mrcr solve --memory-limit; 0: none)")
+      ->capture_default_str();
+  app.add_option("--repeat", repeat, "Runs per thread count, taking turns; a row is their median run")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   app.add_option("--mrcr", mrcr, "The mrcr binary")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -165,9 +182,12 @@ static int benchMain(int argc, char** argv) {
           return 2;
         }
         for (const auto& planner : split(planners)) {
+          std::map<int, std::vector<Row>> runs;
+          for (int round = 0; round < repeat; ++round)
+            for (int t : threadCounts) runs[t].push_back(solve(mrcr, room, planner, t, robots, limit, memoryMb, work));
           std::map<int, Row> rows;
           for (int t : threadCounts) {
-            const Row r = rows[t] = solve(mrcr, room, planner, t, robots, limit, memoryMb, work);
+            const Row r = rows[t] = representative(runs[t]);
             const Row& base = rows[threadCounts.front()];
             std::string vs = "-";
             char buf[64];
