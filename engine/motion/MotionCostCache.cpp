@@ -17,12 +17,11 @@
 // answer can never both hold for one set, so the order changes no answer, and the levels are a
 // few hash probes where the certificates of a cluttered room are thousands (a several-exit DP
 // over subsets spent most of its time walking them for objects that were reachable).
-// In front of both, each thread keeps a direct-mapped memo of exact queries (o, S) -> answer: a
-// search asks the same (o, S) again and again (every state with the same unassigned set asks it
-// for each object), and walking the certificate list and one hash probe per level for each of
-// them was most of the hit path's cost. Answers never move or die before their cache, and each
-// cache has a serial number that the memo checks, so an entry can never point into another
-// (or a destroyed) cache.
+// In front of both, each thread keeps a direct-mapped memo of exact queries, a row of answers per
+// set S (RowMemo below): a search asks the same (o, S) again and again (every state with the
+// same unassigned set asks it for each object), and walking the certificate list and one hash
+// probe per level for each of them was most of the hit path's cost. Answers never move or die before their cache, and
+// each cache has a serial number that the memo checks, so an entry can never point into another (or a destroyed) cache.
 // Several exits: the per-object lists are per (object, exit), slot o * E + e, so with one exit
 // every slot, hash and memo key is the one it always was. Returns (grasp point -> a chosen home)
 // are kept in levels of their own per (approach answer, exit): the approach answer fixes the
@@ -34,7 +33,9 @@
 
 #include <tbb/concurrent_unordered_map.h>
 
+#include <array>
 #include <chrono>
+#include <cstdio>
 #include <deque>
 #include <mutex>
 #include <vector>
@@ -52,14 +53,6 @@ struct Level {
   // Nodes never move, so references to stored answers stay valid.
   mutable tbb::concurrent_unordered_map<ObjectSet, MotionResult, ObjectSetHash> answers;
 };
-
-struct MemoEntry {
-  std::uint64_t cache = 0;  // the serial of the cache the answer belongs to; 0: empty
-  int object = -1;
-  ObjectSet present;
-  const MotionResult* answer = nullptr;
-};
-constexpr std::size_t kMemoSlots = std::size_t{1} << 13;  // about 450 KiB per thread
 
 std::atomic<std::uint64_t> nextSerial{1};
 
@@ -163,16 +156,66 @@ MotionCostCache::MotionCostCache(const MotionOracle& oracle)
 
 MotionCostCache::~MotionCostCache() = default;
 
+namespace {
+
+// The per-thread memo in front of the shared structure (see the file's header): rows keyed by
+// present set, direct-mapped by the set's hash, each the answers of every (object, exit) slot
+// asked with that set. One A* state's children ask every object against one or two sets, and
+// the states with the same objects left ask them again: a row is found once per set, not once
+// per object (the memo it replaced, per (object, set), hashed the set and loaded a slot that was
+// rarely in L1 at each of the fifty queries of an expansion), and the same bytes hold the answers
+// of five times as many sets.
+class RowMemo {
+ public:
+  // The answer slot of `slot` in the row of `present` for the cache `serial` (nullptr: not asked
+  // yet; the caller stores the answer there).
+  const MotionResult*& find(std::uint64_t serial, std::size_t width, std::size_t slot, const ObjectSet& present) {
+    if (serial != serial_ || width != width_) reset(serial, width);
+    if (keys_[last_] == present) return answers_[last_ * width_ + slot];  // the usual case
+    const std::size_t row = present.hash() & (keys_.size() - 1);
+    if (!(keys_[row] == present)) {
+      keys_[row] = present;
+      std::fill_n(answers_.begin() + static_cast<std::ptrdiff_t>(row * width_), width_, nullptr);
+    }
+    last_ = row;
+    return answers_[row * width_ + slot];
+  }
+
+ private:
+  void reset(std::uint64_t serial, std::size_t width) {
+    // At most 2 MiB of answers per thread (scattered-n22 ran 1 % faster than with 512 KiB), 64
+    // rows at least (instances of thousands of objects), 2^14 at most.
+    constexpr std::size_t kAnswerBytes = std::size_t{2} << 20, kPointer = sizeof(std::uintptr_t);
+    std::size_t rows = 64;
+    while (rows * 2 * width * kPointer <= kAnswerBytes && rows < (std::size_t{1} << 14)) rows *= 2;
+    serial_ = serial;
+    width_ = width;
+    // An empty key set cannot be told from a real empty present set: every row starts with the
+    // empty set and no answers, which is what it is.
+    keys_.assign(rows, ObjectSet{});
+    answers_.assign(rows * width, nullptr);
+    last_ = 0;
+  }
+  std::uint64_t serial_ = 0;
+  std::size_t width_ = 0, last_ = 0;
+  std::vector<ObjectSet> keys_;  // each row's present set
+  std::vector<const MotionResult*> answers_;
+};
+
+}  // namespace
+
 const MotionResult& MotionCostCache::query(int o, const ObjectSet& present, int exit) {
-  thread_local std::vector<MemoEntry> memo(kMemoSlots);
-  const int slot = o * impl_->exits + exit;  // o itself with one exit
-  MemoEntry& e = memo[(present.hash() ^ (static_cast<std::size_t>(slot) * 0x9E3779B97F4A7C15ULL)) & (kMemoSlots - 1)];
-  if (e.cache == impl_->serial && e.object == slot && e.present == present) {
+  thread_local RowMemo memo;
+  const std::size_t width = static_cast<std::size_t>(impl_->objects) * static_cast<std::size_t>(impl_->exits);
+  const MotionResult*& known = memo.find(
+      impl_->serial, width,
+      static_cast<std::size_t>(o) * static_cast<std::size_t>(impl_->exits) + static_cast<std::size_t>(exit), present);
+  if (known) {
     impl_->hits[Impl::shardOfThisThread()].count();
-    return *e.answer;
+    return *known;
   }
   const MotionResult& answer = impl_->lookup(oracle_, o, present, exit);
-  e = {impl_->serial, slot, present, &answer};
+  known = &answer;
   return answer;
 }
 
