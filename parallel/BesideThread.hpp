@@ -1,6 +1,6 @@
-// BesideThread: a task on a thread of its own beside a search (astar's seeds after the first,
-// engine/planners/AStar.cpp: with --threads > 1 they run while the search does, so that no core
-// waits for them). The owner stops it through the Termination it was given (requestStop, which the
+// BesideThread: a task on a thread of its own beside a search (astar's one-thread seeds after the
+// first, engine/planners/AStar.cpp: with --threads > 1 they run while the search does, so that no
+// core waits for them). The owner stops it through the Termination it was given (requestStop, which the
 // task's planners poll) and joins it; the destructor does both, however the owner's scope ends.
 // The task must not throw (it keeps its own exception for the owner to rethrow after the join).
 #pragma once

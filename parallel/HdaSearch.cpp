@@ -158,6 +158,7 @@ bool Search::warmUp() {
   serialPhase_ = true;
   DecisionState s, child;
   std::vector<std::uint64_t> enc;
+  const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t done = 0; done < settings_.warmupExpansions; ++done) {
     int best = -1;
     for (int i = 0; i < static_cast<int>(workers_.size()); ++i) {
@@ -173,6 +174,8 @@ bool Search::warmUp() {
       pullSharedIncumbent();
       if (term_.expired()) stop(SearchOutcome::End::Timeout);
       if (overBudget(workers_[best])) stop(SearchOutcome::End::Budget);
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > settings_.warmupSeconds)
+        break;
     }
     if (stop_.load()) break;
   }

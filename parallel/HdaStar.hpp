@@ -17,8 +17,8 @@
 //    whatever the thread count.
 //  - Warm-up: with several threads the search first runs serially, best first over all
 //    workers' open lists, storing each state in its owner's table; the threads start only if
-//    it has not ended after SearchSettings::warmupExpansions steps, so easy instances pay
-//    nothing for threads and hard ones start with every worker's open list filled.
+//    it has not ended after SearchSettings::warmupExpansions steps (or warmupSeconds), so easy
+//    instances pay nothing for threads and hard ones start with every worker's open list filled.
 //  - Heuristics are evaluated lazily in two stages (SearchHeuristic: `estimate` on generation,
 //    `refine` once, when a state first reaches the top of an open list).
 #pragma once
@@ -63,6 +63,10 @@ struct SearchSettings {
   // With threads > 1: states expanded serially (best first over all workers' lists) before the
   // threads start; a search that ends sooner never starts them. 0: parallel from the root.
   std::uint64_t warmupExpansions = 2000;
+  // ... or for at most this long. The first expansions of a room fill the motion-cost cache and
+  // each costs up to a hundred later ones: on cluttered-n26-s3, 2,000 of them took 0.2 s, on one
+  // core, while the rest of a search stays fast enough to end within 10 ms.
+  double warmupSeconds = 0.01;
   // A makespan of a known plan that may fall while the search runs (a seed planner running beside
   // it, engine/planners/AStar.cpp): the workers read it every few steps and prune with the lower
   // of it and their own incumbent. Not owned; nullptr: none.

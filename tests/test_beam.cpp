@@ -59,3 +59,30 @@ TEST_CASE("beam: a heuristic that ranks by the makespan so far still plans every
   REQUIRE(blind.status == PlanStatus::Solved);
   CHECK(blind.trips.size() == in.objects.size());
 }
+
+TEST_CASE("beam: the same plan on one, two and three threads", "[beam][parallel]") {
+  // The layer's children are made on every thread and pruned in the serial order after, so the
+  // beam keeps the same states, and reaches the same goal, whatever the thread count.
+  for (const auto& room : rooms()) {
+    INFO(room.instance.name << " k " << room.robots << " lookahead " << room.lookahead);
+    const test::SolveCall one{.planner = "beam",
+                              .robots = room.robots,
+                              .lookahead = room.lookahead,
+                              .threads = 1,
+                              .options = {{"width", 20}}};
+    const Plan serial = test::solveValidated(room.instance, one);
+    REQUIRE(serial.status == PlanStatus::Solved);
+    for (const int threads : {2, 3}) {
+      INFO("threads " << threads);
+      test::SolveCall call = one;
+      call.threads = threads;
+      const Plan parallel = test::solveValidated(room.instance, call);
+      REQUIRE(parallel.status == PlanStatus::Solved);
+      CHECK(parallel.makespan == serial.makespan);
+      CHECK(parallel.stats.at("generated") == serial.stats.at("generated"));
+      CHECK(parallel.stats.at("kept") == serial.stats.at("kept"));
+      REQUIRE(parallel.trips.size() == serial.trips.size());
+      for (std::size_t i = 0; i < serial.trips.size(); ++i) CHECK(parallel.trips[i].object == serial.trips[i].object);
+    }
+  }
+}

@@ -19,9 +19,10 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
   for (const auto& in : instances) {
     for (const bool lookahead : {true, false}) {
       // Without an incumbent the workers race to find goals, which is what the stopping rule
-      // must survive; with the greedy one most states are pruned; with greedy,dp under several
-      // threads dp runs beside the search and its plan may lower the incumbent while it runs.
-      for (const char* incumbent : {"none", "greedy", "greedy,dp"}) {
+      // must survive; with the greedy one most states are pruned; under several threads dp,
+      // which uses them all, runs before the search, and crp-dp, which uses one, beside it: its
+      // plan may lower the incumbent while the workers search.
+      for (const char* incumbent : {"none", "greedy", "greedy,dp", "greedy,crp-dp"}) {
         // warmup 0: parallel from the root; 25: serial first, then the threads take over.
         const int warmup = incumbent[0] == 'n' ? 0 : 25;
         INFO(in.name << " lookahead " << lookahead << " incumbent " << incumbent << " warmup " << warmup);
@@ -36,13 +37,18 @@ TEST_CASE("hda*: the makespan of serial A* for 1, 2 and 3 threads", "[parallel][
           REQUIRE(parallel.status == PlanStatus::Solved);
           CHECK(parallel.makespan == serial.makespan);
           CHECK(parallel.stats.at("search_threads") == threads);
-          // Every seed ran, beside the search or before it, unless one thread's probe proved the
-          // optimum first (engine/planners/AStar.cpp, option `probe`).
-          const std::size_t skipped =
-              serial.stats.contains("probe")
-                  ? serial.stats.at("probe").value("skipped_seeds", nlohmann::json::array()).size()
-                  : 0;
-          CHECK(parallel.stats.at("seeds").size() == serial.stats.at("seeds").size() + skipped);
+          // Every seed ran, beside the search or before it, unless the probe proved the optimum
+          // first (engine/planners/AStar.cpp, option `probe`): it runs only between seeds before
+          // the search, so never with crp-dp under several threads.
+          const auto skipped = [](const Plan& p) {
+            return p.stats.contains("probe")
+                       ? p.stats.at("probe").value("skipped_seeds", nlohmann::json::array()).size()
+                       : 0;
+          };
+          const std::size_t seeds = std::string(incumbent) == "none" ? 0 : std::string(incumbent) == "greedy" ? 1 : 2;
+          CHECK(serial.stats.at("seeds").size() + skipped(serial) == seeds);
+          CHECK(parallel.stats.at("seeds").size() + skipped(parallel) == seeds);
+          if (std::string(incumbent) == "greedy,crp-dp") CHECK(parallel.stats.at("seeds").size() == 2);
         }
       }
     }

@@ -33,9 +33,10 @@
 //              on rooms of 22-30 objects: A* then stores little more than the states it expands
 //              (scattered-n25-s1, with refine=auto below: 6.35 M states and 0.6 GB, against 27 M
 //              and 2.9 GB with dp's plan as the incumbent and lazy refinement).
-//              With --threads > 1 only the first seed runs before the search; the others run
-//              beside it, on one thread (a plan of theirs lowers the incumbent as soon as it is
-//              found), so that no core waits for them.
+//              With --threads > 1 the first seed and those that use every thread (beam, dp:
+//              `mrcr planners`) run before the search, on all threads; the others run beside it,
+//              on one thread (a plan of theirs lowers the incumbent as soon as it is found), so
+//              that no core waits for them.
 //              A seed that refuses the room (dp with several exits or beyond its object limit)
 //              or runs out of memory or time gives no plan and costs (nearly) nothing. Any seed's
 //              plan is a valid plan of the same timing model, so pruning f >= its makespan keeps
@@ -53,16 +54,17 @@
 //   batch      integer >= 1, default 128: states per message between HDA* workers (32 and a flush
 //              every 16 steps sent batches of 16 states and took 7 % more time on two threads).
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
-//              the worker threads start (an easy instance ends before; 0 starts them at once).
+//              the worker threads start, for at most 10 ms (SearchSettings::warmupSeconds): an
+//              easy instance ends before; 0 starts them at once.
 //   refine     auto (default) | eager | lazy: when the heuristic's refined bound (`bounds`: the
 //              partition) is computed: lazily when a state first reaches the top of its open
 //              list, or eagerly when it is stored (HdaStar.hpp, SearchSettings::eagerRefineGap
-//              says when each pays); auto is eager while the incumbent is within 0.01 % of the
+//              says when each pays); auto is eager while the incumbent is within 0.2 % of the
 //              root's bound.
-//   probe      integer >= 0, default 5000: when seeds after the first run before the search (one
-//              thread), first a search of at most this many expansions with the first seed's
-//              incumbent. If it proves the optimum, the other seeds are skipped (stats.probe says
-//              which): on some cluttered rooms of 20-24 objects the search proves the optimum in
+//   probe      integer >= 0, default 5000: when seeds after the first run before the search,
+//              first a search of at most this many expansions (shared by the threads) with the
+//              first seed's incumbent. If it proves the optimum, the other seeds are skipped
+//              (stats.probe says which): on some cluttered rooms of 20-24 objects the search proves the optimum in
 //              200-1,400 states, while beam's seed takes 0.7-0.9 s there. If not, the probe is
 //              dropped (its best goal, if any, kept as an incumbent), the seeds run, and the search
 //              starts again: about 0.05 s lost (the motion-cost cache it filled stays filled).
@@ -129,7 +131,7 @@ struct AStarOptions {
                          [](const std::string& v) { return seeding::listProblem("fallback", v); }),
         OptionSpec::integer("batch", 128, 1, 1'000'000, "states per message between HDA* workers"),
         OptionSpec::integer("warmup", 2000, 0, "states expanded serially before --threads > 1 workers start"),
-        OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first (one thread)"),
+        OptionSpec::integer("probe", 5000, 0, "expansions tried before seeds after the first"),
         OptionSpec::oneOf("refine", "auto", {"auto", "eager", "lazy"},
                           "when the heuristic's refined bound is computed"),
     };
@@ -218,18 +220,22 @@ class AStarPlanner final : public Planner {
     if (root.done()) return result;
 
     // The incumbent: the best plan of the seeding planners. With one thread they run one after
-    // another before the search. With more, only the first does: the others run on a thread of
+    // another before the search. With more, the first and those that use every thread (beam, dp:
+    // PlannerCapabilities::threads) run before it, on all threads; the others run on a thread of
     // their own beside the search (one thread each, one after another), and each plan that beats
     // the incumbent reaches the workers through `shared` (SearchSettings::sharedIncumbent). A
-    // seed before the search left every thread but one idle for its whole run (the subset DP's
-    // three seconds of a scattered room of 24 objects, a sixth of its one-thread solve, scale
-    // 1.4 times on two), so the search's speedup could not reach two.
+    // one-thread seed before the search left every thread but one idle for its whole run (mcts
+    // takes a fifth of the time), and beam beside the search took a core from the workers (0.9 s
+    // of cluttered-n26-s3's 8.3 s) while they searched with greedy's incumbent, 3 % above the
+    // optimum, and stored the states beam's plan prunes.
     SolveResult incumbent;
     incumbent.status = PlanStatus::Infeasible;
     std::string source = "none";
     nlohmann::json seeds = nlohmann::json::object();
-    const bool beside = request.limits.threads > 1 && opt.incumbent.size() > 1;
-    const std::size_t before = beside ? 1 : opt.incumbent.size();
+    std::vector<std::string> first, besides;
+    for (const auto& name : opt.incumbent)
+      (first.empty() || request.limits.threads == 1 || seeding::usesThreads(name) ? first : besides).push_back(name);
+    const bool beside = !besides.empty();
     SearchSettings settings;
     settings.threads = request.limits.threads;
     settings.batchStates = static_cast<std::size_t>(opt.batch);
@@ -239,16 +245,22 @@ class AStarPlanner final : public Planner {
                                                       : kEagerRefineGap;
     std::optional<SearchOutcome> proved;  // the probe's search, when it proved the optimum
     nlohmann::json probeStats;
-    for (std::size_t i = 0; i < before; ++i) {
+    for (std::size_t i = 0; i < first.size(); ++i) {
       if (i == 1 && opt.probe > 0) {
         // The probe (option `probe`): the search with the first seed's incumbent, on a budget.
         SearchSettings probe = settings;
-        probe.expansionBudget = static_cast<std::uint64_t>(opt.probe);
+        // SearchSettings::expansionBudget is per worker: the threads share the probe's.
+        const auto workers = static_cast<std::uint64_t>(std::max(1, settings.threads));
+        probe.expansionBudget = (static_cast<std::uint64_t>(opt.probe) + workers - 1) / workers;
         if (!incumbent.trips.empty()) probe.incumbent = incumbent.makespan;
         SearchOutcome tried = hdaStar(successors, codec, heuristic, root, probe, term);
-        probeStats = {{"expanded", tried.expanded}, {"proved", tried.end == SearchOutcome::End::Exhausted}};
+        probeStats = {{"expanded", tried.expanded},
+                      {"proved", tried.end == SearchOutcome::End::Exhausted},
+                      {"seconds", tried.seconds}};
         if (tried.end == SearchOutcome::End::Exhausted) {
-          probeStats["skipped_seeds"] = std::vector<std::string>(opt.incumbent.begin() + 1, opt.incumbent.end());
+          std::vector<std::string> skipped(first.begin() + 1, first.end());
+          skipped.insert(skipped.end(), besides.begin(), besides.end());
+          probeStats["skipped_seeds"] = skipped;
           proved = std::move(tried);
           break;
         }
@@ -258,19 +270,19 @@ class AStarPlanner final : public Planner {
           source = "search";
         }
       }
-      SolveResult r = seeding::run(opt.incumbent[i], problem, request, term, request.limits.threads);
-      seeding::take(opt.incumbent[i], std::move(r), incumbent, source, seeds);
+      SolveResult r = seeding::run(first[i], problem, request, term, request.limits.threads);
+      seeding::take(first[i], std::move(r), incumbent, source, seeds);
     }
     std::atomic<double> shared{incumbent.trips.empty() ? std::numeric_limits<double>::infinity() : incumbent.makespan};
     const Termination seedsTerm = term.child(term.remaining());  // stopped once the search ends
-    std::vector<SolveResult> late(opt.incumbent.size());
+    std::vector<SolveResult> late(besides.size());
     std::exception_ptr lateError;
     std::function<void()> lateTask;
-    if (beside)
+    if (beside && !proved)
       lateTask = [&] {
         try {
-          for (std::size_t i = before; i < opt.incumbent.size(); ++i) {
-            late[i] = seeding::run(opt.incumbent[i], problem, request, seedsTerm, 1);
+          for (std::size_t i = 0; i < besides.size(); ++i) {
+            late[i] = seeding::run(besides[i], problem, request, seedsTerm, 1);
             if (!late[i].trips.empty() && late[i].makespan < shared.load()) shared.store(late[i].makespan);
           }
         } catch (...) {
@@ -288,8 +300,8 @@ class AStarPlanner final : public Planner {
     if (beside) {
       lateSeeds.stopAndJoin();  // the search has proved or stopped: a seed still running is moot
       if (lateError) std::rethrow_exception(lateError);
-      for (std::size_t i = before; i < opt.incumbent.size(); ++i)
-        seeding::take(opt.incumbent[i], std::move(late[i]), incumbent, source, seeds);
+      for (std::size_t i = 0; i < besides.size(); ++i)
+        if (!proved) seeding::take(besides[i], std::move(late[i]), incumbent, source, seeds);
     }
     nlohmann::json fallbackStats;
     if (!opt.fallback.empty()) {

@@ -21,6 +21,12 @@ std::string listProblem(const std::string& option, const std::string& names) {
   return "";
 }
 
+bool usesThreads(const std::string& name) {
+  const auto& registry = plannerRegistry();
+  const auto it = std::find_if(registry.begin(), registry.end(), [&](const PlannerInfo& p) { return p.name == name; });
+  return it != registry.end() && it->capabilities.threads;
+}
+
 SolveResult run(const std::string& name, const Problem& problem, const SolveRequest& request, const Termination& term,
                 int threads, double share) {
   SolveRequest seedRequest = request;

@@ -16,6 +16,10 @@ inline constexpr double kTimeShare = 0.2;
 // other than astar, or none. "" when the list is fine, else the message naming `option`.
 std::string listProblem(const std::string& option, const std::string& names);
 
+// Whether the registered planner `name` uses --threads > 1 (PlannerCapabilities::threads):
+// astar runs such a seed before its search, on all threads, and the others beside it.
+bool usesThreads(const std::string& name);
+
 // One seeding planner's plan (none if it refuses the instance or `term` has expired), given a
 // `share` of the time left and `threads` threads.
 SolveResult run(const std::string& name, const Problem& problem, const SolveRequest& request, const Termination& term,

@@ -16,6 +16,11 @@
 // scattered-n100-s1-w20, k = 5: 1068 s against greedy's 1032 s, which is why astar keeps greedy
 // among its seeds).
 //
+// Threads: with --threads > 1 each layer's states are expanded, and its shortlist refined, on
+// every thread (the timing model and the bounds keep their memos per thread); the serial pass
+// between them keeps the beam, and its plan, the same on every thread count. So astar runs it
+// before its search on all threads rather than beside the search on one.
+//
 // Options (`--option KEY=VALUE`; declared by BeamOptions::schema below, `mrcr planners beam`):
 //   width      integer >= 1, default 100: states kept per layer. 100 found the optimum of
 //              scattered-n22-s2, -n23-s1 and -n25-s1 and of cluttered-n22-s1 and -n24-s1 (all
@@ -27,6 +32,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "engine/motion/ParallelRanges.hpp"
 #include "engine/planner/Planner.hpp"
 #include "engine/planner/PlannerStats.hpp"
 #include "heuristics/LowerBounds.hpp"
@@ -69,6 +75,15 @@ struct Node {
   int action;
 };
 
+// A child as generated, before the layer's serial pass: a goal's f is its makespan, and a child
+// already pruned on its f keeps no state.
+struct Child {
+  DecisionState state;
+  double f;
+  int action;
+  bool goal;
+};
+
 struct EncodingHash {
   std::size_t operator()(const std::vector<std::uint64_t>& w) const { return StateCodec::hash(w.data(), w.size()); }
 };
@@ -96,43 +111,75 @@ class BeamPlanner final : public Planner {
     double best = std::numeric_limits<double>::infinity();
     std::vector<int> bestActions;
     std::vector<Node> children;
+    std::vector<std::vector<Child>> generated;  // per state of the layer, its children in order
     std::unordered_set<std::vector<std::uint64_t>, EncodingHash> seen;
     std::vector<std::uint64_t> enc;
-    DecisionState scratch;
+    const bool parallel = request.limits.threads > 1;
     while (!layer.empty()) {
       if (term.expired()) {
         result.status = PlanStatus::Timeout;
         result.message = "time limit reached before the beam reached a goal";  // unless one was found
         break;
       }
+      // The children of every state of the layer, on every thread. A child's f is pruned here
+      // against the best goal of the layers before only; the pass below prunes it against the
+      // goals met before it in the serial order, so that the beam is the same on every thread
+      // count.
+      generated.resize(layer.size());
+      const double bestBefore = best;
+      const auto expandRange = [&](std::size_t begin, std::size_t end) {
+        DecisionState scratch;
+        for (std::size_t i = begin; i < end; ++i) {
+          const Node& from = layer[i];
+          std::vector<Child>& out = generated[i];
+          out.clear();
+          successors.expand(from.state, scratch, [&](int action, const DecisionState& c) {
+            if (c.done()) {
+              out.push_back({{}, c.makespan, action, true});
+              return;
+            }
+            const double f = std::max(from.f, heuristic.estimate(c));
+            out.push_back({f < bestBefore ? c : DecisionState{}, f, action, false});
+          });
+        }
+      };
+      if (parallel)
+        parallelRanges(layer.size(), 1, expandRange);
+      else
+        expandRange(0, layer.size());
       children.clear();
       seen.clear();
-      for (int i = 0; i < static_cast<int>(layer.size()); ++i) {
-        const Node& from = layer[static_cast<std::size_t>(i)];
-        successors.expand(from.state, scratch, [&](int action, const DecisionState& c) {
+      for (int i = 0; i < static_cast<int>(layer.size()); ++i)
+        for (Child& c : generated[static_cast<std::size_t>(i)]) {
           ++stats.generated;
-          if (c.done()) {
-            if (c.makespan < best) {
-              best = c.makespan;
-              bestActions = actionsTo(history, i, action);
+          if (c.goal) {
+            if (c.f < best) {
+              best = c.f;
+              bestActions = actionsTo(history, i, c.action);
             }
-            return;
+            continue;
           }
-          const double f = std::max(from.f, heuristic.estimate(c));
-          if (f >= best) return;
+          if (c.f >= best) continue;
           enc.clear();
-          codec.encode(c, enc);
-          if (!seen.insert(enc).second) return;
-          children.push_back({c, f, i, action});
-        });
-      }
+          codec.encode(c.state, enc);
+          if (!seen.insert(enc).second) continue;
+          children.push_back({std::move(c.state), c.f, i, c.action});
+        }
       if (children.size() > width) {
         // The cheap estimate picks a few times the width, the refined f the width among them.
         const std::size_t shortlist = std::min(children.size(), heuristic.refine ? 4 * width : width);
         byF(children);
         children.resize(shortlist);
-        if (heuristic.refine)
-          for (Node& c : children) c.f = heuristic.refine(c.state, c.f);
+        if (heuristic.refine) {
+          const auto refineRange = [&](std::size_t begin, std::size_t end) {
+            for (std::size_t j = begin; j < end; ++j)
+              children[j].f = heuristic.refine(children[j].state, children[j].f);
+          };
+          if (parallel)
+            parallelRanges(children.size(), 8, refineRange);
+          else
+            refineRange(0, children.size());
+        }
         byF(children);
         children.resize(width);
       }
@@ -184,7 +231,7 @@ class BeamPlanner final : public Planner {
 const RegisterPlanner beamRegistration{{
     "beam",
     "beam search over decision epochs ranked by A*'s admissible f; astar's default seed",
-    {.exact = false, .threads = false, .seeded = false, .max_exits = 0, .max_objects = ObjectSet::kInlineBits},
+    {.exact = false, .threads = true, .seeded = false, .max_exits = 0, .max_objects = ObjectSet::kInlineBits},
     BeamOptions::schema(),
     [] { return std::make_unique<BeamPlanner>(); },
 }};
