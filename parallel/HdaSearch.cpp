@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <thread>
 
@@ -45,14 +46,26 @@ SearchOutcome Search::run(const DecisionState& root) {
   if (workers_.size() == 1) {
     work(0);
   } else if (warmUp()) {
+    // Worker 0 is the calling thread: the memos of the timing model, the bounds and the
+    // motion-cost cache are per thread, and this one's are warm (the seeds before the search
+    // and the warm-up filled them); a new thread would start them cold.
+    const auto timed = [this](std::size_t i) {
+      const double cpu0 = threadCpuSeconds();
+      work(int(i));
+      workers_[i].cpu = threadCpuSeconds() - cpu0;
+    };
     std::vector<std::thread> threads;
-    for (std::size_t i = 0; i < workers_.size(); ++i)
-      threads.emplace_back([this, i] {
-        const double cpu0 = threadCpuSeconds();
-        work(int(i));
-        workers_[i].cpu = threadCpuSeconds() - cpu0;
-      });
+    for (std::size_t i = 1; i < workers_.size(); ++i) threads.emplace_back(timed, i);
+    std::exception_ptr failed;
+    try {
+      timed(0);
+    } catch (...) {
+      // The others must stop and be joined before it leaves (the end is moot: it is rethrown).
+      failed = std::current_exception();
+      stop(SearchOutcome::End::Timeout);
+    }
     for (auto& t : threads) t.join();
+    if (failed) std::rethrow_exception(failed);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.end = end_.load() < 0 ? SearchOutcome::End::Exhausted : static_cast<SearchOutcome::End>(end_.load());
