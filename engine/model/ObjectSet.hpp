@@ -165,17 +165,17 @@ class ObjectSet {
       for (std::uint64_t b = ext_[w]; b; b &= b - 1) f((kInlineWords + static_cast<int>(w)) * 64 + std::countr_zero(b));
   }
 
+  // Each inline word times an odd constant of its own, the four products XOR-ed, then one
+  // xor-shift-multiply round: four independent multiplies instead of a chain of four rounds, and
+  // the memos of the motion-cost cache and the bounds hash a set at nearly every lookup. Equal
+  // sets hash equally whatever their extra words' capacity (trailing zero words are skipped).
   std::size_t hash() const {
-    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
-    const auto mix = [&h](std::uint64_t w) {
-      h ^= w + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
-      h *= 0xBF58476D1CE4E5B9ULL;
-    };
-    for (auto w : w_) mix(w);
-    std::uint32_t used = extra_;
-    while (used > 0 && ext_[used - 1] == 0) --used;  // trailing zeros: equal sets, equal hashes
-    for (std::uint32_t i = 0; i < used; ++i) mix(ext_[i]);
-    return static_cast<std::size_t>(h ^ (h >> 31));
+    std::uint64_t h = (w_[0] * 0x9E3779B97F4A7C15ULL) ^ (w_[1] * 0xC2B2AE3D27D4EB4FULL) ^
+                      (w_[2] * 0x165667B19E3779F9ULL) ^ (w_[3] * 0xD6E8FEB86659FD93ULL);
+    if (extra_ > 0) h = extraHash(h);
+    h ^= h >> 32;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    return static_cast<std::size_t>(h ^ (h >> 29));
   }
 
  private:
@@ -184,6 +184,13 @@ class ObjectSet {
     for (std::uint32_t i = 0, m = std::max(extra_, o.extra_); i < m; ++i)
       if (extraWord(i) != o.extraWord(i)) return false;
     return true;
+  }
+
+  [[gnu::noinline]] std::uint64_t extraHash(std::uint64_t h) const {
+    std::uint32_t used = extra_;
+    while (used > 0 && ext_[used - 1] == 0) --used;
+    for (std::uint32_t i = 0; i < used; ++i) h = (h ^ ext_[i]) * 0x94D049BB133111EBULL + i;
+    return h;
   }
 
   std::uint64_t extraWord(std::uint32_t i) const { return i < extra_ ? ext_[i] : 0; }
