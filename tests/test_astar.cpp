@@ -179,6 +179,10 @@ TEST_CASE("astar's probe: the same optimum whether it proves it, gives up, or is
   CHECK(givesUp.makespan == off.makespan);
   CHECK(givesUp.stats.at("probe").at("proved") == false);
   CHECK(givesUp.stats.at("seeds").contains("beam"));
+  // The time before the search holds the probe's; both lie within the solve's.
+  CHECK(givesUp.stats.at("seeded_s").get<double>() >= givesUp.stats.at("probe").at("seconds").get<double>());
+  CHECK(givesUp.stats.at("seeded_s").get<double>() + givesUp.stats.at("search_s").get<double>() <=
+        givesUp.stats.at("wall_s").get<double>());
   // The default budget: the probe proves the optimum and the later seeds never run.
   const Plan probed = test::solveValidated(in, {.planner = "astar"});
   REQUIRE(probed.status == PlanStatus::Solved);

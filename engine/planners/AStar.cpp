@@ -71,6 +71,7 @@
 //              0: none.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
@@ -175,6 +176,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
   int search_threads = 1;
   std::optional<double> best_makespan;  // out_of_memory: the best plan's makespan (its trips are dropped)
   std::optional<double> gap;            // (makespan - lower_bound) / makespan; none without a plan
+  double seeded_s = 0;                  // from the planner's start to the search's: the seeds and the probe
   template <class F>
   void fields(F&& f) const {
     f("best_makespan", best_makespan);
@@ -196,6 +198,7 @@ struct AStarStats {  // NOLINT(bugprone-exception-escape): see above
     f("donated", search.donated);
     f("expanded_per_thread", search.expandedPerThread);
     if (search_threads > 1) f("cpu_s_per_thread", search.cpuPerThread);
+    f("seeded_s", seeded_s);
     f("search_s", search.seconds);
     f("expansions_per_s", search.seconds > 0 ? static_cast<double>(search.expanded) / search.seconds : 0.0);
     f("peak_state_bytes", search.peakBytes);
@@ -207,6 +210,7 @@ class AStarPlanner final : public Planner {
  public:
   SolveResult solve(const Problem& problem, const SolveRequest& request, const PlannerOptions& options,
                     const Termination& term) override {
+    const auto started = std::chrono::steady_clock::now();
     const AStarOptions opt(options);
     const TripTimeBounds bounds(problem.motion);
     const SearchHeuristic heuristic = makeHeuristic(opt.heuristic, bounds);
@@ -295,6 +299,7 @@ class AStarPlanner final : public Planner {
     settings.sharedIncumbent = beside ? &shared : nullptr;
     // A fifth of the time left is kept for the fallbacks, which run only if the search is cut.
     const Termination searchTerm = term.child(term.remaining() * (opt.fallback.empty() ? 1.0 : 1 - kTimeShare));
+    const double seededAfter = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const SearchOutcome out =
         proved ? std::move(*proved) : hdaStar(successors, codec, heuristic, root, settings, searchTerm);
     if (beside) {
@@ -376,6 +381,7 @@ class AStarPlanner final : public Planner {
     st.search = out;
     st.search_threads = settings.threads;
     st.best_makespan = bestMakespan;
+    st.seeded_s = seededAfter;
     if (const double m = bestMakespan.value_or(result.makespan); m > 0)
       st.gap = std::max(0.0, (m - result.lower_bound) / m);
     result.stats = statsJson(st);
