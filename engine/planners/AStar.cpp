@@ -48,9 +48,6 @@
 //              the DP finishes in that time, and a search that proves the optimum never waits for
 //              the DP (3.5 s of scattered-n25-s1's 25 s on one thread; 11-19 s on cluttered rooms
 //              of 22-24 objects). none: no fallback, the search takes all the time.
-//
-// Stats: `gap` = (makespan - lower_bound) / makespan of the returned plan (0 when solved), so
-// that an anytime answer says how far from proven it is.
 //   batch      integer >= 1, default 128: states per message between HDA* workers (32 and a flush
 //              every 16 steps sent batches of 16 states and took 7 % more time on two threads).
 //   warmup     integer >= 0, default 2000: with --threads > 1, states expanded serially before
@@ -64,11 +61,16 @@
 //   probe      integer >= 0, default 5000: when seeds after the first run before the search,
 //              first a search of at most this many expansions (shared by the threads) with the
 //              first seed's incumbent. If it proves the optimum, the other seeds are skipped
-//              (stats.probe says which): on some cluttered rooms of 20-24 objects the search proves the optimum in
-//              200-1,400 states, while beam's seed takes 0.7-0.9 s there. If not, the probe is
-//              dropped (its best goal, if any, kept as an incumbent), the seeds run, and the search
-//              starts again: about 0.05 s lost (the motion-cost cache it filled stays filled).
+//              (stats.probe says which): on some cluttered rooms of 20-24 objects the search
+//              proves the optimum in 200-1,400 states, while beam's seed takes 0.7-0.9 s there
+//              (on one thread). If not, the probe is dropped (its best goal, if any, kept as an
+//              incumbent), the seeds run, and the search starts again: 0.06-0.1 s lost on
+//              scattered-n23-s2 (the motion-cost cache it filled stays filled).
 //              0: none.
+//
+// Stats: `gap` = (makespan - lower_bound) / makespan of the returned plan (0 when solved), so
+// that an anytime answer says how far from proven it is; `seeded_s`, the seconds before the
+// search (its seeds and the probe), and `search_s`, the search's.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
