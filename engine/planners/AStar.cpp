@@ -230,10 +230,10 @@ class AStarPlanner final : public Planner {
     // PlannerCapabilities::threads) run before it, on all threads; the others run on a thread of
     // their own beside the search (one thread each, one after another), and each plan that beats
     // the incumbent reaches the workers through `shared` (SearchSettings::sharedIncumbent). A
-    // one-thread seed before the search left every thread but one idle for its whole run (mcts
-    // takes a fifth of the time), and beam beside the search took a core from the workers (0.9 s
-    // of cluttered-n26-s3's 8.3 s) while they searched with greedy's incumbent, 3 % above the
-    // optimum, and stored the states beam's plan prunes.
+    // one-thread seed before the search would leave every thread but one idle for its whole run
+    // (a seed may take a fifth of the time left), and beam, when it ran beside the search, took a
+    // core from the workers (0.9 s of cluttered-n26-s3's 8.3 s) while they searched with greedy's
+    // incumbent, 3 % above the optimum, and stored the states beam's plan prunes.
     SolveResult incumbent;
     incumbent.status = PlanStatus::Infeasible;
     std::string source = "none";
