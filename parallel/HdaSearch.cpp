@@ -2,7 +2,6 @@
 #include "parallel/HdaSearch.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -227,15 +226,12 @@ void Search::step(int me, DecisionState& s, DecisionState& child, std::vector<st
 
 void Search::stepDonated(int me, DecisionState& s, DecisionState& child, std::vector<std::uint64_t>& enc) {
   Worker& w = workers_[me];
-  const Batch& d = w.donated;
-  const std::size_t i = w.donatedAt;
-  const auto length = static_cast<std::uint32_t>(d[i] & 0xFFFFFFFFu);
-  const int action = static_cast<std::int32_t>(d[i] >> 32);
-  const std::uint64_t node = d[i + 2];
-  OpenEntry e{std::bit_cast<double>(d[i + 1]), 0, static_cast<std::uint16_t>(action == kDonatedRefined), 0};
-  w.donatedAt += kRecordHeader + length;
-  codec_.decode(d.data() + i + kRecordHeader, s);
-  if (w.donatedAt == d.size()) {
+  const Record r = recordAt(w.donated, w.donatedAt);
+  const std::uint64_t node = r.parent;
+  OpenEntry e{r.f, 0, static_cast<std::uint16_t>(r.action == kDonatedRefined), 0};
+  codec_.decode(r.words, s);
+  w.donatedAt = r.next;
+  if (w.donatedAt == w.donated.size()) {
     w.donated.clear();
     w.donatedAt = 0;
   }
@@ -319,8 +315,7 @@ double Search::unexploredBound() const {
     for (const auto& e : w.open) b = std::min(b, e.f);
     for (const auto& batch : w.box.batches) b = leastF(batch, b);
     for (const auto& batch : w.out) b = leastF(batch, b);
-    for (std::size_t i = w.donatedAt; i < w.donated.size(); i += kRecordHeader + (w.donated[i] & 0xFFFFFFFFu))
-      b = std::min(b, std::bit_cast<double>(w.donated[i + 1]));
+    b = leastF(w.donated, b, w.donatedAt);
     b = leastF(w.kids, b);
   }
   return b;

@@ -34,21 +34,39 @@ inline void appendRecord(Batch& b, const std::uint64_t* words, std::uint32_t len
   b.insert(b.end(), words, words + length);
 }
 
+// The record of `b` that starts at word `at`, read back.
+struct Record {
+  const std::uint64_t* words;
+  std::uint32_t length;
+  int action;
+  double f;
+  std::uint64_t parent, hash;
+  std::size_t next;  // where the next record starts
+};
+inline Record recordAt(const Batch& b, std::size_t at) {
+  const auto length = static_cast<std::uint32_t>(b[at] & 0xFFFFFFFFu);
+  return {b.data() + at + kRecordHeader,    length,    static_cast<std::int32_t>(b[at] >> 32),
+          std::bit_cast<double>(b[at + 1]), b[at + 2], b[at + 3],
+          at + kRecordHeader + length};
+}
+
 // Calls visit(words, length, f, parent, hash, action) for each record of `b`.
 template <class Visit>
 void forEachRecord(const Batch& b, Visit&& visit) {
   for (std::size_t i = 0; i < b.size();) {
-    const auto length = static_cast<std::uint32_t>(b[i] & 0xFFFFFFFFu);
-    const int action = static_cast<std::int32_t>(b[i] >> 32);
-    visit(b.data() + i + kRecordHeader, length, std::bit_cast<double>(b[i + 1]), b[i + 2], b[i + 3], action);
-    i += kRecordHeader + length;
+    const Record r = recordAt(b, i);
+    visit(r.words, r.length, r.f, r.parent, r.hash, r.action);
+    i = r.next;
   }
 }
 
-// The least f of the records of `b`.
-inline double leastF(const Batch& b, double least) {
-  for (std::size_t i = 0; i < b.size(); i += kRecordHeader + (b[i] & 0xFFFFFFFFu))
-    least = std::min(least, std::bit_cast<double>(b[i + 1]));
+// The least of `least` and the f of the records of `b` from word `from` on.
+inline double leastF(const Batch& b, double least, std::size_t from = 0) {
+  for (std::size_t i = from; i < b.size();) {
+    const Record r = recordAt(b, i);
+    least = std::min(least, r.f);
+    i = r.next;
+  }
   return least;
 }
 
