@@ -2,11 +2,10 @@
 // search ended, where its incumbent came from, the search's counters (parallel/HdaStar.hpp
 // SearchOutcome) and its times. The fields are documented where AStar.cpp's header lists them.
 #pragma once
-#include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 
+#include "engine/planner/Planner.hpp"  // nlohmann::json, as for the plan's stats
 #include "parallel/HdaStar.hpp"
 
 namespace mrcr::astar_stats {
