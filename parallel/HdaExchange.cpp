@@ -136,20 +136,23 @@ bool Search::drain(Worker& w) {
     taken.swap(w.box.batches);
     w.box.waiting.store(0, std::memory_order_relaxed);
   }
-  for (const auto& batch : taken) {
-    // The index lines of the whole batch first, so that their cache misses overlap.
-    forEachRecord(batch, [&w](const std::uint64_t*, std::uint32_t, double, std::uint64_t, std::uint64_t hash, int) {
-      w.table.prefetch(hash);
-      w.prunedCache.prefetch(hash);
-    });
-    forEachRecord(batch, [&](const std::uint64_t* words, std::uint32_t length, double f, std::uint64_t parent,
-                             std::uint64_t hash, int action) {
-      if (action == kDonated || action == kDonatedRefined)
-        appendRecord(w.donated, words, length, action, f, parent, hash);
-      else
-        receive(w, words, length, f, parent, hash, action);
-    });
-  }
+  // The index lines a record's store looks up, fetched kLead records ahead: the owner's table
+  // index is far larger than the caches, so each lookup of a received state missed to memory.
+  // Fetching a whole batch's lines first (as before) lost most of them again to the refinements
+  // in between (scattered-n24-s1 on two threads: 40 % of the time storing states was that load).
+  constexpr int kLead = 8;
+  forEachRecordAhead(
+      taken, kLead,
+      [&w](const Record& r) {
+        w.table.prefetch(r.hash);
+        w.prunedCache.prefetch(r.hash);
+      },
+      [&](const Record& r) {
+        if (r.action == kDonated || r.action == kDonatedRefined)
+          appendRecord(w.donated, r.words, r.length, r.action, r.f, r.parent, r.hash);
+        else
+          receive(w, r.words, r.length, r.f, r.parent, r.hash, r.action);
+      });
   busy_.fetch_sub(static_cast<std::int64_t>(taken.size()));
   for (auto& batch : taken) w.pool.give(std::move(batch));
   taken.clear();

@@ -60,6 +60,36 @@ void forEachRecord(const Batch& b, Visit&& visit) {
   }
 }
 
+// Calls visit(record) for each record of `batches` in order, and ahead(record) for each record
+// `lead` records before its visit (across the ends of batches), so that the cache misses a visit
+// will take can be started while the records before it are visited.
+template <class Ahead, class Visit>
+void forEachRecordAhead(const std::vector<Batch>& batches, int lead, Ahead&& ahead, Visit&& visit) {
+  struct Cursor {
+    std::size_t batch = 0, at = 0;
+  };
+  const auto valid = [&batches](Cursor& c) {  // moves past the ends of batches; false at the end
+    while (c.batch < batches.size() && c.at >= batches[c.batch].size()) c = {c.batch + 1, 0};
+    return c.batch < batches.size();
+  };
+  Cursor front;
+  for (int n = 0; n < lead && valid(front); ++n) {
+    const Record r = recordAt(batches[front.batch], front.at);
+    ahead(r);
+    front.at = r.next;
+  }
+  for (Cursor c; valid(c);) {
+    if (valid(front)) {
+      const Record r = recordAt(batches[front.batch], front.at);
+      ahead(r);
+      front.at = r.next;
+    }
+    const Record r = recordAt(batches[c.batch], c.at);
+    visit(r);
+    c.at = r.next;
+  }
+}
+
 // The least of `least` and the f of the records of `b` from word `from` on.
 inline double leastF(const Batch& b, double least, std::size_t from = 0) {
   for (std::size_t i = from; i < b.size();) {
