@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -80,11 +82,23 @@ void withSentinels(std::vector<double>& sums) {
 // sums >= want among the kLowSentinels below j (a suffix of them, r being sorted) instead of
 // stepping one at a time: a move of 0 to 3 places, at random, mispredicted the step loop's exit
 // about once per left sum and target, most of the bound's time; the count is branch-free, and
-// the loop repeats only after a move of a full kLowSentinels.
-std::ptrdiff_t moveDown(const double* r, std::ptrdiff_t j, double want) {
+// the loop repeats only after a move of a full kLowSentinels. It counts two sums at a time (GCC's
+// vector extensions: SSE2 on x86-64's baseline) and adds the four compares' lanes in a tree: a
+// scalar count was a chain of eight compare-and-adds on the path from one left sum's j to the
+// next one's (scattered-n22: 3 % more expansions per second).
+[[gnu::always_inline]] inline std::ptrdiff_t moveDown(const double* r, std::ptrdiff_t j, double want) {
+  using Pair = double __attribute__((vector_size(16)));
+  using Mask = std::int64_t __attribute__((vector_size(16)));
+  static_assert(kLowSentinels == 8);
+  const Pair w = {want, want};
   for (;;) {
-    int below = 0;
-    for (int d = 1; d <= kLowSentinels; ++d) below += r[j - d] >= want;
+    Pair a, b, c, d;
+    std::memcpy(&a, r + j - 8, sizeof a);
+    std::memcpy(&b, r + j - 6, sizeof b);
+    std::memcpy(&c, r + j - 4, sizeof c);
+    std::memcpy(&d, r + j - 2, sizeof d);
+    const Mask m = ((a >= w) + (b >= w)) + ((c >= w) + (d >= w));  // -1 per sum >= want
+    const auto below = static_cast<std::ptrdiff_t>(-(m[0] + m[1]));
     j -= below;
     if (below < kLowSentinels) return j;
   }
@@ -143,24 +157,46 @@ double meetInTheMiddle(const std::vector<double>& left, const std::vector<double
   // Sentinels -inf and +inf around the right sums end the moves without a bound check; a
   // sentinel's distance is +inf, so the least distance is that of the real pairs.
   const double* r = right.data() + kLowSentinels;  // r[-1] = -inf, r[R] = +inf
-  std::ptrdiff_t j0 = static_cast<std::ptrdiff_t>(right.size()) - kLowSentinels - 1, j1 = j0;
+  const double* end = right.data() + right.size() - 1;
+  const std::ptrdiff_t R = end - r;
+  const double* l = left.data() + kLowSentinels;
+  const std::size_t L = left.size() - kLowSentinels - 1;
+  // The distances from `want` to its neighbours r[j - 1] < want <= r[j]: both >= 0.
+  const auto nearest = [r](std::ptrdiff_t j, double want) { return std::min(r[j] - want, want - r[j - 1]); };
   double best = kInf;
-  const std::size_t sentinels = kLowSentinels + 1;
-  const bool binary = 16 * (left.size() - sentinels) < right.size() - sentinels;
-  for (std::size_t i = kLowSentinels; i + 1 < left.size(); ++i) {
-    const double s1 = left[i];
-    const double want0 = t0 - s1, want1 = t1 - s1;
-    if (binary) {
-      const double* end = right.data() + right.size() - 1;
-      j0 = std::lower_bound(r, end, want0) - r;
-      j1 = std::lower_bound(r + j0, end, want1) - r;
-    } else {
-      j0 = moveDown(r, j0, want0);
-      j1 = moveDown(r, j1, want1);
+  if (16 * L < static_cast<std::size_t>(R)) {
+    for (std::size_t i = 0; i < L; ++i) {
+      const double want0 = t0 - l[i], want1 = t1 - l[i];
+      const std::ptrdiff_t j0 = std::lower_bound(r, end, want0) - r;
+      const std::ptrdiff_t j1 = std::lower_bound(r + j0, end, want1) - r;
+      best = std::min(best, std::min(nearest(j0, want0), nearest(j1, want1)));
+      if (best <= stopAt) return stop;
     }
-    // r[j - 1] < want <= r[j]: both distances are >= 0.
-    best = std::min(best,
-                    std::min(std::min(r[j0] - want0, want0 - r[j0 - 1]), std::min(r[j1] - want1, want1 - r[j1 - 1])));
+    return base + best;
+  }
+  // Two walks at once, over the first and the second half of the left sums: a walk's next j
+  // depends on its last (moveDown), so one walk alone waited for that chain at every left sum;
+  // two interleaved keep twice the compares in flight (scattered-n22: 4 % more expansions per
+  // second; four walks were slower than two). The second starts where a binary search puts it.
+  // The least distance, and whether it is <= stopAt, do not depend on the order.
+  const std::size_t half = (L + 1) / 2;  // the first walk's share; the second has L - half
+  std::ptrdiff_t a0 = R, a1 = R, b0 = R, b1 = R;
+  if (half < L) {
+    b0 = std::lower_bound(r, end, t0 - l[half]) - r;
+    b1 = std::lower_bound(r + b0, end, t1 - l[half]) - r;
+  }
+  for (std::size_t k = 0; k < half; ++k) {
+    const double wa0 = t0 - l[k], wa1 = t1 - l[k];
+    a0 = moveDown(r, a0, wa0);
+    a1 = moveDown(r, a1, wa1);
+    double d = std::min(nearest(a0, wa0), nearest(a1, wa1));
+    if (half + k < L) {
+      const double wb0 = t0 - l[half + k], wb1 = t1 - l[half + k];
+      b0 = moveDown(r, b0, wb0);
+      b1 = moveDown(r, b1, wb1);
+      d = std::min(d, std::min(nearest(b0, wb0), nearest(b1, wb1)));
+    }
+    best = std::min(best, d);
     if (best <= stopAt) return stop;
   }
   // The empty and the full split were valued as two-sided splits, which is never below their
