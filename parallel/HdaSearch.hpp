@@ -92,14 +92,17 @@ class Search {
   const SearchSettings& settings_;
   const Termination& term_;
   std::vector<Worker> workers_;
-  std::atomic<double> incumbent_;
-  std::atomic<std::int64_t> busy_;  // busy workers + batches in flight
+  // Read by every worker at every child and every step, written rarely (a goal, the end): a cache
+  // line apart from the counters below, which every worker writes at every batch and report, so
+  // that those writes do not take this line from the other core each time.
+  alignas(64) std::atomic<double> incumbent_;
   std::atomic<bool> stop_{false};
   bool serialPhase_ = false;  // warmUp() is running: no thread but the caller's
   double eagerBelow_ = 0;     // refine when storing while the incumbent is at most this
   std::atomic<int> end_{-1};  // SearchOutcome::End; -1 while running
+  alignas(64) std::atomic<std::int64_t> busy_;  // busy workers + batches in flight
   std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
-  std::mutex goalMutex_;
+  alignas(64) std::mutex goalMutex_;
   Goal goal_;
   double lost_ = std::numeric_limits<double>::infinity();  // guarded by goalMutex_
 };
