@@ -62,7 +62,8 @@ class StateTable {
   }
 
   // Brings the index line where a state of this hash would be looked up into the cache (the
-  // workers prefetch a whole expansion's children before storing them).
+  // workers prefetch a whole expansion's children before storing them, and the states another
+  // worker sent a few records ahead of storing each).
   void prefetch(std::uint64_t hash) const {
     __builtin_prefetch(slots_.data() + ((hash & 0xFFFFFFFFu) & (slots_.size() - 1)));
   }
