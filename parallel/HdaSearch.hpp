@@ -100,7 +100,8 @@ class Search {
   bool serialPhase_ = false;  // warmUp() is running: no thread but the caller's
   double eagerBelow_ = 0;     // refine when storing while the incumbent is at most this
   std::atomic<int> end_{-1};  // SearchOutcome::End; -1 while running
-  alignas(64) std::atomic<std::int64_t> busy_;  // busy workers + batches in flight
+  // Busy workers + batches in flight.
+  alignas(64) std::atomic<std::int64_t> busy_;
   std::atomic<std::size_t> bytes_{0}, peakBytes_{0};
   alignas(64) std::mutex goalMutex_;
   Goal goal_;
