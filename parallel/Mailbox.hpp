@@ -73,17 +73,15 @@ void forEachRecordAhead(const std::vector<Batch>& batches, int lead, Ahead&& ahe
     return c.batch < batches.size();
   };
   Cursor front;
-  for (int n = 0; n < lead && valid(front); ++n) {
+  const auto fetchNext = [&] {
+    if (!valid(front)) return;
     const Record r = recordAt(batches[front.batch], front.at);
     ahead(r);
     front.at = r.next;
-  }
+  };
+  for (int n = 0; n < lead; ++n) fetchNext();
   for (Cursor c; valid(c);) {
-    if (valid(front)) {
-      const Record r = recordAt(batches[front.batch], front.at);
-      ahead(r);
-      front.at = r.next;
-    }
+    fetchNext();
     const Record r = recordAt(batches[c.batch], c.at);
     visit(r);
     c.at = r.next;
